@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.20)
+project(dysmal VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+add_compile_options(-Wall -Wextra)
+
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(Threads REQUIRED)
+
+# The engine and every module as one OBJECT library: the modules register themselves from
+# static initialisers, which a static library would let the linker drop.
+file(GLOB DYSMAL_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/engine/*.cc
+  ${CMAKE_SOURCE_DIR}/forces/*.cc
+  ${CMAKE_SOURCE_DIR}/integrators/*.cc
+  ${CMAKE_SOURCE_DIR}/observables/*.cc)
+add_library(dysmal_core OBJECT ${DYSMAL_SOURCES})
+target_include_directories(dysmal_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(dysmal_core PUBLIC fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json
+  Threads::Threads ${CMAKE_DL_LIBS})
+
+# Executables export their symbols so that plugins (dlopen'ed) find the registries.
+function(dysmal_app name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE dysmal_core Boost::program_options)
+  set_target_properties(${name} PROPERTIES ENABLE_EXPORTS ON)
+endfunction()
+
+dysmal_app(dysmal-run apps/run/main.cc)
+if(EXISTS ${CMAKE_SOURCE_DIR}/apps/shear/main.cc)
+  dysmal_app(shear apps/shear/main.cc)
+endif()
+
+# The example out-of-tree force plugin (docs/adding-a-force.md); the tests load it.
+add_library(harmonic_anchor MODULE examples/plugin/harmonic_anchor.cc)
+target_include_directories(harmonic_anchor PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(harmonic_anchor PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+
+option(DYSMAL_BUILD_TESTS "Build the doctest suite" ON)
+if(DYSMAL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

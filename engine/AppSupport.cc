@@ -1,0 +1,58 @@
+// Shared driver support: see AppSupport.h.
+#include "engine/AppSupport.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "engine/Output.h"
+
+namespace dysmal {
+
+json load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  json config = read_json_file(path);
+  for (const auto& o : overrides) apply_override(config, o);
+  return config;
+}
+
+std::string directory_of(const std::string& path) {
+  return std::filesystem::absolute(path).parent_path().string();
+}
+
+int guarded_main(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const ConfigError& e) {
+    spdlog::error("{}", e.what());
+    return kBadConfig;
+  } catch (const BlowUp& e) {
+    spdlog::error("{}", e.what());
+    return kBlowUp;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return kFailure;
+  }
+}
+
+std::string finish_loading(Params& root, json& resolved, LoadedPipeline& lp, bool check,
+                           bool overwrite) {
+  root.finish();
+  const std::string hash = fnv1a_hex(resolved.dump());
+  lp.sim->pipeline_hash = hash;
+  if (check) {
+    std::printf("%s\n", resolved.dump(2).c_str());
+    std::printf("# pipeline hash %s; %lld steps of %g s; %zu bubbles, %zu nodes; %s\n",
+                hash.c_str(), lp.steps, lp.sim->dt(), lp.sim->state.bubble_count(),
+                lp.sim->state.node_count(), lp.sim->stability_hint().c_str());
+    return hash;
+  }
+  prepare_output_dir(lp.sim->output_dir, overwrite || lp.overwrite);
+  write_file_atomic(lp.sim->output_dir + "/pipeline.json", resolved.dump(2) + "\n");
+  lp.sim->progress = isatty(STDERR_FILENO);
+  return hash;
+}
+
+}  // namespace dysmal

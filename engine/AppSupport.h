@@ -1,0 +1,25 @@
+// What every command-line driver shares: config loading with overrides, logging set-up, the
+// mapping of errors to messages and exit codes, and running a loaded pipeline.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/Pipeline.h"
+
+namespace dysmal {
+
+enum ExitCode { kOk = 0, kFailure = 1, kBadConfig = 2, kBlowUp = 3 };
+
+// Reads the pipeline file and applies --set style overrides in order.
+json load_config(const std::string& path, const std::vector<std::string>& overrides);
+std::string directory_of(const std::string& path);
+// Runs body, turning ConfigError, BlowUp and other exceptions into a message and an exit code.
+int guarded_main(const std::function<int()>& body);
+// Resolves, hashes, and either prints (check) or prepares the output directory and writes
+// pipeline.json into it. Returns the hash.
+std::string finish_loading(Params& root, json& resolved, LoadedPipeline& lp, bool check,
+                           bool overwrite);
+
+}  // namespace dysmal

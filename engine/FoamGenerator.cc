@@ -1,0 +1,81 @@
+// Foam generator: triangular lattice of sites, bubbles of nominal radius R_b drawn uniformly
+// and scaled to the packing fraction, placed as rings small enough not to touch.
+#include "engine/FoamGenerator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <numeric>
+
+#include "engine/Scene.h"
+
+namespace dysmal {
+
+double next_uniform(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+void generate_foam(Params p, State& s) {
+  FoamSpec f;
+  f.count = static_cast<int>(p.integer("count", 240, Bound::at_least(1)));
+  f.packing_fraction = p.real("packing_fraction", 0.93, Bound::above_below(0, 1));
+  f.radius_spread = p.real("radius_spread", 0.05, {0.0, 1.0, false, true});
+  f.nodes = static_cast<int>(p.integer("nodes", 40, Bound::at_least(3)));
+  f.seed = static_cast<std::uint64_t>(p.integer("seed", 1, Bound::non_negative()));
+  f.initial_scale = p.real("initial_scale", 0.9, {0.0, 1.0, true, false});
+  p.finish();
+  generate_foam(f, s, p.path());
+}
+
+void generate_foam(const FoamSpec& f, State& s, const std::string& path) {
+  const double pi = std::acos(-1.0);
+  if (!s.box.periodic_x || s.walls.size() != 2)
+    throw ConfigError(path, "the foam generator needs scene.box with periodic_x and walls");
+  if (!(f.packing_fraction > 0 && f.packing_fraction < 1))
+    throw ConfigError(path + ".packing_fraction",
+                      fmt::format("must be in (0, 1), got {}", f.packing_fraction));
+  const double lx = s.box.length_x, ly = s.walls[1].y - s.walls[0].y;
+  std::uint64_t rng = f.seed;
+  std::vector<double> radius(f.count);
+  for (auto& r : radius) r = 1 + f.radius_spread * (2 * next_uniform(rng) - 1);
+  double sum_sq = 0;
+  for (double r : radius) sum_sq += r * r;
+  const double scale = std::sqrt(f.packing_fraction * lx * ly / (pi * sum_sq));
+  for (auto& r : radius) r *= scale;
+  const double r_max = *std::max_element(radius.begin(), radius.end());
+  if (2 * r_max >= ly)
+    throw ConfigError(path, fmt::format("the largest bubble (radius {:.4g} m) is wider than the "
+                                        "gap {:.4g} m; use more bubbles or a wider gap",
+                                        r_max, ly));
+  // Triangular lattice with about count sites; rows fill the gap, columns the period.
+  const double spacing = std::sqrt(lx * ly / (f.count * std::sqrt(3.0) / 2));
+  int rows = std::max(1, static_cast<int>(std::floor(ly / (spacing * std::sqrt(3.0) / 2))));
+  int cols = (f.count + rows - 1) / rows;
+  while (rows > 1 && static_cast<double>(cols) / rows < 0.5 * lx / ly) {
+    --rows;
+    cols = (f.count + rows - 1) / rows;
+  }
+  const double ax = lx / cols, ay = ly / rows;
+  const double nearest = rows > 1 ? std::min(ax, std::hypot(0.5 * ax, ay)) : ax;
+  const double fit = std::min(0.5 * nearest, 0.5 * ay);  // ring radius that touches nothing
+  std::vector<int> order(static_cast<std::size_t>(rows) * cols);
+  std::iota(order.begin(), order.end(), 0);
+  for (std::size_t i = order.size(); i > 1; --i)  // Fisher-Yates: which sites stay empty
+    std::swap(order[i - 1], order[static_cast<std::size_t>(next_uniform(rng) * i)]);
+  std::sort(order.begin(), order.begin() + f.count);
+  for (int b = 0; b < f.count; ++b) {
+    const int site = order[b], r = site / cols, c = site % cols;
+    const Vec2 center{(c + 0.5 + 0.5 * (r % 2)) * ax, s.walls[0].y + (r + 0.5) * ay};
+    const double ring_radius = f.initial_scale * fit * radius[b] / r_max;
+    const double phase = 2 * pi * next_uniform(rng) / f.nodes;
+    auto ring = ellipse_ring(center, ring_radius, f.nodes, 1.0, phase);
+    s.add_bubble(ring, {}, radius[b], nominal_gas_constant(s, radius[b]));
+  }
+  s.wrap_bubbles();
+}
+
+}  // namespace dysmal

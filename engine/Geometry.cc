@@ -1,0 +1,151 @@
+// Polygon geometry: shoelace area, second moments, segment crossing tests.
+#include "engine/Geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dysmal {
+
+namespace {
+struct Moments {
+  double area = 0, cx = 0, cy = 0, ixx = 0, iyy = 0, ixy = 0;
+};
+
+// Area moments of a ring given by accessor get(k); computed relative to the first point so
+// that absolute positions far from the origin do not cost precision.
+template <class Get>
+Moments ring_moments(int n, Get get) {
+  const Vec2 o = get(0);
+  Moments m;
+  double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, a2 = 0;
+  for (int k = 0; k < n; ++k) {
+    const Vec2 p = get(k), q = get((k + 1) % n);
+    const double x0 = p.x - o.x, y0 = p.y - o.y, x1 = q.x - o.x, y1 = q.y - o.y;
+    const double c = x0 * y1 - x1 * y0;
+    a2 += c;
+    sx += (x0 + x1) * c;
+    sy += (y0 + y1) * c;
+    sxx += (x0 * x0 + x0 * x1 + x1 * x1) * c;
+    syy += (y0 * y0 + y0 * y1 + y1 * y1) * c;
+    sxy += (x0 * y1 + 2 * x0 * y0 + 2 * x1 * y1 + x1 * y0) * c;
+  }
+  m.area = 0.5 * a2;
+  const double cx = sx / (3 * a2), cy = sy / (3 * a2);
+  m.ixx = sxx / 12 - m.area * cx * cx;
+  m.iyy = syy / 12 - m.area * cy * cy;
+  m.ixy = sxy / 24 - m.area * cx * cy;
+  m.cx = cx + o.x;
+  m.cy = cy + o.y;
+  return m;
+}
+
+ShapeEllipse ellipse_from(const Moments& m) {
+  ShapeEllipse e;
+  e.area = m.area;
+  e.centroid = {m.cx, m.cy};
+  const double mean = 0.5 * (m.ixx + m.iyy);
+  const double dev = std::hypot(0.5 * (m.ixx - m.iyy), m.ixy);
+  const double l1 = mean + dev, l2 = std::max(mean - dev, 0.0);
+  // For an ellipse of semi-axes a, b: the principal moments are A a^2 / 4 and A b^2 / 4.
+  e.semi_major = 2 * std::sqrt(l1 / m.area);
+  e.semi_minor = 2 * std::sqrt(l2 / m.area);
+  e.orientation = 0.5 * std::atan2(2 * m.ixy, m.ixx - m.iyy);
+  return e;
+}
+
+auto node_getter(const State& s, int b) {
+  const int first = s.bubbles.first[b];
+  return [&s, first](int k) { return Vec2{s.nodes.x[first + k], s.nodes.y[first + k]}; };
+}
+
+double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+bool on_segment(Vec2 p, Vec2 q, Vec2 r) {
+  return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
+         r.y <= std::max(p.y, q.y);
+}
+}  // namespace
+
+double bubble_area(const State& s, int b) {
+  const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+  const double* x = s.nodes.x.data() + first;
+  const double* y = s.nodes.y.data() + first;
+  double a2 = 0;
+  for (int k = 0; k < n; ++k) {
+    const int j = (k + 1 == n) ? 0 : k + 1;
+    a2 += (x[k] - x[0]) * (y[j] - y[0]) - (x[j] - x[0]) * (y[k] - y[0]);
+  }
+  return 0.5 * a2;
+}
+
+double bubble_perimeter(const State& s, int b) {
+  const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+  double p = 0;
+  for (int k = 0; k < n; ++k) {
+    const int i = first + k, j = first + (k + 1) % n;
+    p += std::hypot(s.nodes.x[j] - s.nodes.x[i], s.nodes.y[j] - s.nodes.y[i]);
+  }
+  return p;
+}
+
+Vec2 bubble_centroid(const State& s, int b) {
+  const Moments m = ring_moments(s.bubbles.count[b], node_getter(s, b));
+  return {m.cx, m.cy};
+}
+
+Vec2 bubble_mean_velocity(const State& s, int b) {
+  const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+  Vec2 v;
+  for (int k = 0; k < n; ++k) {
+    v.x += s.nodes.vx[first + k];
+    v.y += s.nodes.vy[first + k];
+  }
+  return {v.x / n, v.y / n};
+}
+
+double kinetic_energy(const State& s) {
+  double e = 0;
+  for (std::size_t i = 0; i < s.node_count(); ++i)
+    e += 0.5 * s.nodes.mass[i] * (s.nodes.vx[i] * s.nodes.vx[i] + s.nodes.vy[i] * s.nodes.vy[i]);
+  return e;
+}
+
+ShapeEllipse bubble_ellipse(const State& s, int b) {
+  return ellipse_from(ring_moments(s.bubbles.count[b], node_getter(s, b)));
+}
+
+ShapeEllipse polygon_ellipse(const std::vector<Vec2>& ring) {
+  return ellipse_from(ring_moments(static_cast<int>(ring.size()), [&](int k) { return ring[k]; }));
+}
+
+bool segments_intersect(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2) {
+  const double d1 = cross(q1, q2, p1), d2 = cross(q1, q2, p2);
+  const double d3 = cross(p1, p2, q1), d4 = cross(p1, p2, q2);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+    return true;
+  if (d1 == 0 && on_segment(q1, q2, p1)) return true;
+  if (d2 == 0 && on_segment(q1, q2, p2)) return true;
+  if (d3 == 0 && on_segment(p1, p2, q1)) return true;
+  if (d4 == 0 && on_segment(p1, p2, q2)) return true;
+  return false;
+}
+
+std::optional<std::pair<int, int>> bubble_self_intersection(const State& s, int b) {
+  const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+  auto at = [&](int k) { return Vec2{s.nodes.x[first + k % n], s.nodes.y[first + k % n]}; };
+  for (int i = 0; i < n; ++i) {
+    const Vec2 p1 = at(i), p2 = at(i + 1);
+    const double pxl = std::min(p1.x, p2.x), pxh = std::max(p1.x, p2.x);
+    const double pyl = std::min(p1.y, p2.y), pyh = std::max(p1.y, p2.y);
+    for (int j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through the closing segment
+      const Vec2 q1 = at(j), q2 = at(j + 1);
+      if (std::max(q1.x, q2.x) < pxl || std::min(q1.x, q2.x) > pxh ||
+          std::max(q1.y, q2.y) < pyl || std::min(q1.y, q2.y) > pyh)
+        continue;
+      if (segments_intersect(p1, p2, q1, q2)) return std::make_pair(i, j);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace dysmal

@@ -1,0 +1,62 @@
+// The three kinds of pluggable module: forces, integrators and observables.
+// A module is built from its own JSON object (Params) and sees only the State.
+#pragma once
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "engine/Params.h"
+#include "engine/State.h"
+
+namespace dysmal {
+
+class Simulation;
+class ThreadPool;
+
+// What a module may know when it is built: the initial state (materials, box) and the run set-up.
+struct BuildContext {
+  const State& state;
+  ThreadPool* pool = nullptr;  // worker threads shared by the run, never null inside a Simulation
+};
+
+class Force {
+ public:
+  virtual ~Force();
+  // Adds this module's forces to state.nodes.fx/fy (and to walls it acts on).
+  virtual void compute(State& state) = 0;
+  // Potential energy of this force (J), NaN when it has none (dissipative forces).
+  virtual double potential_energy(const State&) const { return std::nan(""); }
+  // Highest angular frequency (1/s) this force gives the node masses, for the dt check.
+  virtual double max_frequency(const State&) const { return 0; }
+  // Power dissipated (W, >= 0) in the last compute(), NaN when not tracked.
+  virtual double dissipated_power() const { return std::nan(""); }
+  std::string type;  // the registered name, set by the registry
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator();
+  // Called once before the first step, after forces exist.
+  virtual void start(Simulation&) {}
+  // Advances state by dt, calling sim.compute_forces() as the scheme needs.
+  virtual void step(Simulation& sim) = 0;
+  // The scheme's stability bound on omega*dt (2 for the symplectic schemes, 0 if unconditional
+  // instability on undamped oscillators, as for forward Euler).
+  virtual double stability_bound() const { return 2.0; }
+  double dt = 1e-6;
+  std::string type;
+};
+
+class Observable {
+ public:
+  virtual ~Observable();
+  // Opens outputs; dir is the run's output directory, hash the pipeline hash for file headers.
+  virtual void start(const Simulation& sim, const std::string& dir, const std::string& hash) = 0;
+  virtual void sample(const Simulation& sim) = 0;
+  virtual void finish(const Simulation&) {}
+  long long every = 100;  // steps between samples
+  std::string type;
+};
+
+}  // namespace dysmal

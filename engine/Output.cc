@@ -1,0 +1,131 @@
+// Output directory handling, CSV and state files.
+#include "engine/Output.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fmt/format.h>
+#include <stdexcept>
+
+namespace dysmal {
+
+namespace fs = std::filesystem;
+
+void prepare_output_dir(const std::string& dir, bool overwrite) {
+  if (dir.empty()) return;
+  if (fs::exists(dir)) {
+    if (!fs::is_directory(dir))
+      throw ConfigError("output.dir", fmt::format("\"{}\" exists and is not a directory", dir));
+    if (!fs::is_empty(dir) && !overwrite)
+      throw ConfigError("output.dir",
+                        fmt::format("\"{}\" already exists and is not empty; choose another "
+                                    "directory or set output.overwrite (--overwrite)",
+                                    dir));
+  }
+  fs::create_directories(dir);
+}
+
+std::string fnv1a_hex(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+void CsvWriter::open(const std::string& path, const std::string& what, const std::string& hash,
+                     const std::vector<std::string>& columns) {
+  out_.open(path);
+  if (!out_) throw std::runtime_error(fmt::format("cannot write {}", path));
+  out_ << "# dysmal " << what << " pipeline_hash=" << hash << "\n";
+  for (std::size_t i = 0; i < columns.size(); ++i) out_ << (i ? "," : "") << columns[i];
+  out_ << "\n";
+  columns_ = columns.size();
+}
+
+void CsvWriter::row(const std::vector<double>& values) {
+  std::string line;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) line += ',';
+    line += fmt::format("{:.12g}", values[i]);
+  }
+  line += '\n';
+  out_ << line;
+}
+
+json state_to_json(const State& s) {
+  json j;
+  j["format"] = "dysmal-state-1";
+  j["time"] = s.time;
+  j["step"] = s.step;
+  j["bubbles"] = json::array();
+  for (std::size_t b = 0; b < s.bubble_count(); ++b) {
+    const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+    json jb;
+    jb["nominal_radius"] = s.bubbles.nominal_radius[b];
+    jb["gas_constant"] = s.bubbles.gas_constant[b];
+    for (const char* key : {"x", "y", "vx", "vy"}) jb[key] = json::array();
+    for (int k = first; k < first + n; ++k) {
+      jb["x"].push_back(s.nodes.x[k]);
+      jb["y"].push_back(s.nodes.y[k]);
+      jb["vx"].push_back(s.nodes.vx[k]);
+      jb["vy"].push_back(s.nodes.vy[k]);
+    }
+    j["bubbles"].push_back(jb);
+  }
+  j["walls"] = json::array();
+  for (const auto& w : s.walls)
+    j["walls"].push_back({{"name", w.name}, {"y", w.y}, {"velocity_x", w.velocity_x}});
+  return j;
+}
+
+void state_from_json(const json& j, State& s, const std::string& path) {
+  auto fail = [&](const std::string& what) { throw ConfigError(path, what); };
+  if (!j.is_object() || j.value("format", "") != "dysmal-state-1")
+    fail("not a dysmal state (expected \"format\": \"dysmal-state-1\")");
+  if (!j.contains("bubbles") || !j["bubbles"].is_array()) fail("state has no \"bubbles\" list");
+  s.nodes = NodeArrays{};
+  s.bubbles = BubbleArrays{};
+  s.time = j.value("time", 0.0);
+  s.step = j.value("step", 0LL);
+  for (std::size_t b = 0; b < j["bubbles"].size(); ++b) {
+    const json& jb = j["bubbles"][b];
+    const std::string where = fmt::format("bubbles[{}]", b);
+    for (const char* key : {"x", "y", "vx", "vy", "nominal_radius", "gas_constant"})
+      if (!jb.contains(key)) fail(fmt::format("state {} lacks \"{}\"", where, key));
+    const std::size_t n = jb["x"].size();
+    if (n < 3 || jb["y"].size() != n || jb["vx"].size() != n || jb["vy"].size() != n)
+      fail(fmt::format("state {}: node lists must have equal length >= 3", where));
+    std::vector<Vec2> ring(n), vel(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      ring[k] = {jb["x"][k].get<double>(), jb["y"][k].get<double>()};
+      vel[k] = {jb["vx"][k].get<double>(), jb["vy"][k].get<double>()};
+    }
+    s.add_bubble(ring, vel, jb["nominal_radius"].get<double>(), jb["gas_constant"].get<double>());
+  }
+  if (j.contains("walls")) {
+    for (const json& jw : j["walls"])
+      for (auto& w : s.walls)
+        if (w.name == jw.value("name", "")) {
+          w.y = jw.value("y", w.y);
+          w.velocity_x = jw.value("velocity_x", w.velocity_x);
+        }
+  }
+}
+
+void write_file_atomic(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp));
+  }
+  fs::rename(tmp, path);
+}
+
+void write_state_file(const State& s, const std::string& path) {
+  write_file_atomic(path, state_to_json(s).dump(1) + "\n");
+}
+
+}  // namespace dysmal

@@ -1,0 +1,45 @@
+// Run outputs: the output directory (never silently overwritten), CSV files with a provenance
+// header, and the node state as JSON (written atomically, read back exactly).
+#pragma once
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "engine/Params.h"
+#include "engine/State.h"
+
+namespace dysmal {
+
+// Makes dir ready for a run. A directory that exists and is not empty is an error unless
+// overwrite is set (then its files are left and replaced one by one).
+void prepare_output_dir(const std::string& dir, bool overwrite);
+
+// 64-bit FNV-1a of text, as 16 hex digits: the pipeline hash written into every output header.
+std::string fnv1a_hex(const std::string& text);
+
+// A CSV file: first line "# dysmal <what> pipeline_hash=<hash>", then the column header.
+class CsvWriter {
+ public:
+  CsvWriter() = default;
+  void open(const std::string& path, const std::string& what, const std::string& hash,
+            const std::vector<std::string>& columns);
+  bool is_open() const { return out_.is_open(); }
+  void row(const std::vector<double>& values);
+  void flush() { out_.flush(); }
+
+ private:
+  std::ofstream out_;
+  std::size_t columns_ = 0;
+};
+
+// Whole state (nodes, bubbles, walls, box, time) as JSON with round-trip precision.
+json state_to_json(const State& s);
+// Rebuilds nodes, bubbles, walls and time from state_to_json's output into s (box and materials
+// are taken from the pipeline). Throws ConfigError naming path on malformed input.
+void state_from_json(const json& j, State& s, const std::string& path);
+// Writes text to path through a temporary file and a rename, so a reader never sees half a file.
+void write_file_atomic(const std::string& path, const std::string& text);
+void write_state_file(const State& s, const std::string& path);
+
+}  // namespace dysmal

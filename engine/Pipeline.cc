@@ -1,0 +1,151 @@
+// Pipeline loading: see Pipeline.h; the schema is documented in docs/pipeline.md.
+#include "engine/Pipeline.h"
+
+#include <dlfcn.h>
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+
+#include "engine/Registry.h"
+#include "engine/Scene.h"
+
+namespace dysmal {
+
+namespace fs = std::filesystem;
+
+json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("", fmt::format("cannot open pipeline file \"{}\"", path));
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return json::parse(text.str());
+  } catch (const json::parse_error& e) {
+    // Turn the byte offset into a line and column for the user.
+    const std::string s = text.str();
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < s.size(); ++i) {
+      if (s[i] == '\n') ++line, col = 1;
+      else ++col;
+    }
+    throw ConfigError("", fmt::format("{} is not valid JSON (line {}, column {}): {}", path, line,
+                                      col, e.what()));
+  }
+}
+
+void apply_override(json& j, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError("", fmt::format("override \"{}\" is not of the form key.path=value", assignment));
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  json value;
+  try {
+    value = json::parse(text);
+  } catch (const json::parse_error&) {
+    value = text;
+  }
+  json* node = &j;
+  std::stringstream parts(key);
+  std::string part;
+  std::vector<std::string> names;
+  while (std::getline(parts, part, '.')) names.push_back(part);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& name = names[i];
+    const bool index = !name.empty() && std::all_of(name.begin(), name.end(), ::isdigit);
+    if (index && node->is_array()) {
+      const std::size_t k = std::stoul(name);
+      if (k >= node->size())
+        throw ConfigError(key, fmt::format("index {} is past the end of a list of {}", k, node->size()));
+      node = &(*node)[k];
+    } else {
+      if (!node->is_object() && !node->is_null())
+        throw ConfigError(key, fmt::format("\"{}\" is not inside an object", name));
+      node = &(*node)[name];
+    }
+  }
+  *node = value;
+}
+
+void load_plugins(const std::vector<std::string>& files, const std::string& config_dir,
+                  const std::string& path) {
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    std::string file = files[i];
+    if (fs::path(file).is_relative() && !config_dir.empty() && !fs::exists(file))
+      file = (fs::path(config_dir) / file).string();
+    const auto before = force_registry().duplicates().size() +
+                        integrator_registry().duplicates().size() +
+                        observable_registry().duplicates().size();
+    if (!dlopen(file.c_str(), RTLD_NOW | RTLD_GLOBAL)) {
+      const char* err = dlerror();
+      throw ConfigError(fmt::format("{}[{}]", path, i),
+                        fmt::format("cannot load plugin \"{}\": {}", file, err ? err : "unknown"));
+    }
+    const auto after = force_registry().duplicates().size() +
+                       integrator_registry().duplicates().size() +
+                       observable_registry().duplicates().size();
+    if (after != before)
+      throw ConfigError(fmt::format("{}[{}]", path, i),
+                        fmt::format("plugin \"{}\" registers a module name that already exists", file));
+  }
+}
+
+LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
+  LoadedPipeline out;
+  root.text("description", "");
+  std::vector<std::string> plugins;
+  if (root.has("plugins")) {
+    const json& list = root.raw("plugins");
+    if (!list.is_array()) root.fail("plugins", "expected a list of shared-library paths");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (!list[i].is_string())
+        root.fail(fmt::format("plugins[{}]", i), fmt::format("expected a path, got {}", list[i].dump()));
+      plugins.push_back(list[i].get<std::string>());
+    }
+  }
+  load_plugins(plugins, options.config_dir, root.path_of("plugins"));
+
+  const int threads = static_cast<int>(root.integer("threads", 1, Bound::closed(1, 256)));
+  out.sim = std::make_unique<Simulation>(threads);
+  Simulation& sim = *out.sim;
+  State& s = sim.state;
+  read_materials(root.object("materials"), s);
+  build_scene(root.object("scene", true), s, options.config_dir);
+  s.update_masses();
+
+  const BuildContext ctx{s, &sim.pool};
+  auto force_list = root.objects("forces", true);
+  if (force_list.empty()) root.fail("forces", "the pipeline lists no forces");
+  for (auto& p : force_list) sim.forces.push_back(make_force(p, ctx));
+  for (auto& f : sim.forces)
+    if (auto* check = dynamic_cast<HealthCheck*>(f.get())) sim.health_checks.push_back(check);
+
+  Params integrator = root.object("integrator", true);
+  sim.integrator = make_integrator(integrator, ctx);
+  for (auto& p : root.objects("observables")) sim.observables.push_back(make_observable(p, ctx));
+
+  Params run = root.object("run", true);
+  const bool by_duration = run.has("duration"), by_steps = run.has("steps");
+  if (by_duration == by_steps) run.fail("", "give exactly one of \"duration\" (s) or \"steps\"");
+  if (by_duration) {
+    const double duration = run.real("duration", std::nullopt, Bound::positive());
+    out.steps = static_cast<long long>(std::llround(duration / sim.dt()));
+  } else {
+    out.steps = run.integer("steps", std::nullopt, Bound::at_least(1));
+  }
+  run.finish();
+
+  Params output = root.object("output");
+  sim.output_dir = output.text("dir", "out/run");
+  out.overwrite = output.flag("overwrite", false);
+  output.finish();
+
+  Params guard = root.object("guard");
+  sim.guard.every = guard.integer("every", 10, Bound::at_least(1));
+  sim.guard.intersection_every = guard.integer("intersection_every", 100, Bound::at_least(1));
+  guard.finish();
+  return out;
+}
+
+}  // namespace dysmal

@@ -1,0 +1,37 @@
+// Loads a JSON pipeline into a ready Simulation: plugins, materials, scene, forces, integrator,
+// observables, run length, output and guard. Everything is validated before any work starts.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "engine/Params.h"
+#include "engine/Simulation.h"
+
+namespace dysmal {
+
+struct PipelineOptions {
+  std::string config_dir;  // base for relative paths in the pipeline (plugins, scene.state)
+};
+
+struct LoadedPipeline {
+  std::unique_ptr<Simulation> sim;
+  long long steps = 0;  // run length in steps
+  bool overwrite = false;
+};
+
+// Reads every section of root except those an app handles itself; the caller reads its own
+// sections, then calls root.finish() and sets the pipeline hash.
+LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options);
+
+// Parses a JSON file; a syntax error names the file, line and column.
+json read_json_file(const std::string& path);
+// Applies "a.b.c=value" to j (value parsed as JSON, else taken as a string).
+void apply_override(json& j, const std::string& assignment);
+
+// dlopen()s each shared library; their static registrars add modules. Fails naming path.
+void load_plugins(const std::vector<std::string>& files, const std::string& config_dir,
+                  const std::string& path);
+
+}  // namespace dysmal

@@ -1,0 +1,158 @@
+// The run loop with its health guard (spec section 7), timing and progress line.
+#include "engine/Simulation.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "engine/Geometry.h"
+#include "engine/Output.h"
+
+namespace dysmal {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+}  // namespace
+
+void Simulation::compute_forces() {
+  const auto t0 = Clock::now();
+  state.clear_forces();
+  if (state.materials.mass_current) state.update_masses();
+  if (timing_.per_force.size() != forces.size()) timing_.per_force.assign(forces.size(), 0.0);
+  for (std::size_t i = 0; i < forces.size(); ++i) {
+    const auto ti = Clock::now();
+    forces[i]->compute(state);
+    timing_.per_force[i] += seconds_since(ti);
+  }
+  timing_.forces += seconds_since(t0);
+}
+
+void Simulation::start() {
+  state.update_masses();
+  for (auto& o : observables) o->start(*this, output_dir, pipeline_hash);
+  integrator->start(*this);
+  check_health(true);
+  sample_observables();
+  started_ = true;
+}
+
+void Simulation::sample_observables() {
+  const auto t0 = Clock::now();
+  for (auto& o : observables)
+    if (o->every > 0 && state.step % o->every == 0) o->sample(*this);
+  timing_.observables += seconds_since(t0);
+}
+
+double Simulation::stiffest_frequency() const {
+  double w = 0;
+  for (const auto& f : forces) w = std::max(w, f->max_frequency(state));
+  return w;
+}
+
+std::string Simulation::stability_hint() const {
+  const double w = stiffest_frequency();
+  const double bound = integrator->stability_bound();
+  if (w <= 0) return "no force module gave a stiffness estimate";
+  std::string hint = fmt::format(
+      "dt = {:.3g} s against the stiffest force's estimate omega = {:.3g} 1/s: omega*dt = {:.3g}",
+      dt(), w, w * dt());
+  if (bound <= 0)
+    hint += fmt::format(" ({} is unstable on undamped oscillations at any dt)", integrator->type);
+  else
+    hint += fmt::format(" (the {} limit is {:g}{})", integrator->type, bound,
+                        w * dt() >= 0.8 * bound ? "; reduce dt" : "");
+  return hint;
+}
+
+void Simulation::blow_up(const std::string& what) {
+  std::string where;
+  if (!output_dir.empty()) {
+    const std::string path = output_dir + "/last_valid_state.json";
+    write_state_file(last_valid_, path);
+    where = fmt::format(" The last valid state (step {}, t = {:.9g} s) is in {}.", last_valid_.step,
+                        last_valid_.time, path);
+  }
+  throw BlowUp(fmt::format("run stopped at step {}, t = {:.9g} s: {}. Likely cause: {}.{}",
+                           state.step, state.time, what, stability_hint(), where));
+}
+
+void Simulation::check_health(bool full) {
+  const auto t0 = Clock::now();
+  const auto& n = state.nodes;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!std::isfinite(n.x[i]) || !std::isfinite(n.y[i]) || !std::isfinite(n.vx[i]) ||
+        !std::isfinite(n.vy[i]))
+      blow_up(fmt::format("bubble {} node {} has a non-finite position or velocity", n.bubble[i],
+                          i - state.bubbles.first[n.bubble[i]]));
+  }
+  for (std::size_t b = 0; b < state.bubble_count(); ++b) {
+    const double a = bubble_area(state, static_cast<int>(b));
+    if (!(a > 0)) blow_up(fmt::format("bubble {} has non-positive area {:.3g} m^2", b, a));
+  }
+  if (full) {
+    for (std::size_t b = 0; b < state.bubble_count(); ++b)
+      if (auto hit = bubble_self_intersection(state, static_cast<int>(b)))
+        blow_up(fmt::format("bubble {} intersects itself (segments {} and {})", b, hit->first,
+                            hit->second));
+    for (auto* c : health_checks)
+      if (auto problem = c->check(state)) blow_up(*problem);
+    last_valid_ = state;
+  }
+  timing_.guard += seconds_since(t0);
+}
+
+void Simulation::run_steps(long long steps, const std::string& label) {
+  if (!started_) start();
+  const auto t0 = Clock::now();
+  auto last_print = t0;
+  const bool tty = progress;
+  for (long long i = 0; i < steps; ++i) {
+    integrator->step(*this);
+    state.step += 1;
+    state.time += integrator->dt;
+    state.wrap_bubbles();
+    const bool full = guard.intersection_every > 0 && state.step % guard.intersection_every == 0;
+    if (full || (guard.every > 0 && state.step % guard.every == 0)) check_health(full);
+    sample_observables();
+    if (tty && (i & 255) == 0) {
+      const auto now = Clock::now();
+      if (std::chrono::duration<double>(now - last_print).count() > 0.5) {
+        last_print = now;
+        const double el = seconds_since(t0);
+        const double rate = (i + 1) / el;
+        std::fprintf(stderr, "\r%s step %lld/%lld  t = %.6g s  %.0f steps/s  %.0f s left   ",
+                     label.c_str(), i + 1, steps, state.time, rate, (steps - i - 1) / rate);
+        std::fflush(stderr);
+      }
+    }
+  }
+  if (tty) std::fprintf(stderr, "\r%80s\r", "");
+  timing_.total += seconds_since(t0);
+}
+
+void Simulation::finish() {
+  for (auto& o : observables) o->finish(*this);
+  if (!output_dir.empty()) write_state_file(state, output_dir + "/final_state.json");
+}
+
+std::string Simulation::performance_line(long long steps, double seconds) const {
+  const double sps = steps / std::max(seconds, 1e-12);
+  std::string line = fmt::format(
+      "performance: {} steps in {:.3f} s: {:.4g} steps/s, {:.4g} node-steps/s, {:.4g} simulated "
+      "s per wall hour, threads={}",
+      steps, seconds, sps, sps * state.node_count(), sps * dt() * 3600, pool.size());
+  const double total = std::max(timing_.total, 1e-12);
+  line += fmt::format(" | time: forces {:.1f}%", 100 * timing_.forces / total);
+  for (std::size_t i = 0; i < forces.size() && i < timing_.per_force.size(); ++i)
+    line += fmt::format(" ({} {:.1f}%)", forces[i]->type, 100 * timing_.per_force[i] / total);
+  line += fmt::format(", integration {:.1f}%, observables {:.1f}%, guard {:.1f}%",
+                      100 * (total - timing_.forces - timing_.observables - timing_.guard) / total,
+                      100 * timing_.observables / total, 100 * timing_.guard / total);
+  return line;
+}
+
+}  // namespace dysmal

@@ -1,0 +1,82 @@
+// The run loop: a State, the modules a pipeline listed, the health guard, timing and progress.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/Module.h"
+#include "engine/State.h"
+#include "engine/ThreadPool.h"
+
+namespace dysmal {
+
+// A run that went wrong (NaN, inverted or self-intersecting bubble, crossing films). The message
+// names step, time, bubble and a likely cause; the last valid state has been written.
+class BlowUp : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct GuardSettings {
+  long long every = 10;                // steps between NaN/area checks
+  long long intersection_every = 100;  // steps between self-intersection checks (and snapshots)
+};
+
+// A check a force module adds to the guard (e.g. crossing segments of different bubbles).
+// Returns a description of the problem, or nullopt when all is well.
+class HealthCheck {
+ public:
+  virtual ~HealthCheck() = default;
+  virtual std::optional<std::string> check(const State& state) = 0;
+};
+
+struct Timing {
+  double total = 0, forces = 0, observables = 0, guard = 0;
+  std::vector<double> per_force;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(int threads = 1) : pool(threads) {}
+
+  State state;
+  std::vector<std::unique_ptr<Force>> forces;
+  std::unique_ptr<Integrator> integrator;
+  std::vector<std::unique_ptr<Observable>> observables;
+  std::vector<HealthCheck*> health_checks;  // owned by the forces that registered them
+  GuardSettings guard;
+  ThreadPool pool;
+  std::string output_dir;  // empty: no files
+  std::string pipeline_hash = "0000000000000000";
+  bool progress = false;   // progress line on stderr
+
+  // Clears forces, updates masses (mass "current") and runs every force module in order.
+  void compute_forces();
+  // Opens observables, lets the integrator prime itself, takes the first valid snapshot.
+  void start();
+  // Runs n steps (sampling observables and checking health); throws BlowUp.
+  void run_steps(long long n, const std::string& label = "");
+  void finish();
+
+  double dt() const { return integrator->dt; }
+  // Largest force-module frequency estimate times dt, against the integrator's bound.
+  double stiffest_frequency() const;
+  std::string stability_hint() const;
+  const Timing& timing() const { return timing_; }
+  std::string performance_line(long long steps, double seconds) const;
+  const State& last_valid() const { return last_valid_; }
+
+ private:
+  void check_health(bool full);
+  [[noreturn]] void blow_up(const std::string& what);
+  void sample_observables();
+  State last_valid_;
+  Timing timing_;
+  bool started_ = false;
+};
+
+}  // namespace dysmal

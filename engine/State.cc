@@ -1,0 +1,67 @@
+// The entity-component store: adding bubbles, node masses, periodic wrapping.
+#include "engine/State.h"
+
+#include <stdexcept>
+
+#include "engine/Geometry.h"
+
+namespace dysmal {
+
+int State::add_bubble(const std::vector<Vec2>& ring, const std::vector<Vec2>& velocity,
+                      double nominal_radius, double gas_constant) {
+  if (ring.size() < 3) throw std::invalid_argument("a bubble needs at least 3 nodes");
+  const int id = static_cast<int>(bubbles.size());
+  bubbles.first.push_back(static_cast<int>(nodes.size()));
+  bubbles.count.push_back(static_cast<int>(ring.size()));
+  bubbles.nominal_radius.push_back(nominal_radius);
+  bubbles.gas_constant.push_back(gas_constant);
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    nodes.x.push_back(ring[k].x);
+    nodes.y.push_back(ring[k].y);
+    nodes.vx.push_back(velocity.empty() ? 0.0 : velocity[k].x);
+    nodes.vy.push_back(velocity.empty() ? 0.0 : velocity[k].y);
+    nodes.fx.push_back(0);
+    nodes.fy.push_back(0);
+    nodes.mass.push_back(0);
+    nodes.bubble.push_back(id);
+  }
+  return id;
+}
+
+void State::update_masses() {
+  const double per_length = materials.density * materials.mass_thickness * box.depth;
+  double* m = nodes.mass.data();
+  const double* x = nodes.x.data();
+  const double* y = nodes.y.data();
+  for (std::size_t b = 0; b < bubbles.size(); ++b) {
+    const int first = bubbles.first[b], n = bubbles.count[b];
+    for (int k = 0; k < n; ++k) m[first + k] = 0;
+    for (int k = 0; k < n; ++k) {
+      const int i = first + k, j = first + (k + 1) % n;
+      const double half = 0.5 * per_length * std::hypot(x[j] - x[i], y[j] - y[i]);
+      m[i] += half;
+      m[j] += half;
+    }
+  }
+}
+
+void State::clear_forces() {
+  std::fill(nodes.fx.begin(), nodes.fx.end(), 0.0);
+  std::fill(nodes.fy.begin(), nodes.fy.end(), 0.0);
+  for (auto& w : walls) w.clear_forces();
+}
+
+void State::wrap_bubbles() {
+  if (!box.periodic_x) return;
+  for (std::size_t b = 0; b < bubbles.size(); ++b) {
+    const double cx = bubble_centroid(*this, static_cast<int>(b)).x;
+    double shift = 0;
+    if (cx < 0) shift = box.length_x;
+    if (cx >= box.length_x) shift = -box.length_x;
+    if (shift == 0) continue;
+    const int first = bubbles.first[b], n = bubbles.count[b];
+    for (int k = 0; k < n; ++k) nodes.x[first + k] += shift;
+  }
+}
+
+}  // namespace dysmal

@@ -1,0 +1,87 @@
+// The entity-component store: nodes, bubbles and walls as structure-of-arrays components.
+// Modules read and write these arrays; they never see each other.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace dysmal {
+
+struct Vec2 {
+  double x = 0, y = 0;
+};
+
+// Node components: one entry per polygon node, bubble by bubble, contiguous.
+struct NodeArrays {
+  std::vector<double> x, y;    // position (m); a bubble's nodes are never wrapped individually
+  std::vector<double> vx, vy;  // velocity (m/s)
+  std::vector<double> fx, fy;  // force accumulated this evaluation (N)
+  std::vector<double> mass;    // kg
+  std::vector<int> bubble;     // owning bubble entity
+  std::size_t size() const { return x.size(); }
+};
+
+// Bubble entities: each owns the node range [first, first + count); segment k of a bubble joins
+// its node k to node (k + 1) mod count, so segments are implicit in the ring.
+struct BubbleArrays {
+  std::vector<int> first, count;
+  std::vector<double> nominal_radius;  // R_b (m)
+  std::vector<double> gas_constant;    // w_b = p_in * V (J)
+  std::size_t size() const { return first.size(); }
+};
+
+// A flat rigid wall y = position, moving along x; it accumulates the force it receives.
+struct Wall {
+  std::string name;      // "bottom" or "top"
+  double y = 0;          // m
+  double normal_y = 1;   // unit normal pointing into the fluid (+1 bottom, -1 top)
+  double velocity_x = 0; // m/s
+  double elastic_fx = 0, elastic_fy = 0, viscous_fx = 0, viscous_fy = 0;  // N, this evaluation
+  void clear_forces() { elastic_fx = elastic_fy = viscous_fx = viscous_fy = 0; }
+};
+
+struct Box {
+  bool periodic_x = false;
+  double length_x = 0;  // m, period in x when periodic_x
+  double depth = 2e-3;  // dz (m)
+  // Minimum-image x difference.
+  double wrap_dx(double dx) const {
+    if (!periodic_x) return dx;
+    return dx - length_x * std::nearbyint(dx / length_x);
+  }
+};
+
+struct Materials {
+  double surface_tension = 0.014;  // sigma (N/m)
+  double viscosity = 1.8e-3;       // mu (Pa s)
+  double density = 1000;           // rho (kg/m^3)
+  double p_out = 1e5;              // carrier pressure (Pa)
+  double mass_thickness = 1e-5;    // film thickness in the node mass rho*d_e*l*dz (m)
+  bool mass_current = true;        // masses from current lengths every step, else initial
+};
+
+class State {
+ public:
+  NodeArrays nodes;
+  BubbleArrays bubbles;
+  std::vector<Wall> walls;
+  Box box;
+  Materials materials;
+  double time = 0;
+  std::int64_t step = 0;
+
+  // Appends a bubble entity with the given counter-clockwise ring of nodes; returns its id.
+  int add_bubble(const std::vector<Vec2>& ring, const std::vector<Vec2>& velocity,
+                 double nominal_radius, double gas_constant);
+  // Node masses from segment lengths: m_k = rho d_e l_k dz, half of each segment to each node.
+  void update_masses();
+  void clear_forces();
+  std::size_t node_count() const { return nodes.size(); }
+  std::size_t bubble_count() const { return bubbles.size(); }
+  // Moves every bubble whose centroid left [0, Lx) back by one period (periodic boxes only).
+  void wrap_bubbles();
+};
+
+}  // namespace dysmal

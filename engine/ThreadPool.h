@@ -1,0 +1,41 @@
+// A fixed team of worker threads that runs one task on every thread and waits for all of them.
+// Deterministic by construction: the task decides what thread t does from t alone.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace dysmal {
+
+class ThreadPool {
+ public:
+  explicit ThreadPool(int threads);
+  ~ThreadPool();
+  ThreadPool(const ThreadPool&) = delete;
+  ThreadPool& operator=(const ThreadPool&) = delete;
+
+  int size() const { return threads_; }
+  // Runs task(t) for t = 0 .. size()-1 at once (t = 0 on the calling thread) and returns when
+  // all are done. Not re-entrant.
+  void run(const std::function<void(int)>& task);
+  // Splits [0, n) into size() contiguous blocks; block t is [begin, end).
+  static std::pair<std::size_t, std::size_t> block(std::size_t n, int t, int parts);
+
+ private:
+  void work(int id);
+  int threads_;
+  std::vector<std::thread> workers_;
+  const std::function<void(int)>* task_ = nullptr;
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<int> remaining_{0};
+  std::atomic<bool> stop_{false};
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+};
+
+}  // namespace dysmal

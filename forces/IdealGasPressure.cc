@@ -1,0 +1,90 @@
+// Gas pressure (spec Eq. 2): (p_in - p_out) l_k dz n_k on segment k, half to each node, with
+// the isothermal ideal gas p_in = w / (A dz).
+#include <cmath>
+
+#include "engine/Registry.h"
+#include "engine/ThreadPool.h"
+
+namespace dysmal {
+
+class IdealGasPressure : public Force {
+ public:
+  // p_out comes from materials.p_out, which also sets the gas constants.
+  IdealGasPressure(Params&, const BuildContext& ctx)
+      : pool_(ctx.pool), p_out_(ctx.state.materials.p_out) {}
+
+  void compute(State& s) override {
+    const double dz = s.box.depth;
+    const int nb = static_cast<int>(s.bubble_count());
+    auto work = [&](int t) {
+      const auto [b0, b1] = ThreadPool::block(nb, t, pool_->size());
+      double* fx = s.nodes.fx.data();
+      double* fy = s.nodes.fy.data();
+      const double* x = s.nodes.x.data();
+      const double* y = s.nodes.y.data();
+      for (std::size_t b = b0; b < b1; ++b) {
+        const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+        const double x0 = x[first], y0 = y[first];
+        double a2 = 0;
+        for (int k = 0; k < n; ++k) {
+          const int i = first + k, j = (k + 1 == n) ? first : i + 1;
+          a2 += (x[i] - x0) * (y[j] - y0) - (x[j] - x0) * (y[i] - y0);
+        }
+        const double area = 0.5 * a2;
+        const double dp = s.bubbles.gas_constant[b] / (area * dz) - p_out_;
+        // l_k n_k = (dy, -dx); half of dp*dz*l_k*n_k to each end node.
+        const double half = 0.5 * dp * dz;
+        for (int k = 0; k < n; ++k) {
+          const int i = first + k, j = (k + 1 == n) ? first : i + 1;
+          const double gx = half * (y[j] - y[i]), gy = -half * (x[j] - x[i]);
+          fx[i] += gx;
+          fy[i] += gy;
+          fx[j] += gx;
+          fy[j] += gy;
+        }
+      }
+    };
+    pool_->run(work);
+  }
+
+  // The force is exactly -grad of p_out*V - w*ln(V), V = A dz (isothermal gas free energy);
+  // the constant is chosen so that each bubble's term is zero at p_in = p_out.
+  double potential_energy(const State& s) const override {
+    double e = 0;
+    for (std::size_t b = 0; b < s.bubble_count(); ++b) {
+      const double v = bubble_volume(s, b);
+      const double w = s.bubbles.gas_constant[b];
+      e += p_out_ * v - w * std::log(p_out_ * v / w) - w;
+    }
+    return e;
+  }
+
+  // Breathing mode: radial stiffness 2 p_in l dz / R per node on mass rho d_e l dz.
+  double max_frequency(const State& s) const override {
+    double w2 = 0;
+    for (std::size_t b = 0; b < s.bubble_count(); ++b) {
+      const double p_in = s.bubbles.gas_constant[b] / bubble_volume(s, b);
+      const double r = s.bubbles.nominal_radius[b];
+      w2 = std::max(w2, 2 * p_in / (s.materials.density * s.materials.mass_thickness * r));
+    }
+    return std::sqrt(w2);
+  }
+
+ private:
+  static double bubble_volume(const State& s, std::size_t b) {
+    const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+    double a2 = 0;
+    for (int k = 0; k < n; ++k) {
+      const int i = first + k, j = first + (k + 1) % n;
+      a2 += s.nodes.x[i] * s.nodes.y[j] - s.nodes.x[j] * s.nodes.y[i];
+    }
+    return 0.5 * a2 * s.box.depth;
+  }
+  ThreadPool* pool_;
+  double p_out_;
+};
+
+DYSMAL_REGISTER_FORCE("ideal_gas_pressure", IdealGasPressure,
+                      "Eq. 2: (p_in - p_out) l_k dz n_k with p_in V = w")
+
+}  // namespace dysmal

@@ -1,0 +1,84 @@
+// Surface tension (spec Eq. 1): segment k pulls its nodes together with sigma*dz*l_k/l_av.
+#include <cmath>
+
+#include "engine/Registry.h"
+#include "engine/ThreadPool.h"
+
+namespace dysmal {
+
+class SurfaceTension : public Force {
+ public:
+  // sigma comes from materials.surface_tension, which also sets the gas constants.
+  SurfaceTension(Params&, const BuildContext& ctx)
+      : pool_(ctx.pool), sigma_(ctx.state.materials.surface_tension) {}
+
+  void compute(State& s) override {
+    const double tension = sigma_ * s.box.depth;
+    const int nb = static_cast<int>(s.bubble_count());
+    auto work = [&](int t) {
+      const auto [b0, b1] = ThreadPool::block(nb, t, pool_->size());
+      double* fx = s.nodes.fx.data();
+      double* fy = s.nodes.fy.data();
+      const double* x = s.nodes.x.data();
+      const double* y = s.nodes.y.data();
+      for (std::size_t b = b0; b < b1; ++b) {
+        const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+        double perimeter = 0;
+        for (int k = 0; k < n; ++k) {
+          const int i = first + k, j = (k + 1 == n) ? first : i + 1;
+          perimeter += std::hypot(x[j] - x[i], y[j] - y[i]);
+        }
+        // |F_k| = tension * l_k / l_av, along t_k = d_k / l_k, so F_k = tension * d_k / l_av.
+        const double scale = tension * n / perimeter;
+        for (int k = 0; k < n; ++k) {
+          const int i = first + k, j = (k + 1 == n) ? first : i + 1;
+          const double gx = scale * (x[j] - x[i]), gy = scale * (y[j] - y[i]);
+          fx[i] += gx;
+          fy[i] += gy;
+          fx[j] -= gx;
+          fy[j] -= gy;
+        }
+      }
+    };
+    pool_->run(work);
+  }
+
+  // sigma*dz*(P + sum l_k^2 / l_av) / 2: equals sigma*dz*P for equal segments, and its rate of
+  // change matches the force's power up to terms of second order in the segment-length spread
+  // times the rate of change of l_av (docs/model.md).
+  double potential_energy(const State& s) const override {
+    double e = 0;
+    for (std::size_t b = 0; b < s.bubble_count(); ++b) {
+      const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+      double p = 0, sq = 0;
+      for (int k = 0; k < n; ++k) {
+        const int i = first + k, j = first + (k + 1) % n;
+        const double l = std::hypot(s.nodes.x[j] - s.nodes.x[i], s.nodes.y[j] - s.nodes.y[i]);
+        p += l;
+        sq += l * l;
+      }
+      e += 0.5 * (p + sq * n / p);
+    }
+    return sigma_ * s.box.depth * e;
+  }
+
+  // Chain of springs of stiffness sigma*dz/l_av on node masses rho*d_e*l_av*dz: highest mode
+  // omega = 2 sqrt(sigma / (rho d_e)) / l_av.
+  double max_frequency(const State& s) const override {
+    double l_min = INFINITY;
+    for (std::size_t b = 0; b < s.bubble_count(); ++b) {
+      const double pi = std::acos(-1.0);
+      l_min = std::min(l_min, 2 * pi * s.bubbles.nominal_radius[b] / s.bubbles.count[b]);
+    }
+    return 2 * std::sqrt(sigma_ / (s.materials.density * s.materials.mass_thickness)) / l_min;
+  }
+
+ private:
+  ThreadPool* pool_;
+  double sigma_;
+};
+
+DYSMAL_REGISTER_FORCE("surface_tension", SurfaceTension,
+                      "Eq. 1: tension sigma*dz*l_k/l_av along every segment")
+
+}  // namespace dysmal

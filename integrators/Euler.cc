@@ -1,0 +1,52 @@
+// Explicit Euler: "semi_implicit" (symplectic: v from F, then x from the new v) and "forward"
+// (x from the old v), spec section 4.
+#include "engine/Registry.h"
+#include "engine/Simulation.h"
+
+namespace dysmal {
+
+class Euler : public Integrator {
+ public:
+  Euler(Params& p, const BuildContext&) {
+    dt = p.real("dt", 1e-6, Bound::positive());
+    forward_ = p.choice("variant", "semi_implicit", {"semi_implicit", "forward"}) == "forward";
+  }
+
+  void step(Simulation& sim) override {
+    sim.compute_forces();
+    auto& n = sim.state.nodes;
+    const std::size_t count = n.size();
+    double* x = n.x.data();
+    double* y = n.y.data();
+    double* vx = n.vx.data();
+    double* vy = n.vy.data();
+    const double* fx = n.fx.data();
+    const double* fy = n.fy.data();
+    const double* m = n.mass.data();
+    if (forward_) {
+      for (std::size_t i = 0; i < count; ++i) {
+        x[i] += dt * vx[i];
+        y[i] += dt * vy[i];
+        vx[i] += dt * fx[i] / m[i];
+        vy[i] += dt * fy[i] / m[i];
+      }
+    } else {
+      for (std::size_t i = 0; i < count; ++i) {
+        vx[i] += dt * fx[i] / m[i];
+        vy[i] += dt * fy[i] / m[i];
+        x[i] += dt * vx[i];
+        y[i] += dt * vy[i];
+      }
+    }
+  }
+  // Forward Euler amplifies every undamped oscillation, whatever dt (|1 + i omega dt| > 1).
+  double stability_bound() const override { return forward_ ? 0.0 : 2.0; }
+
+ private:
+  bool forward_ = false;
+};
+
+DYSMAL_REGISTER_INTEGRATOR("euler", Euler,
+                           "explicit Euler, variant semi_implicit (default) or forward")
+
+}  // namespace dysmal

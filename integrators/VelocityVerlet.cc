@@ -1,0 +1,49 @@
+// Velocity Verlet (spec section 4): half kick, drift, force evaluation, half kick.
+// The contact forces depend on velocity, so the force evaluation needs a velocity at the new
+// time before the second half kick exists: it is given the predicted v + dt*F_old/m (the first
+// order extrapolation). The error this adds is O(dt^2) per unit time, so the scheme stays
+// second order (tests/test_integrators.cc measures it).
+#include "engine/Registry.h"
+#include "engine/Simulation.h"
+
+namespace dysmal {
+
+class VelocityVerlet : public Integrator {
+ public:
+  VelocityVerlet(Params& p, const BuildContext&) { dt = p.real("dt", 1e-6, Bound::positive()); }
+
+  void start(Simulation& sim) override {
+    half_vx_.assign(sim.state.node_count(), 0.0);
+    half_vy_.assign(sim.state.node_count(), 0.0);
+    sim.compute_forces();  // F(x_0, v_0) for the first half kick
+  }
+
+  void step(Simulation& sim) override {
+    auto& n = sim.state.nodes;
+    const std::size_t count = n.size();
+    if (half_vx_.size() != count) start(sim);
+    const double h = 0.5 * dt;
+    for (std::size_t i = 0; i < count; ++i) {
+      const double ax = n.fx[i] / n.mass[i], ay = n.fy[i] / n.mass[i];
+      half_vx_[i] = n.vx[i] + h * ax;
+      half_vy_[i] = n.vy[i] + h * ay;
+      n.x[i] += dt * half_vx_[i];
+      n.y[i] += dt * half_vy_[i];
+      n.vx[i] = half_vx_[i] + h * ax;  // predicted velocity for the force evaluation
+      n.vy[i] = half_vy_[i] + h * ay;
+    }
+    sim.compute_forces();
+    for (std::size_t i = 0; i < count; ++i) {
+      n.vx[i] = half_vx_[i] + h * n.fx[i] / n.mass[i];
+      n.vy[i] = half_vy_[i] + h * n.fy[i] / n.mass[i];
+    }
+  }
+
+ private:
+  std::vector<double> half_vx_, half_vy_;
+};
+
+DYSMAL_REGISTER_INTEGRATOR("velocity_verlet", VelocityVerlet,
+                           "velocity Verlet; velocity-dependent forces see v + dt*F_old/m")
+
+}  // namespace dysmal

@@ -1,0 +1,14 @@
+find_package(doctest REQUIRED)
+include(doctest)
+
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cc)
+add_executable(dysmal_tests main.cc ${TEST_SOURCES})
+target_link_libraries(dysmal_tests PRIVATE dysmal_core doctest::doctest)
+set_target_properties(dysmal_tests PROPERTIES ENABLE_EXPORTS ON)
+target_compile_definitions(dysmal_tests PRIVATE
+  DYSMAL_PLUGIN_PATH="$<TARGET_FILE:harmonic_anchor>"
+  DYSMAL_RUN_PATH="$<TARGET_FILE:dysmal-run>"
+  DYSMAL_SHEAR_PATH="$<$<TARGET_EXISTS:shear>:$<TARGET_FILE_DIR:dysmal-run>/shear>"
+  DYSMAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(dysmal_tests harmonic_anchor dysmal-run)
+doctest_discover_tests(dysmal_tests)

@@ -1,0 +1,56 @@
+// Test helpers: build simulations from inline JSON, fresh temporary directories, run the CLI.
+#pragma once
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "engine/Pipeline.h"
+#include "engine/Simulation.h"
+
+namespace dysmal::testing {
+
+// Loads a pipeline from JSON text; resolved receives the resolved pipeline.
+inline LoadedPipeline load(const json& config, json* resolved_out = nullptr) {
+  json resolved;
+  Params root(config, "", &resolved);
+  LoadedPipeline lp = load_pipeline(root, {""});
+  root.finish();
+  if (resolved_out) *resolved_out = resolved;
+  return lp;
+}
+
+// The ConfigError message of loading config, or "" when it loads.
+inline std::string load_error(const json& config) {
+  try {
+    load(config);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A new empty directory under the system temp dir.
+inline std::string fresh_dir(const std::string& name) {
+  auto dir = std::filesystem::temp_directory_path() / ("dysmal_test_" + name + "_" +
+                                                       std::to_string(std::rand()));
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+// A pipeline of one bubble with the two bubble forces; callers edit what they need.
+inline json single_bubble(int nodes, double radius = 1e-3, double aspect = 1.0) {
+  return json{{"scene", {{"bubbles", {{{"center", {0.0, 0.0}}, {"radius", radius}, {"nodes", nodes},
+                                       {"aspect", aspect}}}}}},
+              {"forces", {{{"type", "surface_tension"}}, {{"type", "ideal_gas_pressure"}}}},
+              {"integrator", {{"type", "euler"}, {"dt", 1e-6}}},
+              {"run", {{"steps", 1}}},
+              {"output", {{"dir", ""}}}};
+}
+
+inline int run_command(const std::string& cmd) {
+  const int rc = std::system((cmd + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+}  // namespace dysmal::testing
