@@ -59,12 +59,13 @@ class IdealGasPressure : public Force {
     return e;
   }
 
-  // Breathing mode: radial stiffness 2 p_in l dz / R per node on mass rho d_e l dz.
+  // Breathing mode: radial stiffness 2 p_in l dz / R per node on mass rho d_e l dz, taken at
+  // the nominal state (p_in = p_out + sigma/R) so that it stays meaningful on a broken state.
   double max_frequency(const State& s) const override {
     double w2 = 0;
     for (std::size_t b = 0; b < s.bubble_count(); ++b) {
-      const double p_in = s.bubbles.gas_constant[b] / bubble_volume(s, b);
       const double r = s.bubbles.nominal_radius[b];
+      const double p_in = p_out_ + s.materials.surface_tension / r;
       w2 = std::max(w2, 2 * p_in / (s.materials.density * s.materials.mass_thickness * r));
     }
     return std::sqrt(w2);

@@ -1,6 +1,8 @@
 // Test helpers: build simulations from inline JSON, fresh temporary directories, run the CLI.
 #pragma once
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -32,8 +34,8 @@ inline std::string load_error(const json& config) {
 
 // A new empty directory under the system temp dir.
 inline std::string fresh_dir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("dysmal_test_" + name + "_" +
-                                                       std::to_string(std::rand()));
+  auto dir = std::filesystem::temp_directory_path() /
+             ("dysmal_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir.string();
 }
