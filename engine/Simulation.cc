@@ -93,13 +93,13 @@ void Simulation::check_health(bool full) {
     const double a = bubble_area(state, static_cast<int>(b));
     if (!(a > 0)) blow_up(fmt::format("bubble {} has non-positive area {:.3g} m^2", b, a));
   }
+  for (auto* c : health_checks)
+    if (auto problem = c->check(state)) blow_up(*problem);
   if (full) {
     for (std::size_t b = 0; b < state.bubble_count(); ++b)
       if (auto hit = bubble_self_intersection(state, static_cast<int>(b)))
         blow_up(fmt::format("bubble {} intersects itself (segments {} and {})", b, hit->first,
                             hit->second));
-    for (auto* c : health_checks)
-      if (auto problem = c->check(state)) blow_up(*problem);
     last_valid_ = state;
   }
   timing_.guard += seconds_since(t0);

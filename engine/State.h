@@ -62,6 +62,13 @@ struct Materials {
   bool mass_current = true;        // masses from current lengths every step, else initial
 };
 
+// What the contact modules found in their last evaluation, for observables and health checks.
+struct ContactLedger {
+  long long bubble_pairs = 0, wall_pairs = 0;      // pairs within interaction range
+  double min_film_bubble = INFINITY, min_film_wall = INFINITY;  // smallest l_int (m)
+  double dissipated_bubble = 0, dissipated_wall = 0;            // viscous power (W)
+};
+
 class State {
  public:
   NodeArrays nodes;
@@ -69,6 +76,7 @@ class State {
   std::vector<Wall> walls;
   Box box;
   Materials materials;
+  ContactLedger contacts;
   double time = 0;
   std::int64_t step = 0;
 

@@ -1,0 +1,121 @@
+// Bubble-bubble contacts (spec section 3): elastic and viscous film forces between segments of
+// different bubbles, over a Verlet list, in parallel with per-thread force buffers.
+#include <cmath>
+#include <fmt/format.h>
+#include <optional>
+
+#include "engine/Registry.h"
+#include "engine/Simulation.h"
+#include "engine/ThreadPool.h"
+#include "forces/ContactParams.h"
+#include "forces/SegmentNeighbours.h"
+
+namespace dysmal {
+
+class SegmentContact : public Force, public HealthCheck {
+ public:
+  SegmentContact(Params& p, const BuildContext& ctx)
+      : c_(read_contact_params(p, ctx.state)),
+        neighbours_(c_.range(), p.real("skin", 2e-5, Bound::non_negative()),
+                    p.choice("neighbours", "verlet", {"verlet", "all_pairs"}) == "all_pairs",
+                    p.flag("self_contact", false)),
+        pool_(ctx.pool) {
+    const int t = pool_->size();
+    buffers_.resize(t);
+    tallies_.resize(t);
+  }
+
+  void compute(State& s) override {
+    neighbours_.update(s);
+    const auto& pairs = neighbours_.pairs();
+    const int threads = pool_->size();
+    const std::size_t n = s.node_count();
+    auto work = [&](int t) {
+      auto& buf = buffers_[t];
+      buf.fx.assign(n, 0.0);
+      buf.fy.assign(n, 0.0);
+      Tally tally;
+      const auto [p0, p1] = ThreadPool::block(pairs.size(), t, threads);
+      const auto& x = s.nodes.x;
+      const auto& y = s.nodes.y;
+      const auto& vx = s.nodes.vx;
+      const auto& vy = s.nodes.vy;
+      for (std::size_t k = p0; k < p1; ++k) {
+        const int a = pairs[k].a, b = pairs[k].b;
+        const int a1 = neighbours_.next(a), b1 = neighbours_.next(b);
+        const double shift = s.box.wrap_dx(x[b] - x[a]) - (x[b] - x[a]);
+        const PairResult r = segment_pair({x[a], y[a]}, {x[a1], y[a1]}, {x[b] + shift, y[b]},
+                                          {x[b1] + shift, y[b1]}, {vx[a], vy[a]}, {vx[a1], vy[a1]},
+                                          {vx[b], vy[b]}, {vx[b1], vy[b1]}, c_);
+        if (r.geometry.crossing) {
+          if (!tally.crossing) tally.crossing = std::make_pair(a, b);
+          continue;
+        }
+        if (r.geometry.distance >= c_.range() || !r.force.active) continue;
+        ++tally.contacts;
+        tally.min_film = std::min(tally.min_film, r.geometry.distance);
+        tally.dissipated += r.force.dissipated;
+        buf.fx[a] += r.on_a0.x, buf.fy[a] += r.on_a0.y;
+        buf.fx[a1] += r.on_a1.x, buf.fy[a1] += r.on_a1.y;
+        buf.fx[b] += r.on_b0.x, buf.fy[b] += r.on_b0.y;
+        buf.fx[b1] += r.on_b1.x, buf.fy[b1] += r.on_b1.y;
+      }
+      tallies_[t] = tally;
+    };
+    pool_->run(work);
+    // Reduction in thread order: a given thread count reproduces itself bit for bit.
+    for (int t = 0; t < threads; ++t) {
+      const auto& buf = buffers_[t];
+      for (std::size_t i = 0; i < n; ++i) {
+        s.nodes.fx[i] += buf.fx[i];
+        s.nodes.fy[i] += buf.fy[i];
+      }
+    }
+    Tally total;
+    for (const auto& t : tallies_) {
+      total.contacts += t.contacts;
+      total.min_film = std::min(total.min_film, t.min_film);
+      total.dissipated += t.dissipated;
+      if (!total.crossing && t.crossing) total.crossing = t.crossing;
+    }
+    s.contacts.bubble_pairs = total.contacts;
+    s.contacts.min_film_bubble = total.min_film;
+    s.contacts.dissipated_bubble = total.dissipated;
+    if (total.crossing && !crossing_) crossing_ = describe_crossing(s, *total.crossing);
+    dissipated_ = total.dissipated;
+  }
+
+  std::optional<std::string> check(const State&) override { return crossing_; }
+  double max_frequency(const State& s) const override { return contact_frequency(c_, s); }
+  double dissipated_power() const override { return dissipated_; }
+  double potential_energy(const State&) const override { return std::nan(""); }
+  const SegmentNeighbours& neighbours() const { return neighbours_; }
+
+ private:
+  struct Buffer {
+    std::vector<double> fx, fy;
+  };
+  struct Tally {
+    long long contacts = 0;
+    double min_film = INFINITY, dissipated = 0;
+    std::optional<std::pair<int, int>> crossing;
+  };
+  static std::string describe_crossing(const State& s, std::pair<int, int> p) {
+    const int ba = s.nodes.bubble[p.first], bb = s.nodes.bubble[p.second];
+    return fmt::format("segment {} of bubble {} crosses segment {} of bubble {} (a film was "
+                       "squeezed through)",
+                       p.first - s.bubbles.first[ba], ba, p.second - s.bubbles.first[bb], bb);
+  }
+  ContactParams c_;
+  SegmentNeighbours neighbours_;
+  ThreadPool* pool_;
+  std::vector<Buffer> buffers_;
+  std::vector<Tally> tallies_;
+  std::optional<std::string> crossing_;
+  double dissipated_ = 0;
+};
+
+DYSMAL_REGISTER_FORCE("segment_contact", SegmentContact,
+                      "Eq. 3 and 4 between segments of different bubbles (Verlet list)")
+
+}  // namespace dysmal

@@ -1,0 +1,131 @@
+// Verlet list of segment pairs over a cell list: see SegmentNeighbours.h.
+#include "forces/SegmentNeighbours.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "forces/ContactKernel.h"
+
+namespace dysmal {
+
+SegmentNeighbours::SegmentNeighbours(double cutoff, double skin, bool all_pairs, bool self_contact)
+    : cutoff_(cutoff), skin_(all_pairs ? 0.0 : skin), all_pairs_(all_pairs),
+      self_contact_(self_contact) {}
+
+bool SegmentNeighbours::excluded(const State& s, int a, int b) const {
+  const int ba = s.nodes.bubble[a], bb = s.nodes.bubble[b];
+  if (ba != bb) return false;
+  if (!self_contact_) return true;
+  return next_[a] == b || next_[b] == a;  // neighbours along the ring share a node
+}
+
+bool SegmentNeighbours::needs_rebuild(const State& s) const {
+  if (all_pairs_ || ref_x_.size() != s.node_count()) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  for (std::size_t i = 0; i < s.node_count(); ++i) {
+    const double dx = s.box.wrap_dx(s.nodes.x[i] - ref_x_[i]), dy = s.nodes.y[i] - ref_y_[i];
+    if (dx * dx + dy * dy > limit2) return true;
+  }
+  return false;
+}
+
+bool SegmentNeighbours::update(const State& s) {
+  if (!needs_rebuild(s)) return false;
+  build(s);
+  return true;
+}
+
+void SegmentNeighbours::build(const State& s) {
+  const std::size_t n = s.node_count();
+  if (next_.size() != n) {
+    next_.resize(n);
+    for (std::size_t b = 0; b < s.bubble_count(); ++b) {
+      const int first = s.bubbles.first[b], count = s.bubbles.count[b];
+      for (int k = 0; k < count; ++k) next_[first + k] = first + (k + 1) % count;
+    }
+  }
+  const auto& x = s.nodes.x;
+  const auto& y = s.nodes.y;
+  const double reach = cutoff_ + skin_;
+  mid_x_.resize(n), mid_y_.resize(n), half_.resize(n);
+  double max_len = 0, ylo = INFINITY, yhi = -INFINITY, xlo = INFINITY, xhi = -INFINITY;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int j = next_[i];
+    double mx = 0.5 * (x[i] + x[j]);
+    if (s.box.periodic_x) mx -= s.box.length_x * std::floor(mx / s.box.length_x);
+    mid_x_[i] = mx;
+    mid_y_[i] = 0.5 * (y[i] + y[j]);
+    half_[i] = 0.5 * std::hypot(x[j] - x[i], y[j] - y[i]);
+    max_len = std::max(max_len, 2 * half_[i]);
+    ylo = std::min(ylo, mid_y_[i]), yhi = std::max(yhi, mid_y_[i]);
+    xlo = std::min(xlo, mx), xhi = std::max(xhi, mx);
+  }
+  // Cells at least max_len + reach wide: partners of a segment lie in the 3x3 block around it.
+  const double cell = max_len + reach;
+  int nx, ny = std::max(1, static_cast<int>((yhi - ylo) / cell) + 1);
+  double x0 = xlo, wx = cell;
+  if (s.box.periodic_x) {
+    nx = static_cast<int>(std::floor(s.box.length_x / cell));
+    if (nx < 3 || all_pairs_) nx = 1;
+    x0 = 0;
+    wx = s.box.length_x / nx;
+  } else {
+    nx = std::max(1, static_cast<int>((xhi - xlo) / cell) + 1);
+  }
+  if (all_pairs_) ny = 1, nx = 1;
+  const int cells = nx * ny;
+  cell_of_.resize(n);
+  cell_start_.assign(cells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int cx = std::min(nx - 1, static_cast<int>((mid_x_[i] - x0) / wx));
+    const int cy = std::min(ny - 1, static_cast<int>((mid_y_[i] - ylo) / cell));
+    cell_of_[i] = cy * nx + cx;
+    ++cell_start_[cell_of_[i] + 1];
+  }
+  for (int c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_items_.resize(n);
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) cell_items_[fill_[cell_of_[i]]++] = static_cast<int>(i);
+
+  pairs_.clear();
+  for (int cy = 0; cy < ny; ++cy)
+    for (int cx = 0; cx < nx; ++cx) {
+      int neighbours[9], count = 0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int ny2 = cy + dy;
+          int nx2 = cx + dx;
+          if (ny2 < 0 || ny2 >= ny) continue;
+          if (s.box.periodic_x) nx2 = (nx2 + nx) % nx;
+          else if (nx2 < 0 || nx2 >= nx) continue;
+          const int c2 = ny2 * nx + nx2;
+          if (std::find(neighbours, neighbours + count, c2) == neighbours + count) neighbours[count++] = c2;
+        }
+      const int c = cy * nx + cx;
+      for (int ia = cell_start_[c]; ia < cell_start_[c + 1]; ++ia) {
+        const int a = cell_items_[ia];
+        for (int k = 0; k < count; ++k)
+          for (int ib = cell_start_[neighbours[k]]; ib < cell_start_[neighbours[k] + 1]; ++ib) {
+            const int b = cell_items_[ib];
+            if (b <= a || excluded(s, a, b)) continue;
+            const double ddx = s.box.wrap_dx(mid_x_[b] - mid_x_[a]), ddy = mid_y_[b] - mid_y_[a];
+            const double bound = half_[a] + half_[b] + reach;
+            if (ddx * ddx + ddy * ddy > bound * bound) continue;
+            // Exact distance with b moved to a's periodic image.
+            const double shift = s.box.wrap_dx(x[b] - x[a]) - (x[b] - x[a]);
+            const int a1 = next_[a], b1 = next_[b];
+            const double d = segment_distance({x[a], y[a]}, {x[a1], y[a1]}, {x[b] + shift, y[b]},
+                                              {x[b1] + shift, y[b1]});
+            if (d < reach) pairs_.push_back({a, b});
+          }
+      }
+    }
+  // One canonical order, so the force sums do not depend on how the list was found.
+  std::sort(pairs_.begin(), pairs_.end(),
+            [](const SegmentPair& p, const SegmentPair& q) { return p.a != q.a ? p.a < q.a : p.b < q.b; });
+  ref_x_ = x;
+  ref_y_ = y;
+  ++rebuilds_;
+}
+
+}  // namespace dysmal

@@ -1,0 +1,139 @@
+// The contact kernel on hand-made geometry (spec section 3): distances, overlaps and forces
+// computed by hand, symmetry under swapping the bodies, zero net force, non-negative dissipation.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "engine/FoamGenerator.h"
+#include "forces/ContactKernel.h"
+
+using namespace dysmal;
+
+namespace {
+const double L = 1.5e-4, h = 6e-6;  // a segment length and a film thickness below d_e
+ContactParams seed() { return ContactParams{}; }
+}  // namespace
+
+TEST_CASE("parallel facing segments: l_int = h, l_con = L, Eq. 4 and Eq. 3 by hand") {
+  const auto g = segment_geometry({0, 0}, {L, 0}, {L, h}, {0, h});
+  CHECK(g.distance == doctest::Approx(h).epsilon(1e-14));
+  CHECK(g.overlap == doctest::Approx(L).epsilon(1e-14));
+  CHECK(g.normal.x == doctest::Approx(0.0));
+  CHECK(g.normal.y == doctest::Approx(1.0));
+  CHECK_FALSE(g.crossing);
+  const ContactParams p = seed();
+  const auto f = contact_force(g, {0, 0}, {0.01, 0}, p);
+  CHECK(f.elastic.y == doctest::Approx(-p.k_e * L * p.depth * (1 - h / p.d_e)).epsilon(1e-14));
+  CHECK(f.elastic.x == doctest::Approx(0.0));
+  CHECK(f.viscous.x == doctest::Approx(p.viscosity * 0.01 * L * p.depth / h).epsilon(1e-14));
+  CHECK(f.dissipated == doctest::Approx(p.viscosity * 1e-4 * L * p.depth / h).epsilon(1e-14));
+}
+
+TEST_CASE("segments offset by half a segment overlap by L/2") {
+  const auto g = segment_geometry({0, 0}, {L, 0}, {1.5 * L, h}, {0.5 * L, h});
+  CHECK(g.distance == doctest::Approx(h).epsilon(1e-14));
+  CHECK(g.overlap == doctest::Approx(0.5 * L).epsilon(1e-14));
+  CHECK(g.lever_a == doctest::Approx(0.75));  // overlap [L/2, L] on a
+  CHECK(g.lever_b == doctest::Approx(0.75));  // overlap [L/2, L] from b's first node at 1.5L
+}
+
+TEST_CASE("skewed segments: overlap is the mean of the two clipped projections") {
+  const double theta = 0.05;
+  const double lb = L / std::cos(theta);
+  // b runs from (0, h) up at angle theta to x = L, reversed so the bubbles face each other.
+  const Vec2 b0{L, h + L * std::tan(theta)}, b1{0, h};
+  const auto g = segment_geometry({0, 0}, {L, 0}, b0, b1);
+  CHECK(g.distance == doctest::Approx(h).epsilon(1e-13));
+  // b onto a: [0, L]; a onto b: from b1's foot (clipped at 0) to L cos(theta) - h sin(theta).
+  const double expected = 0.5 * (L + (L * std::cos(theta) - h * std::sin(theta)));
+  CHECK(g.overlap == doctest::Approx(expected).epsilon(1e-12));
+  CHECK(lb > L);
+}
+
+TEST_CASE("touching at a corner or end-on: zero overlap, no force") {
+  const auto corner = segment_geometry({0, 0}, {L, 0}, {L, h}, {2 * L, h + L});
+  CHECK(corner.distance == doctest::Approx(h).epsilon(1e-13));
+  CHECK(corner.overlap == doctest::Approx(0.0).scale(L));
+  CHECK_FALSE(contact_force(corner, {0, 0}, {1, 0}, seed()).active);
+  // End point facing the middle of a segment, perpendicular: the closest points are the end
+  // point and its foot, and by the spec's projection rule the overlap is zero.
+  const auto tee = segment_geometry({0, 0}, {L, 0}, {0.5 * L, h}, {0.5 * L, h + L});
+  CHECK(tee.distance == doctest::Approx(h).epsilon(1e-13));
+  CHECK(tee.point_a.x == doctest::Approx(0.5 * L));
+  CHECK(tee.point_a.y == doctest::Approx(0.0));
+  CHECK(tee.overlap == doctest::Approx(0.0).scale(L));
+  // Tilted at 45 degrees with an end over the middle: b projects onto a as [L/2, L], length
+  // L/2; a projects onto b from a1's foot to b's end at (L/2, h): L/2 cos45 - h sin45.
+  const double s = std::sqrt(0.5);
+  const auto tilt = segment_geometry({0, 0}, {L, 0}, {0.5 * L + L * s, h + L * s}, {0.5 * L, h});
+  const double on_b = 0.5 * L * s - h * s;
+  CHECK(tilt.overlap == doctest::Approx(0.5 * (0.5 * L + on_b)).epsilon(1e-12));
+}
+
+TEST_CASE("crossing segments are reported, never forced silently") {
+  const auto g = segment_geometry({0, 0}, {L, 0}, {0.5 * L, -h}, {0.5 * L, h});
+  CHECK(g.crossing);
+  CHECK_FALSE(contact_force(g, {0, 0}, {1, 0}, seed()).active);
+  CHECK(segment_distance({0, 0}, {L, 0}, {0.5 * L, -h}, {0.5 * L, h}) == 0);
+  const auto w = wall_geometry({0, 1e-6}, {L, -1e-6}, 0.0, 1.0);
+  CHECK(w.crossing);
+}
+
+TEST_CASE("wall kernel: nearer end point, projected length, wall normal") {
+  const auto g = wall_geometry({0, 7e-6}, {L, 9e-6}, 0.0, 1.0);
+  CHECK(g.distance == doctest::Approx(7e-6));
+  CHECK(g.overlap == doctest::Approx(L));
+  CHECK(g.normal.y == doctest::Approx(-1.0));
+  const auto top = wall_geometry({L, 1e-3 - 8e-6}, {0, 1e-3 - 5e-6}, 1e-3, -1.0);
+  CHECK(top.distance == doctest::Approx(5e-6).epsilon(1e-9));
+  CHECK(top.normal.y == doctest::Approx(1.0));
+  const ContactParams p = seed();
+  const auto f = contact_force(g, {0, 0}, {0.5, 0}, p);  // wall moving at 0.5 m/s
+  CHECK(f.elastic.y == doctest::Approx(p.k_e * L * p.depth * (1 - 0.7)).epsilon(1e-12));
+  CHECK(f.viscous.x == doctest::Approx(p.viscosity * 0.5 * L * p.depth / 7e-6).epsilon(1e-12));
+}
+
+TEST_CASE("random pairs: swapping a and b mirrors the result; forces sum to zero; dissipation >= 0") {
+  std::uint64_t rng = 42;
+  auto u = [&](double lo, double hi) { return lo + (hi - lo) * next_uniform(rng); };
+  int active = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Vec2 a0{0, 0}, a1{u(1e-4, 2e-4), u(-3e-5, 3e-5)};
+    const Vec2 b0{u(-5e-5, 2.5e-4), u(1e-6, 2.5e-5)}, b1{b0.x + u(-2e-4, 2e-4), b0.y + u(-2e-5, 2e-5)};
+    Vec2 v[4];
+    for (auto& x : v) x = {u(-1, 1), u(-1, 1)};
+    for (bool lever : {false, true}) {
+      ContactParams p = seed();
+      p.lever = lever;
+      const auto r = segment_pair(a0, a1, b0, b1, v[0], v[1], v[2], v[3], p);
+      const auto s = segment_pair(b0, b1, a0, a1, v[2], v[3], v[0], v[1], p);
+      if (r.geometry.crossing) {
+        CHECK(s.geometry.crossing);
+        continue;
+      }
+      CHECK(s.geometry.distance == doctest::Approx(r.geometry.distance).epsilon(1e-12));
+      CHECK(s.geometry.overlap == doctest::Approx(r.geometry.overlap).epsilon(1e-12).scale(1e-4));
+      if (!r.force.active) continue;
+      ++active;
+      const double scale = std::hypot(r.on_a0.x, r.on_a0.y) + std::hypot(r.on_a1.x, r.on_a1.y) + 1e-30;
+      CHECK(s.on_b0.x == doctest::Approx(r.on_a0.x).scale(scale).epsilon(1e-9));
+      CHECK(s.on_b1.y == doctest::Approx(r.on_a1.y).scale(scale).epsilon(1e-9));
+      CHECK(s.on_a0.x == doctest::Approx(r.on_b0.x).scale(scale).epsilon(1e-9));
+      const double sum_x = r.on_a0.x + r.on_a1.x + r.on_b0.x + r.on_b1.x;
+      const double sum_y = r.on_a0.y + r.on_a1.y + r.on_b0.y + r.on_b1.y;
+      CHECK(std::abs(sum_x) <= 1e-15 * scale);
+      CHECK(std::abs(sum_y) <= 1e-15 * scale);
+      CHECK(r.force.dissipated >= 0);
+      if (!lever) {
+        // Equal split: the power the viscous part takes out of the four nodes is exactly
+        // mu l_con dz |v_a - v_b|^2 / l_int.
+        const Vec2 fv = r.force.viscous;
+        const double power = -(fv.x * 0.5 * (v[0].x + v[1].x) + fv.y * 0.5 * (v[0].y + v[1].y) -
+                               fv.x * 0.5 * (v[2].x + v[3].x) - fv.y * 0.5 * (v[2].y + v[3].y));
+        CHECK(power == doctest::Approx(r.force.dissipated).epsilon(1e-10));
+        CHECK(power >= 0);
+      }
+    }
+  }
+  CHECK(active > 200);  // the sample really exercises the force laws
+}
