@@ -75,7 +75,8 @@ json state_to_json(const State& s) {
   }
   j["walls"] = json::array();
   for (const auto& w : s.walls)
-    j["walls"].push_back({{"name", w.name}, {"y", w.y}, {"velocity_x", w.velocity_x}});
+    j["walls"].push_back(
+        {{"name", w.name}, {"y", w.y}, {"velocity_x", w.velocity_x}, {"velocity_y", w.velocity_y}});
   return j;
 }
 
@@ -109,6 +110,7 @@ void state_from_json(const json& j, State& s, const std::string& path) {
         if (w.name == jw.value("name", "")) {
           w.y = jw.value("y", w.y);
           w.velocity_x = jw.value("velocity_x", w.velocity_x);
+          w.velocity_y = jw.value("velocity_y", w.velocity_y);
         }
   }
 }

@@ -51,8 +51,9 @@ void read_box(Params p, State& s) {
   if (walls) {
     const double height = p.real("height_y", std::nullopt, Bound::positive());
     const auto v = p.reals("wall_velocity", std::vector<double>{0.0, 0.0}, 2);
-    Wall bottom{"bottom", 0.0, 1.0, v[0]};
-    Wall top{"top", height, -1.0, v[1]};
+    const auto vy = p.reals("wall_velocity_y", std::vector<double>{0.0, 0.0}, 2);
+    Wall bottom{"bottom", 0.0, 1.0, v[0], vy[0]};
+    Wall top{"top", height, -1.0, v[1], vy[1]};
     s.walls = {bottom, top};
   }
   p.finish();

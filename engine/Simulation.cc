@@ -114,6 +114,7 @@ void Simulation::run_steps(long long steps, const std::string& label) {
     integrator->step(*this);
     state.step += 1;
     state.time += integrator->dt;
+    for (auto& w : state.walls) w.y += integrator->dt * w.velocity_y;
     state.wrap_bubbles();
     const bool full = guard.intersection_every > 0 && state.step % guard.intersection_every == 0;
     if (full || (guard.every > 0 && state.step % guard.every == 0)) check_health(full);

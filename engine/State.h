@@ -38,6 +38,7 @@ struct Wall {
   double y = 0;          // m
   double normal_y = 1;   // unit normal pointing into the fluid (+1 bottom, -1 top)
   double velocity_x = 0; // m/s
+  double velocity_y = 0; // m/s (a closing or opening gap); the wall moves with it
   double elastic_fx = 0, elastic_fy = 0, viscous_fx = 0, viscous_fy = 0;  // N, this evaluation
   void clear_forces() { elastic_fx = elastic_fy = viscous_fx = viscous_fy = 0; }
 };

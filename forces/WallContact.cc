@@ -22,7 +22,7 @@ class WallContact : public Force, public HealthCheck {
     long long contacts = 0;
     double min_film = INFINITY, dissipated = 0;
     for (auto& wall : s.walls) {
-      const Vec2 v_wall{wall.velocity_x, 0};
+      const Vec2 v_wall{wall.velocity_x, wall.velocity_y};
       const double reach = c_.range();
       for (std::size_t b = 0; b < s.bubble_count(); ++b) {
         const int first = s.bubbles.first[b], count = s.bubbles.count[b];

@@ -1,0 +1,60 @@
+// Hand-built scenes for the contact tests: rectangles with facing sides, lattices of bubbles.
+#pragma once
+
+#include <cmath>
+
+#include "engine/FoamGenerator.h"
+#include "engine/Registry.h"
+#include "engine/Scene.h"
+#include "tests/Helpers.h"
+
+namespace dysmal::testing {
+
+// CCW rectangle [x0, x0+w] x [y0, y0+h] with m nodes per side.
+inline std::vector<Vec2> rectangle(double x0, double y0, double w, double h, int m) {
+  std::vector<Vec2> r;
+  for (int k = 0; k < m; ++k) r.push_back({x0 + w * k / m, y0});
+  for (int k = 0; k < m; ++k) r.push_back({x0 + w, y0 + h * k / m});
+  for (int k = 0; k < m; ++k) r.push_back({x0 + w - w * k / m, y0 + h});
+  for (int k = 0; k < m; ++k) r.push_back({x0, y0 + h - h * k / m});
+  return r;
+}
+
+// Builds one force module of `type` with extra JSON parameters against state s.
+inline std::unique_ptr<Force> make_module(const std::string& type, const State& s, ThreadPool& pool,
+                                          json extra = json::object()) {
+  extra["type"] = type;
+  Params p(extra, "test", nullptr);
+  return make_force(p, BuildContext{s, &pool});
+}
+
+// A pipeline of `cols` x `rows` bubbles (radius 1 mm, `nodes` nodes, radial noise) in a
+// periodic box without walls, lattice spacing 2R + gap, rows shifted so some straddle the seam,
+// random initial velocities of the given size. Soft contacts (k_e = 1e3 Pa).
+inline json lattice_pipeline(int cols, int rows, int nodes, double gap, double speed,
+                             const std::string& neighbours, std::uint64_t seed = 7) {
+  const double r = 1e-3, a = 2 * r + gap;
+  json bubbles = json::array();
+  std::uint64_t rng = seed;
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < cols; ++i) {
+      const double cx = (i + 0.5 * (j % 2)) * a + 0.3 * r;  // odd rows straddle x = 0 / Lx
+      bubbles.push_back({{"center", {cx, j * a * std::sqrt(0.75) / 0.87}},
+                         {"radius", r * (1 - 0.01 * next_uniform(rng))},
+                         {"nominal_radius", r},
+                         {"nodes", nodes},
+                         {"aspect", 1 + 0.02 * next_uniform(rng)},
+                         {"angle", 3 * next_uniform(rng)},
+                         {"velocity", {speed * (2 * next_uniform(rng) - 1), speed * (2 * next_uniform(rng) - 1)}}});
+    }
+  return json{{"scene", {{"box", {{"periodic_x", true}, {"length_x", cols * a}}}, {"bubbles", bubbles}}},
+              {"forces",
+               {{{"type", "surface_tension"}},
+                {{"type", "ideal_gas_pressure"}},
+                {{"type", "segment_contact"}, {"k_e", 1e3}, {"neighbours", neighbours}}}},
+              {"integrator", {{"type", "euler"}, {"dt", 1e-6}}},
+              {"run", {{"steps", 1}}},
+              {"output", {{"dir", ""}}}};
+}
+
+}  // namespace dysmal::testing
