@@ -30,9 +30,11 @@ inline std::unique_ptr<Force> make_module(const std::string& type, const State& 
 
 // A pipeline of `cols` x `rows` bubbles (radius 1 mm, `nodes` nodes, radial noise) in a
 // periodic box without walls, lattice spacing 2R + gap, rows shifted so some straddle the seam,
-// random initial velocities of the given size. Soft contacts (k_e = 1e3 Pa).
+// random initial velocities of the given size plus rows converging at `squeeze` m/s per row
+// (so that contacts form and last). Soft contacts (k_e = 1e3 Pa).
 inline json lattice_pipeline(int cols, int rows, int nodes, double gap, double speed,
-                             const std::string& neighbours, std::uint64_t seed = 7) {
+                             const std::string& neighbours, double squeeze = 0.1,
+                             std::uint64_t seed = 7) {
   const double r = 1e-3, a = 2 * r + gap;
   json bubbles = json::array();
   std::uint64_t rng = seed;
@@ -41,11 +43,11 @@ inline json lattice_pipeline(int cols, int rows, int nodes, double gap, double s
       const double cx = (i + 0.5 * (j % 2)) * a + 0.3 * r;  // odd rows straddle x = 0 / Lx
       bubbles.push_back({{"center", {cx, j * a * std::sqrt(0.75) / 0.87}},
                          {"radius", r * (1 - 0.01 * next_uniform(rng))},
-                         {"nominal_radius", r},
                          {"nodes", nodes},
-                         {"aspect", 1 + 0.02 * next_uniform(rng)},
+                         {"aspect", 1 + 0.005 * next_uniform(rng)},
                          {"angle", 3 * next_uniform(rng)},
-                         {"velocity", {speed * (2 * next_uniform(rng) - 1), speed * (2 * next_uniform(rng) - 1)}}});
+                         {"velocity", {speed * (2 * next_uniform(rng) - 1),
+                                       speed * (2 * next_uniform(rng) - 1) - squeeze * (j - 0.5 * (rows - 1))}}});
     }
   return json{{"scene", {{"box", {{"periodic_x", true}, {"length_x", cols * a}}}, {"bubbles", bubbles}}},
               {"forces",
