@@ -68,6 +68,8 @@ struct ContactLedger {
   long long bubble_pairs = 0, wall_pairs = 0;      // pairs within interaction range
   double min_film_bubble = INFINITY, min_film_wall = INFINITY;  // smallest l_int (m)
   double dissipated_bubble = 0, dissipated_wall = 0;            // viscous power (W)
+  double neighbour_seconds = 0;  // wall time spent in the neighbour search, cumulative
+  long long neighbour_rebuilds = 0;
 };
 
 class State {

@@ -1,5 +1,6 @@
 // Bubble-bubble contacts (spec section 3): elastic and viscous film forces between segments of
 // different bubbles, over a Verlet list, in parallel with per-thread force buffers.
+#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <optional>
@@ -26,7 +27,10 @@ class SegmentContact : public Force, public HealthCheck {
   }
 
   void compute(State& s) override {
-    neighbours_.update(s);
+    const auto t0 = std::chrono::steady_clock::now();
+    if (neighbours_.update(s)) ++s.contacts.neighbour_rebuilds;
+    s.contacts.neighbour_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto& pairs = neighbours_.pairs();
     const int threads = pool_->size();
     const std::size_t n = s.node_count();

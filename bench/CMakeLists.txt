@@ -1,0 +1,3 @@
+add_executable(bench_contacts bench_contacts.cc)
+target_link_libraries(bench_contacts PRIVATE dysmal_core)
+set_target_properties(bench_contacts PROPERTIES ENABLE_EXPORTS ON)
