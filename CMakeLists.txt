@@ -25,6 +25,7 @@ file(GLOB DYSMAL_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/observables/*.cc)
 add_library(dysmal_core OBJECT ${DYSMAL_SOURCES})
 target_include_directories(dysmal_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(dysmal_core PRIVATE DYSMAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
 target_link_libraries(dysmal_core PUBLIC fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json
   Threads::Threads ${CMAKE_DL_LIBS})
 
@@ -36,9 +37,7 @@ function(dysmal_app name)
 endfunction()
 
 dysmal_app(dysmal-run apps/run/main.cc)
-if(EXISTS ${CMAKE_SOURCE_DIR}/apps/shear/main.cc)
-  dysmal_app(shear apps/shear/main.cc)
-endif()
+dysmal_app(shear apps/shear/main.cc)
 
 # The example out-of-tree force plugin (docs/adding-a-force.md); the tests load it.
 add_library(harmonic_anchor MODULE examples/plugin/harmonic_anchor.cc)

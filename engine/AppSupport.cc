@@ -40,7 +40,7 @@ int guarded_main(const std::function<int()>& body) {
 std::string finish_loading(Params& root, json& resolved, LoadedPipeline& lp, bool check,
                            bool overwrite) {
   root.finish();
-  const std::string hash = fnv1a_hex(resolved.dump());
+  const std::string hash = pipeline_hash(resolved);
   lp.sim->pipeline_hash = hash;
   if (check) {
     std::printf("%s\n", resolved.dump(2).c_str());

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/Params.h"
 #include "engine/State.h"
@@ -55,6 +57,15 @@ class Observable {
   virtual void start(const Simulation& sim, const std::string& dir, const std::string& hash) = 0;
   virtual void sample(const Simulation& sim) = 0;
   virtual void finish(const Simulation&) {}
+  // Averaging windows (the shear driver: one per hold, after its transient). Samples taken while
+  // sim.averaging is set go into the window; results are named scalars for summary.csv.
+  virtual void begin_window() {}
+  virtual std::vector<std::pair<std::string, double>> window_results() const { return {}; }
+  // Called when a window closes; label is the window's wall shear rate.
+  virtual void end_window(const Simulation&, double /*label*/) {}
+  // Accumulators, for checkpoints taken inside a window.
+  virtual json save() const { return json::object(); }
+  virtual void restore(const json&) {}
   long long every = 100;  // steps between samples
   std::string type;
 };

@@ -33,14 +33,24 @@ std::string fnv1a_hex(const std::string& text) {
   return fmt::format("{:016x}", h);
 }
 
+namespace {
+bool csv_append_existing = false;
+}
+void CsvWriter::set_append_existing(bool append) { csv_append_existing = append; }
+
 void CsvWriter::open(const std::string& path, const std::string& what, const std::string& hash,
                      const std::vector<std::string>& columns) {
+  columns_ = columns.size();
+  if (csv_append_existing && fs::exists(path)) {
+    out_.open(path, std::ios::app);
+    if (!out_) throw std::runtime_error(fmt::format("cannot append to {}", path));
+    return;
+  }
   out_.open(path);
   if (!out_) throw std::runtime_error(fmt::format("cannot write {}", path));
   out_ << "# dysmal " << what << " pipeline_hash=" << hash << "\n";
   for (std::size_t i = 0; i < columns.size(); ++i) out_ << (i ? "," : "") << columns[i];
   out_ << "\n";
-  columns_ = columns.size();
 }
 
 void CsvWriter::row(const std::vector<double>& values) {
@@ -53,7 +63,7 @@ void CsvWriter::row(const std::vector<double>& values) {
   out_ << line;
 }
 
-json state_to_json(const State& s) {
+json state_to_json(const State& s, bool with_dynamics) {
   json j;
   j["format"] = "dysmal-state-1";
   j["time"] = s.time;
@@ -64,12 +74,15 @@ json state_to_json(const State& s) {
     json jb;
     jb["nominal_radius"] = s.bubbles.nominal_radius[b];
     jb["gas_constant"] = s.bubbles.gas_constant[b];
-    for (const char* key : {"x", "y", "vx", "vy"}) jb[key] = json::array();
-    for (int k = first; k < first + n; ++k) {
-      jb["x"].push_back(s.nodes.x[k]);
-      jb["y"].push_back(s.nodes.y[k]);
-      jb["vx"].push_back(s.nodes.vx[k]);
-      jb["vy"].push_back(s.nodes.vy[k]);
+    auto range = [&](const std::vector<double>& v) { return std::vector<double>(v.begin() + first, v.begin() + first + n); };
+    jb["x"] = range(s.nodes.x);
+    jb["y"] = range(s.nodes.y);
+    jb["vx"] = range(s.nodes.vx);
+    jb["vy"] = range(s.nodes.vy);
+    if (with_dynamics) {
+      jb["fx"] = range(s.nodes.fx);
+      jb["fy"] = range(s.nodes.fy);
+      jb["mass"] = range(s.nodes.mass);
     }
     j["bubbles"].push_back(jb);
   }
@@ -102,7 +115,15 @@ void state_from_json(const json& j, State& s, const std::string& path) {
       ring[k] = {jb["x"][k].get<double>(), jb["y"][k].get<double>()};
       vel[k] = {jb["vx"][k].get<double>(), jb["vy"][k].get<double>()};
     }
-    s.add_bubble(ring, vel, jb["nominal_radius"].get<double>(), jb["gas_constant"].get<double>());
+    const int id = s.add_bubble(ring, vel, jb["nominal_radius"].get<double>(), jb["gas_constant"].get<double>());
+    if (jb.contains("fx") && jb.contains("fy") && jb.contains("mass")) {
+      const int f0 = s.bubbles.first[id];
+      for (std::size_t k = 0; k < n; ++k) {
+        s.nodes.fx[f0 + k] = jb["fx"][k].get<double>();
+        s.nodes.fy[f0 + k] = jb["fy"][k].get<double>();
+        s.nodes.mass[f0 + k] = jb["mass"][k].get<double>();
+      }
+    }
   }
   if (j.contains("walls")) {
     for (const json& jw : j["walls"])
@@ -128,6 +149,30 @@ void write_file_atomic(const std::string& path, const std::string& text) {
 
 void write_state_file(const State& s, const std::string& path) {
   write_file_atomic(path, state_to_json(s).dump(1) + "\n");
+}
+
+}  // namespace dysmal
+
+namespace dysmal {
+
+void filter_csv_rows(const std::string& path, const std::function<bool(double)>& keep) {
+  std::ifstream in(path);
+  if (!in) return;
+  std::string line, kept;
+  bool have_columns = false;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (line[0] == '#' || !have_columns) {  // provenance comment, then the column header
+      have_columns |= line[0] != '#';
+      kept += line + "\n";
+      continue;
+    }
+    char* end = nullptr;
+    const double first = std::strtod(line.c_str(), &end);
+    if (end != line.c_str() && keep(first)) kept += line + "\n";
+  }
+  in.close();
+  write_file_atomic(path, kept);
 }
 
 }  // namespace dysmal

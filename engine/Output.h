@@ -3,6 +3,7 @@
 #pragma once
 
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ std::string fnv1a_hex(const std::string& text);
 // A CSV file: first line "# dysmal <what> pipeline_hash=<hash>", then the column header.
 class CsvWriter {
  public:
+  // When set (a resumed run), open() appends to an existing file instead of replacing it.
+  static void set_append_existing(bool append);
   CsvWriter() = default;
   void open(const std::string& path, const std::string& what, const std::string& hash,
             const std::vector<std::string>& columns);
@@ -34,12 +37,15 @@ class CsvWriter {
 };
 
 // Whole state (nodes, bubbles, walls, box, time) as JSON with round-trip precision.
-json state_to_json(const State& s);
+// with_dynamics adds forces and masses, so that a resumed run continues bit for bit.
+json state_to_json(const State& s, bool with_dynamics = false);
 // Rebuilds nodes, bubbles, walls and time from state_to_json's output into s (box and materials
 // are taken from the pipeline). Throws ConfigError naming path on malformed input.
 void state_from_json(const json& j, State& s, const std::string& path);
 // Writes text to path through a temporary file and a rename, so a reader never sees half a file.
 void write_file_atomic(const std::string& path, const std::string& text);
 void write_state_file(const State& s, const std::string& path);
+// Keeps the header lines of a CSV file and the rows for which keep(first column) is true.
+void filter_csv_rows(const std::string& path, const std::function<bool(double)>& keep);
 
 }  // namespace dysmal

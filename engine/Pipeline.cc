@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/Output.h"
 #include "engine/Registry.h"
 #include "engine/Scene.h"
 
@@ -91,6 +92,20 @@ void load_plugins(const std::vector<std::string>& files, const std::string& conf
   }
 }
 
+namespace {
+long long read_run_length(Params run, double dt) {
+  const bool by_duration = run.has("duration"), by_steps = run.has("steps");
+  if (by_duration == by_steps) run.fail("", "give exactly one of \"duration\" (s) or \"steps\"");
+  long long steps;
+  if (by_duration)
+    steps = std::llround(run.real("duration", std::nullopt, Bound::positive()) / dt);
+  else
+    steps = run.integer("steps", std::nullopt, Bound::at_least(1));
+  run.finish();
+  return std::max<long long>(steps, 1);
+}
+}  // namespace
+
 LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   LoadedPipeline out;
   root.text("description", "");
@@ -125,16 +140,12 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   sim.integrator = make_integrator(integrator, ctx);
   for (auto& p : root.objects("observables")) sim.observables.push_back(make_observable(p, ctx));
 
-  Params run = root.object("run", true);
-  const bool by_duration = run.has("duration"), by_steps = run.has("steps");
-  if (by_duration == by_steps) run.fail("", "give exactly one of \"duration\" (s) or \"steps\"");
-  if (by_duration) {
-    const double duration = run.real("duration", std::nullopt, Bound::positive());
-    out.steps = static_cast<long long>(std::llround(duration / sim.dt()));
+  if (!options.read_run) {
+    if (root.has("run"))
+      root.fail("run", "this driver sets the run length itself (see \"protocol\"); remove \"run\"");
   } else {
-    out.steps = run.integer("steps", std::nullopt, Bound::at_least(1));
+    out.steps = read_run_length(root.object("run", true), sim.dt());
   }
-  run.finish();
 
   Params output = root.object("output");
   sim.output_dir = output.text("dir", "out/run");
@@ -146,6 +157,13 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   sim.guard.intersection_every = guard.integer("intersection_every", 100, Bound::at_least(1));
   guard.finish();
   return out;
+}
+
+std::string pipeline_hash(const json& resolved) {
+  json j = resolved;
+  j.erase("threads");
+  j.erase("output");
+  return fnv1a_hex(j.dump());
 }
 
 }  // namespace dysmal

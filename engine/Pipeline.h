@@ -13,7 +13,12 @@ namespace dysmal {
 
 struct PipelineOptions {
   std::string config_dir;  // base for relative paths in the pipeline (plugins, scene.state)
+  bool read_run = true;    // false: the app sets the run length itself (shear: "protocol")
 };
+
+// The pipeline hash written into every output: FNV-1a of the resolved pipeline without
+// "threads" and "output" (neither changes the physics), so a resumed run can check it.
+std::string pipeline_hash(const json& resolved);
 
 struct LoadedPipeline {
   std::unique_ptr<Simulation> sim;

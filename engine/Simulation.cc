@@ -31,13 +31,21 @@ void Simulation::compute_forces() {
   timing_.forces += seconds_since(t0);
 }
 
-void Simulation::start() {
-  state.update_masses();
-  for (auto& o : observables) o->start(*this, output_dir, pipeline_hash);
+void Simulation::start(bool resumed) {
+  if (!resumed) state.update_masses();
+  forces_valid = resumed;
   integrator->start(*this);
+  forces_valid = false;
   check_health(true);
-  sample_observables();
   started_ = true;
+  start_observables(resumed);
+}
+
+void Simulation::start_observables(bool resumed) {
+  if (observables_started_) return;
+  for (auto& o : observables) o->start(*this, output_dir, pipeline_hash);
+  observables_started_ = true;
+  if (!resumed) sample_observables();
 }
 
 void Simulation::sample_observables() {

@@ -53,11 +53,17 @@ class Simulation {
   std::string output_dir;  // empty: no files
   std::string pipeline_hash = "0000000000000000";
   bool progress = false;   // progress line on stderr
+  bool averaging = false;  // observables accumulate into their window (shear driver)
+  bool forces_valid = false;  // state.nodes.fx/fy hold the forces of the current state (resume)
 
   // Clears forces, updates masses (mass "current") and runs every force module in order.
   void compute_forces();
-  // Opens observables, lets the integrator prime itself, takes the first valid snapshot.
-  void start();
+  // Lets the integrator prime itself, takes the first valid snapshot, opens the observables
+  // and samples them. A resumed run keeps the restored masses and forces and does not sample
+  // the step it resumes at (it was sampled before the checkpoint).
+  void start(bool resumed = false);
+  // Opens and samples the observables (start() does it; relaxation stages call it later).
+  void start_observables(bool resumed = false);
   // Runs n steps (sampling observables and checking health); throws BlowUp.
   void run_steps(long long n, const std::string& label = "");
   void finish();
@@ -69,6 +75,7 @@ class Simulation {
   const Timing& timing() const { return timing_; }
   std::string performance_line(long long steps, double seconds) const;
   const State& last_valid() const { return last_valid_; }
+  bool started() const { return started_; }
 
  private:
   void check_health(bool full);
@@ -77,6 +84,7 @@ class Simulation {
   State last_valid_;
   Timing timing_;
   bool started_ = false;
+  bool observables_started_ = false;
 };
 
 }  // namespace dysmal

@@ -15,7 +15,9 @@ class VelocityVerlet : public Integrator {
   void start(Simulation& sim) override {
     half_vx_.assign(sim.state.node_count(), 0.0);
     half_vy_.assign(sim.state.node_count(), 0.0);
-    sim.compute_forces();  // F(x_0, v_0) for the first half kick
+    // F(x_0, v_0) for the first half kick, unless a checkpoint restored the forces of the
+    // interrupted run (which saw the predicted velocity, so recomputing would not be exact).
+    if (!sim.forces_valid) sim.compute_forces();
   }
 
   void step(Simulation& sim) override {

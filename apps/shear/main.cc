@@ -1,0 +1,41 @@
+// shear: the sheared-foam study. Thin: parse options, hand them to run_shear_study.
+#include <boost/program_options.hpp>
+#include <iostream>
+
+#include "engine/AppSupport.h"
+#include "engine/ShearRun.h"
+
+namespace po = boost::program_options;
+using namespace dysmal;
+
+int main(int argc, char** argv) {
+  return guarded_main([&] {
+    ShearOptions o;
+    po::options_description opts(
+        "shear: shear a foam between walls over a sweep of rates (docs/shear.md)\nOptions");
+    opts.add_options()("help,h", "show this help")(
+        "config,c", po::value(&o.config), "pipeline JSON file (default: examples/shear_small.json)")(
+        "out,o", po::value(&o.out), "output directory (overrides output.dir)")(
+        "resume", po::value(&o.resume), "continue the run in this directory from its checkpoint")(
+        "threads,t", po::value(&o.threads), "worker threads")(
+        "check", "validate, print the resolved pipeline and the protocol, and exit")(
+        "overwrite", "allow writing into an existing non-empty output directory")(
+        "set", po::value(&o.sets)->composing(), "override a value: --set protocol.hold=0.5")(
+        "stop-at-step", po::value(&o.stop_at_step), "write a checkpoint and stop at this step");
+    po::variables_map vm;
+    try {
+      po::store(po::parse_command_line(argc, argv, opts), vm);
+      po::notify(vm);
+    } catch (const po::error& e) {
+      std::cerr << "error: " << e.what() << "\n" << opts << "\n";
+      return int(kBadConfig);
+    }
+    if (vm.count("help")) {
+      std::cout << opts << "\n";
+      return int(kOk);
+    }
+    o.check = vm.count("check") > 0;
+    o.overwrite = vm.count("overwrite") > 0;
+    return run_shear_study(o);
+  });
+}

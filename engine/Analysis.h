@@ -1,0 +1,46 @@
+// Small analysis helpers shared by observables and tests: least-squares lines, nematic order,
+// running mean and variance.
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "engine/Params.h"
+
+namespace dysmal {
+
+struct LineFit {
+  double slope = NAN, intercept = NAN;
+  int points = 0;
+};
+// Least-squares line through (x_i, y_i); NaN slope with fewer than two distinct x.
+LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
+
+struct Nematic {
+  double order = 0;  // S = |<exp(2 i theta)>|
+  double angle = 0;  // mean orientation (1/2) arg <exp(2 i theta)>
+};
+Nematic nematic_order(const std::vector<double>& angles);
+
+// Mean and standard deviation of a stream of samples (Welford), saveable.
+class RunningStats {
+ public:
+  void add(double v) {
+    ++n_;
+    const double d = v - mean_;
+    mean_ += d / n_;
+    m2_ += d * (v - mean_);
+  }
+  long long count() const { return n_; }
+  double mean() const { return n_ ? mean_ : NAN; }
+  double stddev() const { return n_ > 1 ? std::sqrt(m2_ / (n_ - 1)) : NAN; }
+  json save() const { return json::array({n_, mean_, m2_}); }
+  void restore(const json& j) { n_ = j[0].get<long long>(), mean_ = j[1].get<double>(), m2_ = j[2].get<double>(); }
+  void reset() { n_ = 0, mean_ = 0, m2_ = 0; }
+
+ private:
+  long long n_ = 0;
+  double mean_ = 0, m2_ = 0;
+};
+
+}  // namespace dysmal

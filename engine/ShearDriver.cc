@@ -1,0 +1,252 @@
+// The shear driver: see ShearDriver.h and docs/shear.md.
+#include "engine/ShearDriver.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "engine/Checkpoint.h"
+#include "engine/Geometry.h"
+#include "engine/Output.h"
+#include "engine/Registry.h"
+
+namespace dysmal {
+
+ShearProtocol read_protocol(Params p) {
+  ShearProtocol pr;
+  if (p.has("rates") && p.raw("rates").is_array()) {
+    pr.rates = p.reals("rates", std::nullopt, 0, Bound::positive());
+    if (pr.rates.empty()) p.fail("rates", "the list of wall shear rates is empty");
+  } else {
+    Params r = p.object("rates");
+    const double from = r.real("from", 116.0, Bound::positive());
+    const double to = r.real("to", 1.16, Bound::positive());
+    const double per_decade = r.real("per_decade", 10.0, Bound::positive());
+    r.finish();
+    const long long n = std::llround(std::abs(std::log10(from / to)) * per_decade);
+    const double sign = to < from ? -1 : 1;
+    for (long long k = 0; k <= n; ++k) pr.rates.push_back(from * std::pow(10.0, sign * k / per_decade));
+  }
+  pr.hold = p.real("hold", 2.0, Bound::positive());
+  pr.transient = p.real("transient", 0.25, {0.0, 1.0, false, true});
+  pr.checkpoint_every = p.real("checkpoint_every", 0.1, Bound::non_negative());
+  p.finish();
+  return pr;
+}
+
+FoamRelaxation read_relaxation(Params p, bool default_enabled) {
+  FoamRelaxation r;
+  r.enabled = p.flag("enabled", default_enabled);
+  r.ramp = p.real("ramp", 0.06, Bound::positive());
+  r.settle = p.real("settle", 0.05, Bound::positive());
+  r.damping = p.real("damping", 3e3, Bound::positive());
+  r.kinetic_fraction = p.real("kinetic_fraction", 1e-6, Bound::positive());
+  p.finish();
+  return r;
+}
+
+void relax_foam(Simulation& sim, const FoamRelaxation& r) {
+  State& s = sim.state;
+  auto stash = std::move(sim.observables);
+  sim.observables.clear();
+  json damping = {{"type", "node_damping"}, {"rate", r.damping}};
+  Params dp(damping, "foam_relaxation", nullptr);
+  sim.forces.push_back(make_force(dp, BuildContext{s, &sim.pool}));
+  const std::vector<double> target = s.bubbles.gas_constant;
+  std::vector<double> initial(target.size());
+  for (std::size_t b = 0; b < s.bubble_count(); ++b)
+    initial[b] = s.materials.p_out * bubble_area(s, int(b)) * s.box.depth;
+  const long long block = std::max<long long>(1, std::llround(1e-3 / sim.dt()));
+  const int blocks = std::max(1, int(std::llround(r.ramp / (block * sim.dt()))));
+  spdlog::info("relaxing the foam: gas constants ramp to nominal over {:g} s, then settle", r.ramp);
+  sim.start();
+  for (int k = 1; k <= blocks; ++k) {
+    const double f = double(k) / blocks;
+    for (std::size_t b = 0; b < target.size(); ++b) s.bubbles.gas_constant[b] = initial[b] + f * (target[b] - initial[b]);
+    sim.run_steps(block, "relax");
+  }
+  double surface = 0;
+  for (std::size_t b = 0; b < s.bubble_count(); ++b) surface += s.materials.surface_tension * s.box.depth * bubble_perimeter(s, int(b));
+  double settled = 0;
+  while (kinetic_energy(s) > r.kinetic_fraction * surface) {
+    if (settled >= r.settle)
+      throw std::runtime_error(fmt::format(
+          "foam relaxation did not settle: kinetic energy {:.3g} J after {:g} s (threshold {:.3g} J); "
+          "raise foam_relaxation.settle or damping", kinetic_energy(s), settled, r.kinetic_fraction * surface));
+    sim.run_steps(block, "settle");
+    settled += block * sim.dt();
+  }
+  double worst = 0;
+  int worst_bubble = 0;
+  const double pi = std::acos(-1.0);
+  for (std::size_t b = 0; b < s.bubble_count(); ++b) {
+    const double dev = std::abs(bubble_area(s, int(b)) / (pi * std::pow(s.bubbles.nominal_radius[b], 2)) - 1);
+    if (dev > worst) worst = dev, worst_bubble = int(b);
+  }
+  if (worst > 1e-3)
+    throw std::runtime_error(fmt::format("after relaxation bubble {} is {:.3g} % from its nominal area "
+                                         "(limit 0.1 %): the foam is too compressed", worst_bubble, 100 * worst));
+  spdlog::info("foam relaxed: kinetic energy {:.3g} J (< {:g} of the surface energy), worst area "
+               "deviation {:.2e}, {} bubble contacts", kinetic_energy(s), r.kinetic_fraction, worst,
+               s.contacts.bubble_pairs);
+  sim.forces.pop_back();
+  for (auto& n : s.nodes.vx) n = 0;
+  for (auto& n : s.nodes.vy) n = 0;
+  s.time = 0;
+  s.step = 0;
+  sim.observables = std::move(stash);
+}
+
+ShearDriver::ShearDriver(Simulation& sim, ShearProtocol protocol) : sim_(sim), protocol_(std::move(protocol)) {}
+
+long long ShearDriver::steps_per_hold() const { return std::llround(protocol_.hold / sim_.dt()); }
+
+void ShearDriver::set_rate(double rate) {
+  auto& w = sim_.state.walls;
+  const double u = rate * (w[1].y - w[0].y);
+  w[0].velocity_x = -0.5 * u;
+  w[1].velocity_x = 0.5 * u;
+}
+
+void ShearDriver::run() {
+  if (!sim_.started()) sim_.start();
+  sim_.start_observables();
+  run_from(0, 0, false);
+}
+
+void ShearDriver::resume(const json& c) {
+  const json& d = c.at("driver");
+  summary_.clear();
+  for (const auto& row : d.at("summary")) {
+    std::vector<std::pair<std::string, double>> r;
+    for (const auto& kv : row) r.emplace_back(kv[0].get<std::string>(), kv[1].is_number() ? kv[1].get<double>() : NAN);
+    summary_.push_back(r);
+  }
+  const auto& saved = c.at("observables");
+  for (std::size_t i = 0; i < sim_.observables.size() && i < saved.size(); ++i) sim_.observables[i]->restore(saved[i]);
+  run_from(d.at("rate_index").get<std::size_t>(), d.at("done").get<long long>(), d.at("averaging").get<bool>());
+}
+
+void ShearDriver::save(std::size_t rate_index, long long done) {
+  if (sim_.output_dir.empty()) return;
+  json rows = json::array();
+  for (const auto& r : summary_) {
+    json row = json::array();
+    for (const auto& [k, v] : r) row.push_back({k, v});
+    rows.push_back(row);
+  }
+  json obs = json::array();
+  for (const auto& o : sim_.observables) obs.push_back(o->save());
+  write_checkpoint(checkpoint_path(),
+                   {{"pipeline_hash", sim_.pipeline_hash},
+                    {"state", state_to_json(sim_.state, true)},
+                    {"driver", {{"rate_index", rate_index}, {"done", done}, {"averaging", sim_.averaging}, {"summary", rows}}},
+                    {"observables", obs}});
+}
+
+void ShearDriver::run_from(std::size_t rate_index, long long done, bool averaging) {
+  const long long hold = steps_per_hold();
+  const long long transient = std::llround(protocol_.transient * hold);
+  const long long ckpt = protocol_.checkpoint_every > 0 ? std::max<long long>(1, std::llround(protocol_.checkpoint_every / sim_.dt())) : 0;
+  sim_.averaging = averaging;
+  for (std::size_t i = rate_index; i < protocol_.rates.size(); ++i) {
+    const double rate = protocol_.rates[i];
+    set_rate(rate);
+    if (done == 0) {
+      for (auto& o : sim_.observables) o->begin_window();
+      sim_.averaging = false;
+      spdlog::info("rate {}/{}: wall shear rate {:.4g} 1/s for {:g} s ({} steps, strain {:.3g})", i + 1,
+                   protocol_.rates.size(), rate, protocol_.hold, hold, rate * protocol_.hold);
+    }
+    while (done < hold) {
+      if (done >= transient) sim_.averaging = true;
+      long long chunk = hold - done;
+      if (done < transient) chunk = std::min(chunk, transient - done);
+      if (ckpt) chunk = std::min(chunk, ckpt - sim_.state.step % ckpt);
+      if (stop_step_ >= 0) chunk = std::min(chunk, std::max<long long>(0, stop_step_ - sim_.state.step));
+      if (chunk == 0) {
+        save(i, done);
+        stopped_early_ = true;
+        return;
+      }
+      sim_.run_steps(chunk, fmt::format("rate {}/{} ({:.3g} 1/s)", i + 1, protocol_.rates.size(), rate));
+      done += chunk;
+      if (done >= transient) sim_.averaging = true;
+      if (ckpt && sim_.state.step % ckpt == 0 && done < hold) save(i, done);
+    }
+    close_window(i);
+    done = 0;
+    save(i + 1, 0);
+  }
+  sim_.averaging = false;
+}
+
+void ShearDriver::close_window(std::size_t i) {
+  const State& s = sim_.state;
+  const double rate = protocol_.rates[i];
+  std::vector<std::pair<std::string, double>> results;
+  for (const auto& o : sim_.observables)
+    for (const auto& kv : o->window_results()) results.push_back(kv);
+  auto find = [&](const std::string& key) -> double {
+    for (const auto& [k, v] : results)
+      if (k == key) return v;
+    return NAN;
+  };
+  double mean_radius = 0;
+  for (double r : s.bubbles.nominal_radius) mean_radius += r;
+  mean_radius /= s.bubble_count();
+  const double d = 2 * mean_radius, sigma = s.materials.surface_tension, mu = s.materials.viscosity;
+  const double tau = find("shear_stress"), foam_rate = find("foam_shear_rate");
+  std::vector<std::pair<std::string, double>> row = {
+      {"wall_shear_rate", rate},
+      {"foam_shear_rate", foam_rate},
+      {"shear_stress", tau},
+      {"shear_stress_std", find("shear_stress_std")},
+      {"stress_dimless", tau * d / sigma},
+      {"capillary_number", mu * foam_rate * d / sigma},
+      {"deformation", find("deformation")},
+      {"nematic_order", find("nematic_order")}};
+  for (const auto& kv : results)
+    if (kv.first != "shear_stress" && kv.first != "shear_stress_std" && kv.first != "foam_shear_rate" &&
+        kv.first != "deformation" && kv.first != "nematic_order")
+      row.push_back(kv);
+  row.push_back({"hold_end_time", s.time});
+  summary_.push_back(row);
+  for (auto& o : sim_.observables) o->end_window(sim_, rate);
+  write_summary();
+  spdlog::info("rate {:.4g} 1/s: stress {:.4g} Pa (std {:.3g}), foam shear rate {:.4g} 1/s, "
+               "deformation {:.4g}, nematic order {:.3g}", rate, tau, find("shear_stress_std"), foam_rate,
+               find("deformation"), find("nematic_order"));
+}
+
+void ShearDriver::write_summary() const {
+  if (sim_.output_dir.empty() || summary_.empty()) return;
+  std::string text = fmt::format("# dysmal summary pipeline_hash={}\n", sim_.pipeline_hash);
+  for (std::size_t k = 0; k < summary_[0].size(); ++k) text += (k ? "," : "") + summary_[0][k].first;
+  text += "\n";
+  for (const auto& row : summary_) {
+    for (std::size_t k = 0; k < row.size(); ++k) text += fmt::format("{}{:.10g}", k ? "," : "", row[k].second);
+    text += "\n";
+  }
+  write_file_atomic(sim_.output_dir + "/summary.csv", text);
+}
+
+void trim_outputs_for_resume(const std::string& dir, long long step, const std::vector<double>& completed) {
+  namespace fs = std::filesystem;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".csv" || name == "summary.csv") continue;
+    if (name == "velocity_profile.csv" || name == "layering.csv") {
+      filter_csv_rows(entry.path().string(), [&](double rate) {
+        for (double r : completed)
+          if (std::abs(r - rate) <= 1e-9 * r) return true;
+        return false;
+      });
+    } else {
+      filter_csv_rows(entry.path().string(), [&](double s) { return s <= double(step); });
+    }
+  }
+}
+
+}  // namespace dysmal

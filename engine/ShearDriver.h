@@ -1,0 +1,65 @@
+// The shear study (spec section 5): foam relaxation, a sweep of wall shear rates each held for a
+// duration with a transient left out of the averages, summary.csv, checkpoints and resume.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/Params.h"
+#include "engine/Simulation.h"
+
+namespace dysmal {
+
+struct ShearProtocol {
+  std::vector<double> rates;      // wall shear rates U/Ly (1/s), in order
+  double hold = 2.0;              // s per rate
+  double transient = 0.25;        // fraction of each hold left out of averages
+  double checkpoint_every = 0.1;  // s of simulated time between checkpoints (0: rate boundaries)
+};
+ShearProtocol read_protocol(Params p);
+
+struct FoamRelaxation {
+  bool enabled = true;
+  double ramp = 0.06;             // s over which the gas constants grow to nominal
+  double settle = 0.05;           // s allowed to settle after the ramp
+  double damping = 3e3;           // 1/s, node_damping during relaxation only
+  double kinetic_fraction = 1e-6; // settled when kinetic energy < this x surface energy
+};
+FoamRelaxation read_relaxation(Params p, bool default_enabled);
+
+// Inflates a generated foam into place (the rings start small and touch nothing) and lets it
+// settle; afterwards time and step are zero again. Throws if it does not settle or if a bubble
+// ends more than 0.1 % from its nominal area.
+void relax_foam(Simulation& sim, const FoamRelaxation& r);
+
+class ShearDriver {
+ public:
+  ShearDriver(Simulation& sim, ShearProtocol protocol);
+  // Runs the sweep from its start, or from a checkpoint payload (see resume_from).
+  void run();
+  // Restores state, observables and progress from a checkpoint payload and continues.
+  void resume(const json& checkpoint);
+  // Stops (after writing a checkpoint) once state.step reaches this; for tests and split runs.
+  void stop_at_step(long long step) { stop_step_ = step; }
+  bool stopped_early() const { return stopped_early_; }
+  std::string checkpoint_path() const { return sim_.output_dir + "/checkpoint.dat"; }
+  long long steps_per_hold() const;
+
+ private:
+  void run_from(std::size_t rate_index, long long done, bool averaging);
+  void set_rate(double rate);
+  void close_window(std::size_t rate_index);
+  void save(std::size_t rate_index, long long done);
+  void write_summary() const;
+  Simulation& sim_;
+  ShearProtocol protocol_;
+  std::vector<std::vector<std::pair<std::string, double>>> summary_;
+  long long stop_step_ = -1;
+  bool stopped_early_ = false;
+};
+
+// Prepares the files of dir for resuming at checkpoint step `step` after `completed_rates`
+// rates: drops time-series rows past the step and per-rate rows of unfinished rates.
+void trim_outputs_for_resume(const std::string& dir, long long step, const std::vector<double>& completed_rates);
+
+}  // namespace dysmal

@@ -1,0 +1,109 @@
+// Shear study orchestration: load (or resume), relax the foam, sweep, report.
+#include "engine/ShearRun.h"
+
+#include <chrono>
+#include <filesystem>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "engine/AppSupport.h"
+#include "engine/Checkpoint.h"
+#include "engine/Output.h"
+#include "engine/ShearDriver.h"
+
+#ifndef DYSMAL_EXAMPLES_DIR
+#define DYSMAL_EXAMPLES_DIR "examples"
+#endif
+
+namespace dysmal {
+
+const std::vector<std::string>& shear_required_observables() {
+  static const std::vector<std::string> list{"wall_stress", "velocity_profile", "deformation", "layering", "health"};
+  return list;
+}
+
+namespace {
+void add_missing_observables(json& config) {
+  if (!config.contains("observables")) config["observables"] = json::array();
+  if (!config["observables"].is_array()) return;  // validation reports it
+  for (const auto& type : shear_required_observables()) {
+    bool listed = false;
+    for (const auto& o : config["observables"]) listed |= o.is_object() && o.value("type", "") == type;
+    if (!listed) config["observables"].push_back({{"type", type}});
+  }
+}
+}  // namespace
+
+int run_shear_study(const ShearOptions& o) {
+  const bool resuming = !o.resume.empty();
+  std::string config_path = resuming ? o.resume + "/pipeline.json" : o.config;
+  if (config_path.empty()) {
+    config_path = std::string(DYSMAL_EXAMPLES_DIR) + "/shear_small.json";
+    spdlog::info("no --config given: running the small default study {}", config_path);
+  }
+  if (resuming && !o.sets.empty()) throw ConfigError("", "--set cannot change a run being resumed");
+  std::vector<std::string> sets = o.sets;
+  if (!o.out.empty() && !resuming) sets.push_back("output.dir=" + json(o.out).dump());
+  if (resuming) sets.push_back("output.dir=" + json(o.resume).dump());
+  if (o.threads > 0) sets.push_back("threads=" + std::to_string(o.threads));
+  json raw = load_config(config_path, sets);
+  add_missing_observables(raw);
+  json resolved;
+  Params root(raw, "", &resolved);
+  LoadedPipeline lp = load_pipeline(root, {directory_of(config_path), false});
+  const ShearProtocol protocol = read_protocol(root.object("protocol"));
+  const FoamRelaxation relax = read_relaxation(root.object("foam_relaxation"), raw["scene"].contains("foam"));
+  Simulation& sim = *lp.sim;
+  if (resuming) {
+    root.finish();
+    sim.pipeline_hash = pipeline_hash(resolved);
+  } else {
+    finish_loading(root, resolved, lp, o.check, o.overwrite);
+    if (o.check) {
+      std::printf("# %zu rates from %g to %g 1/s, %g s each (%lld steps), transient %g\n", protocol.rates.size(),
+                  protocol.rates.front(), protocol.rates.back(), protocol.hold,
+                  std::llround(protocol.hold / sim.dt()), protocol.transient);
+      return kOk;
+    }
+  }
+  ShearDriver driver(sim, protocol);
+  driver.stop_at_step(o.stop_at_step);
+  spdlog::info("{} bubbles, {} nodes, dt {:g} s, {} threads; output in {}", sim.state.bubble_count(),
+               sim.state.node_count(), sim.dt(), sim.pool.size(), sim.output_dir);
+  spdlog::info("stability: {}", sim.stability_hint());
+  const auto t0 = std::chrono::steady_clock::now();
+  long long first_step = 0;
+  if (resuming) {
+    const json c = read_checkpoint(driver.checkpoint_path());
+    if (c.at("pipeline_hash") != sim.pipeline_hash)
+      throw ConfigError("", fmt::format("{}/pipeline.json does not match its checkpoint (hash {} vs {})", o.resume,
+                                        sim.pipeline_hash, c.at("pipeline_hash").get<std::string>()));
+    state_from_json(c.at("state"), sim.state, driver.checkpoint_path());
+    first_step = sim.state.step;
+    const auto index = c.at("driver").at("rate_index").get<std::size_t>();
+    trim_outputs_for_resume(o.resume, sim.state.step,
+                            std::vector<double>(protocol.rates.begin(), protocol.rates.begin() + std::min(index, protocol.rates.size())));
+    CsvWriter::set_append_existing(true);
+    spdlog::info("resuming {} at step {} (t = {:.6g} s), rate {}/{}", o.resume, sim.state.step, sim.state.time,
+                 index + 1, protocol.rates.size());
+    sim.start(true);
+    driver.resume(c);
+  } else {
+    if (relax.enabled) {
+      relax_foam(sim, relax);
+      write_state_file(sim.state, sim.output_dir + "/relaxed_state.json");
+    }
+    driver.run();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (driver.stopped_early()) {
+    spdlog::info("stopped at step {} as asked; continue with --resume {}", sim.state.step, sim.output_dir);
+    return kOk;
+  }
+  sim.finish();
+  spdlog::info("{}", sim.performance_line(sim.state.step - first_step, wall));
+  spdlog::info("summary: {}/summary.csv", sim.output_dir);
+  return kOk;
+}
+
+}  // namespace dysmal

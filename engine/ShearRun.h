@@ -1,0 +1,24 @@
+// The shear study from a pipeline file to its outputs: what apps/shear runs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace dysmal {
+
+struct ShearOptions {
+  std::string config;             // pipeline file (a default scene when empty)
+  std::string out;                // output directory override
+  std::string resume;             // run directory to continue
+  std::vector<std::string> sets;  // key.path=value overrides
+  int threads = 0;                // 0: as the pipeline says
+  bool check = false, overwrite = false;
+  long long stop_at_step = -1;    // checkpoint and stop there
+};
+
+// The observables summary.csv needs; added to a pipeline that does not list them.
+const std::vector<std::string>& shear_required_observables();
+// Returns the process exit code; throws ConfigError / BlowUp like the other drivers.
+int run_shear_study(const ShearOptions& o);
+
+}  // namespace dysmal

@@ -1,0 +1,60 @@
+// Wall shear stress (spec section 6): tau = F_x(viscous, on wall) / (Lx dz) for each wall, their
+// mean magnitude, and the elastic part for comparison; averaged over a window.
+#include <cmath>
+
+#include "engine/Analysis.h"
+#include "engine/Output.h"
+#include "engine/Registry.h"
+#include "engine/Simulation.h"
+
+namespace dysmal {
+
+class WallStress : public Observable {
+ public:
+  WallStress(Params& p, const BuildContext& ctx) {
+    every = p.integer("every", 100, Bound::at_least(1));
+    file_ = p.text("file", "wall_stress.csv");
+    if (ctx.state.walls.size() != 2 || !ctx.state.box.periodic_x)
+      p.fail("type", "wall_stress needs two walls and a periodic box (scene.box)");
+  }
+  void start(const Simulation&, const std::string& dir, const std::string& hash) override {
+    if (dir.empty()) return;
+    csv_.open(dir + "/" + file_, "wall_stress", hash,
+              {"step", "time", "stress_bottom", "stress_top", "stress_mean", "elastic_stress_bottom",
+               "elastic_stress_top", "viscous_fx_bottom", "viscous_fx_top"});
+  }
+  void sample(const Simulation& sim) override {
+    const State& s = sim.state;
+    const double area = s.box.length_x * s.box.depth;
+    const auto& b = s.walls[0];
+    const auto& t = s.walls[1];
+    // The top wall moves +x in the shear protocol and the foam drags it towards -x: its stress
+    // is -F_x/(Lx dz); the bottom wall's is +F_x/(Lx dz). Both positive in forward shear.
+    const double tau_b = b.viscous_fx / area, tau_t = -t.viscous_fx / area;
+    const double tau = 0.5 * (std::abs(tau_b) + std::abs(tau_t));
+    const double el_b = b.elastic_fx / area, el_t = -t.elastic_fx / area;
+    if (csv_.is_open()) csv_.row({double(s.step), s.time, tau_b, tau_t, tau, el_b, el_t, b.viscous_fx, t.viscous_fx});
+    if (!sim.averaging) return;
+    mean_.add(tau), bottom_.add(tau_b), top_.add(tau_t), elastic_.add(0.5 * (el_b + el_t));
+  }
+  void begin_window() override { mean_.reset(), bottom_.reset(), top_.reset(), elastic_.reset(); }
+  std::vector<std::pair<std::string, double>> window_results() const override {
+    return {{"shear_stress", mean_.mean()},     {"shear_stress_std", mean_.stddev()},
+            {"stress_bottom", bottom_.mean()},  {"stress_top", top_.mean()},
+            {"elastic_stress", elastic_.mean()}, {"stress_samples", double(mean_.count())}};
+  }
+  json save() const override { return {mean_.save(), bottom_.save(), top_.save(), elastic_.save()}; }
+  void restore(const json& j) override {
+    mean_.restore(j[0]), bottom_.restore(j[1]), top_.restore(j[2]), elastic_.restore(j[3]);
+  }
+
+ private:
+  std::string file_;
+  CsvWriter csv_;
+  RunningStats mean_, bottom_, top_, elastic_;
+};
+
+DYSMAL_REGISTER_OBSERVABLE("wall_stress", WallStress,
+                           "wall shear stress F_x/(Lx dz) per wall (viscous; elastic alongside)")
+
+}  // namespace dysmal
