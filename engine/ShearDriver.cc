@@ -48,8 +48,6 @@ FoamRelaxation read_relaxation(Params p, bool default_enabled) {
 
 void relax_foam(Simulation& sim, const FoamRelaxation& r) {
   State& s = sim.state;
-  auto stash = std::move(sim.observables);
-  sim.observables.clear();
   json damping = {{"type", "node_damping"}, {"rate", r.damping}};
   Params dp(damping, "foam_relaxation", nullptr);
   sim.forces.push_back(make_force(dp, BuildContext{s, &sim.pool}));
@@ -57,10 +55,12 @@ void relax_foam(Simulation& sim, const FoamRelaxation& r) {
   std::vector<double> initial(target.size());
   for (std::size_t b = 0; b < s.bubble_count(); ++b)
     initial[b] = s.materials.p_out * bubble_area(s, int(b)) * s.box.depth;
-  const long long block = std::max<long long>(1, std::llround(1e-3 / sim.dt()));
+  // The gas constants grow in small increments (every 10 steps): a coarse ramp steps the
+  // pressure by kPa at once and throws the films about.
+  const long long block = 10, settle_block = std::max<long long>(1, std::llround(1e-3 / sim.dt()));
   const int blocks = std::max(1, int(std::llround(r.ramp / (block * sim.dt()))));
   spdlog::info("relaxing the foam: gas constants ramp to nominal over {:g} s, then settle", r.ramp);
-  sim.start();
+  sim.start(false, false);  // observables open when the shear starts
   for (int k = 1; k <= blocks; ++k) {
     const double f = double(k) / blocks;
     for (std::size_t b = 0; b < target.size(); ++b) s.bubbles.gas_constant[b] = initial[b] + f * (target[b] - initial[b]);
@@ -74,8 +74,8 @@ void relax_foam(Simulation& sim, const FoamRelaxation& r) {
       throw std::runtime_error(fmt::format(
           "foam relaxation did not settle: kinetic energy {:.3g} J after {:g} s (threshold {:.3g} J); "
           "raise foam_relaxation.settle or damping", kinetic_energy(s), settled, r.kinetic_fraction * surface));
-    sim.run_steps(block, "settle");
-    settled += block * sim.dt();
+    sim.run_steps(settle_block, "settle");
+    settled += settle_block * sim.dt();
   }
   double worst = 0;
   int worst_bubble = 0;
@@ -95,7 +95,6 @@ void relax_foam(Simulation& sim, const FoamRelaxation& r) {
   for (auto& n : s.nodes.vy) n = 0;
   s.time = 0;
   s.step = 0;
-  sim.observables = std::move(stash);
 }
 
 ShearDriver::ShearDriver(Simulation& sim, ShearProtocol protocol) : sim_(sim), protocol_(std::move(protocol)) {}

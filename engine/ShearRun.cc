@@ -74,7 +74,12 @@ int run_shear_study(const ShearOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   long long first_step = 0;
   if (resuming) {
-    const json c = read_checkpoint(driver.checkpoint_path());
+    json c;
+    try {
+      c = read_checkpoint(driver.checkpoint_path());
+    } catch (const std::exception& e) {
+      throw ConfigError("--resume", e.what());
+    }
     if (c.at("pipeline_hash") != sim.pipeline_hash)
       throw ConfigError("", fmt::format("{}/pipeline.json does not match its checkpoint (hash {} vs {})", o.resume,
                                         sim.pipeline_hash, c.at("pipeline_hash").get<std::string>()));

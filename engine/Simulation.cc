@@ -31,14 +31,14 @@ void Simulation::compute_forces() {
   timing_.forces += seconds_since(t0);
 }
 
-void Simulation::start(bool resumed) {
+void Simulation::start(bool resumed, bool with_observables) {
   if (!resumed) state.update_masses();
   forces_valid = resumed;
   integrator->start(*this);
   forces_valid = false;
   check_health(true);
   started_ = true;
-  start_observables(resumed);
+  if (with_observables) start_observables(resumed);
 }
 
 void Simulation::start_observables(bool resumed) {
@@ -49,6 +49,7 @@ void Simulation::start_observables(bool resumed) {
 }
 
 void Simulation::sample_observables() {
+  if (!observables_started_) return;
   const auto t0 = Clock::now();
   for (auto& o : observables)
     if (o->every > 0 && state.step % o->every == 0) o->sample(*this);

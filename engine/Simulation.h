@@ -61,7 +61,7 @@ class Simulation {
   // Lets the integrator prime itself, takes the first valid snapshot, opens the observables
   // and samples them. A resumed run keeps the restored masses and forces and does not sample
   // the step it resumes at (it was sampled before the checkpoint).
-  void start(bool resumed = false);
+  void start(bool resumed = false, bool with_observables = true);
   // Opens and samples the observables (start() does it; relaxation stages call it later).
   void start_observables(bool resumed = false);
   // Runs n steps (sampling observables and checking health); throws BlowUp.

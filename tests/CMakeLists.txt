@@ -8,7 +8,7 @@ set_target_properties(dysmal_tests PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(dysmal_tests PRIVATE
   DYSMAL_PLUGIN_PATH="$<TARGET_FILE:harmonic_anchor>"
   DYSMAL_RUN_PATH="$<TARGET_FILE:dysmal-run>"
-  DYSMAL_SHEAR_PATH="$<$<TARGET_EXISTS:shear>:$<TARGET_FILE_DIR:dysmal-run>/shear>"
+  DYSMAL_SHEAR_PATH="$<TARGET_FILE:shear>"
   DYSMAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(dysmal_tests harmonic_anchor dysmal-run)
+add_dependencies(dysmal_tests harmonic_anchor dysmal-run shear)
 doctest_discover_tests(dysmal_tests)

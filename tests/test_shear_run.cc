@@ -1,0 +1,135 @@
+// The shear driver end to end through its CLI: a tiny sweep writes every documented output;
+// N steps straight equal N/2 steps, checkpoint, resume, N/2 steps, bit for bit; damaged
+// checkpoints are refused; every example passes --check.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/Checkpoint.h"
+#include "tests/Helpers.h"
+
+using namespace dysmal;
+namespace fs = std::filesystem;
+
+namespace {
+std::string shear_exe() { return std::string(DYSMAL_SHEAR_PATH); }
+
+json tiny_sweep() {
+  return {{"scene", {{"box", {{"periodic_x", true}, {"length_x", 8e-3}, {"walls", true}, {"height_y", 6e-3}}},
+                     {"foam", {{"count", 12}, {"packing_fraction", 0.85}, {"nodes", 24}, {"seed", 3}}}}},
+          {"forces", {{{"type", "surface_tension"}}, {{"type", "ideal_gas_pressure"}},
+                      {{"type", "segment_contact"}}, {{"type", "wall_contact"}}}},
+          {"integrator", {{"type", "euler"}, {"dt", 1e-6}}},
+          {"protocol", {{"rates", {20.0, 5.0}}, {"hold", 0.004}, {"transient", 0.25}, {"checkpoint_every", 0.001}}},
+          {"foam_relaxation", {{"ramp", 0.01}, {"settle", 0.05}}},
+          {"observables", {{{"type", "wall_stress"}, {"every", 50}},
+                           {{"type", "velocity_profile"}, {"every", 50}, {"bins", 6}},
+                           {{"type", "deformation"}, {"every", 50}},
+                           {{"type", "snapshots"}, {"every", 2000}}}}};
+}
+
+std::string write_config(const std::string& dir, const json& c) {
+  fs::create_directories(dir);
+  const std::string path = dir + "/tiny.json";
+  std::ofstream(path) << c.dump(1);
+  return path;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string header_of(const std::string& path) {  // the column line after the provenance line
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);
+  return line;
+}
+}  // namespace
+
+TEST_CASE("a tiny sweep through the CLI writes every output with the documented columns") {
+  const std::string dir = testing::fresh_dir("shear_e2e");
+  const std::string config = write_config(dir, tiny_sweep());
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir + "/run") == 0);
+  const std::string run = dir + "/run/";
+  const std::string summary = header_of(run + "summary.csv");
+  CHECK(summary.rfind("wall_shear_rate,foam_shear_rate,shear_stress,shear_stress_std,stress_dimless,"
+                      "capillary_number,deformation,nematic_order", 0) == 0);
+  // Two rates: two data rows.
+  const std::string text = read_text(run + "summary.csv");
+  CHECK(std::count(text.begin(), text.end(), '\n') == 4);
+  CHECK(read_text(run + "summary.csv").rfind("# dysmal summary pipeline_hash=", 0) == 0);
+  CHECK(header_of(run + "wall_stress.csv").rfind("step,time,stress_bottom,stress_top,stress_mean", 0) == 0);
+  CHECK(header_of(run + "velocity_profile.csv") == "wall_shear_rate,y,vx_mean,samples");
+  CHECK(header_of(run + "layering.csv") == "wall_shear_rate,y,fraction");
+  CHECK(header_of(run + "deformation.csv") == "step,time,deformation,nematic_order,mean_orientation");
+  CHECK(header_of(run + "health.csv").rfind("step,time,area_drift,min_film_bubble", 0) == 0);
+  CHECK(header_of(run + "foam_shear_rate.csv") == "step,time,foam_shear_rate");
+  for (const char* f : {"pipeline.json", "final_state.json", "relaxed_state.json", "checkpoint.dat", "snapshots.pvd"})
+    CHECK_MESSAGE(fs::exists(run + f), f);
+  const std::string pvd = read_text(run + "snapshots.pvd");
+  CHECK(pvd.find("<DataSet timestep=") != std::string::npos);
+  CHECK(fs::exists(run + "snapshots/snap_0000004000.vtp"));
+  const std::string vtp = read_text(run + "snapshots/snap_0000004000.vtp");
+  CHECK(vtp.find("NumberOfPolys=\"12\"") != std::string::npos);
+  CHECK(vtp.find("NumberOfLines=\"2\"") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("checkpoint and resume reproduce the straight run bit for bit") {
+  const std::string dir = testing::fresh_dir("shear_resume");
+  const std::string config = write_config(dir, tiny_sweep());
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir + "/straight") == 0);
+  // Stop in the middle of the second rate's averaging window, then continue.
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir + "/split --stop-at-step 5500") == 0);
+  CHECK_FALSE(fs::exists(dir + "/split/final_state.json"));
+  REQUIRE(testing::run_command(shear_exe() + " --resume " + dir + "/split") == 0);
+  const json a = json::parse(read_text(dir + "/straight/final_state.json"));
+  const json b = json::parse(read_text(dir + "/split/final_state.json"));
+  CHECK(a["step"] == b["step"]);
+  CHECK(a["bubbles"] == b["bubbles"]);  // every coordinate and velocity, exactly
+  CHECK(read_text(dir + "/straight/summary.csv") == read_text(dir + "/split/summary.csv"));
+  CHECK(read_text(dir + "/straight/wall_stress.csv") == read_text(dir + "/split/wall_stress.csv"));
+  CHECK(read_text(dir + "/straight/velocity_profile.csv") == read_text(dir + "/split/velocity_profile.csv"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a corrupted or truncated checkpoint is refused with a clear message") {
+  const std::string dir = testing::fresh_dir("shear_corrupt");
+  const std::string config = write_config(dir, tiny_sweep());
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir + "/run --stop-at-step 3000") == 0);
+  const std::string path = dir + "/run/checkpoint.dat";
+  const std::string good = read_text(path);
+  CHECK_NOTHROW(read_checkpoint(path));
+  std::string bad = good;
+  bad[bad.size() / 2] = bad[bad.size() / 2] == '1' ? '2' : '1';
+  std::ofstream(path, std::ios::binary) << bad;
+  CHECK_THROWS_WITH(read_checkpoint(path), doctest::Contains("is corrupt: checksum"));
+  CHECK(testing::run_command(shear_exe() + " --resume " + dir + "/run") == 2);
+  std::ofstream(path, std::ios::binary) << good.substr(0, good.size() - 100);
+  CHECK_THROWS_WITH(read_checkpoint(path), doctest::Contains("is truncated"));
+  CHECK(testing::run_command(shear_exe() + " --resume " + dir + "/run") == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("every example pipeline passes --check") {
+  int checked = 0;
+  for (const std::string sub : {"", "/runs"}) {
+    const std::string folder = std::string(DYSMAL_SOURCE_DIR) + "/examples" + sub;
+    if (!fs::exists(folder)) continue;
+    for (const auto& e : fs::directory_iterator(folder)) {
+      if (e.path().extension() != ".json") continue;
+      const bool shear = read_text(e.path().string()).find("\"protocol\"") != std::string::npos;
+      const std::string exe = shear ? shear_exe() : std::string(DYSMAL_RUN_PATH);
+      CHECK_MESSAGE(testing::run_command(exe + " --check --config " + e.path().string()) == 0, e.path().string());
+      ++checked;
+    }
+  }
+  CHECK(checked >= 3);
+}
