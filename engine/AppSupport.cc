@@ -44,9 +44,10 @@ std::string finish_loading(Params& root, json& resolved, LoadedPipeline& lp, boo
   lp.sim->pipeline_hash = hash;
   if (check) {
     std::printf("%s\n", resolved.dump(2).c_str());
-    std::printf("# pipeline hash %s; %lld steps of %g s; %zu bubbles, %zu nodes; %s\n",
-                hash.c_str(), lp.steps, lp.sim->dt(), lp.sim->state.bubble_count(),
-                lp.sim->state.node_count(), lp.sim->stability_hint().c_str());
+    const std::string length = lp.steps > 0 ? fmt::format("{} steps of {:g} s; ", lp.steps, lp.sim->dt()) : "";
+    std::printf("# pipeline hash %s; %s%zu bubbles, %zu nodes; %s\n", hash.c_str(), length.c_str(),
+                lp.sim->state.bubble_count(), lp.sim->state.node_count(),
+                lp.sim->stability_hint().c_str());
     return hash;
   }
   prepare_output_dir(lp.sim->output_dir, overwrite || lp.overwrite);

@@ -93,7 +93,7 @@ json state_to_json(const State& s, bool with_dynamics) {
   return j;
 }
 
-void state_from_json(const json& j, State& s, const std::string& path) {
+void state_from_json(const json& j, State& s, const std::string& path, bool wall_motion) {
   auto fail = [&](const std::string& what) { throw ConfigError(path, what); };
   if (!j.is_object() || j.value("format", "") != "dysmal-state-1")
     fail("not a dysmal state (expected \"format\": \"dysmal-state-1\")");
@@ -130,6 +130,7 @@ void state_from_json(const json& j, State& s, const std::string& path) {
       for (auto& w : s.walls)
         if (w.name == jw.value("name", "")) {
           w.y = jw.value("y", w.y);
+          if (!wall_motion) continue;
           w.velocity_x = jw.value("velocity_x", w.velocity_x);
           w.velocity_y = jw.value("velocity_y", w.velocity_y);
         }

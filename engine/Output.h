@@ -40,8 +40,9 @@ class CsvWriter {
 // with_dynamics adds forces and masses, so that a resumed run continues bit for bit.
 json state_to_json(const State& s, bool with_dynamics = false);
 // Rebuilds nodes, bubbles, walls and time from state_to_json's output into s (box and materials
-// are taken from the pipeline). Throws ConfigError naming path on malformed input.
-void state_from_json(const json& j, State& s, const std::string& path);
+// are taken from the pipeline). Wall velocities are restored only with wall_motion (a resumed
+// run); a new run from a saved state keeps the pipeline's. Throws ConfigError naming path.
+void state_from_json(const json& j, State& s, const std::string& path, bool wall_motion = true);
 // Writes text to path through a temporary file and a rename, so a reader never sees half a file.
 void write_file_atomic(const std::string& path, const std::string& text);
 void write_state_file(const State& s, const std::string& path);

@@ -113,7 +113,7 @@ void build_scene(Params p, State& s, const std::string& config_dir) {
     } catch (const json::parse_error& e) {
       p.fail("state", fmt::format("state file \"{}\" is not valid JSON: {}", file, e.what()));
     }
-    state_from_json(j, s, p.path_of("state"));
+    state_from_json(j, s, p.path_of("state"), false);
     for (std::size_t b = 0; b < s.bubble_count(); ++b)
       check_fits(s, static_cast<int>(b), fmt::format("{} bubble {}", p.path_of("state"), b));
   }

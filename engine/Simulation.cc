@@ -16,6 +16,21 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
+// When a bubble's nodes have bunched up, the cause is rarely dt: say so.
+std::string bunching_note(const State& s, int b) {
+  const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+  double lo = INFINITY, hi = 0;
+  for (int k = 0; k < n; ++k) {
+    const int i = first + k, j = first + (k + 1) % n;
+    const double l = std::hypot(s.nodes.x[j] - s.nodes.x[i], s.nodes.y[j] - s.nodes.y[i]);
+    lo = std::min(lo, l), hi = std::max(hi, l);
+  }
+  if (hi < 10 * lo) return "";
+  return fmt::format("; its nodes have bunched (segments from {:.3g} to {:.3g} m): the contact forces "
+                     "outran the l_k/l_av tension that spreads the nodes (docs/model.md, 'Energy "
+                     "growth'); a smaller dt does not help",
+                     lo, hi);
+}
 }  // namespace
 
 void Simulation::compute_forces() {
@@ -107,8 +122,8 @@ void Simulation::check_health(bool full) {
   if (full) {
     for (std::size_t b = 0; b < state.bubble_count(); ++b)
       if (auto hit = bubble_self_intersection(state, static_cast<int>(b)))
-        blow_up(fmt::format("bubble {} intersects itself (segments {} and {})", b, hit->first,
-                            hit->second));
+        blow_up(fmt::format("bubble {} intersects itself (segments {} and {}){}", b, hit->first,
+                            hit->second, bunching_note(state, static_cast<int>(b))));
     last_valid_ = state;
   }
   timing_.guard += seconds_since(t0);

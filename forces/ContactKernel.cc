@@ -65,6 +65,9 @@ ContactGeometry segment_geometry(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
   g.distance = best->dist;
   g.point_a = best->pa;
   g.point_b = best->pb;
+  const double la = norm(sub(a1, a0)), lb = norm(sub(b1, b0));
+  g.closest_a = la > 0 ? norm(sub(g.point_a, a0)) / la : 0.5;
+  g.closest_b = lb > 0 ? norm(sub(g.point_b, b0)) / lb : 0.5;
   if (g.distance > 0) g.normal = mul(sub(g.point_b, g.point_a), 1.0 / g.distance);
   return g;
 }
@@ -113,7 +116,9 @@ PairResult segment_pair(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1, Vec2 va0, Vec2 va1, 
   r.force = contact_force(r.geometry, va, vb, p);
   if (!r.force.active) return r;
   const Vec2 total = add(r.force.elastic, r.force.viscous);
-  const double sa = p.lever ? r.geometry.lever_a : 0.5, sb = p.lever ? r.geometry.lever_b : 0.5;
+  double sa = 0.5, sb = 0.5;
+  if (p.lever) sa = r.geometry.lever_a, sb = r.geometry.lever_b;
+  if (p.closest) sa = r.geometry.closest_a, sb = r.geometry.closest_b;
   r.on_a0 = mul(total, 1 - sa);
   r.on_a1 = mul(total, sa);
   r.on_b0 = mul(total, -(1 - sb));

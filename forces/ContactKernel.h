@@ -15,6 +15,7 @@ struct ContactParams {
   double l_floor = 1e-6;  // guard of the viscous division (m), default d_e/10
   bool tangential = false;  // viscous_mode "tangential": only the part of v_a - v_b across l̂
   bool lever = false;       // split "lever": by the overlap centre instead of equal halves
+  bool closest = false;     // split "closest": by the closest points' parameters (spec's wording)
   double range() const { return d_e > d_int ? d_e : d_int; }
 };
 
@@ -24,7 +25,8 @@ struct ContactGeometry {
   Vec2 point_a, point_b;  // closest points
   Vec2 normal;            // l̂_int, unit, from point_a towards point_b
   double overlap = 0;     // l_con (m)
-  double lever_a = 0.5, lever_b = 0.5;  // where on a (b) the force acts, 0 = first node
+  double lever_a = 0.5, lever_b = 0.5;  // overlap centre on a (b), 0 = first node
+  double closest_a = 0.5, closest_b = 0.5;  // parameters of point_a on a and point_b on b
   bool crossing = false;  // the segments intersect: l_int = 0 and l̂ undefined
 };
 

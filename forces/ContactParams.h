@@ -14,7 +14,9 @@ inline ContactParams read_contact_params(Params& p, const State& s) {
   c.viscosity = p.real("viscosity", s.materials.viscosity, Bound::non_negative());
   c.l_floor = p.real("l_floor", c.d_e / 10, Bound::positive());
   c.tangential = p.choice("viscous_mode", "full", {"full", "tangential"}) == "tangential";
-  c.lever = p.choice("split", "equal", {"equal", "lever"}) == "lever";
+  const std::string split = p.choice("split", "equal", {"equal", "lever", "closest"});
+  c.lever = split == "lever";
+  c.closest = split == "closest";
   c.depth = s.box.depth;
   return c;
 }

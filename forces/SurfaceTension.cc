@@ -9,8 +9,10 @@ namespace dysmal {
 class SurfaceTension : public Force {
  public:
   // sigma comes from materials.surface_tension, which also sets the gas constants.
-  SurfaceTension(Params&, const BuildContext& ctx)
-      : pool_(ctx.pool), sigma_(ctx.state.materials.surface_tension) {}
+  // "equalize": false drops the spec's l_k/l_av factor (plain tension sigma*dz along every
+  // segment, the gradient of sigma*dz*P): a diagnostic, not the model.
+  SurfaceTension(Params& p, const BuildContext& ctx)
+      : pool_(ctx.pool), sigma_(ctx.state.materials.surface_tension), equalize_(p.flag("equalize", true)) {}
 
   void compute(State& s) override {
     const double tension = sigma_ * s.box.depth;
@@ -32,7 +34,8 @@ class SurfaceTension : public Force {
         const double scale = tension * n / perimeter;
         for (int k = 0; k < n; ++k) {
           const int i = first + k, j = (k + 1 == n) ? first : i + 1;
-          const double gx = scale * (x[j] - x[i]), gy = scale * (y[j] - y[i]);
+          const double s_k = equalize_ ? scale : tension / std::hypot(x[j] - x[i], y[j] - y[i]);
+          const double gx = s_k * (x[j] - x[i]), gy = s_k * (y[j] - y[i]);
           fx[i] += gx;
           fy[i] += gy;
           fx[j] -= gx;
@@ -57,7 +60,7 @@ class SurfaceTension : public Force {
         p += l;
         sq += l * l;
       }
-      e += 0.5 * (p + sq * n / p);
+      e += equalize_ ? 0.5 * (p + sq * n / p) : p;
     }
     return sigma_ * s.box.depth * e;
   }
@@ -76,6 +79,7 @@ class SurfaceTension : public Force {
  private:
   ThreadPool* pool_;
   double sigma_;
+  bool equalize_;
 };
 
 DYSMAL_REGISTER_FORCE("surface_tension", SurfaceTension,
