@@ -152,6 +152,10 @@ void ShearDriver::run_from(std::size_t rate_index, long long done, bool averagin
   for (std::size_t i = rate_index; i < protocol_.rates.size(); ++i) {
     const double rate = protocol_.rates[i];
     set_rate(rate);
+    const double hold_start = sim_.state.time - done * sim_.dt();
+    sim_.progress_extra = [this, rate, hold_start] {
+      return fmt::format("  strain {:.3g}", rate * (sim_.state.time - hold_start));
+    };
     if (done == 0) {
       for (auto& o : sim_.observables) o->begin_window();
       sim_.averaging = false;

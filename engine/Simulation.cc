@@ -149,8 +149,9 @@ void Simulation::run_steps(long long steps, const std::string& label) {
         last_print = now;
         const double el = seconds_since(t0);
         const double rate = (i + 1) / el;
-        std::fprintf(stderr, "\r%s step %lld/%lld  t = %.6g s  %.0f steps/s  %.0f s left   ",
-                     label.c_str(), i + 1, steps, state.time, rate, (steps - i - 1) / rate);
+        const std::string extra = progress_extra ? progress_extra() : "";
+        std::fprintf(stderr, "\r%s step %lld/%lld  t = %.6g s%s  %.0f steps/s  %.0f s left   ",
+                     label.c_str(), i + 1, steps, state.time, extra.c_str(), rate, (steps - i - 1) / rate);
         std::fflush(stderr);
       }
     }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -53,6 +54,7 @@ class Simulation {
   std::string output_dir;  // empty: no files
   std::string pipeline_hash = "0000000000000000";
   bool progress = false;   // progress line on stderr
+  std::function<std::string()> progress_extra;  // more text for the progress line (shear: strain)
   bool averaging = false;  // observables accumulate into their window (shear driver)
   bool forces_valid = false;  // state.nodes.fx/fy hold the forces of the current state (resume)
 

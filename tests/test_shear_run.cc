@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "engine/Checkpoint.h"
+#include "engine/Geometry.h"
+#include "engine/Output.h"
 #include "tests/Helpers.h"
 
 using namespace dysmal;
@@ -132,4 +134,43 @@ TEST_CASE("every example pipeline passes --check") {
     }
   }
   CHECK(checked >= 3);
+}
+
+TEST_CASE("a sheared pack at 1000 1/s for 3 ms: runs clean or is stopped, never passes bad states") {
+  const std::string dir = testing::fresh_dir("shear_1000");
+  json c = tiny_sweep();
+  c["protocol"] = {{"rates", {1000.0}}, {"hold", 0.003}, {"checkpoint_every", 0}};
+  c["guard"] = {{"every", 1}, {"intersection_every", 10}};
+  const std::string config = write_config(dir, c);
+  const int rc = testing::run_command(shear_exe() + " --config " + config + " --out " + dir + "/run");
+  MESSAGE("exit status " << rc);
+  REQUIRE((rc == 0 || rc == 3));
+  // Whatever ended the run, the state it leaves is checked here independently of the guard:
+  // finite, positive areas, no bubble crossing itself or another (brute force, minimum image).
+  const std::string file = dir + (rc == 0 ? "/run/final_state.json" : "/run/last_valid_state.json");
+  State s;
+  s.box.periodic_x = true;
+  s.box.length_x = 8e-3;
+  state_from_json(json::parse(read_text(file)), s, file);
+  for (double x : s.nodes.x) REQUIRE(std::isfinite(x));
+  int crossings = 0;
+  for (std::size_t b = 0; b < s.bubble_count(); ++b) {
+    CHECK(bubble_area(s, int(b)) > 0);
+    CHECK_FALSE(bubble_self_intersection(s, int(b)).has_value());
+  }
+  auto at = [&](int i) { return Vec2{s.nodes.x[i], s.nodes.y[i]}; };
+  auto next = [&](int i) {
+    const int b = s.nodes.bubble[i];
+    return s.bubbles.first[b] + (i - s.bubbles.first[b] + 1) % s.bubbles.count[b];
+  };
+  for (int i = 0; i < int(s.node_count()); ++i)
+    for (int j = i + 1; j < int(s.node_count()); ++j) {
+      if (s.nodes.bubble[i] == s.nodes.bubble[j]) continue;
+      const double shift = s.box.wrap_dx(s.nodes.x[j] - s.nodes.x[i]) - (s.nodes.x[j] - s.nodes.x[i]);
+      Vec2 q0 = at(j), q1 = at(next(j));
+      q0.x += shift, q1.x += shift;
+      crossings += segments_intersect(at(i), at(next(i)), q0, q1);
+    }
+  CHECK(crossings == 0);
+  fs::remove_all(dir);
 }
