@@ -61,6 +61,8 @@ void relax_foam(Simulation& sim, const FoamRelaxation& r) {
   const int blocks = std::max(1, int(std::llround(r.ramp / (block * sim.dt()))));
   spdlog::info("relaxing the foam: gas constants ramp to nominal over {:g} s, then settle", r.ramp);
   sim.start(false, false);  // observables open when the shear starts
+  const long long ramp_end = sim.state.step + blocks * block;
+  sim.progress_remaining = [&sim, ramp_end] { return std::max<long long>(0, ramp_end - sim.state.step); };
   for (int k = 1; k <= blocks; ++k) {
     const double f = double(k) / blocks;
     for (std::size_t b = 0; b < target.size(); ++b) s.bubbles.gas_constant[b] = initial[b] + f * (target[b] - initial[b]);
@@ -91,6 +93,7 @@ void relax_foam(Simulation& sim, const FoamRelaxation& r) {
                "deviation {:.2e}, {} bubble contacts", kinetic_energy(s), r.kinetic_fraction, worst,
                s.contacts.bubble_pairs);
   sim.forces.pop_back();
+  sim.progress_remaining = nullptr;
   for (auto& n : s.nodes.vx) n = 0;
   for (auto& n : s.nodes.vy) n = 0;
   s.time = 0;
@@ -156,6 +159,8 @@ void ShearDriver::run_from(std::size_t rate_index, long long done, bool averagin
     sim_.progress_extra = [this, rate, hold_start] {
       return fmt::format("  strain {:.3g}", rate * (sim_.state.time - hold_start));
     };
+    const long long end_step = sim_.state.step - done + hold * static_cast<long long>(protocol_.rates.size() - i);
+    sim_.progress_remaining = [this, end_step] { return end_step - sim_.state.step; };
     if (done == 0) {
       for (auto& o : sim_.observables) o->begin_window();
       sim_.averaging = false;

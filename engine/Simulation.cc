@@ -132,8 +132,6 @@ void Simulation::check_health(bool full) {
 void Simulation::run_steps(long long steps, const std::string& label) {
   if (!started_) start();
   const auto t0 = Clock::now();
-  auto last_print = t0;
-  const bool tty = progress;
   for (long long i = 0; i < steps; ++i) {
     integrator->step(*this);
     state.step += 1;
@@ -143,24 +141,30 @@ void Simulation::run_steps(long long steps, const std::string& label) {
     const bool full = guard.intersection_every > 0 && state.step % guard.intersection_every == 0;
     if (full || (guard.every > 0 && state.step % guard.every == 0)) check_health(full);
     sample_observables();
-    if (tty && (i & 255) == 0) {
-      const auto now = Clock::now();
-      if (std::chrono::duration<double>(now - last_print).count() > 0.5) {
-        last_print = now;
-        const double el = seconds_since(t0);
-        const double rate = (i + 1) / el;
-        const std::string extra = progress_extra ? progress_extra() : "";
-        std::fprintf(stderr, "\r%s step %lld/%lld  t = %.6g s%s  %.0f steps/s  %.0f s left   ",
-                     label.c_str(), i + 1, steps, state.time, extra.c_str(), rate, (steps - i - 1) / rate);
-        std::fflush(stderr);
-      }
-    }
+    if (progress && (state.step & 255) == 0) print_progress(label, steps - i - 1);
   }
-  if (tty) std::fprintf(stderr, "\r%80s\r", "");
   timing_.total += seconds_since(t0);
 }
 
+void Simulation::print_progress(const std::string& label, long long left_in_call) {
+  const auto now = Clock::now();
+  if (progress_steps_ < 0) {  // first call: start the clock
+    progress_clock_ = now, progress_steps_ = state.step;
+    return;
+  }
+  const double elapsed = std::chrono::duration<double>(now - progress_clock_).count();
+  if (elapsed < 0.5) return;
+  const double rate = (state.step - progress_steps_) / elapsed;
+  progress_clock_ = now, progress_steps_ = state.step;
+  const long long left = progress_remaining ? progress_remaining() : left_in_call;
+  const std::string extra = progress_extra ? progress_extra() : "";
+  std::fprintf(stderr, "\r%s step %lld  t = %.6g s%s  %.0f steps/s  %.0f s left   ", label.c_str(),
+               static_cast<long long>(state.step), state.time, extra.c_str(), rate, left / std::max(rate, 1e-9));
+  std::fflush(stderr);
+}
+
 void Simulation::finish() {
+  if (progress) std::fprintf(stderr, "\r%100s\r", "");
   for (auto& o : observables) o->finish(*this);
   if (!output_dir.empty()) write_state_file(state, output_dir + "/final_state.json");
 }

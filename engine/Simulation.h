@@ -41,6 +41,8 @@ struct Timing {
 };
 
 class Simulation {
+  using Clock = std::chrono::steady_clock;
+
  public:
   explicit Simulation(int threads = 1) : pool(threads) {}
 
@@ -55,6 +57,7 @@ class Simulation {
   std::string pipeline_hash = "0000000000000000";
   bool progress = false;   // progress line on stderr
   std::function<std::string()> progress_extra;  // more text for the progress line (shear: strain)
+  std::function<long long()> progress_remaining;  // steps left in the whole job, for "time left"
   bool averaging = false;  // observables accumulate into their window (shear driver)
   bool forces_valid = false;  // state.nodes.fx/fy hold the forces of the current state (resume)
 
@@ -83,6 +86,9 @@ class Simulation {
   void check_health(bool full);
   [[noreturn]] void blow_up(const std::string& what);
   void sample_observables();
+  void print_progress(const std::string& label, long long left_in_call);
+  Clock::time_point progress_clock_{};
+  long long progress_steps_ = -1;
   State last_valid_;
   Timing timing_;
   bool started_ = false;
