@@ -4,6 +4,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/Output.h"
 
 #include "engine/Geometry.h"
 #include "engine/Pipeline.h"
@@ -64,7 +68,17 @@ State relaxed_pack(int bubbles) {
 int main(int argc, char** argv) {
   const long long steps = argc > 1 ? std::atoll(argv[1]) : 2000;
   const int bubbles = argc > 2 ? std::atoi(argv[2]) : 240;
-  const State pack = relaxed_pack(bubbles);
+  // The relaxed pack is cached in the working directory (it is deterministic).
+  const std::string cache = "bench_pack_" + std::to_string(bubbles) + ".json";
+  State pack;
+  if (std::filesystem::exists(cache)) {
+    pack = load(pipeline(bubbles, 1, 0)).sim->state;
+    std::ifstream in(cache);
+    state_from_json(json::parse(in), pack, cache);
+  } else {
+    pack = relaxed_pack(bubbles);
+    write_state_file(pack, cache);
+  }
   for (int threads : {1, 2}) {
     auto lp = load(pipeline(bubbles, threads, 0));
     Simulation& sim = *lp.sim;

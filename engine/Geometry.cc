@@ -44,7 +44,7 @@ ShapeEllipse ellipse_from(const Moments& m) {
   e.area = m.area;
   e.centroid = {m.cx, m.cy};
   const double mean = 0.5 * (m.ixx + m.iyy);
-  const double dev = std::hypot(0.5 * (m.ixx - m.iyy), m.ixy);
+  const double dev = length(0.5 * (m.ixx - m.iyy), m.ixy);
   const double l1 = mean + dev, l2 = std::max(mean - dev, 0.0);
   // For an ellipse of semi-axes a, b: the principal moments are A a^2 / 4 and A b^2 / 4.
   e.semi_major = 2 * std::sqrt(l1 / m.area);
@@ -82,7 +82,7 @@ double bubble_perimeter(const State& s, int b) {
   double p = 0;
   for (int k = 0; k < n; ++k) {
     const int i = first + k, j = first + (k + 1) % n;
-    p += std::hypot(s.nodes.x[j] - s.nodes.x[i], s.nodes.y[j] - s.nodes.y[i]);
+    p += length(s.nodes.x[j] - s.nodes.x[i], s.nodes.y[j] - s.nodes.y[i]);
   }
   return p;
 }

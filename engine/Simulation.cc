@@ -22,7 +22,7 @@ std::string bunching_note(const State& s, int b) {
   double lo = INFINITY, hi = 0;
   for (int k = 0; k < n; ++k) {
     const int i = first + k, j = first + (k + 1) % n;
-    const double l = std::hypot(s.nodes.x[j] - s.nodes.x[i], s.nodes.y[j] - s.nodes.y[i]);
+    const double l = length(s.nodes.x[j] - s.nodes.x[i], s.nodes.y[j] - s.nodes.y[i]);
     lo = std::min(lo, l), hi = std::max(hi, l);
   }
   if (hi < 10 * lo) return "";

@@ -38,7 +38,7 @@ void State::update_masses() {
     for (int k = 0; k < n; ++k) m[first + k] = 0;
     for (int k = 0; k < n; ++k) {
       const int i = first + k, j = first + (k + 1) % n;
-      const double half = 0.5 * per_length * std::hypot(x[j] - x[i], y[j] - y[i]);
+      const double half = 0.5 * per_length * length(x[j] - x[i], y[j] - y[i]);
       m[i] += half;
       m[j] += half;
     }
@@ -54,7 +54,10 @@ void State::clear_forces() {
 void State::wrap_bubbles() {
   if (!box.periodic_x) return;
   for (std::size_t b = 0; b < bubbles.size(); ++b) {
-    const double cx = bubble_centroid(*this, static_cast<int>(b)).x;
+    // The mean node x decides (cheap, every step); a whole bubble moves, never a single node.
+    double cx = 0;
+    for (int k = 0; k < bubbles.count[b]; ++k) cx += nodes.x[bubbles.first[b] + k];
+    cx /= bubbles.count[b];
     double shift = 0;
     if (cx < 0) shift = box.length_x;
     if (cx >= box.length_x) shift = -box.length_x;

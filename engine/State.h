@@ -13,6 +13,10 @@ struct Vec2 {
   double x = 0, y = 0;
 };
 
+// Length of (x, y). std::hypot guards against overflow at 1e154 and costs several times more;
+// lengths here are micrometres to centimetres.
+inline double length(double x, double y) { return std::sqrt(x * x + y * y); }
+
 // Node components: one entry per polygon node, bubble by bubble, contiguous.
 struct NodeArrays {
   std::vector<double> x, y;    // position (m); a bubble's nodes are never wrapped individually

@@ -13,7 +13,7 @@ Vec2 sub(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
 Vec2 add(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
 Vec2 mul(Vec2 a, double s) { return {a.x * s, a.y * s}; }
 double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
-double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+double norm(Vec2 a) { return length(a.x, a.y); }
 
 // Closest point to p on segment s0-s1 as its parameter in [0, 1].
 double closest_parameter(Vec2 p, Vec2 s0, Vec2 s1) {
@@ -33,42 +33,47 @@ std::pair<double, double> projected_interval(Vec2 s0, Vec2 s1, Vec2 q0, Vec2 q1)
 }
 }  // namespace
 
-ContactGeometry segment_geometry(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
-  ContactGeometry g;
-  // Overlap (spec choice): each segment's projection onto the other, clipped; mean length.
+namespace {
+// Distance, closest points and normal (squared distances compared; one square root at the end).
+void closest_points(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1, ContactGeometry& g) {
+  if (segments_intersect(a0, a1, b0, b1)) {
+    g.crossing = true;
+    return;
+  }
+  // Non-crossing segments: the closest pair involves an end point of one of them.
+  auto on = [](Vec2 s0, Vec2 s1, double t) { return add(s0, mul(sub(s1, s0), t)); };
+  const double ta0 = closest_parameter(a0, b0, b1), ta1 = closest_parameter(a1, b0, b1);
+  const double tb0 = closest_parameter(b0, a0, a1), tb1 = closest_parameter(b1, a0, a1);
+  const Vec2 qa0 = on(b0, b1, ta0), qa1 = on(b0, b1, ta1), qb0 = on(a0, a1, tb0), qb1 = on(a0, a1, tb1);
+  auto d2 = [](Vec2 p, Vec2 q) { return dot(sub(p, q), sub(p, q)); };
+  const double c[4] = {d2(qa0, a0), d2(qa1, a1), d2(b0, qb0), d2(b1, qb1)};
+  int best = 0;
+  for (int k = 1; k < 4; ++k)
+    if (c[k] < c[best]) best = k;
+  switch (best) {
+    case 0: g.point_a = a0, g.point_b = qa0, g.closest_a = 0, g.closest_b = ta0; break;
+    case 1: g.point_a = a1, g.point_b = qa1, g.closest_a = 1, g.closest_b = ta1; break;
+    case 2: g.point_a = qb0, g.point_b = b0, g.closest_a = tb0, g.closest_b = 0; break;
+    default: g.point_a = qb1, g.point_b = b1, g.closest_a = tb1, g.closest_b = 1; break;
+  }
+  g.distance = std::sqrt(c[best]);
+  if (g.distance > 0) g.normal = mul(sub(g.point_b, g.point_a), 1.0 / g.distance);
+}
+
+// Overlap (spec choice): each segment's projection onto the other, clipped; mean length.
+void overlap(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1, ContactGeometry& g) {
   const auto [ta0, ta1] = projected_interval(a0, a1, b0, b1);  // b on a
   const auto [tb0, tb1] = projected_interval(b0, b1, a0, a1);  // a on b
   g.overlap = 0.5 * ((ta1 - ta0) * norm(sub(a1, a0)) + (tb1 - tb0) * norm(sub(b1, b0)));
   g.lever_a = 0.5 * (ta0 + ta1);
   g.lever_b = 0.5 * (tb0 + tb1);
-  if (segments_intersect(a0, a1, b0, b1)) {
-    g.crossing = true;
-    return g;
-  }
-  // Non-crossing segments: the closest pair involves an end point of one of them.
-  struct Candidate {
-    double dist;
-    Vec2 pa, pb;
-  };
-  auto on = [](Vec2 s0, Vec2 s1, double t) { return add(s0, mul(sub(s1, s0), t)); };
-  const Vec2 qa0 = on(b0, b1, closest_parameter(a0, b0, b1));
-  const Vec2 qa1 = on(b0, b1, closest_parameter(a1, b0, b1));
-  const Vec2 qb0 = on(a0, a1, closest_parameter(b0, a0, a1));
-  const Vec2 qb1 = on(a0, a1, closest_parameter(b1, a0, a1));
-  const Candidate c[4] = {{norm(sub(qa0, a0)), a0, qa0},
-                          {norm(sub(qa1, a1)), a1, qa1},
-                          {norm(sub(b0, qb0)), qb0, b0},
-                          {norm(sub(b1, qb1)), qb1, b1}};
-  const Candidate* best = &c[0];
-  for (const auto& k : c)
-    if (k.dist < best->dist) best = &k;
-  g.distance = best->dist;
-  g.point_a = best->pa;
-  g.point_b = best->pb;
-  const double la = norm(sub(a1, a0)), lb = norm(sub(b1, b0));
-  g.closest_a = la > 0 ? norm(sub(g.point_a, a0)) / la : 0.5;
-  g.closest_b = lb > 0 ? norm(sub(g.point_b, b0)) / lb : 0.5;
-  if (g.distance > 0) g.normal = mul(sub(g.point_b, g.point_a), 1.0 / g.distance);
+}
+}  // namespace
+
+ContactGeometry segment_geometry(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
+  ContactGeometry g;
+  closest_points(a0, a1, b0, b1, g);
+  overlap(a0, a1, b0, b1, g);
   return g;
 }
 
@@ -111,7 +116,9 @@ ContactForce contact_force(const ContactGeometry& g, Vec2 v_a, Vec2 v_b, const C
 PairResult segment_pair(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1, Vec2 va0, Vec2 va1, Vec2 vb0,
                         Vec2 vb1, const ContactParams& p) {
   PairResult r;
-  r.geometry = segment_geometry(a0, a1, b0, b1);
+  closest_points(a0, a1, b0, b1, r.geometry);
+  if (!r.geometry.crossing && r.geometry.distance >= p.range()) return r;  // out of range: no force
+  overlap(a0, a1, b0, b1, r.geometry);
   const Vec2 va = mul(add(va0, va1), 0.5), vb = mul(add(vb0, vb1), 0.5);
   r.force = contact_force(r.geometry, va, vb, p);
   if (!r.force.active) return r;

@@ -28,7 +28,7 @@ class SegmentContact : public Force, public HealthCheck {
 
   void compute(State& s) override {
     const auto t0 = std::chrono::steady_clock::now();
-    if (neighbours_.update(s)) ++s.contacts.neighbour_rebuilds;
+    if (neighbours_.update(s, pool_)) ++s.contacts.neighbour_rebuilds;
     s.contacts.neighbour_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto& pairs = neighbours_.pairs();
@@ -44,10 +44,16 @@ class SegmentContact : public Force, public HealthCheck {
       const auto& y = s.nodes.y;
       const auto& vx = s.nodes.vx;
       const auto& vy = s.nodes.vy;
+      const double range = c_.range();
       for (std::size_t k = p0; k < p1; ++k) {
         const int a = pairs[k].a, b = pairs[k].b;
         const int a1 = neighbours_.next(a), b1 = neighbours_.next(b);
         const double shift = s.box.wrap_dx(x[b] - x[a]) - (x[b] - x[a]);
+        // Bounding boxes apart by the range in x or y: no force (exact, and cheap).
+        const double bx0 = x[b] + shift, bx1 = x[b1] + shift;
+        if (std::min(bx0, bx1) - std::max(x[a], x[a1]) >= range || std::min(x[a], x[a1]) - std::max(bx0, bx1) >= range ||
+            std::min(y[b], y[b1]) - std::max(y[a], y[a1]) >= range || std::min(y[a], y[a1]) - std::max(y[b], y[b1]) >= range)
+          continue;
         const PairResult r = segment_pair({x[a], y[a]}, {x[a1], y[a1]}, {x[b] + shift, y[b]},
                                           {x[b1] + shift, y[b1]}, {vx[a], vy[a]}, {vx[a1], vy[a1]},
                                           {vx[b], vy[b]}, {vx[b1], vy[b1]}, c_);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/ThreadPool.h"
 #include "forces/ContactKernel.h"
 
 namespace dysmal {
@@ -29,13 +30,13 @@ bool SegmentNeighbours::needs_rebuild(const State& s) const {
   return false;
 }
 
-bool SegmentNeighbours::update(const State& s) {
+bool SegmentNeighbours::update(const State& s, ThreadPool* pool) {
   if (!needs_rebuild(s)) return false;
-  build(s);
+  build(s, pool);
   return true;
 }
 
-void SegmentNeighbours::build(const State& s) {
+void SegmentNeighbours::build(const State& s, ThreadPool* pool) {
   const std::size_t n = s.node_count();
   if (next_.size() != n) {
     next_.resize(n);
@@ -55,7 +56,7 @@ void SegmentNeighbours::build(const State& s) {
     if (s.box.periodic_x) mx -= s.box.length_x * std::floor(mx / s.box.length_x);
     mid_x_[i] = mx;
     mid_y_[i] = 0.5 * (y[i] + y[j]);
-    half_[i] = 0.5 * std::hypot(x[j] - x[i], y[j] - y[i]);
+    half_[i] = 0.5 * length(x[j] - x[i], y[j] - y[i]);
     max_len = std::max(max_len, 2 * half_[i]);
     ylo = std::min(ylo, mid_y_[i]), yhi = std::max(yhi, mid_y_[i]);
     xlo = std::min(xlo, mx), xhi = std::max(xhi, mx);
@@ -87,10 +88,12 @@ void SegmentNeighbours::build(const State& s) {
   fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) cell_items_[fill_[cell_of_[i]]++] = static_cast<int>(i);
 
-  pairs_.clear();
+  // The 3x3 block of each cell (fewer, without repeats, when the period has under 3 columns).
+  block_.assign(std::size_t(cells) * 10, -1);
   for (int cy = 0; cy < ny; ++cy)
     for (int cx = 0; cx < nx; ++cx) {
-      int neighbours[9], count = 0;
+      int* list = &block_[std::size_t(cy * nx + cx) * 10];
+      int count = 0;
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           const int ny2 = cy + dy;
@@ -99,30 +102,46 @@ void SegmentNeighbours::build(const State& s) {
           if (s.box.periodic_x) nx2 = (nx2 + nx) % nx;
           else if (nx2 < 0 || nx2 >= nx) continue;
           const int c2 = ny2 * nx + nx2;
-          if (std::find(neighbours, neighbours + count, c2) == neighbours + count) neighbours[count++] = c2;
+          if (std::find(list, list + count, c2) == list + count) list[count++] = c2;
         }
-      const int c = cy * nx + cx;
-      for (int ia = cell_start_[c]; ia < cell_start_[c + 1]; ++ia) {
-        const int a = cell_items_[ia];
-        for (int k = 0; k < count; ++k)
-          for (int ib = cell_start_[neighbours[k]]; ib < cell_start_[neighbours[k] + 1]; ++ib) {
-            const int b = cell_items_[ib];
-            if (b <= a || excluded(s, a, b)) continue;
-            const double ddx = s.box.wrap_dx(mid_x_[b] - mid_x_[a]), ddy = mid_y_[b] - mid_y_[a];
-            const double bound = half_[a] + half_[b] + reach;
-            if (ddx * ddx + ddy * ddy > bound * bound) continue;
-            // Exact distance with b moved to a's periodic image.
-            const double shift = s.box.wrap_dx(x[b] - x[a]) - (x[b] - x[a]);
-            const int a1 = next_[a], b1 = next_[b];
-            const double d = segment_distance({x[a], y[a]}, {x[a1], y[a1]}, {x[b] + shift, y[b]},
-                                              {x[b1] + shift, y[b1]});
-            if (d < reach) pairs_.push_back({a, b});
-          }
-      }
     }
-  // One canonical order, so the force sums do not depend on how the list was found.
-  std::sort(pairs_.begin(), pairs_.end(),
-            [](const SegmentPair& p, const SegmentPair& q) { return p.a != q.a ? p.a < q.a : p.b < q.b; });
+  // Pairs (a, b > a) by blocks of a, one block per thread; each a's partners sorted. The
+  // concatenation in thread order is the one canonical order (a, then b) whatever the thread
+  // count, so the force sums do not depend on how the list was found.
+  const int threads = pool ? pool->size() : 1;
+  per_thread_.resize(threads);
+  auto work = [&](int t) {
+    auto& out = per_thread_[t];
+    out.clear();
+    std::vector<int>& partners = partners_[t];
+    const auto [a0, a1] = ThreadPool::block(n, t, threads);
+    for (std::size_t ua = a0; ua < a1; ++ua) {
+      const int a = static_cast<int>(ua);
+      partners.clear();
+      const int* list = &block_[std::size_t(cell_of_[a]) * 10];
+      for (int k = 0; k < 9 && list[k] >= 0; ++k)
+        for (int ib = cell_start_[list[k]]; ib < cell_start_[list[k] + 1]; ++ib) {
+          const int b = cell_items_[ib];
+          if (b <= a || excluded(s, a, b)) continue;
+          const double ddx = s.box.wrap_dx(mid_x_[b] - mid_x_[a]), ddy = mid_y_[b] - mid_y_[a];
+          const double bound = half_[a] + half_[b] + reach;
+          if (ddx * ddx + ddy * ddy > bound * bound) continue;
+          // Exact distance with b moved to a's periodic image.
+          const double shift = s.box.wrap_dx(x[b] - x[a]) - (x[b] - x[a]);
+          const int an = next_[a], bn = next_[b];
+          const double d = segment_distance({x[a], y[a]}, {x[an], y[an]}, {x[b] + shift, y[b]},
+                                            {x[bn] + shift, y[bn]});
+          if (d < reach) partners.push_back(b);
+        }
+      std::sort(partners.begin(), partners.end());
+      for (int b : partners) out.push_back({a, b});
+    }
+  };
+  partners_.resize(threads);
+  if (pool) pool->run(work);
+  else work(0);
+  pairs_.clear();
+  for (const auto& part : per_thread_) pairs_.insert(pairs_.end(), part.begin(), part.end());
   ref_x_ = x;
   ref_y_ = y;
   ++rebuilds_;

@@ -10,6 +10,8 @@
 
 namespace dysmal {
 
+class ThreadPool;
+
 struct SegmentPair {
   int a, b;  // segment ids (the index of the segment's first node), a < b
   bool operator==(const SegmentPair& o) const { return a == o.a && b == o.b; }
@@ -18,8 +20,9 @@ struct SegmentPair {
 class SegmentNeighbours {
  public:
   SegmentNeighbours(double cutoff, double skin, bool all_pairs, bool self_contact);
-  // Makes pairs() hold every pair closer than cutoff (and more); true when it rebuilt.
-  bool update(const State& s);
+  // Makes pairs() hold every pair closer than cutoff (and more); true when it rebuilt. The
+  // pool, if given, shares the rebuild; the list is the same for any thread count.
+  bool update(const State& s, ThreadPool* pool = nullptr);
   const std::vector<SegmentPair>& pairs() const { return pairs_; }
   // End node of segment i.
   int next(int i) const { return next_[i]; }
@@ -28,7 +31,7 @@ class SegmentNeighbours {
   bool all_pairs() const { return all_pairs_; }
 
  private:
-  void build(const State& s);
+  void build(const State& s, ThreadPool* pool);
   bool needs_rebuild(const State& s) const;
   bool excluded(const State& s, int a, int b) const;
   double cutoff_, skin_;
@@ -38,7 +41,9 @@ class SegmentNeighbours {
   std::vector<double> ref_x_, ref_y_;
   // Cell-list scratch, kept between builds so rebuilding allocates nothing once warm.
   std::vector<double> mid_x_, mid_y_, half_;
-  std::vector<int> cell_of_, cell_start_, cell_items_, fill_;
+  std::vector<int> cell_of_, cell_start_, cell_items_, fill_, block_;
+  std::vector<std::vector<SegmentPair>> per_thread_;
+  std::vector<std::vector<int>> partners_;
   long long rebuilds_ = 0;
 };
 

@@ -28,13 +28,13 @@ class SurfaceTension : public Force {
         double perimeter = 0;
         for (int k = 0; k < n; ++k) {
           const int i = first + k, j = (k + 1 == n) ? first : i + 1;
-          perimeter += std::hypot(x[j] - x[i], y[j] - y[i]);
+          perimeter += length(x[j] - x[i], y[j] - y[i]);
         }
         // |F_k| = tension * l_k / l_av, along t_k = d_k / l_k, so F_k = tension * d_k / l_av.
         const double scale = tension * n / perimeter;
         for (int k = 0; k < n; ++k) {
           const int i = first + k, j = (k + 1 == n) ? first : i + 1;
-          const double s_k = equalize_ ? scale : tension / std::hypot(x[j] - x[i], y[j] - y[i]);
+          const double s_k = equalize_ ? scale : tension / length(x[j] - x[i], y[j] - y[i]);
           const double gx = s_k * (x[j] - x[i]), gy = s_k * (y[j] - y[i]);
           fx[i] += gx;
           fy[i] += gy;
@@ -56,7 +56,7 @@ class SurfaceTension : public Force {
       double p = 0, sq = 0;
       for (int k = 0; k < n; ++k) {
         const int i = first + k, j = first + (k + 1) % n;
-        const double l = std::hypot(s.nodes.x[j] - s.nodes.x[i], s.nodes.y[j] - s.nodes.y[i]);
+        const double l = length(s.nodes.x[j] - s.nodes.x[i], s.nodes.y[j] - s.nodes.y[i]);
         p += l;
         sq += l * l;
       }

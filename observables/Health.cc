@@ -36,7 +36,7 @@ class Health : public Observable {
     const State& s = sim.state;
     double area = 0, vmax = 0;
     for (std::size_t b = 0; b < s.bubble_count(); ++b) area += bubble_area(s, int(b));
-    for (std::size_t i = 0; i < s.node_count(); ++i) vmax = std::max(vmax, std::hypot(s.nodes.vx[i], s.nodes.vy[i]));
+    for (std::size_t i = 0; i < s.node_count(); ++i) vmax = std::max(vmax, length(s.nodes.vx[i], s.nodes.vy[i]));
     const double drift = area / total_area0_ - 1;
     const double in = wall_power_in(s), out = s.contacts.dissipated_bubble + s.contacts.dissipated_wall;
     const double film = std::min(s.contacts.min_film_bubble, s.contacts.min_film_wall);
