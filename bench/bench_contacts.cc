@@ -16,10 +16,12 @@
 using namespace dysmal;
 
 namespace {
+double g_skin = 5e-5;
+
 json pipeline(int bubbles, int threads, double rate_damping) {
   const double lx = 47e-3 * bubbles / 240.0;
   json forces = {{{"type", "surface_tension"}}, {{"type", "ideal_gas_pressure"}},
-                 {{"type", "segment_contact"}}, {{"type", "wall_contact"}}};
+                 {{"type", "segment_contact"}, {"skin", g_skin}}, {{"type", "wall_contact"}}};
   if (rate_damping > 0) forces.push_back({{"type", "node_damping"}, {"rate", rate_damping}});
   return {{"threads", threads},
           {"scene", {{"box", {{"periodic_x", true}, {"length_x", lx}, {"walls", true}, {"height_y", 17.25e-3}}},
@@ -68,6 +70,7 @@ State relaxed_pack(int bubbles) {
 int main(int argc, char** argv) {
   const long long steps = argc > 1 ? std::atoll(argv[1]) : 2000;
   const int bubbles = argc > 2 ? std::atoi(argv[2]) : 240;
+  if (argc > 3) g_skin = std::atof(argv[3]);
   // The relaxed pack is cached in the working directory (it is deterministic).
   const std::string cache = "bench_pack_" + std::to_string(bubbles) + ".json";
   State pack;

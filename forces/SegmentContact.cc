@@ -17,7 +17,7 @@ class SegmentContact : public Force, public HealthCheck {
  public:
   SegmentContact(Params& p, const BuildContext& ctx)
       : c_(read_contact_params(p, ctx.state)),
-        neighbours_(c_.range(), p.real("skin", 2e-5, Bound::non_negative()),
+        neighbours_(c_.range(), p.real("skin", 5e-5, Bound::non_negative()),
                     p.choice("neighbours", "verlet", {"verlet", "all_pairs"}) == "all_pairs",
                     p.flag("self_contact", false)),
         pool_(ctx.pool) {
@@ -73,14 +73,18 @@ class SegmentContact : public Force, public HealthCheck {
       tallies_[t] = tally;
     };
     pool_->run(work);
-    // Reduction in thread order: a given thread count reproduces itself bit for bit.
-    for (int t = 0; t < threads; ++t) {
-      const auto& buf = buffers_[t];
-      for (std::size_t i = 0; i < n; ++i) {
-        s.nodes.fx[i] += buf.fx[i];
-        s.nodes.fy[i] += buf.fy[i];
+    // Reduction in thread order for every node (each thread sums a block of nodes): a given
+    // thread count reproduces itself bit for bit.
+    pool_->run([&](int t) {
+      const auto [i0, i1] = ThreadPool::block(n, t, threads);
+      double* fx = s.nodes.fx.data();
+      double* fy = s.nodes.fy.data();
+      for (int u = 0; u < threads; ++u) {
+        const double* bx = buffers_[u].fx.data();
+        const double* by = buffers_[u].fy.data();
+        for (std::size_t i = i0; i < i1; ++i) fx[i] += bx[i], fy[i] += by[i];
       }
-    }
+    });
     Tally total;
     for (const auto& t : tallies_) {
       total.contacts += t.contacts;

@@ -23,8 +23,19 @@ bool SegmentNeighbours::excluded(const State& s, int a, int b) const {
 bool SegmentNeighbours::needs_rebuild(const State& s) const {
   if (all_pairs_ || ref_x_.size() != s.node_count()) return true;
   const double limit2 = 0.25 * skin_ * skin_;
+  const double* x = s.nodes.x.data();
+  const double* y = s.nodes.y.data();
+  const double* rx = ref_x_.data();
+  const double* ry = ref_y_.data();
+  bool moved = false;
   for (std::size_t i = 0; i < s.node_count(); ++i) {
-    const double dx = s.box.wrap_dx(s.nodes.x[i] - ref_x_[i]), dy = s.nodes.y[i] - ref_y_[i];
+    const double dx = x[i] - rx[i], dy = y[i] - ry[i];
+    moved |= dx * dx + dy * dy > limit2;
+  }
+  if (!moved) return false;
+  // A bubble wrapped across the seam has moved by one period, not by its displacement.
+  for (std::size_t i = 0; i < s.node_count(); ++i) {
+    const double dx = s.box.wrap_dx(x[i] - rx[i]), dy = y[i] - ry[i];
     if (dx * dx + dy * dy > limit2) return true;
   }
   return false;
@@ -126,12 +137,17 @@ void SegmentNeighbours::build(const State& s, ThreadPool* pool) {
           const double ddx = s.box.wrap_dx(mid_x_[b] - mid_x_[a]), ddy = mid_y_[b] - mid_y_[a];
           const double bound = half_[a] + half_[b] + reach;
           if (ddx * ddx + ddy * ddy > bound * bound) continue;
-          // Exact distance with b moved to a's periodic image.
+          // Bounding boxes (b moved to a's periodic image) closer than reach: the gap between
+          // boxes never exceeds the distance, so this keeps every pair within reach.
           const double shift = s.box.wrap_dx(x[b] - x[a]) - (x[b] - x[a]);
           const int an = next_[a], bn = next_[b];
-          const double d = segment_distance({x[a], y[a]}, {x[an], y[an]}, {x[b] + shift, y[b]},
-                                            {x[bn] + shift, y[bn]});
-          if (d < reach) partners.push_back(b);
+          const double bx0 = x[b] + shift, bx1 = x[bn] + shift;
+          if (std::min(bx0, bx1) - std::max(x[a], x[an]) >= reach ||
+              std::min(x[a], x[an]) - std::max(bx0, bx1) >= reach ||
+              std::min(y[b], y[bn]) - std::max(y[a], y[an]) >= reach ||
+              std::min(y[a], y[an]) - std::max(y[b], y[bn]) >= reach)
+            continue;
+          partners.push_back(b);
         }
       std::sort(partners.begin(), partners.end());
       for (int b : partners) out.push_back({a, b});
