@@ -1,3 +1,3 @@
-add_executable(bench_contacts bench_contacts.cc)
-target_link_libraries(bench_contacts PRIVATE dysmal_core)
-set_target_properties(bench_contacts PROPERTIES ENABLE_EXPORTS ON)
+add_executable(dysmal-bench bench.cc)
+target_link_libraries(dysmal-bench PRIVATE dysmal_core)
+set_target_properties(dysmal-bench PROPERTIES ENABLE_EXPORTS ON)

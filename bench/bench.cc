@@ -1,0 +1,167 @@
+// Benchmark (not a test) of the standard scene: the seed's foam (240 bubbles x 40 nodes,
+// phi = 0.93, seed parameters, dt = 1 us, semi-implicit Euler) inflated into place, warmed up,
+// then sheared at a wall rate of 116 1/s with the shear observables sampling as in a run.
+// Prints steps/s, node-steps/s and where the time goes for 1 and 2 threads, peak memory, and
+// last `node-steps/s: <number> (threads=<n>)` for the best thread count.
+//   dysmal-bench [steps (5000)] [--scaling]   --scaling: 60, 240, 960, 3840 bubbles
+// The relaxed pack is cached as bench_pack_<bubbles>.json in the working directory.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/Geometry.h"
+#include "engine/Output.h"
+#include "engine/Pipeline.h"
+#include "engine/ShearDriver.h"
+
+using namespace dysmal;
+
+namespace {
+const double kGap = 17.25e-3, kLength240 = 47e-3, kRate = 116;
+
+json pipeline(int bubbles, int threads, double length) {
+  return {{"threads", threads},
+          {"scene", {{"box", {{"periodic_x", true}, {"length_x", length}, {"walls", true}, {"height_y", kGap}}},
+                     {"foam", {{"count", bubbles}, {"packing_fraction", 0.93}, {"seed", 1}}}}},
+          {"forces", {{{"type", "surface_tension"}}, {{"type", "ideal_gas_pressure"}},
+                      {{"type", "segment_contact"}}, {{"type", "wall_contact"}}}},
+          {"integrator", {{"type", "euler"}, {"dt", 1e-6}}},
+          {"observables", {{{"type", "wall_stress"}, {"every", 100}},
+                           {{"type", "velocity_profile"}, {"every", 1000}},
+                           {{"type", "deformation"}, {"every", 1000}},
+                           {{"type", "layering"}, {"every", 1000}},
+                           {{"type", "health"}, {"every", 1000}}}},
+          {"run", {{"steps", 1}}},
+          {"output", {{"dir", ""}}}};
+}
+
+LoadedPipeline load(const json& c) {
+  json resolved;
+  Params root(c, "", &resolved);
+  auto lp = load_pipeline(root, {""});
+  root.finish();
+  return lp;
+}
+
+State relaxed(int bubbles, double length) {
+  const std::string cache = "bench_pack_" + std::to_string(bubbles) + ".json";
+  auto lp = load(pipeline(bubbles, 2, length));
+  if (std::filesystem::exists(cache)) {
+    std::ifstream in(cache);
+    state_from_json(json::parse(in), lp.sim->state, cache);
+    return lp.sim->state;
+  }
+  lp.sim->observables.clear();
+  relax_foam(*lp.sim, FoamRelaxation{});
+  write_state_file(lp.sim->state, cache);
+  return lp.sim->state;
+}
+
+// The 240-bubble pack repeated `copies` times along x: the same foam in a longer box.
+State tiled(const State& pack, int copies) {
+  State s = pack;
+  s.nodes = NodeArrays{};
+  s.bubbles = BubbleArrays{};
+  for (int c = 0; c < copies; ++c)
+    for (std::size_t b = 0; b < pack.bubble_count(); ++b) {
+      std::vector<Vec2> ring, vel;
+      for (int k = pack.bubbles.first[b]; k < pack.bubbles.first[b] + pack.bubbles.count[b]; ++k) {
+        ring.push_back({pack.nodes.x[k] + c * pack.box.length_x, pack.nodes.y[k]});
+        vel.push_back({pack.nodes.vx[k], pack.nodes.vy[k]});
+      }
+      s.add_bubble(ring, vel, pack.bubbles.nominal_radius[b], pack.bubbles.gas_constant[b]);
+    }
+  s.box.length_x = pack.box.length_x * copies;
+  return s;
+}
+
+struct Result {
+  double steps_per_s = 0, node_steps_per_s = 0;
+};
+
+Result measure(const State& start, int threads, long long steps, bool report) {
+  auto lp = load(pipeline(int(start.bubble_count()), threads, start.box.length_x));
+  Simulation& sim = *lp.sim;
+  sim.state.nodes = start.nodes;
+  sim.state.bubbles = start.bubbles;
+  sim.state.walls[0].velocity_x = -0.5 * kRate * kGap;
+  sim.state.walls[1].velocity_x = 0.5 * kRate * kGap;
+  sim.start();
+  sim.averaging = true;
+  sim.run_steps(1000);  // warm-up: lists built, films sheared, caches warm
+  const Timing before = sim.timing();
+  const double neighbour_before = sim.state.contacts.neighbour_seconds;
+  const long long rebuilds_before = sim.state.contacts.neighbour_rebuilds;
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.run_steps(steps);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Timing& t = sim.timing();
+  Result r{steps / wall, steps * double(sim.state.node_count()) / wall};
+  if (!report) return r;
+  const double total = t.total - before.total;
+  const double neighbour = sim.state.contacts.neighbour_seconds - neighbour_before;
+  double contact = 0, other = 0;
+  for (std::size_t i = 0; i < sim.forces.size(); ++i) {
+    const double dt = t.per_force[i] - before.per_force[i];
+    (sim.forces[i]->type == "segment_contact" || sim.forces[i]->type == "wall_contact" ? contact : other) += dt;
+  }
+  contact -= neighbour;
+  const double forces = t.forces - before.forces, obs = t.observables - before.observables,
+               guard = t.guard - before.guard;
+  const double bookkeeping = forces - contact - neighbour - other;  // clear, masses
+  std::printf("threads=%d: %lld steps in %.3f s: %.1f steps/s, %.4g node-steps/s\n", threads, steps, wall,
+              r.steps_per_s, r.node_steps_per_s);
+  std::printf("threads=%d: time: neighbour search %.1f%% (%lld rebuilds), contacts %.1f%%, other forces %.1f%%, "
+              "force bookkeeping %.1f%%, integration %.1f%%, observables %.1f%%, guard %.1f%%\n",
+              threads, 100 * neighbour / total, sim.state.contacts.neighbour_rebuilds - rebuilds_before,
+              100 * contact / total, 100 * other / total, 100 * bookkeeping / total,
+              100 * (total - forces - obs - guard) / total, 100 * obs / total, 100 * guard / total);
+  return r;
+}
+
+double peak_memory_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  long long steps = 5000;
+  bool scaling = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--scaling") == 0) scaling = true;
+    else steps = std::atoll(argv[i]);
+  }
+  const State pack = relaxed(240, kLength240);
+  std::printf("standard scene: %zu bubbles, %zu nodes, wall shear rate %g 1/s, dt 1 us\n", pack.bubble_count(),
+              pack.node_count(), kRate);
+  Result best;
+  int best_threads = 1;
+  for (int threads : {1, 2}) {
+    const Result r = measure(pack, threads, steps, true);
+    if (r.node_steps_per_s > best.node_steps_per_s) best = r, best_threads = threads;
+  }
+  std::printf("peak memory: %.1f MiB (whole process)\n", peak_memory_mib());
+  if (scaling) {
+    std::printf("scaling (threads=%d, %lld steps): bubbles, nodes, node-steps/s, ns per node-step\n", best_threads, steps);
+    const State small = relaxed(60, kLength240 / 4);
+    for (const State* s : {&small}) {
+      const Result r = measure(*s, best_threads, steps, false);
+      std::printf("  %zu, %zu, %.4g, %.1f\n", s->bubble_count(), s->node_count(), r.node_steps_per_s, 1e9 / r.node_steps_per_s);
+    }
+    for (int copies : {1, 4, 16}) {
+      const State s = tiled(pack, copies);
+      const Result r = measure(s, best_threads, steps, false);
+      std::printf("  %zu, %zu, %.4g, %.1f\n", s.bubble_count(), s.node_count(), r.node_steps_per_s, 1e9 / r.node_steps_per_s);
+    }
+    std::printf("peak memory: %.1f MiB (whole process, largest scene included)\n", peak_memory_mib());
+  }
+  std::printf("node-steps/s: %.4g (threads=%d)\n", best.node_steps_per_s, best_threads);
+  return 0;
+}
