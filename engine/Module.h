@@ -47,7 +47,23 @@ class Integrator {
   // instability on undamped oscillators, as for forward Euler).
   virtual double stability_bound() const { return 2.0; }
   double dt = 1e-6;
+  // "dt": "auto": the loader sets dt = dt_safety * stability_bound() / (largest force frequency).
+  bool auto_dt = false;
+  double dt_safety = 0.7;
   std::string type;
+
+ protected:
+  // Reads "dt" (seconds, or "auto") and "dt_safety".
+  void read_dt(Params& p) {
+    if (p.has("dt") && p.raw("dt").is_string()) {
+      if (p.text("dt", std::nullopt) != "auto")
+        p.fail("dt", "expected a time step in seconds or \"auto\"");
+      auto_dt = true;
+      dt_safety = p.real("dt_safety", 0.7, Bound::above_below(0, 1));
+    } else {
+      dt = p.real("dt", 1e-6, Bound::positive());
+    }
+  }
 };
 
 class Observable {

@@ -138,6 +138,13 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
 
   Params integrator = root.object("integrator", true);
   sim.integrator = make_integrator(integrator, ctx);
+  if (sim.integrator->auto_dt) {
+    const double omega = sim.stiffest_frequency(), bound = sim.integrator->stability_bound();
+    if (bound <= 0)
+      integrator.fail("dt", fmt::format("\"auto\" needs a scheme with a stability limit; {} has none", sim.integrator->type));
+    if (omega <= 0) integrator.fail("dt", "\"auto\": no force module gives a frequency estimate");
+    sim.integrator->dt = sim.integrator->dt_safety * bound / omega;
+  }
   for (auto& p : root.objects("observables")) sim.observables.push_back(make_observable(p, ctx));
 
   if (!options.read_run) {

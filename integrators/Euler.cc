@@ -8,8 +8,8 @@ namespace dysmal {
 class Euler : public Integrator {
  public:
   Euler(Params& p, const BuildContext&) {
-    dt = p.real("dt", 1e-6, Bound::positive());
     forward_ = p.choice("variant", "semi_implicit", {"semi_implicit", "forward"}) == "forward";
+    read_dt(p);
   }
 
   void step(Simulation& sim) override {

@@ -10,7 +10,7 @@ namespace dysmal {
 
 class VelocityVerlet : public Integrator {
  public:
-  VelocityVerlet(Params& p, const BuildContext&) { dt = p.real("dt", 1e-6, Bound::positive()); }
+  VelocityVerlet(Params& p, const BuildContext&) { read_dt(p); }
 
   void start(Simulation& sim) override {
     half_vx_.assign(sim.state.node_count(), 0.0);

@@ -164,3 +164,17 @@ TEST_CASE("dysmal-run: bad input exits non-zero before work; --check prints reso
   CHECK(testing::run_command(run + " --overwrite --config " + dir + "/good.json") == 0);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("dt \"auto\" picks safety x limit / stiffest frequency, and refuses forward Euler") {
+  json c = single_bubble(20);
+  c["forces"].push_back({{"type", "segment_contact"}});
+  c["integrator"] = {{"type", "euler"}, {"dt", "auto"}, {"dt_safety", 0.5}};
+  auto lp = testing::load(c);
+  // The contact estimate sqrt(2 k_e / (rho d_m d_e)) = 1.414e6 1/s dominates the seed values.
+  const double omega = std::sqrt(2 * 1e5 / (1000 * 1e-5 * 1e-5));
+  CHECK(lp.sim->dt() == doctest::Approx(0.5 * 2 / omega).epsilon(1e-12));
+  c["integrator"]["variant"] = "forward";
+  CHECK(contains(load_error(c), "integrator.dt: \"auto\" needs a scheme with a stability limit"));
+  c["integrator"] = {{"type", "velocity_verlet"}, {"dt", "soon"}};
+  CHECK(contains(load_error(c), "integrator.dt: expected a time step in seconds or \"auto\""));
+}
