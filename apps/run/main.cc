@@ -4,6 +4,7 @@
 #include <iostream>
 #include <spdlog/spdlog.h>
 
+#include "apps/CommandLine.h"
 #include "engine/AppSupport.h"
 #include "engine/Registry.h"
 
@@ -36,17 +37,7 @@ int main(int argc, char** argv) {
         "set", po::value(&sets)->composing(), "override a pipeline value: --set integrator.dt=5e-7")(
         "list-modules", "list the registered forces, integrators and observables");
     po::variables_map vm;
-    try {
-      po::store(po::parse_command_line(argc, argv, opts), vm);
-      po::notify(vm);
-    } catch (const po::error& e) {
-      std::cerr << "error: " << e.what() << "\n" << opts << "\n";
-      return int(kBadConfig);
-    }
-    if (vm.count("help")) {
-      std::cout << opts << "\n";
-      return int(kOk);
-    }
+    if (auto stop = parse_command_line(opts, argc, argv, vm)) return *stop;
     if (vm.count("list-modules")) {
       list_modules();
       return int(kOk);

@@ -2,6 +2,7 @@
 #include <boost/program_options.hpp>
 #include <iostream>
 
+#include "apps/CommandLine.h"
 #include "engine/AppSupport.h"
 #include "engine/ShearRun.h"
 
@@ -23,17 +24,7 @@ int main(int argc, char** argv) {
         "set", po::value(&o.sets)->composing(), "override a value: --set protocol.hold=0.5")(
         "stop-at-step", po::value(&o.stop_at_step), "write a checkpoint and stop at this step");
     po::variables_map vm;
-    try {
-      po::store(po::parse_command_line(argc, argv, opts), vm);
-      po::notify(vm);
-    } catch (const po::error& e) {
-      std::cerr << "error: " << e.what() << "\n" << opts << "\n";
-      return int(kBadConfig);
-    }
-    if (vm.count("help")) {
-      std::cout << opts << "\n";
-      return int(kOk);
-    }
+    if (auto stop = parse_command_line(opts, argc, argv, vm)) return *stop;
     o.check = vm.count("check") > 0;
     o.overwrite = vm.count("overwrite") > 0;
     return run_shear_study(o);
