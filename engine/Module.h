@@ -56,8 +56,8 @@ class Integrator {
   // Reads "dt" (seconds, or "auto") and "dt_safety".
   void read_dt(Params& p) {
     if (p.has("dt") && p.raw("dt").is_string()) {
-      if (p.text("dt", std::nullopt) != "auto")
-        p.fail("dt", "expected a time step in seconds or \"auto\"");
+      const std::string text = p.text("dt", std::nullopt);
+      if (text != "auto") p.fail("dt", "expected a time step in seconds or \"auto\", got \"" + text + "\"");
       auto_dt = true;
       dt_safety = p.real("dt_safety", 0.7, Bound::above_below(0, 1));
     } else {

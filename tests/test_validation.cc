@@ -24,11 +24,14 @@ TEST_CASE("the base pipeline loads (so each error below comes from its one chang
 
 TEST_CASE("wrong type names the path and the value") {
   json c = single_bubble(10);
-  c["integrator"]["dt"] = "fast";
+  c["materials"]["density"] = "heavy";
   const auto e = load_error(c);
-  CHECK(contains(e, "integrator.dt"));
+  CHECK(contains(e, "materials.density"));
   CHECK(contains(e, "expected a number"));
-  CHECK(contains(e, "\"fast\""));
+  CHECK(contains(e, "\"heavy\""));
+  c = single_bubble(10);
+  c["integrator"]["dt"] = "fast";
+  CHECK(contains(load_error(c), "integrator.dt: expected a time step in seconds or \"auto\", got \"fast\""));
   c = single_bubble(10);
   c["scene"]["bubbles"][0]["nodes"] = 12.5;
   CHECK(contains(load_error(c), "scene.bubbles[0].nodes: expected an integer"));
