@@ -68,9 +68,9 @@ void check_fits(const State& s, int b, const std::string& path) {
     throw ConfigError(path, fmt::format("bubble spans y = [{:.6g}, {:.6g}] m, outside the walls "
                                         "at y = {:.6g} and {:.6g} m",
                                         ylo, yhi, s.walls[0].y, s.walls[1].y));
-  if (s.box.periodic_x && xhi - xlo >= 0.5 * s.box.length_x)
-    throw ConfigError(path, fmt::format("bubble is {:.6g} m wide, more than half the periodic "
-                                        "length {:.6g} m",
+  if (s.box.periodic_x && xhi - xlo >= s.box.length_x)
+    throw ConfigError(path, fmt::format("bubble is {:.6g} m wide, not less than the periodic "
+                                        "length {:.6g} m: it would overlap its own image",
                                         xhi - xlo, s.box.length_x));
 }
 

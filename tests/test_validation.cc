@@ -109,8 +109,8 @@ TEST_CASE("bubbles that do not fit the box are refused") {
   c["scene"]["bubbles"][0]["center"] = {0.0, 1e-3};
   CHECK(contains(load_error(c), "scene.bubbles[0]: bubble spans y ="));
   c = single_bubble(10);
-  c["scene"]["box"] = {{"periodic_x", true}, {"length_x", 3e-3}};
-  CHECK(contains(load_error(c), "more than half the periodic length"));
+  c["scene"]["box"] = {{"periodic_x", true}, {"length_x", 1.9e-3}};
+  CHECK(contains(load_error(c), "not less than the periodic length"));
   c = single_bubble(10);
   c["scene"]["box"] = {{"periodic_x", true}};
   CHECK(contains(load_error(c), "scene.box.length_x: required number is missing"));
