@@ -36,7 +36,11 @@ std::string bunching_note(const State& s, int b) {
 void Simulation::compute_forces() {
   const auto t0 = Clock::now();
   state.clear_forces();
-  if (state.materials.mass_current) state.update_masses();
+  if (state.materials.mass_current)
+    pool.run([this](int t) {
+      const auto [b0, b1] = ThreadPool::block(state.bubble_count(), t, pool.size());
+      state.update_masses(b0, b1);
+    });
   if (timing_.per_force.size() != forces.size()) timing_.per_force.assign(forces.size(), 0.0);
   for (std::size_t i = 0; i < forces.size(); ++i) {
     const auto ti = Clock::now();
@@ -137,9 +141,13 @@ void Simulation::run_steps(long long steps, const std::string& label) {
     state.step += 1;
     state.time += integrator->dt;
     for (auto& w : state.walls) w.y += integrator->dt * w.velocity_y;
-    state.wrap_bubbles();
     const bool full = guard.intersection_every > 0 && state.step % guard.intersection_every == 0;
-    if (full || (guard.every > 0 && state.step % guard.every == 0)) check_health(full);
+    if (full || (guard.every > 0 && state.step % guard.every == 0)) {
+      // Bubbles move far less than a period between checks; every distance between bubbles
+      // uses the minimum image anyway, so wrapping them this often is enough.
+      state.wrap_bubbles();
+      check_health(full);
+    }
     sample_observables();
     if (progress && (state.step & 255) == 0) print_progress(label, steps - i - 1);
   }

@@ -28,12 +28,14 @@ int State::add_bubble(const std::vector<Vec2>& ring, const std::vector<Vec2>& ve
   return id;
 }
 
-void State::update_masses() {
+void State::update_masses() { update_masses(0, bubbles.size()); }
+
+void State::update_masses(std::size_t b_begin, std::size_t b_end) {
   const double per_length = materials.density * materials.mass_thickness * box.depth;
   double* m = nodes.mass.data();
   const double* x = nodes.x.data();
   const double* y = nodes.y.data();
-  for (std::size_t b = 0; b < bubbles.size(); ++b) {
+  for (std::size_t b = b_begin; b < b_end; ++b) {
     const int first = bubbles.first[b], n = bubbles.count[b];
     for (int k = 0; k < n; ++k) m[first + k] = 0;
     for (int k = 0; k < n; ++k) {

@@ -92,6 +92,8 @@ class State {
                  double nominal_radius, double gas_constant);
   // Node masses from segment lengths: m_k = rho d_e l_k dz, half of each segment to each node.
   void update_masses();
+  // The same for bubbles [b0, b1) only (a thread's share).
+  void update_masses(std::size_t b0, std::size_t b1);
   void clear_forces();
   std::size_t node_count() const { return nodes.size(); }
   std::size_t bubble_count() const { return bubbles.size(); }

@@ -7,7 +7,7 @@
 namespace dysmal {
 
 namespace {
-constexpr int kSpins = 20000;
+constexpr int kSpins = 200000;
 }
 
 ThreadPool::ThreadPool(int threads) : threads_(threads < 1 ? 1 : threads) {

@@ -2,6 +2,7 @@
 // (x from the old v), spec section 4.
 #include "engine/Registry.h"
 #include "engine/Simulation.h"
+#include "engine/ThreadPool.h"
 
 namespace dysmal {
 
@@ -15,29 +16,31 @@ class Euler : public Integrator {
   void step(Simulation& sim) override {
     sim.compute_forces();
     auto& n = sim.state.nodes;
-    const std::size_t count = n.size();
-    double* x = n.x.data();
-    double* y = n.y.data();
-    double* vx = n.vx.data();
-    double* vy = n.vy.data();
-    const double* fx = n.fx.data();
-    const double* fy = n.fy.data();
-    const double* m = n.mass.data();
-    if (forward_) {
-      for (std::size_t i = 0; i < count; ++i) {
-        x[i] += dt * vx[i];
-        y[i] += dt * vy[i];
-        vx[i] += dt * fx[i] / m[i];
-        vy[i] += dt * fy[i] / m[i];
+    sim.pool.run([&](int t) {
+      const auto [i0, i1] = ThreadPool::block(n.size(), t, sim.pool.size());
+      double* x = n.x.data();
+      double* y = n.y.data();
+      double* vx = n.vx.data();
+      double* vy = n.vy.data();
+      const double* fx = n.fx.data();
+      const double* fy = n.fy.data();
+      const double* m = n.mass.data();
+      if (forward_) {
+        for (std::size_t i = i0; i < i1; ++i) {
+          x[i] += dt * vx[i];
+          y[i] += dt * vy[i];
+          vx[i] += dt * fx[i] / m[i];
+          vy[i] += dt * fy[i] / m[i];
+        }
+      } else {
+        for (std::size_t i = i0; i < i1; ++i) {
+          vx[i] += dt * fx[i] / m[i];
+          vy[i] += dt * fy[i] / m[i];
+          x[i] += dt * vx[i];
+          y[i] += dt * vy[i];
+        }
       }
-    } else {
-      for (std::size_t i = 0; i < count; ++i) {
-        vx[i] += dt * fx[i] / m[i];
-        vy[i] += dt * fy[i] / m[i];
-        x[i] += dt * vx[i];
-        y[i] += dt * vy[i];
-      }
-    }
+    });
   }
   // Forward Euler amplifies every undamped oscillation, whatever dt (|1 + i omega dt| > 1).
   double stability_bound() const override { return forward_ ? 0.0 : 2.0; }
