@@ -1,3 +1,6 @@
 add_executable(dysmal-bench bench.cc)
 target_link_libraries(dysmal-bench PRIVATE dysmal_core)
 set_target_properties(dysmal-bench PROPERTIES ENABLE_EXPORTS ON)
+add_executable(dysmal-stability-map stability_map.cc)
+target_link_libraries(dysmal-stability-map PRIVATE dysmal_core)
+set_target_properties(dysmal-stability-map PROPERTIES ENABLE_EXPORTS ON)

@@ -114,8 +114,9 @@ Result measure(const State& start, int threads, long long steps, bool report) {
   const double forces = t.forces - before.forces, obs = t.observables - before.observables,
                guard = t.guard - before.guard;
   const double bookkeeping = forces - contact - neighbour - other;  // clear, masses
-  std::printf("threads=%d: %lld steps in %.3f s: %.1f steps/s, %.4g node-steps/s\n", threads, steps, wall,
-              r.steps_per_s, r.node_steps_per_s);
+  std::printf("threads=%d: %lld steps in %.3f s: %.1f steps/s, %.4g node-steps/s; %lld bubble pairs in range, "
+              "%lld candidate pairs listed\n", threads, steps, wall, r.steps_per_s, r.node_steps_per_s,
+              sim.state.contacts.bubble_pairs, sim.state.contacts.listed_pairs);
   std::printf("threads=%d: time: neighbour search %.1f%% (%lld rebuilds), contacts %.1f%%, other forces %.1f%%, "
               "force bookkeeping %.1f%%, integration %.1f%%, observables %.1f%%, guard %.1f%%\n",
               threads, 100 * neighbour / total, sim.state.contacts.neighbour_rebuilds - rebuilds_before,

@@ -74,6 +74,7 @@ struct ContactLedger {
   double dissipated_bubble = 0, dissipated_wall = 0;            // viscous power (W)
   double neighbour_seconds = 0;  // wall time spent in the neighbour search, cumulative
   long long neighbour_rebuilds = 0;
+  long long listed_pairs = 0;  // candidate pairs in the neighbour list
 };
 
 class State {

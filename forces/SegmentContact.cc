@@ -32,6 +32,7 @@ class SegmentContact : public Force, public HealthCheck {
     s.contacts.neighbour_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto& pairs = neighbours_.pairs();
+    s.contacts.listed_pairs = static_cast<long long>(pairs.size());
     const int threads = pool_->size();
     const std::size_t n = s.node_count();
     auto work = [&](int t) {
