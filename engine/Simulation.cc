@@ -37,10 +37,7 @@ void Simulation::compute_forces() {
   const auto t0 = Clock::now();
   state.clear_forces();
   if (state.materials.mass_current)
-    pool.run([this](int t) {
-      const auto [b0, b1] = ThreadPool::block(state.bubble_count(), t, pool.size());
-      state.update_masses(b0, b1);
-    });
+    pool.for_blocks(state.bubble_count(), [this](std::size_t b0, std::size_t b1) { state.update_masses(b0, b1); });
   if (timing_.per_force.size() != forces.size()) timing_.per_force.assign(forces.size(), 0.0);
   for (std::size_t i = 0; i < forces.size(); ++i) {
     const auto ti = Clock::now();

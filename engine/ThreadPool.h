@@ -25,6 +25,14 @@ class ThreadPool {
   void run(const std::function<void(int)>& task);
   // Splits [0, n) into size() contiguous blocks; block t is [begin, end).
   static std::pair<std::size_t, std::size_t> block(std::size_t n, int t, int parts);
+  // Runs f(begin, end) on each thread's block of [0, n).
+  template <class F>
+  void for_blocks(std::size_t n, F&& f) {
+    run([&](int t) {
+      const auto [begin, end] = block(n, t, threads_);
+      f(begin, end);
+    });
+  }
 
  private:
   void work(int id);

@@ -15,9 +15,7 @@ class IdealGasPressure : public Force {
 
   void compute(State& s) override {
     const double dz = s.box.depth;
-    const int nb = static_cast<int>(s.bubble_count());
-    auto work = [&](int t) {
-      const auto [b0, b1] = ThreadPool::block(nb, t, pool_->size());
+    pool_->for_blocks(s.bubble_count(), [&](std::size_t b0, std::size_t b1) {
       double* fx = s.nodes.fx.data();
       double* fy = s.nodes.fy.data();
       const double* x = s.nodes.x.data();
@@ -43,8 +41,7 @@ class IdealGasPressure : public Force {
           fy[j] += gy;
         }
       }
-    };
-    pool_->run(work);
+    });
   }
 
   // The force is exactly -grad of p_out*V - w*ln(V), V = A dz (isothermal gas free energy);

@@ -76,8 +76,7 @@ class SegmentContact : public Force, public HealthCheck {
     pool_->run(work);
     // Reduction in thread order for every node (each thread sums a block of nodes): a given
     // thread count reproduces itself bit for bit.
-    pool_->run([&](int t) {
-      const auto [i0, i1] = ThreadPool::block(n, t, threads);
+    pool_->for_blocks(n, [&](std::size_t i0, std::size_t i1) {
       double* fx = s.nodes.fx.data();
       double* fy = s.nodes.fy.data();
       for (int u = 0; u < threads; ++u) {

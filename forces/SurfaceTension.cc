@@ -16,9 +16,7 @@ class SurfaceTension : public Force {
 
   void compute(State& s) override {
     const double tension = sigma_ * s.box.depth;
-    const int nb = static_cast<int>(s.bubble_count());
-    auto work = [&](int t) {
-      const auto [b0, b1] = ThreadPool::block(nb, t, pool_->size());
+    pool_->for_blocks(s.bubble_count(), [&](std::size_t b0, std::size_t b1) {
       double* fx = s.nodes.fx.data();
       double* fy = s.nodes.fy.data();
       const double* x = s.nodes.x.data();
@@ -42,8 +40,7 @@ class SurfaceTension : public Force {
           fy[j] -= gy;
         }
       }
-    };
-    pool_->run(work);
+    });
   }
 
   // sigma*dz*(P + sum l_k^2 / l_av) / 2: equals sigma*dz*P for equal segments, and its rate of

@@ -16,8 +16,7 @@ class Euler : public Integrator {
   void step(Simulation& sim) override {
     sim.compute_forces();
     auto& n = sim.state.nodes;
-    sim.pool.run([&](int t) {
-      const auto [i0, i1] = ThreadPool::block(n.size(), t, sim.pool.size());
+    sim.pool.for_blocks(n.size(), [&](std::size_t i0, std::size_t i1) {
       double* x = n.x.data();
       double* y = n.y.data();
       double* vx = n.vx.data();
