@@ -13,6 +13,11 @@ namespace dysmal {
 class WallContact : public Force, public HealthCheck {
  public:
   WallContact(Params& p, const BuildContext& ctx) : c_(read_contact_params(p, ctx.state)) {
+    // "nearest" (the spec): the segment's elastic force from its nearer node's distance, split
+    // by halves. "per_node" (a variant for study, docs/model.md): each node carries half the
+    // projected length at its own distance, k_e (l_con/2) dz (1 - h_i/d_e), the gradient of
+    // sum_i k_e (l_con/2) dz (d_e - h_i)^2 / (2 d_e) at fixed l_con.
+    per_node_ = p.choice("elastic_law", "nearest", {"nearest", "per_node"}) == "per_node";
     if (ctx.state.walls.empty())
       p.fail("type", "wall_contact needs walls: set scene.box.walls to true");
   }
@@ -43,10 +48,15 @@ class WallContact : public Force, public HealthCheck {
           ++contacts;
           min_film = std::min(min_film, g.distance);
           dissipated += f.dissipated;
-          const double fx = f.elastic.x + f.viscous.x, fy = f.elastic.y + f.viscous.y;
-          n.fx[i] += 0.5 * fx, n.fy[i] += 0.5 * fy;
-          n.fx[j] += 0.5 * fx, n.fy[j] += 0.5 * fy;
-          wall.elastic_fx -= f.elastic.x, wall.elastic_fy -= f.elastic.y;
+          Vec2 ei{0.5 * f.elastic.x, 0.5 * f.elastic.y}, ej = ei;
+          if (per_node_) {
+            const double push = c_.k_e * 0.5 * g.overlap * c_.depth * wall.normal_y;
+            ei = {0, hi < c_.d_e ? push * (1 - hi / c_.d_e) : 0.0};
+            ej = {0, hj < c_.d_e ? push * (1 - hj / c_.d_e) : 0.0};
+          }
+          n.fx[i] += ei.x + 0.5 * f.viscous.x, n.fy[i] += ei.y + 0.5 * f.viscous.y;
+          n.fx[j] += ej.x + 0.5 * f.viscous.x, n.fy[j] += ej.y + 0.5 * f.viscous.y;
+          wall.elastic_fx -= ei.x + ej.x, wall.elastic_fy -= ei.y + ej.y;
           wall.viscous_fx -= f.viscous.x, wall.viscous_fy -= f.viscous.y;
         }
       }
@@ -64,6 +74,7 @@ class WallContact : public Force, public HealthCheck {
 
  private:
   ContactParams c_;
+  bool per_node_ = false;
   std::optional<std::string> crossing_;
   double dissipated_ = 0;
 };

@@ -102,3 +102,33 @@ TEST_CASE("two bubbles pressed by a known force settle at the film thickness of 
   // the facets' nodes staggered, the film is corrugated: docs/contacts.md.)
   CHECK(s.contacts.min_film_bubble == doctest::Approx(predicted).epsilon(0.01 * (d_e - predicted) / d_e));
 }
+
+TEST_CASE("wall elastic law: nearest node by halves (spec) and per node (variant), by hand") {
+  json box = {{"box", {{"periodic_x", true}, {"length_x", 1e-2}, {"walls", true}, {"height_y", 5e-3}}},
+              {"bubbles", {{{"center", {5e-3, 2e-3}}, {"radius", 5e-4}}}}};
+  State s;
+  Params p(box, "scene", nullptr);
+  build_scene(p, s, "");
+  s.nodes = NodeArrays{};
+  s.bubbles = BubbleArrays{};
+  // A quadrilateral whose bottom side, ends at 4 and 8 um, faces the bottom wall; its sides are
+  // vertical (zero projected length, so no wall force) and its top is far away.
+  const double l = 2e-4;
+  s.add_bubble({{1e-3, 4e-6}, {1e-3 + l, 8e-6}, {1e-3 + l, 1e-3}, {1e-3, 1e-3}}, {}, 1e-3, 1);
+  s.update_masses();
+  const double k_e = 1e5, d_e = 1e-5, dz = 2e-3;
+  for (const std::string law : {"nearest", "per_node"}) {
+    ThreadPool pool(1);
+    auto wall = testing::make_module("wall_contact", s, pool, {{"elastic_law", law}});
+    s.clear_forces();
+    wall->compute(s);
+    if (law == "nearest") {  // k_e l dz (1 - 4/10), half to each node
+      CHECK(s.nodes.fy[0] == doctest::Approx(0.5 * k_e * l * dz * 0.6).epsilon(1e-12));
+      CHECK(s.nodes.fy[1] == doctest::Approx(0.5 * k_e * l * dz * 0.6).epsilon(1e-12));
+    } else {  // each node: k_e (l/2) dz (1 - h_i/d_e)
+      CHECK(s.nodes.fy[0] == doctest::Approx(0.5 * k_e * l * dz * (1 - 4e-6 / d_e)).epsilon(1e-12));
+      CHECK(s.nodes.fy[1] == doctest::Approx(0.5 * k_e * l * dz * (1 - 8e-6 / d_e)).epsilon(1e-12));
+    }
+    CHECK(-s.walls[0].elastic_fy == doctest::Approx(s.nodes.fy[0] + s.nodes.fy[1]).epsilon(1e-12));
+  }
+}
