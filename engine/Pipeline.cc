@@ -3,6 +3,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -40,7 +41,12 @@ void apply_override(json& j, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw ConfigError("", fmt::format("override \"{}\" is not of the form key.path=value", assignment));
-  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  std::string key = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  // Accept list indices written as forces[2].k_e as well as forces.2.k_e.
+  for (auto& c : key)
+    if (c == '[') c = '.';
+  key.erase(std::remove(key.begin(), key.end(), ']'), key.end());
   json value;
   try {
     value = json::parse(text);

@@ -181,3 +181,16 @@ TEST_CASE("dt \"auto\" picks safety x limit / stiffest frequency, and refuses fo
   c["integrator"] = {{"type", "velocity_verlet"}, {"dt", "soon"}};
   CHECK(contains(load_error(c), "integrator.dt: expected a time step in seconds or \"auto\""));
 }
+
+TEST_CASE("--set overrides: dotted paths, list indices in either form, JSON or string values") {
+  json c = single_bubble(10);
+  c["forces"].push_back({{"type", "segment_contact"}});
+  apply_override(c, "forces.2.k_e=3e4");
+  CHECK(c["forces"][2]["k_e"] == 3e4);
+  apply_override(c, "forces[2].split=\"lever\"");
+  CHECK(c["forces"][2]["split"] == "lever");
+  apply_override(c, "output.dir=out/x");  // not JSON: taken as a string
+  CHECK(c["output"]["dir"] == "out/x");
+  CHECK_THROWS_WITH_AS(apply_override(c, "forces.7.k_e=1"), doctest::Contains("past the end"), ConfigError);
+  CHECK_THROWS_WITH_AS(apply_override(c, "no_equals_sign"), doctest::Contains("key.path=value"), ConfigError);
+}
