@@ -11,4 +11,6 @@ target_compile_definitions(dysmal_tests PRIVATE
   DYSMAL_SHEAR_PATH="$<TARGET_FILE:shear>"
   DYSMAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(dysmal_tests harmonic_anchor dysmal-run shear)
+# Each test case becomes one ctest entry filtered by name: keep commas, semicolons and glob
+# characters out of TEST_CASE names, or the filter matches nothing and the entry passes empty.
 doctest_discover_tests(dysmal_tests)

@@ -70,7 +70,7 @@ TEST_CASE("regular N-gon relaxes to the polygon's Laplace pressure and the ideal
   }
 }
 
-TEST_CASE("an elliptical bubble relaxes to a circle; its energy decreases; area is kept") {
+TEST_CASE("an elliptical bubble relaxes to a circle - its energy decreases - area is kept") {
   auto lp = relaxing_bubble(40, 1e-3, 1.5, 3e3);
   Simulation& sim = *lp.sim;
   sim.start();
@@ -134,7 +134,7 @@ std::vector<Vec2> bubble_forces(State s) {
 }
 }  // namespace
 
-TEST_CASE("bubble forces: translation invariance, rotation covariance, zero sum") {
+TEST_CASE("bubble forces: translation invariance and rotation covariance and zero sum") {
   const State s = irregular_bubble();
   const auto f = bubble_forces(s);
   double scale = 0, sum_x = 0, sum_y = 0;

@@ -14,7 +14,7 @@ const double L = 1.5e-4, h = 6e-6;  // a segment length and a film thickness bel
 ContactParams seed() { return ContactParams{}; }
 }  // namespace
 
-TEST_CASE("parallel facing segments: l_int = h, l_con = L, Eq. 4 and Eq. 3 by hand") {
+TEST_CASE("parallel facing segments: l_int = h and l_con = L and Eq. 4 and Eq. 3 by hand") {
   const auto g = segment_geometry({0, 0}, {L, 0}, {L, h}, {0, h});
   CHECK(g.distance == doctest::Approx(h).epsilon(1e-14));
   CHECK(g.overlap == doctest::Approx(L).epsilon(1e-14));
@@ -50,7 +50,7 @@ TEST_CASE("skewed segments: overlap is the mean of the two clipped projections")
   CHECK(lb > L);
 }
 
-TEST_CASE("touching at a corner or end-on: zero overlap, no force") {
+TEST_CASE("touching at a corner or end-on: zero overlap and no force") {
   const auto corner = segment_geometry({0, 0}, {L, 0}, {L, h}, {2 * L, h + L});
   CHECK(corner.distance == doctest::Approx(h).epsilon(1e-13));
   CHECK(corner.overlap == doctest::Approx(0.0).scale(L));
@@ -70,7 +70,7 @@ TEST_CASE("touching at a corner or end-on: zero overlap, no force") {
   CHECK(tilt.overlap == doctest::Approx(0.5 * (0.5 * L + on_b)).epsilon(1e-12));
 }
 
-TEST_CASE("crossing segments are reported, never forced silently") {
+TEST_CASE("crossing segments are reported and never forced silently") {
   const auto g = segment_geometry({0, 0}, {L, 0}, {0.5 * L, -h}, {0.5 * L, h});
   CHECK(g.crossing);
   CHECK_FALSE(contact_force(g, {0, 0}, {1, 0}, seed()).active);
@@ -79,7 +79,7 @@ TEST_CASE("crossing segments are reported, never forced silently") {
   CHECK(w.crossing);
 }
 
-TEST_CASE("wall kernel: nearer end point, projected length, wall normal") {
+TEST_CASE("wall kernel: nearer end point and projected length and wall normal") {
   const auto g = wall_geometry({0, 7e-6}, {L, 9e-6}, 0.0, 1.0);
   CHECK(g.distance == doctest::Approx(7e-6));
   CHECK(g.overlap == doctest::Approx(L));
@@ -93,7 +93,7 @@ TEST_CASE("wall kernel: nearer end point, projected length, wall normal") {
   CHECK(f.viscous.x == doctest::Approx(p.viscosity * 0.5 * L * p.depth / 7e-6).epsilon(1e-12));
 }
 
-TEST_CASE("random pairs: swapping a and b mirrors the result; forces sum to zero; dissipation >= 0") {
+TEST_CASE("random pairs: swapping a and b mirrors the result - forces sum to zero - dissipation >= 0") {
   std::uint64_t rng = 42;
   auto u = [&](double lo, double hi) { return lo + (hi - lo) * next_uniform(rng); };
   int active = 0;

@@ -103,7 +103,7 @@ TEST_CASE("two bubbles pressed by a known force settle at the film thickness of 
   CHECK(s.contacts.min_film_bubble == doctest::Approx(predicted).epsilon(0.01 * (d_e - predicted) / d_e));
 }
 
-TEST_CASE("wall elastic law: nearest node by halves (spec) and per node (variant), by hand") {
+TEST_CASE("wall elastic law: nearest node by halves (spec) and per node (variant) and by hand") {
   json box = {{"box", {{"periodic_x", true}, {"length_x", 1e-2}, {"walls", true}, {"height_y", 5e-3}}},
               {"bubbles", {{{"center", {5e-3, 2e-3}}, {"radius", 5e-4}}}}};
   State s;

@@ -62,7 +62,7 @@ TEST_CASE("the example plugin loads and its force acts") {
   CHECK(lp.sim->state.nodes.fx[0] < 0);  // displaced in +x, pulled back
 }
 
-TEST_CASE("convergence order on the damped oscillator: semi-implicit Euler 1, velocity Verlet 2") {
+TEST_CASE("convergence order on the damped oscillator: semi-implicit Euler 1 and velocity Verlet 2") {
   // omega*dt <= 0.04, so the asymptotic regime holds; the measured orders are 1.00 and 2.00 to
   // about 0.01 (printed), and 0.1 leaves room for the pre-asymptotic terms.
   CHECK(observed_order("euler", "semi_implicit") == doctest::Approx(1.0).epsilon(0.1));

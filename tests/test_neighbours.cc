@@ -46,7 +46,7 @@ std::set<std::pair<int, int>> list_pairs_within(const State& s, const SegmentNei
 }
 }  // namespace
 
-TEST_CASE("Verlet list equals brute force at every step of a moving packing, across the seam") {
+TEST_CASE("Verlet list equals brute force at every step of a moving packing and across the seam") {
   auto lp = testing::load(testing::lattice_pipeline(4, 3, 24, 1.2e-5, 0.05, "verlet"));
   Simulation& sim = *lp.sim;
   SegmentNeighbours list(2e-5, 2e-5, false, false);
@@ -80,7 +80,7 @@ TEST_CASE("Verlet list and all-pairs give the same trajectory to the last bit") 
   CHECK(a.sim->state.contacts.bubble_pairs > 0);
 }
 
-TEST_CASE("without walls, total momentum is conserved to round-off with contacts") {
+TEST_CASE("without walls and total momentum is conserved to round-off with contacts") {
   // Masses fixed ("initial"): with "current" masses, m changes under a moving node and sum(m v)
   // is not an invariant of the scheme (printed below, docs/model.md).
   for (const std::string mass : {"initial", "current"}) {
@@ -112,7 +112,7 @@ TEST_CASE("without walls, total momentum is conserved to round-off with contacts
   }
 }
 
-TEST_CASE("threads: 1 and 2 agree to round-off; 2 threads reproduce themselves bit for bit") {
+TEST_CASE("threads: 1 and 2 agree to round-off - 2 threads reproduce themselves bit for bit") {
   auto run = [](int threads) {
     json c = testing::lattice_pipeline(4, 3, 24, 1.2e-5, 0.05, "verlet");
     c["threads"] = threads;

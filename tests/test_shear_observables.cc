@@ -46,7 +46,7 @@ double result(const Observable& o, const std::string& key) {
 }
 }  // namespace
 
-TEST_CASE("nematic order of bubbles at known orientations, computed by hand") {
+TEST_CASE("nematic order of bubbles at known orientations and computed by hand") {
   // Two bubbles at 0.3 rad, one at 0.3 + pi/4: <exp(2 i theta)> = e^{0.6 i} (2 + i)/3, so
   // S = sqrt(5)/3 and the mean angle is 0.3 + atan(1/2)/2.
   auto lp = bubbles_at({{{3e-3, 3e-3, 0.3, 0}}, {{7e-3, 3e-3, 0.3, 0}}, {{11e-3, 5e-3, 0.3 + pi / 4, 0}}});
@@ -103,7 +103,7 @@ TEST_CASE("a known wall force gives its stress F_x / (Lx dz)") {
   CHECK(result(*o, "stress_top") == doctest::Approx(2e-4 / (lx * dz)).epsilon(1e-12));
 }
 
-TEST_CASE("the foam generator refuses what cannot fit, naming the path") {
+TEST_CASE("the foam generator refuses what cannot fit and naming the path") {
   auto error = [](json foam, json box) {
     json c = testing::single_bubble(10);
     c["scene"] = {{"box", box}, {"foam", foam}};
@@ -114,7 +114,7 @@ TEST_CASE("the foam generator refuses what cannot fit, naming the path") {
   CHECK(error({{"count", 20}}, {{"periodic_x", true}, {"length_x", 0.02}}).find("needs scene.box with periodic_x and walls") != std::string::npos);
 }
 
-TEST_CASE("the foam generator gives the packing fraction and reproducible, seed-dependent layouts") {
+TEST_CASE("the foam generator gives the packing fraction and reproducible and seed-dependent layouts") {
   auto build = [](int seed) {
     json scene = {{"box", {{"periodic_x", true}, {"length_x", 47e-3}, {"walls", true}, {"height_y", 17.25e-3}}},
                   {"foam", {{"count", 240}, {"seed", seed}}}};

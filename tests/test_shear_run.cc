@@ -136,7 +136,7 @@ TEST_CASE("every example pipeline passes --check") {
   CHECK(checked >= 3);
 }
 
-TEST_CASE("a sheared pack at 1000 1/s for 3 ms: runs clean or is stopped, never passes bad states") {
+TEST_CASE("a sheared pack at 1000 1/s for 3 ms: runs clean or is stopped and never passes bad states") {
   const std::string dir = testing::fresh_dir("shear_1000");
   json c = tiny_sweep();
   c["protocol"] = {{"rates", {1000.0}}, {"hold", 0.003}, {"checkpoint_every", 0}};

@@ -48,7 +48,7 @@ TEST_CASE("head-on collision of two bubbles at 1 m/s runs clean at the seed dt")
   CHECK(min_film < 2e-5);
 }
 
-TEST_CASE("dt at 0.9x the stability estimate runs clean; at 1.5x the guard stops it naming dt") {
+TEST_CASE("dt at 0.9x the stability estimate runs clean - at 1.5x the guard stops it naming dt") {
   // omega = sqrt(2 k_e / (rho d_m d_e)) = 1.41e6 1/s for the seed: dt_max = 2/omega = 1.41 us.
   // (dysmal-stability-map measures the limit of this kind of scene at 1.48 dt_max, so 1.5 x is
   // just past it; 0.9 x has a wide margin.)

@@ -136,7 +136,7 @@ TEST_CASE("an existing output directory is not overwritten unless asked") {
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("dysmal-run: bad input exits non-zero before work; --check prints resolved defaults") {
+TEST_CASE("dysmal-run: bad input exits non-zero before work - --check prints resolved defaults") {
   const std::string dir = testing::fresh_dir("cli");
   std::filesystem::create_directories(dir);
   json c = single_bubble(10);
@@ -168,7 +168,7 @@ TEST_CASE("dysmal-run: bad input exits non-zero before work; --check prints reso
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("dt \"auto\" picks safety x limit / stiffest frequency, and refuses forward Euler") {
+TEST_CASE("dt \"auto\" picks safety x limit / stiffest frequency and refuses forward Euler") {
   json c = single_bubble(20);
   c["forces"].push_back({{"type", "segment_contact"}});
   c["integrator"] = {{"type", "euler"}, {"dt", "auto"}, {"dt_safety", 0.5}};
@@ -182,7 +182,7 @@ TEST_CASE("dt \"auto\" picks safety x limit / stiffest frequency, and refuses fo
   CHECK(contains(load_error(c), "integrator.dt: expected a time step in seconds or \"auto\""));
 }
 
-TEST_CASE("--set overrides: dotted paths, list indices in either form, JSON or string values") {
+TEST_CASE("--set overrides: dotted paths and list indices in either form and JSON or string values") {
   json c = single_bubble(10);
   c["forces"].push_back({{"type", "segment_contact"}});
   apply_override(c, "forces.2.k_e=3e4");
