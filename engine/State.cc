@@ -3,8 +3,6 @@
 
 #include <stdexcept>
 
-#include "engine/Geometry.h"
-
 namespace dysmal {
 
 int State::add_bubble(const std::vector<Vec2>& ring, const std::vector<Vec2>& velocity,

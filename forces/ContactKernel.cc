@@ -134,13 +134,9 @@ PairResult segment_pair(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1, Vec2 va0, Vec2 va1, 
 }
 
 double segment_distance(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
-  if (segments_intersect(a0, a1, b0, b1)) return 0;
-  auto point = [](Vec2 p, Vec2 s0, Vec2 s1) {
-    const double t = closest_parameter(p, s0, s1);
-    return norm(sub(p, add(s0, mul(sub(s1, s0), t))));
-  };
-  return std::min(std::min(point(a0, b0, b1), point(a1, b0, b1)),
-                  std::min(point(b0, a0, a1), point(b1, a0, a1)));
+  ContactGeometry g;
+  closest_points(a0, a1, b0, b1, g);
+  return g.distance;  // 0 when crossing
 }
 
 }  // namespace dysmal

@@ -20,6 +20,20 @@ inline std::vector<Vec2> rectangle(double x0, double y0, double w, double h, int
   return r;
 }
 
+// An empty state in a 1 cm periodic box between walls 5 mm apart, the bottom wall moving at
+// bottom_velocity in x; tests add their own hand-made bubbles.
+inline State walled_state(double bottom_velocity = 0) {
+  json scene = {{"box", {{"periodic_x", true}, {"length_x", 1e-2}, {"walls", true}, {"height_y", 5e-3},
+                         {"wall_velocity", {bottom_velocity, 0.0}}}},
+                {"bubbles", {{{"center", {5e-3, 2e-3}}, {"radius", 5e-4}}}}};
+  State s;
+  Params p(scene, "scene", nullptr);
+  build_scene(p, s, "");
+  s.nodes = NodeArrays{};
+  s.bubbles = BubbleArrays{};
+  return s;
+}
+
 // Builds one force module of `type` with extra JSON parameters against state s.
 inline std::unique_ptr<Force> make_module(const std::string& type, const State& s, ThreadPool& pool,
                                           json extra = json::object()) {

@@ -47,14 +47,7 @@ TEST_CASE("two bubbles sliding past each other feel mu U l_con dz / h (Eq. 3 by 
 TEST_CASE("a bubble held against a moving wall: wall force = mu U l_con dz / l_int summed") {
   const double w = 2e-3, ht = 1e-3, u = 0.3, mu = 1.8e-3, dz = 2e-3;
   const int m = 16;
-  json box = {{"box", {{"periodic_x", true}, {"length_x", 1e-2}, {"walls", true}, {"height_y", 5e-3},
-                       {"wall_velocity", {u, 0.0}}}},
-              {"bubbles", {{{"center", {5e-3, 2e-3}}, {"radius", 5e-4}}}}};
-  State s;
-  Params p(box, "scene", nullptr);
-  build_scene(p, s, "");
-  s.nodes = NodeArrays{};
-  s.bubbles = BubbleArrays{};
+  State s = testing::walled_state(u);
   // A rectangle whose bottom side is tilted slightly: film from 6 to 9 um along it.
   auto ring = rectangle(1e-3, 6e-6, w, ht, m);
   for (int k = 0; k <= m; ++k) ring[k].y += 3e-6 * k / m;
@@ -104,13 +97,7 @@ TEST_CASE("two bubbles pressed by a known force settle at the film thickness of 
 }
 
 TEST_CASE("wall elastic law: nearest node by halves (spec) and per node (variant) and by hand") {
-  json box = {{"box", {{"periodic_x", true}, {"length_x", 1e-2}, {"walls", true}, {"height_y", 5e-3}}},
-              {"bubbles", {{{"center", {5e-3, 2e-3}}, {"radius", 5e-4}}}}};
-  State s;
-  Params p(box, "scene", nullptr);
-  build_scene(p, s, "");
-  s.nodes = NodeArrays{};
-  s.bubbles = BubbleArrays{};
+  State s = testing::walled_state();
   // A quadrilateral whose bottom side, ends at 4 and 8 um, faces the bottom wall; its sides are
   // vertical (zero projected length, so no wall force) and its top is far away.
   const double l = 2e-4;
