@@ -3,7 +3,8 @@
 // then sheared at a wall rate of 116 1/s with the shear observables sampling as in a run.
 // Prints steps/s, node-steps/s and where the time goes for 1 and 2 threads, peak memory, and
 // last `node-steps/s: <number> (threads=<n>)` for the best thread count.
-//   dysmal-bench [steps (5000)] [--scaling]   --scaling: 60, 240, 960, 3840 bubbles
+//   dysmal-bench [steps (5000)] [--scaling] [--threads n]   --scaling: 60, 240, 960, 3840 bubbles;
+//   --threads: only that thread count (for profiling)
 // The relaxed pack is cached as bench_pack_<bubbles>.json in the working directory.
 #include <sys/resource.h>
 
@@ -13,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "engine/Geometry.h"
 #include "engine/Output.h"
@@ -135,8 +137,10 @@ double peak_memory_mib() {
 int main(int argc, char** argv) {
   long long steps = 5000;
   bool scaling = false;
+  std::vector<int> thread_counts{1, 2};
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--scaling") == 0) scaling = true;
+    else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) thread_counts = {std::atoi(argv[++i])};
     else steps = std::atoll(argv[i]);
   }
   const State pack = relaxed(240, kLength240);
@@ -144,7 +148,7 @@ int main(int argc, char** argv) {
               pack.node_count(), kRate);
   Result best;
   int best_threads = 1;
-  for (int threads : {1, 2}) {
+  for (int threads : thread_counts) {
     const Result r = measure(pack, threads, steps, true);
     if (r.node_steps_per_s > best.node_steps_per_s) best = r, best_threads = threads;
   }

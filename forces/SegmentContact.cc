@@ -9,6 +9,7 @@
 #include "engine/Simulation.h"
 #include "engine/ThreadPool.h"
 #include "forces/ContactParams.h"
+#include "forces/PairKernel.h"
 #include "forces/SegmentNeighbours.h"
 
 namespace dysmal {
@@ -20,6 +21,7 @@ class SegmentContact : public Force, public HealthCheck {
         neighbours_(c_.range(), p.real("skin", 5e-5, Bound::non_negative()),
                     p.choice("neighbours", "verlet", {"verlet", "all_pairs"}) == "all_pairs",
                     p.flag("self_contact", false)),
+        single_(p.choice("precision", "double", {"double", "single"}) == "single"),
         pool_(ctx.pool) {
     const int t = pool_->size();
     buffers_.resize(t);
@@ -55,21 +57,26 @@ class SegmentContact : public Force, public HealthCheck {
         if (std::min(bx0, bx1) - std::max(x[a], x[a1]) >= range || std::min(x[a], x[a1]) - std::max(bx0, bx1) >= range ||
             std::min(y[b], y[b1]) - std::max(y[a], y[a1]) >= range || std::min(y[a], y[a1]) - std::max(y[b], y[b1]) >= range)
           continue;
-        const PairResult r = segment_pair({x[a], y[a]}, {x[a1], y[a1]}, {x[b] + shift, y[b]},
-                                          {x[b1] + shift, y[b1]}, {vx[a], vy[a]}, {vx[a1], vy[a1]},
-                                          {vx[b], vy[b]}, {vx[b1], vy[b1]}, c_);
-        if (r.geometry.crossing) {
+        PairForce f;
+        const PairOutcome o =
+            single_ ? pair_kernel<float>({x[a], y[a]}, {x[a1], y[a1]}, {bx0, y[b]}, {bx1, y[b1]},
+                                         {0.5 * (vx[a] + vx[a1]), 0.5 * (vy[a] + vy[a1])},
+                                         {0.5 * (vx[b] + vx[b1]), 0.5 * (vy[b] + vy[b1])}, c_, f)
+                    : pair_kernel<double>({x[a], y[a]}, {x[a1], y[a1]}, {bx0, y[b]}, {bx1, y[b1]},
+                                          {0.5 * (vx[a] + vx[a1]), 0.5 * (vy[a] + vy[a1])},
+                                          {0.5 * (vx[b] + vx[b1]), 0.5 * (vy[b] + vy[b1])}, c_, f);
+        if (o == PairOutcome::none) continue;
+        if (o == PairOutcome::crossing) {
           if (!tally.crossing) tally.crossing = std::make_pair(a, b);
           continue;
         }
-        if (r.geometry.distance >= c_.range() || !r.force.active) continue;
         ++tally.contacts;
-        tally.min_film = std::min(tally.min_film, r.geometry.distance);
-        tally.dissipated += r.force.dissipated;
-        buf.fx[a] += r.on_a0.x, buf.fy[a] += r.on_a0.y;
-        buf.fx[a1] += r.on_a1.x, buf.fy[a1] += r.on_a1.y;
-        buf.fx[b] += r.on_b0.x, buf.fy[b] += r.on_b0.y;
-        buf.fx[b1] += r.on_b1.x, buf.fy[b1] += r.on_b1.y;
+        tally.min_film = std::min(tally.min_film, f.distance);
+        tally.dissipated += f.dissipated;
+        buf.fx[a] += f.fx * (1 - f.sa), buf.fy[a] += f.fy * (1 - f.sa);
+        buf.fx[a1] += f.fx * f.sa, buf.fy[a1] += f.fy * f.sa;
+        buf.fx[b] -= f.fx * (1 - f.sb), buf.fy[b] -= f.fy * (1 - f.sb);
+        buf.fx[b1] -= f.fx * f.sb, buf.fy[b1] -= f.fy * f.sb;
       }
       tallies_[t] = tally;
     };
@@ -122,6 +129,7 @@ class SegmentContact : public Force, public HealthCheck {
   }
   ContactParams c_;
   SegmentNeighbours neighbours_;
+  bool single_;  // pair geometry in float from a0-relative coordinates (a cost lever)
   ThreadPool* pool_;
   std::vector<Buffer> buffers_;
   std::vector<Tally> tallies_;

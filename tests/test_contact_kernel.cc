@@ -2,10 +2,12 @@
 // computed by hand, symmetry under swapping the bodies, zero net force, non-negative dissipation.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
 
 #include "engine/FoamGenerator.h"
 #include "forces/ContactKernel.h"
+#include "forces/PairKernel.h"
 
 using namespace dysmal;
 
@@ -136,4 +138,80 @@ TEST_CASE("random pairs: swapping a and b mirrors the result - forces sum to zer
     }
   }
   CHECK(active > 200);  // the sample really exercises the force laws
+}
+
+TEST_CASE("force-loop kernel agrees with the reference kernel on random pairs in double and float") {
+  // pair_kernel (forces/PairKernel.h) shares products between the tests that segment_pair
+  // does one by one; the two are written independently, so agreement on random pairs (every
+  // split and viscous mode) checks both.
+  // Double, pairs within 1 mm of the origin: the two differ by the order of operations, and for
+  // thin films by rounding in l̂ (the reference forms closest points in absolute coordinates):
+  // bound 1e-11 of the largest node force + 1e-17 m / l (measured: 0.33 of it). Far from the origin the
+  // reference's own rounding, eps |x| = 1e-17 m, is amplified where (1 - l/d_e) or the
+  // tangential velocity are small, so it is no reference there.
+  // Float against the double kernel at box-sized positions: the geometry is taken relative to
+  // a0 in double, then rounded: 6e-8 x 2e-4 m = 1.2e-11 m in a film of >= 1 um is 1.2e-5 of
+  // the viscous 1/l, more where (1 - l/d_e) is small (measured max 8.2e-5 of the largest node
+  // force; bound 3e-4).
+  std::uint64_t rng = 7;
+  auto u = [&](double lo, double hi) { return lo + (hi - lo) * next_uniform(rng); };
+  int active = 0, crossing = 0;
+  double worst_double = 0, worst_float = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const Vec2 r1{u(1e-4, 2e-4), u(-3e-5, 3e-5)}, r2{u(-5e-5, 2.5e-4), u(-5e-6, 2.5e-5)};
+    const Vec2 r3{r2.x + u(-2e-4, 2e-4), r2.y + u(-2e-5, 2e-5)};
+    const Vec2 near{u(0, 1e-3), u(0, 1e-3)}, far{u(0, 0.047), u(0, 0.017)};
+    auto at = [](Vec2 o, Vec2 r) { return Vec2{o.x + r.x, o.y + r.y}; };
+    const Vec2 a0 = near, a1 = at(near, r1), b0 = at(near, r2), b1 = at(near, r3);
+    Vec2 v[4];
+    for (auto& x : v) x = {u(-1, 1), u(-1, 1)};
+    const Vec2 va{0.5 * (v[0].x + v[1].x), 0.5 * (v[0].y + v[1].y)};
+    const Vec2 vb{0.5 * (v[2].x + v[3].x), 0.5 * (v[2].y + v[3].y)};
+    for (int mode = 0; mode < 4; ++mode) {
+      ContactParams p = seed();
+      p.lever = mode == 1;
+      p.closest = mode == 2;
+      p.tangential = mode == 3;
+      const auto r = segment_pair(a0, a1, b0, b1, v[0], v[1], v[2], v[3], p);
+      PairForce fd;
+      const PairOutcome od = pair_kernel<double>(a0, a1, b0, b1, va, vb, p, fd);
+      if (r.geometry.crossing) {
+        CHECK(od == PairOutcome::crossing);
+        ++crossing;
+        continue;
+      }
+      CHECK((od == PairOutcome::active) == r.force.active);
+      if (!r.force.active) continue;
+      ++active;
+      auto nodes = [](const PairForce& f) {
+        return std::array<double, 8>{f.fx * (1 - f.sa), f.fy * (1 - f.sa), f.fx * f.sa, f.fy * f.sa,
+                                     -f.fx * (1 - f.sb), -f.fy * (1 - f.sb), -f.fx * f.sb, -f.fy * f.sb};
+      };
+      auto difference = [](const std::array<double, 8>& x, const std::array<double, 8>& y) {
+        double d = 0, scale = 0;
+        for (int k = 0; k < 8; ++k) d = std::max(d, std::abs(x[k] - y[k])), scale = std::max(scale, std::abs(y[k]));
+        return d / scale;
+      };
+      const std::array<double, 8> ref{r.on_a0.x, r.on_a0.y, r.on_a1.x, r.on_a1.y,
+                                      r.on_b0.x, r.on_b0.y, r.on_b1.x, r.on_b1.y};
+      const double allowed = 1e-11 + 1e-17 / r.geometry.distance;
+      worst_double = std::max(worst_double, difference(nodes(fd), ref) / allowed);
+      CHECK(fd.distance == doctest::Approx(r.geometry.distance).epsilon(1e-12));
+      CHECK(fd.dissipated == doctest::Approx(r.force.dissipated).epsilon(1e-11));
+      if (r.geometry.distance < 1e-6) continue;  // float's bound above assumes l >= 1 um
+      PairForce gd, gf;
+      const Vec2 c0 = far, c1 = at(far, r1), c2 = at(far, r2), c3 = at(far, r3);
+      const PairOutcome o_double = pair_kernel<double>(c0, c1, c2, c3, va, vb, p, gd);
+      const PairOutcome o_float = pair_kernel<float>(c0, c1, c2, c3, va, vb, p, gf);
+      CHECK(o_float == o_double);
+      if (o_float == PairOutcome::active && o_double == PairOutcome::active)
+        worst_float = std::max(worst_float, difference(nodes(gf), nodes(gd)));
+    }
+  }
+  MESSAGE("kernel against reference: double ", worst_double, " of its bound, float ", worst_float,
+          " of the force scale");
+  CHECK(worst_double <= 1);
+  CHECK(worst_float < 3e-4);
+  CHECK(active > 1000);
+  CHECK(crossing > 10);
 }
