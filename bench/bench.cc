@@ -3,8 +3,9 @@
 // then sheared at a wall rate of 116 1/s with the shear observables sampling as in a run.
 // Prints steps/s, node-steps/s and where the time goes for 1 and 2 threads, peak memory, and
 // last `node-steps/s: <number> (threads=<n>)` for the best thread count.
-//   dysmal-bench [steps (5000)] [--scaling] [--threads n]   --scaling: 60, 240, 960, 3840 bubbles;
-//   --threads: only that thread count (for profiling)
+//   dysmal-bench [steps (5000)] [--scaling] [--threads n] [--set path=value]...   --scaling: 60, 240, 960, 3840 bubbles;
+//   --threads: only that thread count (for profiling); --set path=value: change the measured
+//   pipeline (forces: 0 surface_tension, 1 ideal_gas_pressure, 2 segment_contact, 3 wall_contact)
 // The relaxed pack is cached as bench_pack_<bubbles>.json in the working directory.
 #include <sys/resource.h>
 
@@ -86,8 +87,14 @@ struct Result {
   double steps_per_s = 0, node_steps_per_s = 0;
 };
 
+// --set overrides (a cost lever, for example forces.2.precision=single), applied to the
+// measured runs only, never to the cached relaxation.
+std::vector<std::string> g_overrides;
+
 Result measure(const State& start, int threads, long long steps, bool report) {
-  auto lp = load(pipeline(int(start.bubble_count()), threads, start.box.length_x));
+  json config = pipeline(int(start.bubble_count()), threads, start.box.length_x);
+  for (const auto& o : g_overrides) apply_override(config, o);
+  auto lp = load(config);
   Simulation& sim = *lp.sim;
   sim.state.nodes = start.nodes;
   sim.state.bubbles = start.bubbles;
@@ -141,9 +148,11 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--scaling") == 0) scaling = true;
     else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) thread_counts = {std::atoi(argv[++i])};
+    else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) g_overrides.push_back(argv[++i]);
     else steps = std::atoll(argv[i]);
   }
   const State pack = relaxed(240, kLength240);
+  for (const auto& o : g_overrides) std::printf("not the standard scene: --set %s\n", o.c_str());
   std::printf("standard scene: %zu bubbles, %zu nodes, wall shear rate %g 1/s, dt 1 us\n", pack.bubble_count(),
               pack.node_count(), kRate);
   Result best;

@@ -18,7 +18,7 @@ class SegmentContact : public Force, public HealthCheck {
  public:
   SegmentContact(Params& p, const BuildContext& ctx)
       : c_(read_contact_params(p, ctx.state)),
-        neighbours_(c_.range(), p.real("skin", 5e-5, Bound::non_negative()),
+        neighbours_(c_.range(), p.real("skin", 8e-5, Bound::non_negative()),
                     p.choice("neighbours", "verlet", {"verlet", "all_pairs"}) == "all_pairs",
                     p.flag("self_contact", false)),
         single_(p.choice("precision", "double", {"double", "single"}) == "single"),
