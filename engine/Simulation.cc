@@ -101,8 +101,12 @@ void Simulation::blow_up(const std::string& what) {
     where = fmt::format(" The last valid state (step {}, t = {:.9g} s) is in {}.", last_valid_.step,
                         last_valid_.time, path);
   }
-  throw BlowUp(fmt::format("run stopped at step {}, t = {:.9g} s: {}. Likely cause: {}.{}",
-                           state.step, state.time, what, stability_hint(), where));
+  // Blame the time step only where it is near or past its limit.
+  const double w = stiffest_frequency(), bound = integrator->stability_bound();
+  const bool dt_suspect = w <= 0 || bound <= 0 || w * dt() >= 0.8 * bound;
+  throw BlowUp(fmt::format("run stopped at step {}, t = {:.9g} s: {}. {}: {}.{}", state.step,
+                           state.time, what, dt_suspect ? "Likely cause" : "Time step (within its limit)",
+                           stability_hint(), where));
 }
 
 void Simulation::check_health(bool full) {
