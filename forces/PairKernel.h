@@ -14,11 +14,39 @@
 namespace dysmal {
 
 struct PairForce {
-  double fx = 0, fy = 0;  // total force on segment a (b receives minus it)
-  double sa = 0.5, sb = 0.5;  // share of that force carried by a's (b's) second node
-  double distance = 0;        // l_int
+  double fx[4] = {0, 0, 0, 0}, fy[4] = {0, 0, 0, 0};  // on nodes a0, a1, b0, b1 (sum zero)
+  double distance = 0;                                // l_int
   double dissipated = 0;
 };
+
+namespace detail {
+// Gradient of the clipped projected length |d| (clamp(t1) - clamp(t0)) of q0-q1 on s0-s1
+// (t: parameters of q0, q1 on s), added with weight w to g[s0], g[s1], g[q0], g[q1].
+inline void add_projection_gradient(Vec2 s0, Vec2 s1, Vec2 q0, Vec2 q1, double w, Vec2* gs0,
+                                    Vec2* gs1, Vec2* gq0, Vec2* gq1) {
+  const double dx = s1.x - s0.x, dy = s1.y - s0.y, len = std::sqrt(dx * dx + dy * dy);
+  if (len == 0) return;
+  const double ux = dx / len, uy = dy / len;
+  const Vec2 q[2] = {q0, q1};
+  Vec2* gq[2] = {gq0, gq1};
+  const double proj[2] = {(q0.x - s0.x) * ux + (q0.y - s0.y) * uy, (q1.x - s0.x) * ux + (q1.y - s0.y) * uy};
+  const double sign = proj[1] >= proj[0] ? 1 : -1;  // the length is |g(t1) - g(t0)|
+  for (int j = 0; j < 2; ++j) {
+    const double c = (j == 1 ? sign : -sign) * w;  // + for the upper end, - for the lower
+    if (proj[j] <= 0) continue;                   // clipped at s0: g = 0
+    if (proj[j] >= len) {                          // clipped at s1: g = |d|
+      gs1->x += c * ux, gs1->y += c * uy;
+      gs0->x -= c * ux, gs0->y -= c * uy;
+      continue;
+    }
+    // g = (q - s0) . u: d/dq = u; d/ds1 = perpendicular part of (q - s0) over |d|; d/ds0 the rest.
+    const double rx = q[j].x - s0.x - proj[j] * ux, ry = q[j].y - s0.y - proj[j] * uy;
+    gq[j]->x += c * ux, gq[j]->y += c * uy;
+    gs1->x += c * rx / len, gs1->y += c * ry / len;
+    gs0->x -= c * (ux + rx / len), gs0->y -= c * (uy + ry / len);
+  }
+}
+}  // namespace detail
 
 enum class PairOutcome { none, active, crossing };
 
@@ -68,10 +96,32 @@ template <class Real = double>
   const double dist = std::sqrt(double(best));
   out.distance = dist;
   const double ux = double(nx) / dist, uy = double(ny) / dist;  // l̂, from a towards b
-  double fx = 0, fy = 0;
+  // Node weights of the elastic and the viscous parts (a0, a1 by 1 - s, s; b0, b1 likewise).
+  double sa = 0.5, sb = 0.5;
+  if (p.lever) sa = 0.5 * double(lo_a + hi_a), sb = 0.5 * double(lo_b + hi_b);
+  if (p.closest) sa = double(pa), sb = double(pb);
+  for (int k = 0; k < 4; ++k) out.fx[k] = 0, out.fy[k] = 0;
+  auto put = [&out](double fx, double fy, double wa, double wb) {
+    out.fx[0] += fx * (1 - wa), out.fy[0] += fy * (1 - wa);
+    out.fx[1] += fx * wa, out.fy[1] += fy * wa;
+    out.fx[2] -= fx * (1 - wb), out.fy[2] -= fy * (1 - wb);
+    out.fx[3] -= fx * wb, out.fy[3] -= fy * wb;
+  };
   if (dist < p.d_e) {
-    const double magnitude = p.k_e * overlap * p.depth * (1 - dist / p.d_e);
-    fx -= magnitude * ux, fy -= magnitude * uy;
+    const double q = 1 - dist / p.d_e;
+    const double magnitude = p.k_e * overlap * p.depth * q;
+    if (!p.gradient) {
+      put(-magnitude * ux, -magnitude * uy, sa, sb);
+    } else {
+      // -grad of U = k_e dz d_e l_con q^2 / 2: Eq. 4 by the closest points' weights (the
+      // gradient of l), and the overlap's own gradient, which Eq. 4 leaves out.
+      put(-magnitude * ux, -magnitude * uy, double(pa), double(pb));
+      const double w = -0.25 * p.k_e * p.depth * p.d_e * q * q;  // -dU/dl_con times 1/2 (mean)
+      Vec2 g[4] = {{0, 0}, {0, 0}, {0, 0}, {0, 0}};
+      detail::add_projection_gradient(a0, a1, b0, b1, w, &g[0], &g[1], &g[2], &g[3]);
+      detail::add_projection_gradient(b0, b1, a0, a1, w, &g[2], &g[3], &g[0], &g[1]);
+      for (int k = 0; k < 4; ++k) out.fx[k] += g[k].x, out.fy[k] += g[k].y;
+    }
   }
   out.dissipated = 0;
   if (dist < p.d_int) {
@@ -81,13 +131,9 @@ template <class Real = double>
       dvx = -uy * along, dvy = ux * along;
     }
     const double c = p.viscosity * overlap * p.depth / (dist > p.l_floor ? dist : p.l_floor);
-    fx -= c * dvx, fy -= c * dvy;
+    put(-c * dvx, -c * dvy, sa, sb);
     out.dissipated = c * (dvx * dvx + dvy * dvy);
   }
-  out.fx = fx, out.fy = fy;
-  out.sa = 0.5, out.sb = 0.5;
-  if (p.lever) out.sa = 0.5 * double(lo_a + hi_a), out.sb = 0.5 * double(lo_b + hi_b);
-  if (p.closest) out.sa = double(pa), out.sb = double(pb);
   return PairOutcome::active;
 }
 

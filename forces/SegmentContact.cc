@@ -23,6 +23,10 @@ class SegmentContact : public Force, public HealthCheck {
                     p.flag("self_contact", false)),
         single_(p.choice("precision", "double", {"double", "single"}) == "single"),
         pool_(ctx.pool) {
+    // "eq4": the spec's Eq. 4 (force along l̂, split as `split` says). "gradient": minus the
+    // gradient of U = k_e dz d_e l_con (1 - l/d_e)^2 / 2, i.e. Eq. 4 weighted by the closest
+    // points plus the force of the overlap's own gradient (docs/model.md, "Energy growth").
+    c_.gradient = p.choice("elastic_law", "eq4", {"eq4", "gradient"}) == "gradient";
     const int t = pool_->size();
     buffers_.resize(t);
     tallies_.resize(t);
@@ -73,10 +77,10 @@ class SegmentContact : public Force, public HealthCheck {
         ++tally.contacts;
         tally.min_film = std::min(tally.min_film, f.distance);
         tally.dissipated += f.dissipated;
-        buf.fx[a] += f.fx * (1 - f.sa), buf.fy[a] += f.fy * (1 - f.sa);
-        buf.fx[a1] += f.fx * f.sa, buf.fy[a1] += f.fy * f.sa;
-        buf.fx[b] -= f.fx * (1 - f.sb), buf.fy[b] -= f.fy * (1 - f.sb);
-        buf.fx[b1] -= f.fx * f.sb, buf.fy[b1] -= f.fy * f.sb;
+        buf.fx[a] += f.fx[0], buf.fy[a] += f.fy[0];
+        buf.fx[a1] += f.fx[1], buf.fy[a1] += f.fy[1];
+        buf.fx[b] += f.fx[2], buf.fy[b] += f.fy[2];
+        buf.fx[b1] += f.fx[3], buf.fy[b1] += f.fy[3];
       }
       tallies_[t] = tally;
     };

@@ -184,8 +184,7 @@ TEST_CASE("force-loop kernel agrees with the reference kernel on random pairs in
       if (!r.force.active) continue;
       ++active;
       auto nodes = [](const PairForce& f) {
-        return std::array<double, 8>{f.fx * (1 - f.sa), f.fy * (1 - f.sa), f.fx * f.sa, f.fy * f.sa,
-                                     -f.fx * (1 - f.sb), -f.fy * (1 - f.sb), -f.fx * f.sb, -f.fy * f.sb};
+        return std::array<double, 8>{f.fx[0], f.fy[0], f.fx[1], f.fy[1], f.fx[2], f.fy[2], f.fx[3], f.fy[3]};
       };
       auto difference = [](const std::array<double, 8>& x, const std::array<double, 8>& y) {
         double d = 0, scale = 0;
@@ -214,4 +213,60 @@ TEST_CASE("force-loop kernel agrees with the reference kernel on random pairs in
   CHECK(worst_float < 3e-4);
   CHECK(active > 1000);
   CHECK(crossing > 10);
+}
+
+TEST_CASE("gradient elastic law is minus the gradient of the film energy by finite differences") {
+  // elastic_law "gradient": the node forces must be -dU/dx of U = k_e dz d_e l_con (1-l/d_e)^2/2
+  // with l and l_con from the reference kernel (segment_geometry), differentiated numerically
+  // (central differences, step 1e-10 m). U is only piecewise smooth (clipping, switching
+  // closest pairs): a sample is used where steps of 1e-10 and 2e-10 m agree to 1e-6, so that the
+  // difference quotient is trustworthy there; bound 1e-5 of the largest node force (measured:
+  // 2e-10). Eq. 4 alone (law "eq4", closest split) is off by up to the whole force on the same
+  // pairs (measured 1.02), which is the point.
+  std::uint64_t rng = 11;
+  auto u = [&](double lo, double hi) { return lo + (hi - lo) * next_uniform(rng); };
+  ContactParams p = seed();
+  p.viscosity = 0;
+  const auto energy = [&](const Vec2* n) {
+    const auto g = segment_geometry(n[0], n[1], n[2], n[3]);
+    if (g.crossing || g.distance >= p.d_e || g.overlap <= 0) return 0.0;
+    const double q = 1 - g.distance / p.d_e;
+    return 0.5 * p.k_e * p.depth * p.d_e * g.overlap * q * q;
+  };
+  int used = 0;
+  double worst_gradient = 0, worst_eq4 = 0;
+  for (int trial = 0; trial < 3000 && used < 300; ++trial) {
+    Vec2 n[4] = {{0, 0}, {u(1e-4, 2e-4), u(-2e-5, 2e-5)}, {u(-5e-5, 2.5e-4), u(1e-6, 1e-5)}, {0, 0}};
+    n[3] = {n[2].x - u(0.5e-4, 2e-4), n[2].y + u(-1e-5, 1e-5)};  // b runs back over a
+    if (energy(n) <= 0) continue;
+    std::array<double, 8> numeric{}, numeric2{};
+    for (int k = 0; k < 8; ++k) {
+      for (double h : {1e-10, 2e-10}) {
+        Vec2 plus[4], minus[4];
+        std::copy(n, n + 4, plus), std::copy(n, n + 4, minus);
+        (k % 2 ? plus[k / 2].y : plus[k / 2].x) += h;
+        (k % 2 ? minus[k / 2].y : minus[k / 2].x) -= h;
+        (h < 1.5e-10 ? numeric : numeric2)[k] = -(energy(plus) - energy(minus)) / (2 * h);
+      }
+    }
+    double scale = 0, spread = 0;
+    for (int k = 0; k < 8; ++k) scale = std::max(scale, std::abs(numeric[k]));
+    for (int k = 0; k < 8; ++k) spread = std::max(spread, std::abs(numeric[k] - numeric2[k]));
+    if (scale == 0 || spread > 1e-6 * scale) continue;
+    ++used;
+    for (int law = 0; law < 2; ++law) {
+      ContactParams q = p;
+      q.gradient = law == 1;
+      q.closest = law == 0;  // Eq. 4 with the closest-point split: its best chance
+      PairForce f;
+      REQUIRE(pair_kernel<double>(n[0], n[1], n[2], n[3], {0, 0}, {0, 0}, q, f) == PairOutcome::active);
+      double err = 0;
+      for (int k = 0; k < 8; ++k) err = std::max(err, std::abs((k % 2 ? f.fy[k / 2] : f.fx[k / 2]) - numeric[k]));
+      (law == 1 ? worst_gradient : worst_eq4) = std::max(law == 1 ? worst_gradient : worst_eq4, err / scale);
+    }
+  }
+  MESSAGE("gradient law: ", worst_gradient, ", Eq. 4: ", worst_eq4, " of the largest node force over ", used, " pairs");
+  CHECK(used >= 100);
+  CHECK(worst_gradient < 1e-5);
+  CHECK(worst_eq4 > 1e-3);
 }
