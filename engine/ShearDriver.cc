@@ -28,7 +28,10 @@ ShearProtocol read_protocol(Params p) {
     const double sign = to < from ? -1 : 1;
     for (long long k = 0; k <= n; ++k) pr.rates.push_back(from * std::pow(10.0, sign * k / per_decade));
   }
-  pr.hold = p.real("hold", 2.0, Bound::positive());
+  if (p.has("hold") && p.has("hold_strain"))
+    p.fail("hold_strain", "give either hold (s) or hold_strain (wall strain per rate), not both");
+  if (p.has("hold_strain")) pr.hold_strain = p.real("hold_strain", std::nullopt, Bound::positive());
+  else pr.hold = p.real("hold", 2.0, Bound::positive());
   pr.transient = p.real("transient", 0.25, {0.0, 1.0, false, true});
   pr.checkpoint_every = p.real("checkpoint_every", 0.1, Bound::non_negative());
   p.finish();
@@ -102,7 +105,9 @@ void relax_foam(Simulation& sim, const FoamRelaxation& r) {
 
 ShearDriver::ShearDriver(Simulation& sim, ShearProtocol protocol) : sim_(sim), protocol_(std::move(protocol)) {}
 
-long long ShearDriver::steps_per_hold() const { return std::llround(protocol_.hold / sim_.dt()); }
+long long ShearDriver::steps_per_hold(std::size_t i) const {
+  return std::llround(protocol_.hold_for(i) / sim_.dt());
+}
 
 void ShearDriver::set_rate(double rate) {
   auto& w = sim_.state.walls;
@@ -148,24 +153,25 @@ void ShearDriver::save(std::size_t rate_index, long long done) {
 }
 
 void ShearDriver::run_from(std::size_t rate_index, long long done, bool averaging) {
-  const long long hold = steps_per_hold();
-  const long long transient = std::llround(protocol_.transient * hold);
   const long long ckpt = protocol_.checkpoint_every > 0 ? std::max<long long>(1, std::llround(protocol_.checkpoint_every / sim_.dt())) : 0;
   sim_.averaging = averaging;
   for (std::size_t i = rate_index; i < protocol_.rates.size(); ++i) {
     const double rate = protocol_.rates[i];
+    const long long hold = steps_per_hold(i);
+    const long long transient = std::llround(protocol_.transient * hold);
     set_rate(rate);
     const double hold_start = sim_.state.time - done * sim_.dt();
     sim_.progress_extra = [this, rate, hold_start] {
       return fmt::format("  strain {:.3g}", rate * (sim_.state.time - hold_start));
     };
-    const long long end_step = sim_.state.step - done + hold * static_cast<long long>(protocol_.rates.size() - i);
+    long long end_step = sim_.state.step - done;
+    for (std::size_t k = i; k < protocol_.rates.size(); ++k) end_step += steps_per_hold(k);
     sim_.progress_remaining = [this, end_step] { return end_step - sim_.state.step; };
     if (done == 0) {
       for (auto& o : sim_.observables) o->begin_window();
       sim_.averaging = false;
       spdlog::info("rate {}/{}: wall shear rate {:.4g} 1/s for {:g} s ({} steps, strain {:.3g})", i + 1,
-                   protocol_.rates.size(), rate, protocol_.hold, hold, rate * protocol_.hold);
+                   protocol_.rates.size(), rate, protocol_.hold_for(i), hold, rate * protocol_.hold_for(i));
     }
     while (done < hold) {
       if (done >= transient) sim_.averaging = true;

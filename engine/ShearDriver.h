@@ -13,6 +13,8 @@ namespace dysmal {
 struct ShearProtocol {
   std::vector<double> rates;      // wall shear rates U/Ly (1/s), in order
   double hold = 2.0;              // s per rate
+  double hold_strain = 0;         // > 0: hold each rate for this wall strain instead (s = strain / rate)
+  double hold_for(std::size_t i) const { return hold_strain > 0 ? hold_strain / rates[i] : hold; }
   double transient = 0.25;        // fraction of each hold left out of averages
   double checkpoint_every = 0.1;  // s of simulated time between checkpoints (0: rate boundaries)
 };
@@ -43,7 +45,7 @@ class ShearDriver {
   void stop_at_step(long long step) { stop_step_ = step; }
   bool stopped_early() const { return stopped_early_; }
   std::string checkpoint_path() const { return sim_.output_dir + "/checkpoint.dat"; }
-  long long steps_per_hold() const;
+  long long steps_per_hold(std::size_t rate_index) const;
 
  private:
   void run_from(std::size_t rate_index, long long done, bool averaging);

@@ -60,9 +60,14 @@ int run_shear_study(const ShearOptions& o) {
   } else {
     finish_loading(root, resolved, lp, o.check, o.overwrite);
     if (o.check) {
-      std::printf("# %zu rates from %g to %g 1/s, %g s each (%lld steps), transient %g\n", protocol.rates.size(),
-                  protocol.rates.front(), protocol.rates.back(), protocol.hold,
-                  std::llround(protocol.hold / sim.dt()), protocol.transient);
+      if (protocol.hold_strain > 0)
+        std::printf("# %zu rates from %g to %g 1/s, each for a wall strain of %g (%g to %g s), transient %g\n",
+                    protocol.rates.size(), protocol.rates.front(), protocol.rates.back(), protocol.hold_strain,
+                    protocol.hold_for(0), protocol.hold_for(protocol.rates.size() - 1), protocol.transient);
+      else
+        std::printf("# %zu rates from %g to %g 1/s, %g s each (%lld steps), transient %g\n", protocol.rates.size(),
+                    protocol.rates.front(), protocol.rates.back(), protocol.hold,
+                    std::llround(protocol.hold / sim.dt()), protocol.transient);
       return kOk;
     }
   }

@@ -3,6 +3,7 @@
 // checkpoints are refused; every example passes --check.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -46,6 +47,14 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+
 std::string header_of(const std::string& path) {  // the column line after the provenance line
   std::ifstream in(path);
   std::string line;
@@ -81,6 +90,31 @@ TEST_CASE("a tiny sweep through the CLI writes every output with the documented 
   const std::string vtp = read_text(run + "snapshots/snap_0000004000.vtp");
   CHECK(vtp.find("NumberOfPolys=\"12\"") != std::string::npos);
   CHECK(vtp.find("NumberOfLines=\"2\"") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("hold_strain holds each rate for the same wall strain and excludes hold") {
+  // Rates 20 and 5 1/s for a strain of 0.08: holds of 0.004 and 0.016 s, so the holds end at
+  // t = 0.004 and 0.020 s (time restarts at zero after the relaxation).
+  json c = tiny_sweep();
+  c["protocol"] = {{"rates", {20.0, 5.0}}, {"hold_strain", 0.08}, {"checkpoint_every", 0}};
+  const std::string dir = testing::fresh_dir("shear_hold_strain");
+  const std::string config = write_config(dir, c);
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir + "/run") == 0);
+  std::ifstream in(dir + "/run/summary.csv");
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);
+  const auto columns = split_csv(line);
+  const auto end = std::find(columns.begin(), columns.end(), "hold_end_time") - columns.begin();
+  std::vector<double> ends;
+  while (std::getline(in, line)) ends.push_back(std::stod(split_csv(line).at(end)));
+  REQUIRE(ends.size() == 2);
+  CHECK(ends[0] == doctest::Approx(0.004).epsilon(1e-9));
+  CHECK(ends[1] == doctest::Approx(0.020).epsilon(1e-9));
+  c["protocol"]["hold"] = 0.01;
+  const std::string both = write_config(dir + "/both", c);
+  CHECK(testing::run_command(shear_exe() + " --config " + both + " --out " + dir + "/both/run") == 2);
   fs::remove_all(dir);
 }
 
