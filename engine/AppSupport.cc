@@ -9,12 +9,14 @@
 #include <spdlog/spdlog.h>
 
 #include "engine/Output.h"
+#include "engine/Presets.h"
 
 namespace dysmal {
 
 json load_config(const std::string& path, const std::vector<std::string>& overrides) {
   json config = read_json_file(path);
   for (const auto& o : overrides) apply_override(config, o);
+  apply_preset(config);  // after --set: what the pipeline or the command line gives wins
   return config;
 }
 

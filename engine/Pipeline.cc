@@ -115,6 +115,14 @@ long long read_run_length(Params run, double dt) {
 LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   LoadedPipeline out;
   root.text("description", "");
+  if (root.has("preset")) {  // expanded by apply_preset (engine/Presets.h) before loading
+    root.text("preset", std::nullopt);
+    if (!root.has("preset_applied"))
+      root.fail("preset", "this loader does not expand presets (apply_preset was not called)");
+    root.raw("preset_applied");
+  } else if (root.has("preset_applied")) {
+    root.raw("preset_applied");  // a resolved pipeline.json whose preset was expanded before
+  }
   std::vector<std::string> plugins;
   if (root.has("plugins")) {
     const json& list = root.raw("plugins");

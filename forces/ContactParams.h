@@ -23,8 +23,11 @@ inline ContactParams read_contact_params(Params& p, const State& s) {
 
 // A pressed contact is a spring k_e l_con dz / d_e on the node mass rho d_m l dz; two facing
 // segments moving against each other double the stiffness: omega = sqrt(2 k_e / (rho d_m d_e)).
+// The closest-point weights (split "closest", elastic_law "gradient") put a pair's whole
+// spring on one node where the closest point is an end point, half the mass: twice again.
 inline double contact_frequency(const ContactParams& c, const State& s) {
-  return std::sqrt(2 * c.k_e / (s.materials.density * s.materials.mass_thickness * c.d_e));
+  const double concentration = c.closest || c.gradient ? 2 : 1;
+  return std::sqrt(2 * concentration * c.k_e / (s.materials.density * s.materials.mass_thickness * c.d_e));
 }
 
 }  // namespace dysmal

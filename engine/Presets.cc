@@ -1,0 +1,79 @@
+// Presets: see Presets.h. The values and the errors they cost were measured by
+// scripts/validation_study.py (docs/performance.md, "Speed against error").
+#include "engine/Presets.h"
+
+#include <fmt/format.h>
+
+#include "engine/Params.h"
+
+namespace dysmal {
+
+const std::vector<Preset>& presets() {
+  static const std::vector<Preset> list = {
+      {"reference",
+       "the validation reference: semi-implicit Euler at dt = 0.25 us, seed parameters otherwise",
+       {{"integrator", "", "type", "euler"}, {"integrator", "", "variant", "semi_implicit"},
+        {"integrator", "", "dt", 2.5e-7}}},
+      {"seed",
+       "the seed's settings: semi-implicit Euler at dt = 1 us",
+       {{"integrator", "", "type", "euler"}, {"integrator", "", "variant", "semi_implicit"},
+        {"integrator", "", "dt", 1e-6}}},
+      {"fast",
+       "PROVISIONAL",
+       {{"integrator", "", "type", "euler"}, {"integrator", "", "variant", "semi_implicit"},
+        {"integrator", "", "dt", 1.5e-6}}},
+  };
+  return list;
+}
+
+void apply_preset(nlohmann::json& config) {
+  if (!config.is_object() || !config.contains("preset")) return;
+  const nlohmann::json& name_value = config["preset"];
+  std::vector<std::string> known;
+  for (const auto& p : presets()) known.push_back(p.name);
+  if (!name_value.is_string())
+    throw ConfigError("preset", fmt::format("expected one of {}, got {}", fmt::join(known, ", "), name_value.dump()));
+  const std::string name = name_value.get<std::string>();
+  const Preset* preset = nullptr;
+  for (const auto& p : presets())
+    if (p.name == name) preset = &p;
+  if (!preset)
+    throw ConfigError("preset", fmt::format("unknown preset \"{}\"; known: {}", name, fmt::join(known, ", ")));
+  nlohmann::json set = nlohmann::json::object(), kept = nlohmann::json::object();
+  auto fill = [&](nlohmann::json& target, const std::string& where, const PresetValue& v) {
+    const std::string path = where + "." + v.key;
+    if (target.contains(v.key)) {
+      kept[path] = target[v.key];
+    } else {
+      target[v.key] = v.value;
+      set[path] = v.value;
+    }
+  };
+  // A pipeline that names another integrator keeps all of its own integrator settings.
+  std::string preset_type;
+  for (const auto& v : preset->values)
+    if (v.section == "integrator" && v.key == "type") preset_type = v.value.get<std::string>();
+  const bool own_integrator = !preset_type.empty() && config.contains("integrator") &&
+                              config["integrator"].is_object() && config["integrator"].contains("type") &&
+                              config["integrator"]["type"] != preset_type;
+  for (const auto& v : preset->values) {
+    if (v.section == "integrator" && own_integrator) {
+      kept["integrator." + v.key] = config["integrator"].value(v.key, nlohmann::json());
+      continue;
+    }
+    if (v.section == "forces") {
+      if (!config.contains("forces") || !config["forces"].is_array()) continue;
+      auto& list = config["forces"];
+      for (std::size_t i = 0; i < list.size(); ++i)
+        if (list[i].is_object() && list[i].value("type", "") == v.type)
+          fill(list[i], fmt::format("forces.{}", i), v);
+    } else {
+      if (!config.contains(v.section)) config[v.section] = nlohmann::json::object();
+      if (!config[v.section].is_object()) continue;  // the section's own reader reports it
+      fill(config[v.section], v.section, v);
+    }
+  }
+  config["preset_applied"] = {{"summary", preset->summary}, {"set", set}, {"kept_from_pipeline", kept}};
+}
+
+}  // namespace dysmal

@@ -1,0 +1,80 @@
+// Presets fill in what a pipeline leaves out, never override what it gives, say what they did,
+// and refuse unknown names naming the path.
+#include <doctest/doctest.h>
+
+#include "engine/Params.h"
+#include "engine/Pipeline.h"
+#include "engine/Presets.h"
+
+using namespace dysmal;
+
+namespace {
+json one_bubble() {
+  return {{"scene", {{"bubbles", {{{"center", {0.0, 0.0}}, {"radius", 1e-3}, {"nodes", 20}}}}}},
+          {"forces", {{{"type", "surface_tension"}}, {{"type", "ideal_gas_pressure"}}}},
+          {"integrator", {{"type", "euler"}}},
+          {"run", {{"steps", 1}}},
+          {"output", {{"dir", ""}}}};
+}
+}  // namespace
+
+TEST_CASE("a preset fills in absent values and keeps the pipeline's own") {
+  json c = one_bubble();
+  c["preset"] = "reference";
+  apply_preset(c);
+  CHECK(c["integrator"]["dt"] == 2.5e-7);
+  CHECK(c["integrator"]["variant"] == "semi_implicit");
+  CHECK(c["preset_applied"]["set"].contains("integrator.dt"));
+
+  json own = one_bubble();
+  own["preset"] = "reference";
+  own["integrator"]["dt"] = 5e-7;
+  apply_preset(own);
+  CHECK(own["integrator"]["dt"] == 5e-7);
+  CHECK(own["preset_applied"]["kept_from_pipeline"]["integrator.dt"] == 5e-7);
+
+  // The expanded pipeline loads, and its resolved form records the preset.
+  json resolved;
+  Params root(c, "", &resolved);
+  auto lp = load_pipeline(root, {""});
+  root.finish();
+  CHECK(lp.sim->dt() == 2.5e-7);
+  CHECK(resolved["preset"] == "reference");
+  CHECK(resolved.contains("preset_applied"));
+}
+
+TEST_CASE("every preset loads on a minimal pipeline and another integrator keeps its settings") {
+  for (const auto& p : presets()) {
+    json c = one_bubble();
+    c["forces"].push_back({{"type", "segment_contact"}});
+    c["preset"] = p.name;
+    apply_preset(c);
+    json resolved;
+    Params root(c, "", &resolved);
+    CHECK_NOTHROW(load_pipeline(root, {""}));
+    CHECK_NOTHROW(root.finish());
+  }
+  json vv = one_bubble();
+  vv["preset"] = "reference";
+  vv["integrator"] = {{"type", "velocity_verlet"}, {"dt", 1e-6}};
+  apply_preset(vv);
+  CHECK(vv["integrator"]["dt"] == 1e-6);
+  CHECK_FALSE(vv["integrator"].contains("variant"));
+}
+
+TEST_CASE("an unknown preset is refused naming the path and the known ones") {
+  json c = one_bubble();
+  c["preset"] = "fats";
+  try {
+    apply_preset(c);
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    CHECK(e.path() == "preset");
+    CHECK(std::string(e.what()).find("fast") != std::string::npos);
+  }
+  json raw = one_bubble();
+  raw["preset"] = "reference";  // not expanded: the loader says so instead of ignoring it
+  json resolved;
+  Params root(raw, "", &resolved);
+  CHECK_THROWS_AS(load_pipeline(root, {""}), ConfigError);
+}
