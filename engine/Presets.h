@@ -1,7 +1,7 @@
 // Named presets (docs/performance.md): a pipeline's top-level "preset" fills in values the
-// pipeline does not give itself; what the pipeline (or --set) gives always wins. The values a
-// preset set, and those it left because the pipeline had its own, are recorded under
-// "preset_applied" so that --check and pipeline.json show them.
+// pipeline does not give itself. A preset's values belong together, so a pipeline (or --set)
+// value that differs from one of them is refused with a message naming both. What a preset
+// set is recorded under "preset_applied", so that --check and pipeline.json show it.
 #pragma once
 
 #include <string>

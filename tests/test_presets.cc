@@ -26,12 +26,21 @@ TEST_CASE("a preset fills in absent values and keeps the pipeline's own") {
   CHECK(c["integrator"]["variant"] == "semi_implicit");
   CHECK(c["preset_applied"]["set"].contains("integrator.dt"));
 
+  // A value the pipeline gives that differs from the preset's is refused, naming its path.
   json own = one_bubble();
   own["preset"] = "reference";
   own["integrator"]["dt"] = 5e-7;
-  apply_preset(own);
-  CHECK(own["integrator"]["dt"] == 5e-7);
-  CHECK(own["preset_applied"]["kept_from_pipeline"]["integrator.dt"] == 5e-7);
+  try {
+    apply_preset(own);
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    CHECK(e.path() == "integrator.dt");
+    CHECK(std::string(e.what()).find("2.5e-07") != std::string::npos);
+  }
+  json equal = one_bubble();
+  equal["preset"] = "reference";
+  equal["integrator"]["dt"] = 2.5e-7;
+  CHECK_NOTHROW(apply_preset(equal));
 
   // The expanded pipeline loads, and its resolved form records the preset.
   json resolved;
@@ -43,23 +52,23 @@ TEST_CASE("a preset fills in absent values and keeps the pipeline's own") {
   CHECK(resolved.contains("preset_applied"));
 }
 
-TEST_CASE("every preset loads on a minimal pipeline and another integrator keeps its settings") {
+TEST_CASE("every preset loads on a minimal pipeline and fast sets k_e of every contact module") {
   for (const auto& p : presets()) {
     json c = one_bubble();
     c["forces"].push_back({{"type", "segment_contact"}});
+    c["forces"].push_back({{"type", "segment_contact"}, {"viscosity", 0.0}});
     c["preset"] = p.name;
     apply_preset(c);
     json resolved;
     Params root(c, "", &resolved);
     CHECK_NOTHROW(load_pipeline(root, {""}));
     CHECK_NOTHROW(root.finish());
+    if (p.name == "fast") {
+      CHECK(c["forces"][2]["k_e"] == 1e4);
+      CHECK(c["forces"][3]["k_e"] == 1e4);
+      CHECK(c["integrator"]["dt"] == 3e-6);
+    }
   }
-  json vv = one_bubble();
-  vv["preset"] = "reference";
-  vv["integrator"] = {{"type", "velocity_verlet"}, {"dt", 1e-6}};
-  apply_preset(vv);
-  CHECK(vv["integrator"]["dt"] == 1e-6);
-  CHECK_FALSE(vv["integrator"].contains("variant"));
 }
 
 TEST_CASE("an unknown preset is refused naming the path and the known ones") {
