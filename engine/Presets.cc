@@ -19,11 +19,11 @@ const std::vector<Preset>& presets() {
        {{"integrator", "", "type", "euler"}, {"integrator", "", "variant", "semi_implicit"},
         {"integrator", "", "dt", 1e-6}}},
       {"fast",
-       "films ten times softer (k_e = 1e4 Pa) and dt = 3 us: about 2.4 times faster than the seed's "
-       "settings; stress within 2 % of the reference in the validation study",
+       "films ten times softer (k_e = 1e4 Pa) and dt = 2 us: 1.8 times faster than the seed's settings, "
+       "wall stress within 2 % of the reference in the validation study (measured at most 1.1 %)",
        {{"forces", "segment_contact", "k_e", 1e4}, {"forces", "wall_contact", "k_e", 1e4},
         {"integrator", "", "type", "euler"}, {"integrator", "", "variant", "semi_implicit"},
-        {"integrator", "", "dt", 3e-6}}},
+        {"integrator", "", "dt", 2e-6}}},
   };
   return list;
 }

@@ -3,16 +3,18 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <optional>
+#include <vector>
 
 #include "engine/Registry.h"
 #include "engine/Simulation.h"
+#include "engine/ThreadPool.h"
 #include "forces/ContactParams.h"
 
 namespace dysmal {
 
 class WallContact : public Force, public HealthCheck {
  public:
-  WallContact(Params& p, const BuildContext& ctx) : c_(read_contact_params(p, ctx.state)) {
+  WallContact(Params& p, const BuildContext& ctx) : c_(read_contact_params(p, ctx.state)), pool_(ctx.pool) {
     // "nearest" (the spec): the segment's elastic force from its nearer node's distance, split
     // by halves. "per_node" (a variant for study, docs/model.md): each node carries half the
     // projected length at its own distance, k_e (l_con/2) dz (1 - h_i/d_e), the gradient of
@@ -22,43 +24,71 @@ class WallContact : public Force, public HealthCheck {
       p.fail("type", "wall_contact needs walls: set scene.box.walls to true");
   }
 
+  // Bubbles in blocks, one per thread: a segment's two nodes belong to its bubble, so threads
+  // write disjoint nodes; the walls' forces and the tallies are summed per thread and then in
+  // thread order (the same thread count reproduces itself bit for bit).
   void compute(State& s) override {
-    auto& n = s.nodes;
+    const int threads = pool_ ? pool_->size() : 1;
+    tallies_.resize(threads);
+    const std::size_t walls = s.walls.size();
+    auto work = [&](int t) {
+      Tally& tally = tallies_[t];
+      tally.contacts = 0, tally.min_film = INFINITY, tally.dissipated = 0;
+      tally.crossing.reset();
+      tally.wall.assign(walls, WallSum{});  // allocates on the first step only
+      auto& n = s.nodes;
+      const double reach = c_.range();
+      const auto [b0, b1] = ThreadPool::block(s.bubble_count(), t, threads);
+      for (std::size_t w = 0; w < walls; ++w) {
+        const Wall& wall = s.walls[w];
+        WallSum& sum = tally.wall[w];
+        const Vec2 v_wall{wall.velocity_x, wall.velocity_y};
+        for (std::size_t b = b0; b < b1; ++b) {
+          const int first = s.bubbles.first[b], count = s.bubbles.count[b];
+          for (int k = 0; k < count; ++k) {
+            const int i = first + k, j = (k + 1 == count) ? first : i + 1;
+            const double hi = (n.y[i] - wall.y) * wall.normal_y, hj = (n.y[j] - wall.y) * wall.normal_y;
+            if (std::min(hi, hj) >= reach) continue;
+            const ContactGeometry g = wall_geometry({n.x[i], n.y[i]}, {n.x[j], n.y[j]}, wall.y, wall.normal_y);
+            if (g.crossing) {
+              if (!tally.crossing)
+                tally.crossing = fmt::format("node {} of bubble {} is through the {} wall (y = {:.6g} m)",
+                                             (hi <= hj ? i : j) - first, b, wall.name, wall.y);
+              continue;
+            }
+            const Vec2 va{0.5 * (n.vx[i] + n.vx[j]), 0.5 * (n.vy[i] + n.vy[j])};
+            const ContactForce f = contact_force(g, va, v_wall, c_);
+            if (!f.active) continue;
+            ++tally.contacts;
+            tally.min_film = std::min(tally.min_film, g.distance);
+            tally.dissipated += f.dissipated;
+            Vec2 ei{0.5 * f.elastic.x, 0.5 * f.elastic.y}, ej = ei;
+            if (per_node_) {
+              const double push = c_.k_e * 0.5 * g.overlap * c_.depth * wall.normal_y;
+              ei = {0, hi < c_.d_e ? push * (1 - hi / c_.d_e) : 0.0};
+              ej = {0, hj < c_.d_e ? push * (1 - hj / c_.d_e) : 0.0};
+            }
+            n.fx[i] += ei.x + 0.5 * f.viscous.x, n.fy[i] += ei.y + 0.5 * f.viscous.y;
+            n.fx[j] += ej.x + 0.5 * f.viscous.x, n.fy[j] += ej.y + 0.5 * f.viscous.y;
+            sum.elastic_x -= ei.x + ej.x, sum.elastic_y -= ei.y + ej.y;
+            sum.viscous_x -= f.viscous.x, sum.viscous_y -= f.viscous.y;
+          }
+        }
+      }
+    };
+    if (pool_ && threads > 1) pool_->run(work);
+    else work(0);
     long long contacts = 0;
     double min_film = INFINITY, dissipated = 0;
-    for (auto& wall : s.walls) {
-      const Vec2 v_wall{wall.velocity_x, wall.velocity_y};
-      const double reach = c_.range();
-      for (std::size_t b = 0; b < s.bubble_count(); ++b) {
-        const int first = s.bubbles.first[b], count = s.bubbles.count[b];
-        for (int k = 0; k < count; ++k) {
-          const int i = first + k, j = (k + 1 == count) ? first : i + 1;
-          const double hi = (n.y[i] - wall.y) * wall.normal_y, hj = (n.y[j] - wall.y) * wall.normal_y;
-          if (std::min(hi, hj) >= reach) continue;
-          const ContactGeometry g = wall_geometry({n.x[i], n.y[i]}, {n.x[j], n.y[j]}, wall.y, wall.normal_y);
-          if (g.crossing) {
-            if (!crossing_)
-              crossing_ = fmt::format("node {} of bubble {} is through the {} wall (y = {:.6g} m)",
-                                      (hi <= hj ? i : j) - first, b, wall.name, wall.y);
-            continue;
-          }
-          const Vec2 va{0.5 * (n.vx[i] + n.vx[j]), 0.5 * (n.vy[i] + n.vy[j])};
-          const ContactForce f = contact_force(g, va, v_wall, c_);
-          if (!f.active) continue;
-          ++contacts;
-          min_film = std::min(min_film, g.distance);
-          dissipated += f.dissipated;
-          Vec2 ei{0.5 * f.elastic.x, 0.5 * f.elastic.y}, ej = ei;
-          if (per_node_) {
-            const double push = c_.k_e * 0.5 * g.overlap * c_.depth * wall.normal_y;
-            ei = {0, hi < c_.d_e ? push * (1 - hi / c_.d_e) : 0.0};
-            ej = {0, hj < c_.d_e ? push * (1 - hj / c_.d_e) : 0.0};
-          }
-          n.fx[i] += ei.x + 0.5 * f.viscous.x, n.fy[i] += ei.y + 0.5 * f.viscous.y;
-          n.fx[j] += ej.x + 0.5 * f.viscous.x, n.fy[j] += ej.y + 0.5 * f.viscous.y;
-          wall.elastic_fx -= ei.x + ej.x, wall.elastic_fy -= ei.y + ej.y;
-          wall.viscous_fx -= f.viscous.x, wall.viscous_fy -= f.viscous.y;
-        }
+    for (const Tally& t : tallies_) {
+      contacts += t.contacts;
+      min_film = std::min(min_film, t.min_film);
+      dissipated += t.dissipated;
+      if (!crossing_ && t.crossing) crossing_ = t.crossing;
+      for (std::size_t w = 0; w < walls; ++w) {
+        Wall& wall = s.walls[w];
+        wall.elastic_fx += t.wall[w].elastic_x, wall.elastic_fy += t.wall[w].elastic_y;
+        wall.viscous_fx += t.wall[w].viscous_x, wall.viscous_fy += t.wall[w].viscous_y;
       }
     }
     s.contacts.wall_pairs = contacts;
@@ -73,7 +103,18 @@ class WallContact : public Force, public HealthCheck {
   double dissipated_power() const override { return dissipated_; }
 
  private:
+  struct WallSum {
+    double elastic_x = 0, elastic_y = 0, viscous_x = 0, viscous_y = 0;
+  };
+  struct Tally {
+    long long contacts = 0;
+    double min_film = INFINITY, dissipated = 0;
+    std::optional<std::string> crossing;
+    std::vector<WallSum> wall;
+  };
   ContactParams c_;
+  ThreadPool* pool_;
+  std::vector<Tally> tallies_;
   bool per_node_ = false;
   std::optional<std::string> crossing_;
   double dissipated_ = 0;

@@ -11,8 +11,12 @@ Euler at dt = 0.25 us. A lever's error is mean over seeds of the lever / mean of
 its spread (1 sigma) is sqrt(s_v^2 + s_r^2) / sqrt(n) / mean of the reference with s the
 seed-to-seed standard deviations; an error under twice its spread is noise.
 
+Cost: the wall time per simulated second of each variant is timed afterwards on its own
+(dysmal-run, one thread, 20,000 steps from the variant's final state at 11.6 1/s), because
+the study's runs share the machine two at a time; their own wall times are listed as well.
+
 Usage: validation_study.py [--out DIR (out/validation)] [--jobs 2] [--seeds 1 2 3]
-                           [--only NAME ...] [--table-only] [--figure PATH]
+                           [--only NAME ...] [--table-only] [--retime] [--figure PATH]
 Runs already finished (summary.csv present) are not run again, so the study resumes."""
 import argparse
 import csv
@@ -48,6 +52,10 @@ VARIANTS = {
     "single, dt 1 us": (["forces.2.precision=single"], "pair geometry in float"),
     "single, dt 2 us": (["forces.2.precision=single", "integrator.dt=2e-6"], ""),
     "20 nodes, dt 2 us": (["scene.foam.nodes=20", "integrator.dt=2e-6"], ""),
+    "k_e 1e4, dt 2 us": (["forces.2.k_e=1e4", "forces.3.k_e=1e4", "integrator.dt=2e-6"], ""),
+    "k_e 3e4, dt 1.5 us": (["forces.2.k_e=3e4", "forces.3.k_e=3e4", "integrator.dt=1.5e-6"], ""),
+    # Not a cost lever: the conservative film law (docs/model.md), at a dt it is stable with.
+    "gradient law, dt 0.5 us": (["forces.2.elastic_law=gradient", "integrator.dt=5e-7"], "model variant"),
 }
 QUANTITIES = [("shear_stress", "stress"), ("foam_shear_rate", "foam rate"),
               ("deformation", "deformation"), ("nematic_order", "order")]
@@ -96,6 +104,36 @@ def wall_per_simulated_second(d):
     return float(m[-1][1]) / sum(STRAIN / r for r in RATES)
 
 
+def time_variant(out, name, run_exe, steps=20000):
+    """Clean cost of a variant: dysmal-run alone (one thread, nothing else of the study running)
+    from the final state of its first finished seed, at the last rate (11.6 1/s), observables
+    as in the study, for `steps` steps. Returns wall seconds per simulated second, or None."""
+    import json
+    for seed_dir in sorted(os.listdir(os.path.join(out, slug(name)))):
+        d = os.path.join(out, slug(name), seed_dir)
+        if not (os.path.isdir(d) and os.path.exists(os.path.join(d, "final_state.json"))):
+            continue
+        p = json.load(open(os.path.join(d, "pipeline.json")))
+        for k in ("protocol", "foam_relaxation", "preset_applied"):
+            p.pop(k, None)
+        u = RATES[-1] * p["scene"]["box"]["height_y"]
+        p["scene"] = {"box": dict(p["scene"]["box"], wall_velocity=[-u / 2, u / 2]),
+                      "state": os.path.join(d, "final_state.json")}
+        for o in p["observables"]:
+            o.pop("file", None)
+        p["run"] = {"steps": steps}
+        p["output"] = {"dir": ""}
+        p["threads"] = 1
+        cfg = os.path.join(out, slug(name), "timing.json")
+        json.dump(p, open(cfg, "w"), indent=1)
+        r = subprocess.run([run_exe, "--config", cfg], capture_output=True, text=True)
+        m = re.findall(r"performance: (\d+) steps in ([0-9.]+) s", r.stdout + r.stderr)
+        if r.returncode != 0 or not m:
+            return None
+        return float(m[-1][1]) / (int(m[-1][0]) * p["integrator"]["dt"])
+    return None
+
+
 def mean_std(xs):
     n = len(xs)
     m = sum(xs) / n
@@ -103,20 +141,23 @@ def mean_std(xs):
     return m, s
 
 
-def tabulate(out, seeds):
+def tabulate(out, seeds, clean_costs):
     results = {}
     for name in VARIANTS:
         runs = [read_summary(os.path.join(out, slug(name), f"seed{s}")) for s in seeds]
         costs = [wall_per_simulated_second(os.path.join(out, slug(name), f"seed{s}")) for s in seeds]
         ok = [r for r in runs if r and all(rate in r for rate in RATES)]
+        cost = clean_costs.get(name)
         results[name] = {"runs": ok, "failed": len(seeds) - len(ok),
-                         "cost": mean_std([c for c in costs if c])[0] if any(costs) else float("nan")}
+                         "cost": cost if cost else float("nan"),
+                         "cost_in_study": mean_std([c for c in costs if c])[0] if any(costs) else float("nan")}
     ref = results["reference"]["runs"]
     if len(ref) < 2:
         sys.exit("the reference needs at least two finished seeds")
     rows = []
     for name, res in results.items():
-        row = {"variant": name, "wall_s_per_sim_s": res["cost"], "seeds": len(res["runs"]), "failed": res["failed"]}
+        row = {"variant": name, "wall_s_per_sim_s": res["cost"], "wall_s_per_sim_s_in_study": res["cost_in_study"],
+               "seeds": len(res["runs"]), "failed": res["failed"]}
         for rate in RATES:
             for key, short in QUANTITIES:
                 r_vals = [r[rate][key] for r in ref]
@@ -183,7 +224,10 @@ def pareto(rows, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7.5, 5))
+    failed = [row["variant"] for row in rows[1:] if row["failed"]]
     for row in rows[1:]:
+        if VARIANTS[row["variant"]][1] == "model variant":
+            continue  # not a cost lever: another model
         errs = [abs(row[f"stress {r}"]) for r in RATES]
         spreads = [row[f"stress {r} spread"] for r in RATES]
         if any(math.isnan(e) for e in errs) or math.isnan(row["wall_s_per_sim_s"]):
@@ -194,6 +238,9 @@ def pareto(rows, path):
                     xytext=(4, 3), textcoords="offset points")
     ax.axvline(rows[0]["wall_s_per_sim_s"], color="gray", ls=":", label="reference cost")
     ax.axhline(2, color="red", ls="--", lw=0.8, label="2 % (the fast preset's bound)")
+    if failed:
+        ax.text(0.01, 0.01, "failed (did not relax, or stopped by the guard): " + "; ".join(failed),
+                transform=ax.transAxes, fontsize=6, va="bottom", wrap=True)
     ax.set_xscale("log")
     ax.set_xlabel("wall seconds per simulated second (1 thread, 60 bubbles)")
     ax.set_ylabel("worst |relative stress error| over the 3 rates (%)")
@@ -212,6 +259,8 @@ def main():
     ap.add_argument("--table-only", action="store_true", help="do not run, only tabulate")
     ap.add_argument("--figure", default=None, help="Pareto plot path (default OUT/pareto.png)")
     ap.add_argument("--shear", default=os.path.join(ROOT, "build/shear"))
+    ap.add_argument("--run", default=os.path.join(ROOT, "build/dysmal-run"))
+    ap.add_argument("--retime", action="store_true", help="redo the clean timings")
     a = ap.parse_args()
     names = a.only or list(VARIANTS)
     for n in names:
@@ -228,7 +277,19 @@ def main():
             for i, f in enumerate(futures):
                 d, status = f.result()
                 print(f"[{i + 1}/{len(jobs)}] {os.path.relpath(d, a.out)}: {status}", flush=True)
-    rows = tabulate(a.out, a.seeds)
+    # Clean timings, one variant at a time (the study's own wall times share the machine).
+    import json
+    timing_file = os.path.join(a.out, "timings.json")
+    clean = json.load(open(timing_file)) if os.path.exists(timing_file) else {}
+    if not a.table_only or a.retime:
+        for n in VARIANTS:
+            if n not in clean or a.retime:
+                t = time_variant(a.out, n, a.run)
+                if t:
+                    clean[n] = t
+                    print(f"timing {n}: {t:.1f} wall s per simulated s", flush=True)
+        json.dump(clean, open(timing_file, "w"), indent=1)
+    rows = tabulate(a.out, a.seeds, clean)
     write_table(rows, os.path.join(a.out, "study.csv"))
     print(markdown(rows))
     pareto(rows, a.figure or os.path.join(a.out, "pareto.png"))

@@ -66,7 +66,7 @@ TEST_CASE("every preset loads on a minimal pipeline and fast sets k_e of every c
     if (p.name == "fast") {
       CHECK(c["forces"][2]["k_e"] == 1e4);
       CHECK(c["forces"][3]["k_e"] == 1e4);
-      CHECK(c["integrator"]["dt"] == 3e-6);
+      CHECK(c["integrator"]["dt"] == 2e-6);
     }
   }
 }
