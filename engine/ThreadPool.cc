@@ -31,12 +31,12 @@ std::pair<std::size_t, std::size_t> ThreadPool::block(std::size_t n, int t, int 
   return {begin, begin + base + (ut < extra ? 1 : 0)};
 }
 
-void ThreadPool::run(const std::function<void(int)>& task) {
+void ThreadPool::run_task(Task task) {
   if (threads_ == 1) {
     task(0);
     return;
   }
-  task_ = &task;
+  task_ = task;
   remaining_.store(threads_ - 1, std::memory_order_release);
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -50,7 +50,7 @@ void ThreadPool::run(const std::function<void(int)>& task) {
     std::unique_lock<std::mutex> lock(mutex_);
     done_.wait(lock, [this] { return remaining_.load(std::memory_order_acquire) == 0; });
   }
-  task_ = nullptr;
+  task_ = Task{nullptr, nullptr};
 }
 
 void ThreadPool::work(int id) {
@@ -65,7 +65,7 @@ void ThreadPool::work(int id) {
     }
     seen = g;
     if (stop_.load()) return;
-    (*task_)(id);
+    task_(id);
     if (remaining_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
       std::lock_guard<std::mutex> lock(mutex_);
       done_.notify_one();

@@ -5,7 +5,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
-#include <functional>
+#include <type_traits>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -21,8 +21,14 @@ class ThreadPool {
 
   int size() const { return threads_; }
   // Runs task(t) for t = 0 .. size()-1 at once (t = 0 on the calling thread) and returns when
-  // all are done. Not re-entrant.
-  void run(const std::function<void(int)>& task);
+  // all are done. Not re-entrant. The task is referred to, never copied: no allocation per call
+  // (a std::function holding a lambda with large captures would allocate every step).
+  template <class F>
+  void run(F&& task) {
+    using T = std::remove_reference_t<F>;
+    run_task(Task{const_cast<void*>(static_cast<const void*>(&task)),
+                  [](void* o, int t) { (*static_cast<T*>(o))(t); }});
+  }
   // Splits [0, n) into size() contiguous blocks; block t is [begin, end).
   static std::pair<std::size_t, std::size_t> block(std::size_t n, int t, int parts);
   // Runs f(begin, end) on each thread's block of [0, n).
@@ -35,10 +41,16 @@ class ThreadPool {
   }
 
  private:
+  struct Task {
+    void* object;
+    void (*call)(void*, int);
+    void operator()(int t) const { call(object, t); }
+  };
+  void run_task(Task task);
   void work(int id);
   int threads_;
   std::vector<std::thread> workers_;
-  const std::function<void(int)>* task_ = nullptr;
+  Task task_{nullptr, nullptr};
   std::atomic<std::uint64_t> generation_{0};
   std::atomic<int> remaining_{0};
   std::atomic<bool> stop_{false};
