@@ -61,14 +61,12 @@ class SegmentContact : public Force, public HealthCheck {
         if (std::min(bx0, bx1) - std::max(x[a], x[a1]) >= range || std::min(x[a], x[a1]) - std::max(bx0, bx1) >= range ||
             std::min(y[b], y[b1]) - std::max(y[a], y[a1]) >= range || std::min(y[a], y[a1]) - std::max(y[b], y[b1]) >= range)
           continue;
+        const Vec2 pa0{x[a], y[a]}, pa1{x[a1], y[a1]}, pb0{bx0, y[b]}, pb1{bx1, y[b1]};
+        const Vec2 va{0.5 * (vx[a] + vx[a1]), 0.5 * (vy[a] + vy[a1])};
+        const Vec2 vb{0.5 * (vx[b] + vx[b1]), 0.5 * (vy[b] + vy[b1])};
         PairForce f;
-        const PairOutcome o =
-            single_ ? pair_kernel<float>({x[a], y[a]}, {x[a1], y[a1]}, {bx0, y[b]}, {bx1, y[b1]},
-                                         {0.5 * (vx[a] + vx[a1]), 0.5 * (vy[a] + vy[a1])},
-                                         {0.5 * (vx[b] + vx[b1]), 0.5 * (vy[b] + vy[b1])}, c_, f)
-                    : pair_kernel<double>({x[a], y[a]}, {x[a1], y[a1]}, {bx0, y[b]}, {bx1, y[b1]},
-                                          {0.5 * (vx[a] + vx[a1]), 0.5 * (vy[a] + vy[a1])},
-                                          {0.5 * (vx[b] + vx[b1]), 0.5 * (vy[b] + vy[b1])}, c_, f);
+        const PairOutcome o = single_ ? pair_kernel<float>(pa0, pa1, pb0, pb1, va, vb, c_, f)
+                                      : pair_kernel<double>(pa0, pa1, pb0, pb1, va, vb, c_, f);
         if (o == PairOutcome::none) continue;
         if (o == PairOutcome::crossing) {
           if (!tally.crossing) tally.crossing = std::make_pair(a, b);
