@@ -17,6 +17,7 @@ struct PairForce {
   double fx[4] = {0, 0, 0, 0}, fy[4] = {0, 0, 0, 0};  // on nodes a0, a1, b0, b1 (sum zero)
   double distance = 0;                                // l_int
   double dissipated = 0;
+  double energy = 0;  // film energy U = k_e dz d_e l_con (1 - l/d_e)^2 / 2 (the gradient law's potential)
 };
 
 namespace detail {
@@ -107,9 +108,11 @@ template <class Real = double>
     out.fx[2] -= fx * (1 - wb), out.fy[2] -= fy * (1 - wb);
     out.fx[3] -= fx * wb, out.fy[3] -= fy * wb;
   };
+  out.energy = 0;
   if (dist < p.d_e) {
     const double q = 1 - dist / p.d_e;
     const double magnitude = p.k_e * overlap * p.depth * q;
+    out.energy = 0.5 * magnitude * p.d_e * q;
     if (!p.gradient) {
       put(-magnitude * ux, -magnitude * uy, sa, sb);
     } else {

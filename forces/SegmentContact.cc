@@ -111,7 +111,25 @@ class SegmentContact : public Force, public HealthCheck {
   std::optional<std::string> check(const State&) override { return crossing_; }
   double max_frequency(const State& s) const override { return contact_frequency(c_, s); }
   double dissipated_power() const override { return dissipated_; }
-  double potential_energy(const State&) const override { return std::nan(""); }
+  // The film energy sum of U = k_e dz d_e l_con (1 - l/d_e)^2 / 2 over the pairs in the
+  // current state: the exact potential of elastic_law "gradient"; with Eq. 4 the energy the
+  // films store, which Eq. 4's forces do not conserve (docs/model.md, "Energy growth"). Over the
+  // Verlet list of the last force evaluation, still complete one step later (skin >> v dt).
+  double potential_energy(const State& s) const override {
+    if (neighbours_.pairs().empty() && neighbours_.rebuilds() == 0) return 0;
+    double u = 0;
+    const auto& x = s.nodes.x;
+    const auto& y = s.nodes.y;
+    for (const auto& pr : neighbours_.pairs()) {
+      const int a = pr.a, b = pr.b, a1 = neighbours_.next(a), b1 = neighbours_.next(b);
+      const double shift = s.box.wrap_dx(x[b] - x[a]) - (x[b] - x[a]);
+      PairForce f;
+      if (pair_kernel<double>({x[a], y[a]}, {x[a1], y[a1]}, {x[b] + shift, y[b]}, {x[b1] + shift, y[b1]},
+                              {0, 0}, {0, 0}, c_, f) == PairOutcome::active)
+        u += f.energy;
+    }
+    return u;
+  }
   const SegmentNeighbours& neighbours() const { return neighbours_; }
 
  private:
