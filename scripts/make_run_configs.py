@@ -12,7 +12,9 @@ RUNS = {"I": (1, 2, 1), "II": (1, 1, 1), "III": (2, 2, 1), "IV": (2, 2, 2), "V":
 
 def pipeline(name, mu_factor, sigma_factor, seed):
     return {
-        "description": f"Run {name} of the seed study: mu = {mu_factor} mu0, sigma = {sigma_factor} sigma0, foam seed {seed}.",
+        "description": f"Run {name} of the seed study: mu = {mu_factor} mu0, sigma = {sigma_factor} sigma0, foam seed {seed}. "
+                       "As specified (Eq. 4, 2-s holds): expect the guard to stop it at the first rate when a bubble's "
+                       "nodes bunch (run II: after 0.18 s at 116 1/s; docs/shear.md, 'Known limits').",
         "materials": {"surface_tension": SIGMA0 * sigma_factor, "viscosity": MU0 * mu_factor, "density": 1000, "p_out": 1e5},
         "scene": {
             "box": {"periodic_x": True, "length_x": 0.047, "walls": True, "height_y": 0.01725, "depth": 0.002},
