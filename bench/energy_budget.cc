@@ -129,15 +129,19 @@ int main(int argc, char** argv) {
         parts.push_back({type, build(entry, sim.state, pool), 0, {}, {}});
       }
     }
-    auto evaluate = [&](std::vector<double> Part::*fx, std::vector<double> Part::*fy, Part& p) {
+    // The part's force alone, evaluated on a copy of the current state.
+    auto force_of = [&](Part& p) {
       State scratch = sim.state;
       scratch.clear_forces();
       p.force->compute(scratch);
-      p.*fx = scratch.nodes.fx;
-      p.*fy = scratch.nodes.fy;
+      return scratch;
     };
     sim.start(false, false);
-    for (auto& p : parts) evaluate(&Part::fx, &Part::fy, p);
+    for (auto& p : parts) {
+      State f = force_of(p);
+      p.fx.swap(f.nodes.fx);
+      p.fy.swap(f.nodes.fy);
+    }
     const double ke0 = kinetic_energy(sim.state), gas0 = gas_energy(sim.state), surf0 = surface_energy(sim.state);
     int pressed = 0;
     const double el0 = elastic_energy(sim.state, elastic_params, pressed);
@@ -154,9 +158,7 @@ int main(int argc, char** argv) {
       const auto& x = sim.state.nodes.x;
       const auto& y = sim.state.nodes.y;
       for (auto& p : parts) {
-        State scratch = sim.state;
-        scratch.clear_forces();
-        p.force->compute(scratch);
+        State scratch = force_of(p);
         double w = 0;
         for (std::size_t i = 0; i < x.size(); ++i) {
           double dx = x[i] - x0[i];
