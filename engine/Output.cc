@@ -1,6 +1,8 @@
 // Output directory handling, CSV and state files.
 #include "engine/Output.h"
 
+#include <algorithm>
+
 #include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
@@ -79,6 +81,9 @@ json state_to_json(const State& s, bool with_dynamics) {
     jb["y"] = range(s.nodes.y);
     jb["vx"] = range(s.nodes.vx);
     jb["vy"] = range(s.nodes.vy);
+    // Written only once redistribution has moved material (a plain state stays as it was).
+    const auto w = range(s.nodes.segment_weight);
+    if (std::any_of(w.begin(), w.end(), [](double v) { return v != 1.0; })) jb["segment_weight"] = w;
     if (with_dynamics) {
       jb["fx"] = range(s.nodes.fx);
       jb["fy"] = range(s.nodes.fy);
@@ -116,6 +121,20 @@ void state_from_json(const json& j, State& s, const std::string& path, bool wall
       vel[k] = {jb["vx"][k].get<double>(), jb["vy"][k].get<double>()};
     }
     const int id = s.add_bubble(ring, vel, jb["nominal_radius"].get<double>(), jb["gas_constant"].get<double>());
+    if (jb.contains("segment_weight")) {
+      const json& w = jb["segment_weight"];
+      if (!w.is_array() || w.size() != n)
+        fail(fmt::format("state {}: \"segment_weight\" must list one number per node", where));
+      double sum = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (!w[k].is_number() || !(w[k].get<double>() > 0))
+          fail(fmt::format("state {}.segment_weight[{}]: expected a positive number, got {}", where, k, w[k].dump()));
+        s.nodes.segment_weight[s.bubbles.first[id] + k] = w[k].get<double>();
+        sum += w[k].get<double>();
+      }
+      if (std::abs(sum / double(n) - 1) > 1e-9)
+        fail(fmt::format("state {}.segment_weight: the weights must average 1, they average {:.12g}", where, sum / n));
+    }
     if (jb.contains("fx") && jb.contains("fy") && jb.contains("mass")) {
       const int f0 = s.bubbles.first[id];
       for (std::size_t k = 0; k < n; ++k) {

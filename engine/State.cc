@@ -21,6 +21,7 @@ int State::add_bubble(const std::vector<Vec2>& ring, const std::vector<Vec2>& ve
     nodes.fx.push_back(0);
     nodes.fy.push_back(0);
     nodes.mass.push_back(0);
+    nodes.segment_weight.push_back(1);
     nodes.bubble.push_back(id);
   }
   return id;

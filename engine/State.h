@@ -23,6 +23,10 @@ struct NodeArrays {
   std::vector<double> vx, vy;  // velocity (m/s)
   std::vector<double> fx, fy;  // force accumulated this evaluation (N)
   std::vector<double> mass;    // kg
+  // Material weight of the segment that starts at this node: N times the fraction of its
+  // bubble's surface material the segment carries (spec 4b). 1 for every segment until outline
+  // redistribution hands material from one segment to the next; Eq. 1's tension reads it.
+  std::vector<double> segment_weight;
   std::vector<int> bubble;     // owning bubble entity
   std::size_t size() const { return x.size(); }
 };
@@ -87,6 +91,10 @@ class State {
   ContactLedger contacts;
   double time = 0;
   std::int64_t step = 0;
+  // Bumped by any module that moves nodes or changes their count outside the integrator (a
+  // post-step module, a restore): caches that depend on positions (an integrator's forces of
+  // the last evaluation) compare it with the version they were built at.
+  std::uint64_t version = 0;
 
   // Appends a bubble entity with the given counter-clockwise ring of nodes; returns its id.
   int add_bubble(const std::vector<Vec2>& ring, const std::vector<Vec2>& velocity,
@@ -100,6 +108,15 @@ class State {
   std::size_t bubble_count() const { return bubbles.size(); }
   // Moves every bubble whose centroid left [0, Lx) back by one period (periodic boxes only).
   void wrap_bubbles();
+  // Node before / after node i in its bubble's ring.
+  int prev_node(int i) const {
+    const int b = nodes.bubble[i], first = bubbles.first[b];
+    return i == first ? first + bubbles.count[b] - 1 : i - 1;
+  }
+  int next_node(int i) const {
+    const int b = nodes.bubble[i], first = bubbles.first[b];
+    return i + 1 == first + bubbles.count[b] ? first : i + 1;
+  }
 };
 
 }  // namespace dysmal

@@ -17,6 +17,7 @@ struct ContactParams {
   bool lever = false;       // split "lever": by the overlap centre instead of equal halves
   bool closest = false;     // split "closest": by the closest points' parameters (spec's wording)
   bool gradient = false;    // segment_contact elastic_law "gradient": -grad of the film energy
+  bool film = false;        // elastic_law "film" (spec 3a): node-to-outline collocation, both parts
   double range() const { return d_e > d_int ? d_e : d_int; }
 };
 

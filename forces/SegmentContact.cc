@@ -9,6 +9,7 @@
 #include "engine/Simulation.h"
 #include "engine/ThreadPool.h"
 #include "forces/ContactParams.h"
+#include "forces/FilmLoop.h"
 #include "forces/PairKernel.h"
 #include "forces/SegmentNeighbours.h"
 
@@ -26,7 +27,14 @@ class SegmentContact : public Force, public HealthCheck {
     // "eq4": the spec's Eq. 4 (force along l̂, split as `split` says). "gradient": minus the
     // gradient of U = k_e dz d_e l_con (1 - l/d_e)^2 / 2, i.e. Eq. 4 weighted by the closest
     // points plus the force of the overlap's own gradient (docs/model.md, "Energy growth").
-    c_.gradient = p.choice("elastic_law", "eq4", {"eq4", "gradient"}) == "gradient";
+    // "film" (spec 3a, the default): each node against the nearest segment of each other
+    // bubble, Eq. 3 and 4 as stress densities over the node's share of its outline.
+    const std::string law = p.choice("elastic_law", "film", {"film", "eq4", "gradient"});
+    c_.gradient = law == "gradient";
+    c_.film = law == "film";
+    if (c_.film && p.flag("self_contact", false))
+      p.fail("self_contact", "the film law acts between bubbles only; use elastic_law \"eq4\" for self contact");
+    if (c_.film && single_) p.fail("precision", "the film law runs in double precision only");
     const int t = pool_->size();
     buffers_.resize(t);
     tallies_.resize(t);
@@ -41,6 +49,7 @@ class SegmentContact : public Force, public HealthCheck {
     s.contacts.listed_pairs = static_cast<long long>(pairs.size());
     const int threads = pool_->size();
     const std::size_t n = s.node_count();
+    if (c_.film) return compute_film(s);
     auto work = [&](int t) {
       auto& buf = buffers_[t];
       buf.fx.assign(n, 0.0);
@@ -108,6 +117,33 @@ class SegmentContact : public Force, public HealthCheck {
     dissipated_ = total.dissipated;
   }
 
+  // The film law: node-segment candidates refreshed with the Verlet list, per-thread buffers.
+  void compute_film(State& s) {
+    if (film_built_at_ != neighbours_.rebuilds()) {
+      film_.rebuild(s, neighbours_);
+      film_built_at_ = neighbours_.rebuilds();
+    }
+    const int threads = pool_->size();
+    const std::size_t n = s.node_count();
+    film_fx_.resize(threads), film_fy_.resize(threads);
+    for (int t = 0; t < threads; ++t) film_fx_[t].assign(n, 0.0), film_fy_[t].assign(n, 0.0);
+    const FilmTally total = film_.evaluate(s, c_, pool_, &film_fx_, &film_fy_);
+    pool_->for_blocks(n, [&](std::size_t i0, std::size_t i1) {
+      double* fx = s.nodes.fx.data();
+      double* fy = s.nodes.fy.data();
+      for (int u = 0; u < threads; ++u) {
+        const double* bx = film_fx_[u].data();
+        const double* by = film_fy_[u].data();
+        for (std::size_t i = i0; i < i1; ++i) fx[i] += bx[i], fy[i] += by[i];
+      }
+    });
+    s.contacts.bubble_pairs = total.contacts;
+    s.contacts.min_film_bubble = total.min_film;
+    s.contacts.dissipated_bubble = total.dissipated;
+    if (total.crossing && !crossing_) crossing_ = describe_film_crossing(s, *total.crossing);
+    dissipated_ = total.dissipated;
+  }
+
   std::optional<std::string> check(const State&) override { return crossing_; }
   double max_frequency(const State& s) const override { return contact_frequency(c_, s); }
   double dissipated_power() const override { return dissipated_; }
@@ -117,6 +153,7 @@ class SegmentContact : public Force, public HealthCheck {
   // Verlet list of the last force evaluation, still complete one step later (skin >> v dt).
   double potential_energy(const State& s) const override {
     if (neighbours_.pairs().empty() && neighbours_.rebuilds() == 0) return 0;
+    if (c_.film) return film_.evaluate(s, c_, nullptr, nullptr, nullptr).energy;
     double u = 0;
     const auto& x = s.nodes.x;
     const auto& y = s.nodes.y;
@@ -153,11 +190,14 @@ class SegmentContact : public Force, public HealthCheck {
   ThreadPool* pool_;
   std::vector<Buffer> buffers_;
   std::vector<Tally> tallies_;
+  FilmLoop film_;
+  long long film_built_at_ = -1;
+  std::vector<std::vector<double>> film_fx_, film_fy_;
   std::optional<std::string> crossing_;
   double dissipated_ = 0;
 };
 
 DYSMAL_REGISTER_FORCE("segment_contact", SegmentContact,
-                      "Eq. 3 and 4 between segments of different bubbles (Verlet list)")
+                      "films between bubbles: the film law (spec 3a, default), Eq. 4 or its gradient form")
 
 }  // namespace dysmal

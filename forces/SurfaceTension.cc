@@ -29,10 +29,13 @@ class SurfaceTension : public Force {
           perimeter += length(x[j] - x[i], y[j] - y[i]);
         }
         // |F_k| = tension * l_k / l_av, along t_k = d_k / l_k, so F_k = tension * d_k / l_av.
+        // In material terms (spec 4b) l_k / l_av is the stretch (l_k / P) / dm_k with dm_k the
+        // segment's material fraction, w_k / N: F_k = tension * d_k * N / (P w_k).
         const double scale = tension * n / perimeter;
+        const double* weight = s.nodes.segment_weight.data();
         for (int k = 0; k < n; ++k) {
           const int i = first + k, j = (k + 1 == n) ? first : i + 1;
-          const double s_k = equalize_ ? scale : tension / length(x[j] - x[i], y[j] - y[i]);
+          const double s_k = equalize_ ? scale / weight[i] : tension / length(x[j] - x[i], y[j] - y[i]);
           const double gx = s_k * (x[j] - x[i]), gy = s_k * (y[j] - y[i]);
           fx[i] += gx;
           fy[i] += gy;
@@ -43,7 +46,7 @@ class SurfaceTension : public Force {
     });
   }
 
-  // sigma*dz*(P + sum l_k^2 / l_av) / 2: equals sigma*dz*P for equal segments, and its rate of
+  // sigma*dz*(P + sum l_k^2 / (l_av w_k)) / 2: equals sigma*dz*P for equal segments, and its rate of
   // change matches the force's power up to terms of second order in the segment-length spread
   // times the rate of change of l_av (docs/model.md).
   double potential_energy(const State& s) const override {
@@ -55,7 +58,7 @@ class SurfaceTension : public Force {
         const int i = first + k, j = first + (k + 1) % n;
         const double l = length(s.nodes.x[j] - s.nodes.x[i], s.nodes.y[j] - s.nodes.y[i]);
         p += l;
-        sq += l * l;
+        sq += l * l / s.nodes.segment_weight[i];
       }
       e += equalize_ ? 0.5 * (p + sq * n / p) : p;
     }

@@ -9,6 +9,7 @@
 #include "engine/Simulation.h"
 #include "engine/ThreadPool.h"
 #include "forces/ContactParams.h"
+#include "forces/FilmLaw.h"
 
 namespace dysmal {
 
@@ -19,7 +20,11 @@ class WallContact : public Force, public HealthCheck {
     // by halves. "per_node" (a variant for study, docs/model.md): each node carries half the
     // projected length at its own distance, k_e (l_con/2) dz (1 - h_i/d_e), the gradient of
     // sum_i k_e (l_con/2) dz (d_e - h_i)^2 / (2 d_e) at fixed l_con.
-    per_node_ = p.choice("elastic_law", "nearest", {"nearest", "per_node"}) == "per_node";
+    // "film" (spec 3a, the default): each node at its own gap over its share of the outline,
+    // the viscous part against the wall's velocity at the same node.
+    const std::string law = p.choice("elastic_law", "film", {"film", "nearest", "per_node"});
+    per_node_ = law == "per_node";
+    c_.film = law == "film";
     if (ctx.state.walls.empty())
       p.fail("type", "wall_contact needs walls: set scene.box.walls to true");
   }
@@ -43,6 +48,10 @@ class WallContact : public Force, public HealthCheck {
         const Wall& wall = s.walls[w];
         WallSum& sum = tally.wall[w];
         const Vec2 v_wall{wall.velocity_x, wall.velocity_y};
+        if (c_.film) {
+          film_wall(s, wall, b0, b1, tally, sum);
+          continue;
+        }
         for (std::size_t b = b0; b < b1; ++b) {
           const int first = s.bubbles.first[b], count = s.bubbles.count[b];
           for (int k = 0; k < count; ++k) {
@@ -101,6 +110,28 @@ class WallContact : public Force, public HealthCheck {
   // A wall contact is a single-sided spring: omega = sqrt(k_e / (rho d_m d_e)).
   double max_frequency(const State& s) const override { return contact_frequency(c_, s) / std::sqrt(2.0); }
   double dissipated_power() const override { return dissipated_; }
+  // The film energy against the walls (the film law's potential; the other laws store none that
+  // their forces conserve, and report none).
+  double potential_energy(const State& s) const override {
+    if (!c_.film) return std::nan("");
+    double u = 0;
+    const double q_max = c_.d_e;
+    for (const Wall& wall : s.walls)
+      for (std::size_t b = 0; b < s.bubble_count(); ++b) {
+        const int first = s.bubbles.first[b], count = s.bubbles.count[b];
+        for (int k = 0; k < count; ++k) {
+          const int i = first + k;
+          const double h = (s.nodes.y[i] - wall.y) * wall.normal_y;
+          if (h >= q_max || h <= 0) continue;
+          const int ip = k == 0 ? first + count - 1 : i - 1, in = k + 1 == count ? first : i + 1;
+          const double share = 0.5 * (length(s.nodes.x[i] - s.nodes.x[ip], s.nodes.y[i] - s.nodes.y[ip]) +
+                                       length(s.nodes.x[in] - s.nodes.x[i], s.nodes.y[in] - s.nodes.y[i]));
+          const double q = 1 - h / c_.d_e;
+          u += 0.5 * share * c_.depth * c_.k_e * c_.d_e * q * q;
+        }
+      }
+    return u;
+  }
 
  private:
   struct WallSum {
@@ -112,6 +143,47 @@ class WallContact : public Force, public HealthCheck {
     std::optional<std::string> crossing;
     std::vector<WallSum> wall;
   };
+
+  // The film law against one wall for bubbles [b0, b1): the wall is the facing body, with no
+  // second side (a wall has no nodes), so U_i = w_i dz k_e d_e (1 - h_i/d_e)^2 / 2.
+  void film_wall(State& s, const Wall& wall, std::size_t b0, std::size_t b1, Tally& tally, WallSum& sum) const {
+    auto& n = s.nodes;
+    const double reach = c_.range();
+    const Vec2 v_wall{wall.velocity_x, wall.velocity_y};
+    for (std::size_t b = b0; b < b1; ++b) {
+      const int first = s.bubbles.first[b], count = s.bubbles.count[b];
+      for (int k = 0; k < count; ++k) {
+        const int i = first + k;
+        const double h = (n.y[i] - wall.y) * wall.normal_y;
+        if (h >= reach) continue;
+        if (h <= 0) {
+          if (!tally.crossing)
+            tally.crossing = fmt::format("node {} of bubble {} is through the {} wall (y = {:.6g} m)", k, b,
+                                         wall.name, wall.y);
+          continue;
+        }
+        const int ip = k == 0 ? first + count - 1 : i - 1, in = k + 1 == count ? first : i + 1;
+        const Vec2 xp{n.x[ip], n.y[ip]}, xi{n.x[i], n.y[i]}, xn{n.x[in], n.y[in]};
+        const double share = 0.5 * (length(xi.x - xp.x, xi.y - xp.y) + length(xn.x - xi.x, xn.y - xi.y));
+        NodeGap g;
+        g.gap = h, g.nx = 0, g.ny = wall.normal_y;
+        const FilmForce f = film_force(g, share, 1.0, {n.vx[i], n.vy[i]}, v_wall, c_);
+        ++tally.contacts;
+        tally.min_film = std::min(tally.min_film, h);
+        tally.dissipated += f.dissipated;
+        // The wall's share of the force: elastic along the normal, viscous the rest.
+        const double elastic_y = h < c_.d_e ? share * c_.depth * c_.k_e * (1 - h / c_.d_e) * wall.normal_y : 0.0;
+        Vec2 on_prev{0, 0}, on_node = f.on_node, on_next{0, 0};
+        add_share_gradient(xp, xi, xn, f.share_gradient, on_prev, on_node, on_next);
+        n.fx[i] += on_node.x, n.fy[i] += on_node.y;
+        n.fx[ip] += on_prev.x, n.fy[ip] += on_prev.y;
+        n.fx[in] += on_next.x, n.fy[in] += on_next.y;
+        sum.elastic_y -= elastic_y;
+        sum.viscous_x -= f.on_node.x;
+        sum.viscous_y -= f.on_node.y - elastic_y;
+      }
+    }
+  }
   ContactParams c_;
   ThreadPool* pool_;
   std::vector<Tally> tallies_;

@@ -13,9 +13,9 @@
 using namespace dysmal;
 
 namespace {
-json glancing(const std::string& law, double dt) {
+json glancing(const std::string& law, double dt, const std::string& mass = "initial") {
   const double r = 1e-3, gap = 8e-6;
-  return {{"materials", {{"viscosity", 0.0}, {"mass", "initial"}}},
+  return {{"materials", {{"viscosity", 0.0}, {"mass", mass}}},
           {"scene", {{"bubbles", {{{"center", {-r - gap / 2, -0.4 * r}}, {"radius", r}, {"nodes", 40}, {"velocity", {0.3, 0.0}}},
                                   {{"center", {r + gap / 2, 0.4 * r}}, {"radius", r}, {"nodes", 40}, {"angle", 0.05},
                                    {"velocity", {-0.3, 0.0}}}}}}},
@@ -34,8 +34,8 @@ double total_energy(const Simulation& sim) {
 
 // Largest |E(t) - E(0)| over 1.5 ms (the collision; plain tension lets the nodes bunch and a
 // bubble folds after 2.6 ms), in units of the initial kinetic energy.
-double worst_drift(const std::string& law, double dt) {
-  auto lp = testing::load(glancing(law, dt));
+double worst_drift(const std::string& law, double dt, const std::string& mass = "initial") {
+  auto lp = testing::load(glancing(law, dt, mass));
   Simulation& sim = *lp.sim;
   sim.start();
   const double e0 = total_energy(sim), k0 = kinetic_energy(sim.state);
@@ -63,4 +63,19 @@ TEST_CASE("a glancing collision without viscosity conserves energy with the grad
   CHECK(g2 < 1e-2);
   CHECK(e2 > 10 * g2);
   CHECK(e2 > 0.7 * e1);
+}
+
+TEST_CASE("a glancing collision without viscosity conserves energy with the film law to first order in dt") {
+  // The film law is the gradient of its film energy by construction (tests/test_film_law.cc), so
+  // the drift is the integrator's: it must halve with dt. Measured (initial masses): 1.35e-2 and
+  // 6.7e-3 of the initial kinetic energy at 0.2 and 0.1 us (at 0.1 us the same as the gradient
+  // law: the bubbles' own ringing sets the worst moment); bound 1e-2 at 0.1 us and a ratio
+  // below 0.7. Current masses: 0.10 at 0.1 us. With masses from current lengths the kinetic energy also changes at fixed
+  // velocities: the measured drift is reported, and it is why shear pipelines choose initial
+  // masses (docs/model.md, "Masses").
+  const double f1 = worst_drift("film", 2e-7), f2 = worst_drift("film", 1e-7);
+  const double c2 = worst_drift("film", 1e-7, "current");
+  MESSAGE("energy drift / initial kinetic energy: film ", f1, " ", f2, "; film with current masses ", c2);
+  CHECK(f2 < 0.7 * f1);
+  CHECK(f2 < 1e-2);
 }

@@ -20,7 +20,7 @@ double total_fx(const State& s, int b) {
 }
 }  // namespace
 
-TEST_CASE("two bubbles sliding past each other feel mu U l_con dz / h (Eq. 3 by hand)") {
+TEST_CASE("eq4 law: two bubbles sliding past each other feel mu U l_con dz / h (Eq. 3 by hand)") {
   const double w = 2e-3, ht = 1e-3, h = 8e-6, u = 0.2, mu = 1.8e-3, dz = 2e-3;
   const int m = 10;
   const double l = w / m;
@@ -32,7 +32,7 @@ TEST_CASE("two bubbles sliding past each other feel mu U l_con dz / h (Eq. 3 by 
     s.add_bubble(rectangle(offset, h, w, ht, m), v, 1e-3, 1);
     s.update_masses();
     ThreadPool pool(1);
-    auto contact = testing::make_module("segment_contact", s, pool);
+    auto contact = testing::make_module("segment_contact", s, pool, {{"elastic_law", "eq4"}});
     s.clear_forces();
     contact->compute(s);
     // Aligned: m facing pairs of overlap l. Offset by l/2: 2m - 1 pairs of overlap l/2, i.e.
@@ -44,7 +44,7 @@ TEST_CASE("two bubbles sliding past each other feel mu U l_con dz / h (Eq. 3 by 
   }
 }
 
-TEST_CASE("a bubble held against a moving wall: wall force = mu U l_con dz / l_int summed") {
+TEST_CASE("eq4 law: a bubble held against a moving wall: wall force = mu U l_con dz / l_int summed") {
   const double w = 2e-3, ht = 1e-3, u = 0.3, mu = 1.8e-3, dz = 2e-3;
   const int m = 16;
   State s = testing::walled_state(u);
@@ -54,7 +54,7 @@ TEST_CASE("a bubble held against a moving wall: wall force = mu U l_con dz / l_i
   s.add_bubble(ring, {}, 1e-3, 1);
   s.update_masses();
   ThreadPool pool(1);
-  auto wall = testing::make_module("wall_contact", s, pool);
+  auto wall = testing::make_module("wall_contact", s, pool, {{"elastic_law", "nearest"}});
   s.clear_forces();
   wall->compute(s);
   double expected = 0;  // by hand: segment k's nearer end is node k, at 6 + 3k/m um

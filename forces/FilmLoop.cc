@@ -1,0 +1,119 @@
+// The film-law loop between bubbles: see FilmLoop.h.
+#include "forces/FilmLoop.h"
+
+#include <algorithm>
+#include <fmt/format.h>
+
+#include "engine/ThreadPool.h"
+#include "forces/FilmLaw.h"
+
+namespace dysmal {
+
+void FilmLoop::rebuild(const State& s, const SegmentNeighbours& list) {
+  candidates_.clear();
+  const auto& bubble = s.nodes.bubble;
+  for (const SegmentPair& pr : list.pairs()) {
+    const int ba = bubble[pr.a], bb = bubble[pr.b];
+    if (ba == bb) continue;  // the film law acts between bubbles only
+    candidates_.push_back({pr.a, bb, pr.b});
+    candidates_.push_back({list.next(pr.a), bb, pr.b});
+    candidates_.push_back({pr.b, ba, pr.a});
+    candidates_.push_back({list.next(pr.b), ba, pr.a});
+  }
+  std::sort(candidates_.begin(), candidates_.end());
+  candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
+  node_starts_.clear();
+  for (std::size_t k = 0; k < candidates_.size(); ++k)
+    if (k == 0 || candidates_[k].node != candidates_[k - 1].node) node_starts_.push_back(k);
+  node_starts_.push_back(candidates_.size());
+}
+
+FilmTally FilmLoop::evaluate_range(const State& s, const ContactParams& p, std::size_t c0, std::size_t c1,
+                                   double* fx, double* fy) const {
+  FilmTally tally;
+  const auto& x = s.nodes.x;
+  const auto& y = s.nodes.y;
+  const auto& vx = s.nodes.vx;
+  const auto& vy = s.nodes.vy;
+  const double range = p.range();
+  std::size_t k = c0;
+  while (k < c1) {
+    // One group: a node against the candidate segments of one other bubble.
+    const int i = candidates_[k].node, other = candidates_[k].other_bubble;
+    std::size_t end = k;
+    double best = INFINITY;
+    int seg = -1;
+    double shift = 0;
+    NodeGap gap;
+    const Vec2 xi{x[i], y[i]};
+    for (; end < c1 && candidates_[end].node == i && candidates_[end].other_bubble == other; ++end) {
+      const int j = candidates_[end].segment, j1 = s.next_node(j);
+      const double sh = s.box.wrap_dx(x[j] - x[i]) - (x[j] - x[i]);
+      // Cheap rejection by the segment's bounding box (exact: the gap is at least this far).
+      const double lo_x = std::min(x[j], x[j1]) + sh - x[i], hi_x = x[i] - std::max(x[j], x[j1]) - sh,
+                   lo_y = std::min(y[j], y[j1]) - y[i], hi_y = y[i] - std::max(y[j], y[j1]);
+      if (lo_x >= range || hi_x >= range || lo_y >= range || hi_y >= range) continue;
+      const NodeGap g = node_segment_gap(xi, {x[j] + sh, y[j]}, {x[j1] + sh, y[j1]});
+      if (g.gap < best) best = g.gap, seg = j, gap = g, shift = sh;
+    }
+    k = end;
+    if (seg < 0 || best >= range) continue;
+    const int j = seg, j1 = s.next_node(j), jp = s.prev_node(j), jn = s.next_node(j1);
+    const Vec2 s0{x[j] + shift, y[j]}, s1{x[j1] + shift, y[j1]};
+    if (inside_outline(xi, gap, {x[jp] + shift, y[jp]}, s0, s1, {x[jn] + shift, y[jn]})) {
+      if (!tally.crossing) tally.crossing = std::make_pair(i, other);
+      continue;
+    }
+    const int ip = s.prev_node(i), in = s.next_node(i);
+    const Vec2 xp{x[ip], y[ip]}, xn{x[in], y[in]};
+    const double share = 0.5 * (length(xi.x - xp.x, xi.y - xp.y) + length(xn.x - xi.x, xn.y - xi.y));
+    const Vec2 vq{(1 - gap.t) * vx[j] + gap.t * vx[j1], (1 - gap.t) * vy[j] + gap.t * vy[j1]};
+    const FilmForce f = film_force(gap, share, 0.5, {vx[i], vy[i]}, vq, p);
+    ++tally.contacts;
+    tally.min_film = std::min(tally.min_film, gap.gap);
+    tally.dissipated += f.dissipated;
+    tally.energy += f.energy;
+    if (!fx) continue;
+    Vec2 on_prev{0, 0}, on_node = f.on_node, on_next{0, 0};
+    add_share_gradient(xp, xi, xn, f.share_gradient, on_prev, on_node, on_next);
+    fx[i] += on_node.x, fy[i] += on_node.y;
+    fx[ip] += on_prev.x, fy[ip] += on_prev.y;
+    fx[in] += on_next.x, fy[in] += on_next.y;
+    fx[j] += f.on_s0.x, fy[j] += f.on_s0.y;
+    fx[j1] += f.on_s1.x, fy[j1] += f.on_s1.y;
+  }
+  return tally;
+}
+
+FilmTally FilmLoop::evaluate(const State& s, const ContactParams& p, ThreadPool* pool,
+                             std::vector<std::vector<double>>* fx, std::vector<std::vector<double>>* fy) const {
+  const int threads = pool && fx ? pool->size() : 1;
+  tallies_.assign(threads, FilmTally{});
+  // Thread t takes the nodes of block t (whole groups: a node's candidates stay together).
+  const std::size_t nodes = node_starts_.empty() ? 0 : node_starts_.size() - 1;
+  auto work = [&](int t) {
+    const auto [n0, n1] = ThreadPool::block(nodes, t, threads);
+    tallies_[t] = evaluate_range(s, p, node_starts_.empty() ? 0 : node_starts_[n0],
+                                 node_starts_.empty() ? 0 : node_starts_[n1], fx ? (*fx)[t].data() : nullptr,
+                                 fy ? (*fy)[t].data() : nullptr);
+  };
+  if (threads > 1) pool->run(work);
+  else work(0);
+  FilmTally total;
+  for (const FilmTally& t : tallies_) {  // in thread order: reproducible for a thread count
+    total.contacts += t.contacts;
+    total.min_film = std::min(total.min_film, t.min_film);
+    total.dissipated += t.dissipated;
+    total.energy += t.energy;
+    if (!total.crossing && t.crossing) total.crossing = t.crossing;
+  }
+  return total;
+}
+
+std::string describe_film_crossing(const State& s, std::pair<int, int> p) {
+  const int ba = s.nodes.bubble[p.first];
+  return fmt::format("node {} of bubble {} is inside bubble {} (a film was squeezed through)",
+                     p.first - s.bubbles.first[ba], ba, p.second);
+}
+
+}  // namespace dysmal

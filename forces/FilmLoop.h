@@ -1,0 +1,58 @@
+// The loop of the film law between bubbles (spec 3a): every node against the nearest segment of
+// each other bubble within range, from node-segment candidates that the segment Verlet list
+// gives. The kernel is forces/FilmLaw.h; this file only finds the nearest segments and adds.
+#pragma once
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "forces/ContactKernel.h"
+#include "forces/SegmentNeighbours.h"
+
+namespace dysmal {
+
+class ThreadPool;
+
+struct NodeSegmentCandidate {
+  int node, other_bubble, segment;
+  bool operator<(const NodeSegmentCandidate& o) const {
+    if (node != o.node) return node < o.node;
+    if (other_bubble != o.other_bubble) return other_bubble < o.other_bubble;
+    return segment < o.segment;
+  }
+  bool operator==(const NodeSegmentCandidate& o) const {
+    return node == o.node && other_bubble == o.other_bubble && segment == o.segment;
+  }
+};
+
+// What one evaluation found, over all threads.
+struct FilmTally {
+  long long contacts = 0;  // (node, other bubble) pairs within range
+  double min_film = INFINITY, dissipated = 0, energy = 0;
+  std::optional<std::pair<int, int>> crossing;  // (node, bubble it is inside)
+};
+
+class FilmLoop {
+ public:
+  // Makes the candidates from the segment pairs: each end node of either segment against the
+  // other segment. Every node-segment pair closer than the list's cutoff is among them, since
+  // the segment starting at that node is then closer than the cutoff too.
+  void rebuild(const State& s, const SegmentNeighbours& list);
+  // Adds the forces of every film into the per-thread buffers fx[t], fy[t] (sized to the node
+  // count by the caller) and returns the tally; with forces == false only the energy.
+  FilmTally evaluate(const State& s, const ContactParams& p, ThreadPool* pool,
+                     std::vector<std::vector<double>>* fx, std::vector<std::vector<double>>* fy) const;
+  const std::vector<NodeSegmentCandidate>& candidates() const { return candidates_; }
+
+ private:
+  FilmTally evaluate_range(const State& s, const ContactParams& p, std::size_t c0, std::size_t c1,
+                           double* fx, double* fy) const;
+  std::vector<NodeSegmentCandidate> candidates_;
+  std::vector<std::size_t> node_starts_;  // indices where a new node's candidates begin
+  mutable std::vector<FilmTally> tallies_;
+};
+
+std::string describe_film_crossing(const State& s, std::pair<int, int> node_in_bubble);
+
+}  // namespace dysmal
