@@ -22,6 +22,7 @@ file(GLOB DYSMAL_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/engine/*.cc
   ${CMAKE_SOURCE_DIR}/forces/*.cc
   ${CMAKE_SOURCE_DIR}/integrators/*.cc
+  ${CMAKE_SOURCE_DIR}/poststep/*.cc
   ${CMAKE_SOURCE_DIR}/observables/*.cc)
 add_library(dysmal_core OBJECT ${DYSMAL_SOURCES})
 target_include_directories(dysmal_core PUBLIC ${CMAKE_SOURCE_DIR})

@@ -1,4 +1,4 @@
-// The three kinds of pluggable module: forces, integrators and observables.
+// The kinds of pluggable module: forces, integrators, post-step corrections and observables.
 // A module is built from its own JSON object (Params) and sees only the State.
 #pragma once
 
@@ -64,6 +64,21 @@ class Integrator {
       dt = p.real("dt", 1e-6, Bound::positive());
     }
   }
+};
+
+// A correction run after each integration step (LAMMPS's "fix ... end_of_step"): the place for
+// any step-wise change of the state that is not a force, such as outline redistribution. A
+// module that moves nodes bumps state.version so that caches built on positions rebuild.
+class PostStep {
+ public:
+  virtual ~PostStep();
+  // Called after the integrator's step at every `every`-th step; dt is the time step.
+  virtual void apply(State& state, double dt) = 0;
+  // Power (W) this module put into the foam at its last application, averaged over `every`
+  // steps: kinetic energy change plus minus the work of the current forces along its moves.
+  virtual double power() const { return 0; }
+  long long every = 1;
+  std::string type;
 };
 
 class Observable {

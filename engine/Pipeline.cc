@@ -83,7 +83,7 @@ void load_plugins(const std::vector<std::string>& files, const std::string& conf
       file = (fs::path(config_dir) / file).string();
     const auto before = force_registry().duplicates().size() +
                         integrator_registry().duplicates().size() +
-                        observable_registry().duplicates().size();
+                        observable_registry().duplicates().size() + post_step_registry().duplicates().size();
     if (!dlopen(file.c_str(), RTLD_NOW | RTLD_GLOBAL)) {
       const char* err = dlerror();
       throw ConfigError(fmt::format("{}[{}]", path, i),
@@ -91,7 +91,7 @@ void load_plugins(const std::vector<std::string>& files, const std::string& conf
     }
     const auto after = force_registry().duplicates().size() +
                        integrator_registry().duplicates().size() +
-                       observable_registry().duplicates().size();
+                       observable_registry().duplicates().size() + post_step_registry().duplicates().size();
     if (after != before)
       throw ConfigError(fmt::format("{}[{}]", path, i),
                         fmt::format("plugin \"{}\" registers a module name that already exists", file));
@@ -159,6 +159,7 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
     if (omega <= 0) integrator.fail("dt", "\"auto\": no force module gives a frequency estimate");
     sim.integrator->dt = sim.integrator->dt_safety * bound / omega;
   }
+  for (auto& p : root.objects("post_step")) sim.post_steps.push_back(make_post_step(p, ctx));
   for (auto& p : root.objects("observables")) sim.observables.push_back(make_observable(p, ctx));
 
   if (!options.read_run) {

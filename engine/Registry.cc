@@ -8,6 +8,7 @@ namespace dysmal {
 Force::~Force() = default;
 Integrator::~Integrator() = default;
 Observable::~Observable() = default;
+PostStep::~PostStep() = default;
 
 template <class Base>
 std::unique_ptr<Base> ModuleRegistry<Base>::create(const std::string& type, Params& p,
@@ -39,6 +40,11 @@ ModuleRegistry<Observable>& observable_registry() {
   return r;
 }
 
+ModuleRegistry<PostStep>& post_step_registry() {
+  static ModuleRegistry<PostStep> r("post_step");
+  return r;
+}
+
 namespace {
 template <class Base>
 std::unique_ptr<Base> make_from(ModuleRegistry<Base>& reg, Params& p, const BuildContext& ctx) {
@@ -54,6 +60,9 @@ std::unique_ptr<Force> make_force(Params& p, const BuildContext& ctx) {
 }
 std::unique_ptr<Integrator> make_integrator(Params& p, const BuildContext& ctx) {
   return make_from(integrator_registry(), p, ctx);
+}
+std::unique_ptr<PostStep> make_post_step(Params& p, const BuildContext& ctx) {
+  return make_from(post_step_registry(), p, ctx);
 }
 std::unique_ptr<Observable> make_observable(Params& p, const BuildContext& ctx) {
   auto o = make_from(observable_registry(), p, ctx);

@@ -52,11 +52,13 @@ class ModuleRegistry {
 ModuleRegistry<Force>& force_registry();
 ModuleRegistry<Integrator>& integrator_registry();
 ModuleRegistry<Observable>& observable_registry();
+ModuleRegistry<PostStep>& post_step_registry();
 
 // Reads p's "type", builds the module and checks that every key of p was understood.
 std::unique_ptr<Force> make_force(Params& p, const BuildContext& ctx);
 std::unique_ptr<Integrator> make_integrator(Params& p, const BuildContext& ctx);
 std::unique_ptr<Observable> make_observable(Params& p, const BuildContext& ctx);
+std::unique_ptr<PostStep> make_post_step(Params& p, const BuildContext& ctx);
 
 }  // namespace dysmal
 
@@ -76,3 +78,5 @@ std::unique_ptr<Observable> make_observable(Params& p, const BuildContext& ctx);
   DYSMAL_REGISTER_(integrator_registry, ::dysmal::Integrator, NAME, CLASS, SUMMARY)
 #define DYSMAL_REGISTER_OBSERVABLE(NAME, CLASS, SUMMARY) \
   DYSMAL_REGISTER_(observable_registry, ::dysmal::Observable, NAME, CLASS, SUMMARY)
+#define DYSMAL_REGISTER_POST_STEP(NAME, CLASS, SUMMARY) \
+  DYSMAL_REGISTER_(post_step_registry, ::dysmal::PostStep, NAME, CLASS, SUMMARY)

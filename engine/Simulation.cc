@@ -139,6 +139,12 @@ void Simulation::run_steps(long long steps, const std::string& label) {
   const auto t0 = Clock::now();
   for (long long i = 0; i < steps; ++i) {
     integrator->step(*this);
+    if (!post_steps.empty()) {
+      const auto tp = Clock::now();
+      for (auto& m : post_steps)
+        if ((state.step + 1) % m->every == 0) m->apply(state, integrator->dt);
+      timing_.post_step += seconds_since(tp);
+    }
     state.step += 1;
     state.time += integrator->dt;
     for (auto& w : state.walls) w.y += integrator->dt * w.velocity_y;
@@ -188,8 +194,9 @@ std::string Simulation::performance_line(long long steps, double seconds) const 
   line += fmt::format(" | time: forces {:.1f}%", 100 * timing_.forces / total);
   for (std::size_t i = 0; i < forces.size() && i < timing_.per_force.size(); ++i)
     line += fmt::format(" ({} {:.1f}%)", forces[i]->type, 100 * timing_.per_force[i] / total);
+  if (!post_steps.empty()) line += fmt::format(", post-step {:.1f}%", 100 * timing_.post_step / total);
   line += fmt::format(", integration {:.1f}%, observables {:.1f}%, guard {:.1f}%",
-                      100 * (total - timing_.forces - timing_.observables - timing_.guard) / total,
+                      100 * (total - timing_.forces - timing_.observables - timing_.guard - timing_.post_step) / total,
                       100 * timing_.observables / total, 100 * timing_.guard / total);
   return line;
 }

@@ -36,7 +36,7 @@ class HealthCheck {
 };
 
 struct Timing {
-  double total = 0, forces = 0, observables = 0, guard = 0;
+  double total = 0, forces = 0, observables = 0, guard = 0, post_step = 0;
   std::vector<double> per_force;
 };
 
@@ -49,6 +49,7 @@ class Simulation {
   State state;
   std::vector<std::unique_ptr<Force>> forces;
   std::unique_ptr<Integrator> integrator;
+  std::vector<std::unique_ptr<PostStep>> post_steps;  // run after each step, in order
   std::vector<std::unique_ptr<Observable>> observables;
   std::vector<HealthCheck*> health_checks;  // owned by the forces that registered them
   GuardSettings guard;

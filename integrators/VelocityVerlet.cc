@@ -18,12 +18,16 @@ class VelocityVerlet : public Integrator {
     // F(x_0, v_0) for the first half kick, unless a checkpoint restored the forces of the
     // interrupted run (which saw the predicted velocity, so recomputing would not be exact).
     if (!sim.forces_valid) sim.compute_forces();
+    forces_version_ = sim.state.version;
   }
 
   void step(Simulation& sim) override {
     auto& n = sim.state.nodes;
     const std::size_t count = n.size();
     if (half_vx_.size() != count) start(sim);
+    // A post-step module moved nodes since the last evaluation: the forces held are not those
+    // of the current positions, and the first half kick needs them.
+    if (sim.state.version != forces_version_) sim.compute_forces();
     const double h = 0.5 * dt;
     for (std::size_t i = 0; i < count; ++i) {
       const double ax = n.fx[i] / n.mass[i], ay = n.fy[i] / n.mass[i];
@@ -35,6 +39,7 @@ class VelocityVerlet : public Integrator {
       n.vy[i] = half_vy_[i] + h * ay;
     }
     sim.compute_forces();
+    forces_version_ = sim.state.version;
     for (std::size_t i = 0; i < count; ++i) {
       n.vx[i] = half_vx_[i] + h * n.fx[i] / n.mass[i];
       n.vy[i] = half_vy_[i] + h * n.fy[i] / n.mass[i];
@@ -43,6 +48,7 @@ class VelocityVerlet : public Integrator {
 
  private:
   std::vector<double> half_vx_, half_vy_;
+  std::uint64_t forces_version_ = 0;
 };
 
 DYSMAL_REGISTER_INTEGRATOR("velocity_verlet", VelocityVerlet,

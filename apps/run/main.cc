@@ -19,6 +19,7 @@ void list_modules() {
   };
   show(force_registry());
   show(integrator_registry());
+  show(post_step_registry());
   show(observable_registry());
 }
 }  // namespace
