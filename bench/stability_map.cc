@@ -54,7 +54,8 @@ int main() {
     std::string integrator, variant, law;
   };
   for (const auto& row : {Row{"euler", "semi_implicit", "eq4"}, Row{"velocity_verlet", "", "eq4"},
-                          Row{"euler", "forward", "eq4"}, Row{"euler", "semi_implicit", "gradient"}})
+                          Row{"euler", "forward", "eq4"}, Row{"euler", "semi_implicit", "gradient"},
+                          Row{"euler", "semi_implicit", "film"}, Row{"velocity_verlet", "", "film"}})
     for (double k_e : {1e3, 1e4, 1e5}) {
       // The spec's estimate, omega = sqrt(2 k_e / (rho d_m d_e)), for every row (the engine's
       // own estimate for the gradient law is sqrt(2) higher).

@@ -19,7 +19,7 @@ void read_materials(Params p, State& s) {
   m.density = p.real("density", 1000.0, Bound::positive());
   m.p_out = p.real("p_out", 1e5, Bound::positive());
   m.mass_thickness = p.real("mass_thickness", 1e-5, Bound::positive());
-  m.mass_current = p.choice("mass", "current", {"current", "initial"}) == "current";
+  m.mass_current = p.choice("mass", "initial", {"initial", "current"}) == "current";
   p.finish();
 }
 

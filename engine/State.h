@@ -68,7 +68,7 @@ struct Materials {
   double density = 1000;           // rho (kg/m^3)
   double p_out = 1e5;              // carrier pressure (Pa)
   double mass_thickness = 1e-5;    // film thickness in the node mass rho*d_e*l*dz (m)
-  bool mass_current = true;        // masses from current lengths every step, else initial
+  bool mass_current = false;       // masses from current lengths every step, else initial (default)
 };
 
 // What the contact modules found in their last evaluation, for observables and health checks.

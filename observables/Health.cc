@@ -30,7 +30,7 @@ class Health : public Observable {
     if (dir.empty()) return;
     csv_.open(dir + "/" + file_, "health", hash,
               {"step", "time", "area_drift", "min_film_bubble", "min_film_wall", "bubble_pairs",
-               "wall_pairs", "max_speed", "power_in", "power_dissipated"});
+               "wall_pairs", "max_speed", "power_in", "power_dissipated", "power_post_step"});
   }
   void sample(const Simulation& sim) override {
     const State& s = sim.state;
@@ -39,39 +39,44 @@ class Health : public Observable {
     for (std::size_t i = 0; i < s.node_count(); ++i) vmax = std::max(vmax, length(s.nodes.vx[i], s.nodes.vy[i]));
     const double drift = area / total_area0_ - 1;
     const double in = wall_power_in(s), out = s.contacts.dissipated_bubble + s.contacts.dissipated_wall;
+    double post = 0;  // what post-step modules (redistribution) put in
+    for (const auto& m : sim.post_steps) post += m->power();
     const double film = std::min(s.contacts.min_film_bubble, s.contacts.min_film_wall);
     if (csv_.is_open())
       csv_.row({double(s.step), s.time, drift, s.contacts.min_film_bubble, s.contacts.min_film_wall,
-                double(s.contacts.bubble_pairs), double(s.contacts.wall_pairs), vmax, in, out});
+                double(s.contacts.bubble_pairs), double(s.contacts.wall_pairs), vmax, in, out, post});
     if (!sim.averaging) return;
     power_in_.add(in), power_out_.add(out), contacts_.add(double(s.contacts.bubble_pairs));
+    power_post_.add(post);
     worst_drift_ = std::max(worst_drift_, std::abs(drift));
     min_film_ = std::min(min_film_, film);
     max_speed_ = std::max(max_speed_, vmax);
   }
   void begin_window() override {
-    power_in_.reset(), power_out_.reset(), contacts_.reset();
+    power_in_.reset(), power_out_.reset(), contacts_.reset(), power_post_.reset();
     worst_drift_ = 0, min_film_ = INFINITY, max_speed_ = 0;
   }
   std::vector<std::pair<std::string, double>> window_results() const override {
     return {{"power_in", power_in_.mean()},      {"power_dissipated", power_out_.mean()},
+            {"power_post_step", power_post_.mean()},
             {"area_drift_max", worst_drift_},    {"min_film", min_film_},
             {"bubble_contacts", contacts_.mean()}, {"max_speed", max_speed_}};
   }
   json save() const override {
     return {power_in_.save(), power_out_.save(), contacts_.save(), worst_drift_,
-            std::isfinite(min_film_) ? min_film_ : 1.0, max_speed_, total_area0_};
+            std::isfinite(min_film_) ? min_film_ : 1.0, max_speed_, total_area0_, power_post_.save()};
   }
   void restore(const json& j) override {
     power_in_.restore(j[0]), power_out_.restore(j[1]), contacts_.restore(j[2]);
     worst_drift_ = j[3], min_film_ = j[4], max_speed_ = j[5], total_area0_ = j[6];
+    if (j.size() > 7) power_post_.restore(j[7]);
   }
 
  private:
   std::string file_;
   CsvWriter csv_;
   double total_area0_ = 1;
-  RunningStats power_in_, power_out_, contacts_;
+  RunningStats power_in_, power_out_, contacts_, power_post_;
   double worst_drift_ = 0, min_film_ = INFINITY, max_speed_ = 0;
 };
 

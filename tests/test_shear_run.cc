@@ -79,7 +79,7 @@ TEST_CASE("a tiny sweep through the CLI writes every output with the documented 
   CHECK(header_of(run + "wall_stress.csv").rfind("step,time,stress_bottom,stress_top,stress_mean", 0) == 0);
   CHECK(header_of(run + "velocity_profile.csv") == "wall_shear_rate,y,vx_mean,samples");
   CHECK(header_of(run + "layering.csv") == "wall_shear_rate,y,fraction");
-  CHECK(header_of(run + "deformation.csv") == "step,time,deformation,nematic_order,mean_orientation");
+  CHECK(header_of(run + "deformation.csv") == "step,time,deformation,nematic_order,mean_orientation,roughness");
   CHECK(header_of(run + "health.csv").rfind("step,time,area_drift,min_film_bubble", 0) == 0);
   CHECK(header_of(run + "foam_shear_rate.csv") == "step,time,foam_shear_rate");
   for (const char* f : {"pipeline.json", "final_state.json", "relaxed_state.json", "checkpoint.dat", "snapshots.pvd"})
