@@ -7,7 +7,7 @@
 // works add up to the change of kinetic energy; pressure work + change of the gas energy
 // (-w ln A + p_out A dz) is zero for a conservative force; so is tension work + sigma dz
 // change of perimeter for a plain tension (Eq. 1's l_k/l_av factor makes it approximate).
-// The elastic film energy U = k_e dz d_e l_con (1 - l/d_e)^2 / 2 is summed over all pairs.
+// The film energy is each elastic part's own potential (the film law's, or Eq. 4's U).
 //   dysmal-energy-budget CONFIG STEPS [--set path=value]... [--reports n (10)]
 // Runs single-threaded; costs about 15 force evaluations per step: for small scenes.
 #include <cmath>
@@ -54,31 +54,16 @@ double surface_energy(const State& s) {
   return s.materials.surface_tension * s.box.depth * e;
 }
 
-// U summed over every pair of segments of different bubbles closer than d_e (all pairs, with a
-// box reject), and the number of such pressed pairs.
-double elastic_energy(const State& s, const ContactParams& c, int& pressed) {
-  const std::size_t n = s.node_count();
-  std::vector<std::size_t> next(n);
-  for (std::size_t b = 0; b < s.bubble_count(); ++b)
-    for (int k = 0; k < s.bubbles.count[b]; ++k)
-      next[s.bubbles.first[b] + k] = s.bubbles.first[b] + (k + 1) % s.bubbles.count[b];
-  const auto& x = s.nodes.x;
-  const auto& y = s.nodes.y;
+// The film energy the elastic parts store: each contact module's own potential (the film law's
+// node collocation, or Eq. 4's U = k_e dz d_e l_con (1 - l/d_e)^2 / 2 over segment pairs; the
+// walls store none under Eq. 4).
+double film_energy(const std::vector<Part>& parts, const State& s) {
   double u = 0;
-  pressed = 0;
-  const double reach = 4 * c.d_e + 1e-3;  // segments are far shorter than 1 mm here
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      if (s.nodes.bubble[i] == s.nodes.bubble[j]) continue;
-      const double shift = s.box.wrap_dx(x[j] - x[i]) - (x[j] - x[i]);
-      if (std::abs(x[j] + shift - x[i]) > reach || std::abs(y[j] - y[i]) > reach) continue;
-      const auto g = segment_geometry({x[i], y[i]}, {x[next[i]], y[next[i]]}, {x[j] + shift, y[j]},
-                                      {x[next[j]] + shift, y[next[j]]});
-      if (g.crossing || g.distance >= c.d_e || g.overlap <= 0) continue;
-      ++pressed;
-      const double q = 1 - g.distance / c.d_e;
-      u += 0.5 * c.k_e * s.box.depth * c.d_e * g.overlap * q * q;
-    }
+  for (const auto& p : parts) {
+    if (p.name.find(" elastic") == std::string::npos) continue;
+    const double e = p.force->potential_energy(s);
+    if (!std::isnan(e)) u += e;
+  }
   return u;
 }
 }  // namespace
@@ -115,7 +100,6 @@ int main(int argc, char** argv) {
     Simulation& sim = *lp.sim;
     ThreadPool pool(1);
     std::vector<Part> parts;
-    ContactParams elastic_params;
     for (const json& entry : resolved["forces"]) {
       const std::string type = entry["type"];
       if (type == "segment_contact" || type == "wall_contact") {
@@ -124,7 +108,6 @@ int main(int argc, char** argv) {
         v["k_e"] = 1e-300;
         parts.push_back({type + " elastic", build(e, sim.state, pool), 0, {}, {}});
         parts.push_back({type + " viscous", build(v, sim.state, pool), 0, {}, {}});
-        if (type == "segment_contact") elastic_params.k_e = entry["k_e"], elastic_params.d_e = entry["d_e"];
       } else {
         parts.push_back({type, build(entry, sim.state, pool), 0, {}, {}});
       }
@@ -143,15 +126,14 @@ int main(int argc, char** argv) {
       p.fy.swap(f.nodes.fy);
     }
     const double ke0 = kinetic_energy(sim.state), gas0 = gas_energy(sim.state), surf0 = surface_energy(sim.state);
-    int pressed = 0;
-    const double el0 = elastic_energy(sim.state, elastic_params, pressed);
+    const double el0 = film_energy(parts, sim.state);
     std::printf("# energy budget of %s (%zu bubbles, %zu nodes), %lld steps of %g s\n", path.c_str(),
                 sim.state.bubble_count(), sim.state.node_count(), steps, sim.dt());
     std::printf("# t (s), kinetic change, work of:");
     for (const auto& p : parts) std::printf(" %s,", p.name.c_str());
     std::printf(" sum of works, pressure work + gas change, tension work + sigma dz perimeter change,"
-                " elastic film energy (pressed pairs) (J)\n");
-    std::printf("# at the start: kinetic %.4g J, elastic film energy %.4g J in %d pressed pairs\n", ke0, el0, pressed);
+                " film energy (contacts in range) (J)\n");
+    std::printf("# at the start: kinetic %.4g J, film energy %.4g J\n", ke0, el0);
     for (long long n = 1; n <= steps; ++n) {
       const std::vector<double> x0 = sim.state.nodes.x, y0 = sim.state.nodes.y;
       sim.run_steps(1);
@@ -176,11 +158,11 @@ int main(int argc, char** argv) {
         if (p.name == "ideal_gas_pressure") pressure += p.work;
         if (p.name == "surface_tension") tension += p.work;
       }
-      const double el = elastic_energy(sim.state, elastic_params, pressed);
+      const double el = film_energy(parts, sim.state);
       std::printf("%.6g, %.4g,", sim.state.time, kinetic_energy(sim.state) - ke0);
       for (const auto& p : parts) std::printf(" %.4g,", p.work);
       std::printf(" %.4g, %.3g, %.3g, %.4g (%d)\n", sum, pressure + gas_energy(sim.state) - gas0,
-                  tension + surface_energy(sim.state) - surf0, el, pressed);
+                  tension + surface_energy(sim.state) - surf0, el, int(sim.state.contacts.bubble_pairs));
       std::fflush(stdout);
     }
   } catch (const std::exception& e) {

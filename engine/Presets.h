@@ -21,6 +21,7 @@ struct PresetValue {
 struct Preset {
   std::string name, summary;
   std::vector<PresetValue> values;
+  std::vector<std::string> absent;  // top-level sections the preset's model has no place for
 };
 
 const std::vector<Preset>& presets();

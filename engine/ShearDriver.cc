@@ -226,6 +226,12 @@ void ShearDriver::close_window(std::size_t i) {
         kv.first != "deformation" && kv.first != "nematic_order")
       row.push_back(kv);
   row.push_back({"hold_end_time", s.time});
+  // Spec 6: films that dissipate more than the walls put in, in a steady hold, are making energy.
+  const double power_in = find("power_in"), power_out = find("power_dissipated");
+  if (power_in > 0 && power_out > 1.05 * power_in)
+    spdlog::warn("rate {:.4g} 1/s: the films dissipate {:.3g} W, {:.1f} times the {:.3g} W the walls put in: the "
+                 "contact law is making energy (docs/model.md, 'Energy growth'; elastic_law \"film\" conserves it)",
+                 rate, power_out, power_out / power_in, power_in);
   summary_.push_back(row);
   for (auto& o : sim_.observables) o->end_window(sim_, rate);
   write_summary();

@@ -48,8 +48,10 @@ class VelocityProfile : public Observable {
   void sample(const Simulation& sim) override {
     std::vector<double> sum(bins_, 0.0), count(bins_, 0.0);
     bin_velocities(sim.state, bins_, sum, count);
-    if (series_.is_open()) series_.row({double(sim.state.step), sim.state.time, fit(sim.state, sum, count)});
+    const double instant = fit(sim.state, sum, count);
+    if (series_.is_open()) series_.row({double(sim.state.step), sim.state.time, instant});
     if (!sim.averaging) return;
+    if (std::isfinite(instant)) instant_.add(instant);
     for (int k = 0; k < bins_; ++k) sum_[k] += sum[k], count_[k] += count[k];
     last_rate_ = fit(sim.state, sum_, count_);
   }
@@ -57,9 +59,11 @@ class VelocityProfile : public Observable {
     std::fill(sum_.begin(), sum_.end(), 0.0);
     std::fill(count_.begin(), count_.end(), 0.0);
     last_rate_ = NAN;
+    instant_.reset();
   }
   std::vector<std::pair<std::string, double>> window_results() const override {
-    return {{"foam_shear_rate", last_rate_}};
+    // The spread: the standard deviation of the instantaneous profiles' slopes over the window.
+    return {{"foam_shear_rate", last_rate_}, {"foam_shear_rate_std", instant_.stddev()}};
   }
   void end_window(const Simulation& sim, double label) override {
     if (!profiles_.is_open()) return;
@@ -68,17 +72,21 @@ class VelocityProfile : public Observable {
       profiles_.row({label, y0 + (k + 0.5) * h / bins_, count_[k] > 0 ? sum_[k] / count_[k] : NAN, count_[k]});
     profiles_.flush();
   }
-  json save() const override { return {{"sum", sum_}, {"count", count_}, {"rate", last_rate_}}; }
+  json save() const override {
+    return {{"sum", sum_}, {"count", count_}, {"rate", last_rate_}, {"instant", instant_.save()}};
+  }
   void restore(const json& j) override {
     sum_ = j["sum"].get<std::vector<double>>();
     count_ = j["count"].get<std::vector<double>>();
     last_rate_ = j["rate"].is_number() ? j["rate"].get<double>() : NAN;
+    if (j.contains("instant")) instant_.restore(j["instant"]);
   }
 
  private:
   int bins_, exclude_;
   std::vector<double> sum_, count_;
   double last_rate_ = NAN;
+  RunningStats instant_;  // slopes of the single samples, for the spread
   CsvWriter series_, profiles_;
 };
 

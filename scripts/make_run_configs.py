@@ -7,15 +7,19 @@ import json
 import os
 
 MU0, SIGMA0 = 1.8e-3, 0.014
+# Outline redistribution as measured in docs/model.md ("Model version 2: measured").
+REDISTRIBUTE = {"type": "redistribute", "rate": 1e4, "max_step": 4e-7, "every": 4}
 RUNS = {"I": (1, 2, 1), "II": (1, 1, 1), "III": (2, 2, 1), "IV": (2, 2, 2), "V": (2, 1, 1), "VI": (4, 2, 1)}
 
 
 def pipeline(name, mu_factor, sigma_factor, seed):
     return {
-        "description": f"Run {name} of the seed study: mu = {mu_factor} mu0, sigma = {sigma_factor} sigma0, foam seed {seed}. "
-                       "As specified (Eq. 4, 2-s holds): expect the guard to stop it at the first rate when a bubble's "
-                       "nodes bunch (run II: after 0.18 s at 116 1/s; docs/shear.md, 'Known limits').",
-        "materials": {"surface_tension": SIGMA0 * sigma_factor, "viscosity": MU0 * mu_factor, "density": 1000, "p_out": 1e5},
+        "description": f"Run {name} of the seed study: mu = {mu_factor} mu0, sigma = {sigma_factor} sigma0, foam seed {seed}; "
+                       "the seed's protocol (21 rates from 116 to 1.16 1/s, 2 s each) with model version 2: the film law "
+                       "and outline redistribution (docs/model.md, 'Model version 2'). \"preset\": \"seed_v1\" (after "
+                       "removing post_step) runs version 1's letter instead.",
+        "materials": {"surface_tension": SIGMA0 * sigma_factor, "viscosity": MU0 * mu_factor, "density": 1000, "p_out": 1e5,
+                      "mass": "initial"},
         "scene": {
             "box": {"periodic_x": True, "length_x": 0.047, "walls": True, "height_y": 0.01725, "depth": 0.002},
             "foam": {"count": 240, "packing_fraction": 0.93, "radius_spread": 0.05, "nodes": 40, "seed": seed},
@@ -23,9 +27,10 @@ def pipeline(name, mu_factor, sigma_factor, seed):
         "forces": [
             {"type": "surface_tension"},
             {"type": "ideal_gas_pressure"},
-            {"type": "segment_contact", "k_e": 1e5, "d_e": 1e-5, "d_int": 2e-5},
-            {"type": "wall_contact", "k_e": 1e5, "d_e": 1e-5, "d_int": 2e-5},
+            {"type": "segment_contact", "k_e": 1e5, "d_e": 1e-5, "d_int": 2e-5, "elastic_law": "film"},
+            {"type": "wall_contact", "k_e": 1e5, "d_e": 1e-5, "d_int": 2e-5, "elastic_law": "film"},
         ],
+        "post_step": [REDISTRIBUTE],
         "integrator": {"type": "euler", "variant": "semi_implicit", "dt": 1e-6},
         "threads": 2,
         "protocol": {"rates": {"from": 116, "to": 1.16, "per_decade": 10}, "hold": 2.0, "transient": 0.25,
