@@ -70,8 +70,10 @@ class Redistribute : public PostStep {
     mean /= count;
     for (int k = 0; k < count; ++k) {
       const int kp = k == 0 ? count - 1 : k - 1;
-      double d = fraction * (mean - w.move[k]);
-      const double limit = std::min(max_step_, 0.25 * std::min(w.len[k], w.len[kp]));
+      const double d = fraction * (mean - w.move[k]);
+      // At most a quarter of the segment the node moves into: a node next to a collapsed segment
+      // stays free to move away from it (a limit by the shorter of its two segments trapped it).
+      const double limit = std::min(max_step_, 0.25 * (d > 0 ? w.len[k] : w.len[kp]));
       w.move[k] = std::clamp(d, -limit, limit);
     }
     double added = 0;
