@@ -87,3 +87,20 @@ TEST_CASE("an unknown preset is refused naming the path and the known ones") {
   Params root(raw, "", &resolved);
   CHECK_THROWS_AS(load_pipeline(root, {""}), ConfigError);
 }
+
+TEST_CASE("seed_v1 runs version 1 of the spec and refuses a pipeline with post-step modules") {
+  json c = one_bubble();
+  c["forces"].push_back({{"type", "segment_contact"}});
+  c["preset"] = "seed_v1";
+  json plain = c;
+  apply_preset(plain);
+  CHECK(plain["forces"][2]["elastic_law"] == "eq4");
+  CHECK(plain["materials"]["mass"] == "current");
+  c["post_step"] = {{{"type", "redistribute"}}};
+  try {
+    apply_preset(c);
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    CHECK(e.path() == "post_step");
+  }
+}
