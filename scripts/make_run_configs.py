@@ -8,7 +8,7 @@ import os
 
 MU0, SIGMA0 = 1.8e-3, 0.014
 # Outline redistribution as measured in docs/model.md ("Model version 2: measured").
-REDISTRIBUTE = {"type": "redistribute", "rate": 1e4, "max_step": 4e-7, "every": 4}
+REDISTRIBUTE = {"type": "redistribute", "rate": 2e4, "max_step": 1e-6, "every": 2}
 RUNS = {"I": (1, 2, 1), "II": (1, 1, 1), "III": (2, 2, 1), "IV": (2, 2, 2), "V": (2, 1, 1), "VI": (4, 2, 1)}
 
 

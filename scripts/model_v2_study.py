@@ -19,7 +19,7 @@ from concurrent.futures import ThreadPoolExecutor
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SHEAR = os.path.join(ROOT, "build", "shear")
 OUT = os.path.join(ROOT, "out", "model_v2")
-REDISTRIBUTE = [{"type": "redistribute", "rate": 1e4, "max_step": 4e-7, "every": 4}]
+REDISTRIBUTE = [{"type": "redistribute", "rate": 2e4, "max_step": 1e-6, "every": 2}]
 
 
 def base():
