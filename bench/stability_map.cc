@@ -21,7 +21,7 @@ json scene(const std::string& integrator, const std::string& variant, double k_e
                         {{"type", "body_force"}, {"acceleration", {100.0, 0.0}}, {"bubbles", {0}}},
                         {{"type", "body_force"}, {"acceleration", {-100.0, 0.0}}, {"bubbles", {1}}}}},
             {"integrator", {{"type", integrator}, {"dt", dt}}},
-            {"guard", {{"every", 1}, {"intersection_every", 10}}},
+            {"guard", {{"every", 1}, {"intersection_every", 10}, {"allow_unstable_dt", true}}},
             {"run", {{"duration", 1e-2}}},
             {"output", {{"dir", ""}}}};
   if (!variant.empty()) c["integrator"]["variant"] = variant;

@@ -4,10 +4,12 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
+#include <spdlog/spdlog.h>
 
 #include "engine/Output.h"
 #include "engine/Registry.h"
@@ -41,12 +43,29 @@ void apply_override(json& j, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw ConfigError("", fmt::format("override \"{}\" is not of the form key.path=value", assignment));
-  std::string key = assignment.substr(0, eq);
+  const std::string written = assignment.substr(0, eq);
+  std::string key = written;
   const std::string text = assignment.substr(eq + 1);
-  // Accept list indices written as forces[2].k_e as well as forces.2.k_e.
-  for (auto& c : key)
-    if (c == '[') c = '.';
-  key.erase(std::remove(key.begin(), key.end(), ']'), key.end());
+  // Accept list indices written as forces[2].k_e as well as forces.2.k_e; a bracket must hold a
+  // number and be closed, and no part of the path may be empty.
+  std::string plain;
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    if (key[i] == ']') throw ConfigError(written, fmt::format("override \"{}\": \"]\" without \"[\"", written));
+    if (key[i] != '[') {
+      plain += key[i];
+      continue;
+    }
+    const auto close = key.find(']', i);
+    const std::string index = close == std::string::npos ? "" : key.substr(i + 1, close - i - 1);
+    if (close == std::string::npos || index.empty() || !std::all_of(index.begin(), index.end(), ::isdigit))
+      throw ConfigError(written, fmt::format("override \"{}\": a list index is written [N] with a number N", written));
+    plain += "." + index;
+    i = close;
+  }
+  key = plain;
+  if (key.empty() || key.front() == '.' || key.back() == '.' || key.find("..") != std::string::npos)
+    throw ConfigError(written, fmt::format("override \"{}\": an empty name in the key path (a leading, trailing "
+                                           "or doubled dot)", written));
   json value;
   try {
     value = json::parse(text);
@@ -62,6 +81,8 @@ void apply_override(json& j, const std::string& assignment) {
     const std::string& name = names[i];
     const bool index = !name.empty() && std::all_of(name.begin(), name.end(), ::isdigit);
     if (index && node->is_array()) {
+      if (name.size() > 9)
+        throw ConfigError(key, fmt::format("index {} is past the end of a list of {}", name, node->size()));
       const std::size_t k = std::stoul(name);
       if (k >= node->size())
         throw ConfigError(key, fmt::format("index {} is past the end of a list of {}", k, node->size()));
@@ -103,12 +124,24 @@ long long read_run_length(Params run, double dt) {
   const bool by_duration = run.has("duration"), by_steps = run.has("steps");
   if (by_duration == by_steps) run.fail("", "give exactly one of \"duration\" (s) or \"steps\"");
   long long steps;
-  if (by_duration)
-    steps = std::llround(run.real("duration", std::nullopt, Bound::positive()) / dt);
-  else
-    steps = run.integer("steps", std::nullopt, Bound::at_least(1));
+  if (by_duration) {
+    const double duration = run.real("duration", std::nullopt, Bound::positive());
+    const double exact = duration / dt;
+    // A run is a whole number of steps between 1 and 1e12 (a year of this machine).
+    if (!std::isfinite(exact) || exact > 1e12)
+      run.fail("duration", fmt::format("{:g} s is {:.3g} steps of {:g} s: more than the limit of 1e12 steps", duration,
+                                       exact, dt));
+    if (exact < 0.5)
+      run.fail("duration", fmt::format("{:g} s is shorter than half a step of {:g} s", duration, dt));
+    steps = std::llround(exact);
+    if (std::abs(exact - double(steps)) > 1e-9 * exact)
+      spdlog::warn("run.duration {:g} s is {:.6g} steps of {:g} s: rounded to {} steps ({:.9g} s)", duration, exact,
+                   dt, steps, double(steps) * dt);
+  } else {
+    steps = run.integer("steps", std::nullopt, Bound::closed(1, 1e12));
+  }
   run.finish();
-  return std::max<long long>(steps, 1);
+  return steps;
 }
 }  // namespace
 
@@ -177,7 +210,19 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   Params guard = root.object("guard");
   sim.guard.every = guard.integer("every", 10, Bound::at_least(1));
   sim.guard.intersection_every = guard.integer("intersection_every", 100, Bound::at_least(1));
+  const bool allow_unstable = guard.flag("allow_unstable_dt", false);
   guard.finish();
+  // A time step above the scheme's limit for the stiffest force: loud, and refused well above it.
+  const double omega = sim.stiffest_frequency(), bound = sim.integrator->stability_bound();
+  if (bound > 0 && omega > 0 && omega * sim.dt() > bound) {
+    const std::string what = fmt::format("dt = {:g} s gives omega*dt = {:.3g} for the stiffest force (omega = {:.3g} "
+                                         "1/s), above the {} limit {:g}", sim.dt(), omega * sim.dt(), omega,
+                                         sim.integrator->type, bound);
+    if (omega * sim.dt() > 2 * bound && !allow_unstable)
+      throw ConfigError(root.path_of("integrator") + ".dt",
+                        what + "; reduce dt (or \"dt\": \"auto\"), or set guard.allow_unstable_dt to run it anyway");
+    spdlog::warn("{}: expect the run to blow up", what);
+  }
   return out;
 }
 

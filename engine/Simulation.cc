@@ -180,6 +180,8 @@ void Simulation::print_progress(const std::string& label, long long left_in_call
 
 void Simulation::finish() {
   if (progress) std::fprintf(stderr, "\r%100s\r", "");
+  // The last steps since a guard check are checked before anything is written.
+  if (started_) check_health(true);
   for (auto& o : observables) o->finish(*this);
   if (!output_dir.empty()) write_state_file(state, output_dir + "/final_state.json");
 }

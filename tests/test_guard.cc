@@ -19,7 +19,7 @@ json unstable(const std::string& dir) {
   c["scene"]["bubbles"][0]["nominal_radius"] = 1e-3;
   c["integrator"]["dt"] = 5e-5;
   c["run"] = {{"steps", 2000}};
-  c["guard"] = {{"every", 1}, {"intersection_every", 5}};
+  c["guard"] = {{"every", 1}, {"intersection_every", 5}, {"allow_unstable_dt", true}};  // run it to show the guard
   c["output"]["dir"] = dir;
   return c;
 }
@@ -74,4 +74,50 @@ TEST_CASE("self-intersection and inverted bubbles are detected") {
   t.add_bubble({{0, 0}, {0, 1e-3}, {1e-3, 1e-3}, {1e-3, 0}}, {}, 1e-3, 1);  // clockwise
   CHECK(bubble_area(t, 0) < 0);
   CHECK_FALSE(bubble_self_intersection(t, 0).has_value());
+}
+
+TEST_CASE("a dt well above the stability limit is refused before any work unless allowed") {
+  // omega*dt ~ 7 for the breathing mode at dt = 5e-5 s: more than twice the limit of 2.
+  json c = testing::single_bubble(20);
+  c["integrator"]["dt"] = 5e-5;
+  const std::string e = testing::load_error(c);
+  CHECK(e.find("integrator.dt") != std::string::npos);
+  CHECK(e.find("allow_unstable_dt") != std::string::npos);
+  c["guard"] = {{"allow_unstable_dt", true}};
+  CHECK(testing::load_error(c).empty());
+}
+
+TEST_CASE("run lengths are whole numbers of steps within stated limits") {
+  json c = testing::single_bubble(20);
+  c["run"] = {{"duration", 1e-300}};
+  CHECK(testing::load_error(c).find("run.duration") != std::string::npos);
+  c["run"] = {{"duration", 1e300}};
+  CHECK(testing::load_error(c).find("1e12") != std::string::npos);
+  c["run"] = {{"duration", 1e-5}};
+  CHECK(testing::load(c).steps == 10);
+  c["run"] = {{"steps", 0}};
+  CHECK(testing::load_error(c).find("run.steps") != std::string::npos);
+}
+
+TEST_CASE("malformed overrides are refused naming them") {
+  json c = testing::single_bubble(20);
+  for (const std::string bad : {"integrator.dt.=1", "forces[2.k_e=1", ".integrator.dt=1", "forces[x].k_e=1",
+                                "forces]1[.k_e=1", "forces..k_e=1", "forces[99999999999999999999].k_e=1"}) {
+    CAPTURE(bad);
+    json copy = c;
+    CHECK_THROWS_AS(apply_override(copy, bad), ConfigError);
+  }
+  json copy = c;
+  apply_override(copy, "forces[1].type=\"ideal_gas_pressure\"");
+  CHECK(copy["forces"][1]["type"] == "ideal_gas_pressure");
+}
+
+TEST_CASE("thread counts below 1 and negative stop steps are refused on the command line") {
+  const std::string config = std::string(DYSMAL_SOURCE_DIR) + "/examples/shear_small.json";
+  CHECK(testing::run_command(std::string(DYSMAL_SHEAR_PATH) + " --config " + config + " --check --threads 0") == 2);
+  CHECK(testing::run_command(std::string(DYSMAL_SHEAR_PATH) + " --config " + config + " --check --stop-at-step -1") == 2);
+  const std::string bubble = std::string(DYSMAL_SOURCE_DIR) + "/examples/single_bubble.json";
+  CHECK(testing::run_command(std::string(DYSMAL_RUN_PATH) + " --config " + bubble + " --check --threads -1") == 2);
+  CHECK(testing::run_command(std::string(DYSMAL_RUN_PATH) + " --config " + bubble + " --check --threads 1") == 0);
+  CHECK(testing::run_command(std::string(DYSMAL_SHEAR_PATH) + " --config " + config + " --check --threads 1") == 0);
 }

@@ -1,11 +1,13 @@
 // dysmal-run: runs any JSON pipeline. Thin: parse options, load, run, report.
 #include <boost/program_options.hpp>
+#include <fmt/format.h>
 #include <chrono>
 #include <iostream>
 #include <spdlog/spdlog.h>
 
 #include "apps/CommandLine.h"
 #include "engine/AppSupport.h"
+#include "engine/Params.h"
 #include "engine/Registry.h"
 
 namespace po = boost::program_options;
@@ -48,7 +50,10 @@ int main(int argc, char** argv) {
       return int(kBadConfig);
     }
     if (!out.empty()) sets.push_back("output.dir=" + json(out).dump());
-    if (threads > 0) sets.push_back("threads=" + std::to_string(threads));
+    if (vm.count("threads")) {
+      if (threads < 1) throw ConfigError("--threads", fmt::format("expected a thread count >= 1, got {}", threads));
+      sets.push_back("threads=" + std::to_string(threads));
+    }
     json raw = load_config(config, sets);
     json resolved;
     Params root(raw, "", &resolved);

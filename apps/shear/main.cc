@@ -1,9 +1,11 @@
 // shear: the sheared-foam study. Thin: parse options, hand them to run_shear_study.
 #include <boost/program_options.hpp>
+#include <fmt/format.h>
 #include <iostream>
 
 #include "apps/CommandLine.h"
 #include "engine/AppSupport.h"
+#include "engine/Params.h"
 #include "engine/ShearRun.h"
 
 namespace po = boost::program_options;
@@ -25,6 +27,10 @@ int main(int argc, char** argv) {
         "stop-at-step", po::value(&o.stop_at_step), "write a checkpoint and stop at this step");
     po::variables_map vm;
     if (auto stop = parse_command_line(opts, argc, argv, vm)) return *stop;
+    if (vm.count("threads") && o.threads < 1)
+      throw ConfigError("--threads", fmt::format("expected a thread count >= 1, got {}", o.threads));
+    if (vm.count("stop-at-step") && o.stop_at_step < 1)
+      throw ConfigError("--stop-at-step", fmt::format("expected a step >= 1, got {}", o.stop_at_step));
     o.check = vm.count("check") > 0;
     o.overwrite = vm.count("overwrite") > 0;
     return run_shear_study(o);
