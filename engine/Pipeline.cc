@@ -11,6 +11,7 @@
 #include <sstream>
 #include <spdlog/spdlog.h>
 
+#include "engine/JsonDuplicates.h"
 #include "engine/Output.h"
 #include "engine/Registry.h"
 #include "engine/Scene.h"
@@ -25,7 +26,9 @@ json read_json_file(const std::string& path) {
   std::stringstream text;
   text << in.rdbuf();
   try {
-    return json::parse(text.str());
+    json parsed = json::parse(text.str());
+    refuse_duplicate_keys(text.str(), path);
+    return parsed;
   } catch (const json::parse_error& e) {
     // Turn the byte offset into a line and column for the user.
     const std::string s = text.str();

@@ -121,3 +121,29 @@ TEST_CASE("thread counts below 1 and negative stop steps are refused on the comm
   CHECK(testing::run_command(std::string(DYSMAL_RUN_PATH) + " --config " + bubble + " --check --threads 1") == 0);
   CHECK(testing::run_command(std::string(DYSMAL_SHEAR_PATH) + " --config " + config + " --check --threads 1") == 0);
 }
+
+TEST_CASE("a key given twice in one JSON object is refused naming its path and both values") {
+  const std::string dir = testing::fresh_dir("duplicate");
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/p.json";
+  {
+    std::ofstream out(file);
+    out << R"({"forces": [{"type": "surface_tension"}, {"type": "segment_contact", "k_e": 1e5, "k_e": -3}],)"
+        << R"( "integrator": {"type": "euler"}})";
+  }
+  try {
+    read_json_file(file);
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    CHECK(e.path() == "forces[1].k_e");
+    CHECK(m.find("1e5") != std::string::npos);
+    CHECK(m.find("-3") != std::string::npos);
+  }
+  {
+    std::ofstream out(file);  // the same key in two different objects is fine
+    out << R"({"a": {"k": 1}, "b": {"k": 2}, "c": [{"k": 1}, {"k": 2}]})";
+  }
+  CHECK_NOTHROW(read_json_file(file));
+  std::filesystem::remove_all(dir);
+}

@@ -1,0 +1,93 @@
+// Duplicate-key scan: a SAX pass over the text that keeps, per open object, the keys seen and a
+// short form of their values.
+#include "engine/JsonDuplicates.h"
+
+#include <fmt/format.h>
+
+#include <map>
+#include <vector>
+
+#include "engine/Params.h"
+
+namespace dysmal {
+
+namespace {
+class DuplicateScan : public nlohmann::json_sax<json> {
+ public:
+  explicit DuplicateScan(std::string file) : file_(std::move(file)) {}
+  bool null() override { return value("null"); }
+  bool boolean(bool v) override { return value(v ? "true" : "false"); }
+  bool number_integer(number_integer_t v) override { return value(std::to_string(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return value(std::to_string(v)); }
+  bool number_float(number_float_t, const string_t& s) override { return value(s); }
+  bool string(string_t& s) override { return value(json(s).dump()); }
+  bool binary(binary_t&) override { return value("<binary>"); }
+  bool start_object(std::size_t) override {
+    value("{...}", true);
+    frames_.push_back(Frame{true, {}, "", 0});
+    return true;
+  }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override {
+    value("[...]", true);
+    frames_.push_back(Frame{false, {}, "", 0});
+    return true;
+  }
+  bool end_array() override { return close(); }
+  bool key(string_t& k) override {
+    Frame& f = frames_.back();
+    auto it = f.values.find(k);
+    if (it != f.values.end()) duplicate_first_ = it->second, duplicate_ = true;
+    f.key = k;
+    return true;
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+
+ private:
+  struct Frame {
+    bool object;
+    std::map<std::string, std::string> values;
+    std::string key;
+    std::size_t index;
+  };
+  std::string path() const {
+    std::string p;
+    for (const Frame& f : frames_) {
+      if (f.object) p += (p.empty() ? "" : ".") + f.key;
+      else p += fmt::format("[{}]", f.index);
+    }
+    return p;
+  }
+  // A value (or the start of a container) in the innermost frame.
+  // A container's index in its array advances when it closes.
+  bool value(const std::string& text, bool container = false) {
+    if (frames_.empty()) return true;
+    Frame& f = frames_.back();
+    if (!f.object) {
+      if (!container) ++f.index;
+      return true;
+    }
+    if (duplicate_)
+      throw ConfigError(path(), fmt::format("{} gives the key \"{}\" twice in one object: first {}, then {}; "
+                                            "keep one", file_, f.key, duplicate_first_, text));
+    f.values[f.key] = text;
+    return true;
+  }
+  bool close() {
+    frames_.pop_back();
+    if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+    return true;
+  }
+  std::string file_;
+  std::vector<Frame> frames_;
+  bool duplicate_ = false;
+  std::string duplicate_first_;
+};
+}  // namespace
+
+void refuse_duplicate_keys(const std::string& text, const std::string& file) {
+  DuplicateScan scan(file);
+  json::sax_parse(text, &scan);
+}
+
+}  // namespace dysmal
