@@ -99,6 +99,9 @@ class Observable {
   virtual void restore(const json&) {}
   long long every = 100;  // steps between samples
   std::string type;
+  // The files (plain names in the output directory) this observable writes; the loader refuses
+  // two observables writing the same one and any of the engine's own files.
+  std::vector<std::string> files;
 };
 
 }  // namespace dysmal

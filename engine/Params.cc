@@ -106,6 +106,15 @@ bool Params::flag(const std::string& key, std::optional<bool> def) {
   return v;
 }
 
+std::string Params::file_name(const std::string& key, const std::string& def) {
+  const std::string v = text(key, def);
+  if (v.empty() || v == "." || v == ".." || v.size() > 100 || v.find('/') != std::string::npos ||
+      v.find('\\') != std::string::npos || v.find('\0') != std::string::npos)
+    fail(key, fmt::format("\"{}\" is not a plain file name: outputs are written inside the run's output directory, "
+                          "under names without a path (at most 100 characters)", v));
+  return v;
+}
+
 std::string Params::text(const std::string& key, std::optional<std::string> def) {
   used_.push_back(key);
   std::string v;

@@ -49,6 +49,9 @@ class Params {
   long long integer(const std::string& key, std::optional<long long> def, Bound bound = {});
   bool flag(const std::string& key, std::optional<bool> def);
   std::string text(const std::string& key, std::optional<std::string> def);
+  // An output file name: a plain name inside the run's output directory (no path separators,
+  // not "." or "..", not empty, at most 100 characters).
+  std::string file_name(const std::string& key, const std::string& def);
   std::string choice(const std::string& key, std::optional<std::string> def,
                      const std::vector<std::string>& allowed);
   // A fixed-length (length > 0) or any-length (length == 0) list of numbers.

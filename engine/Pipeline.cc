@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 #include <spdlog/spdlog.h>
 
@@ -196,7 +198,26 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
     sim.integrator->dt = sim.integrator->dt_safety * bound / omega;
   }
   for (auto& p : root.objects("post_step")) sim.post_steps.push_back(make_post_step(p, ctx));
-  for (auto& p : root.objects("observables")) sim.observables.push_back(make_observable(p, ctx));
+  {
+    // Output names: unique across observables and never one of the engine's own files.
+    static const std::set<std::string> engine_files = {"pipeline.json",  "final_state.json", "last_valid_state.json",
+                                                       "summary.csv",    "checkpoint.dat",   "relaxed_state.json",
+                                                       "checkpoint.dat.tmp"};
+    std::map<std::string, std::size_t> owner;
+    auto list = root.objects("observables");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      sim.observables.push_back(make_observable(list[i], ctx));
+      for (const std::string& f : sim.observables.back()->files) {
+        const std::string where = fmt::format("{}[{}].file", root.path_of("observables"), i);
+        if (engine_files.count(f))
+          throw ConfigError(where, fmt::format("\"{}\" is one of the engine's own output files; choose another name", f));
+        if (auto it = owner.find(f); it != owner.end())
+          throw ConfigError(where, fmt::format("\"{}\" is also written by observables[{}] ({}); give one of them "
+                                               "another \"file\"", f, it->second, sim.observables[it->second]->type));
+        owner[f] = i;
+      }
+    }
+  }
 
   if (!options.read_run) {
     if (root.has("run"))

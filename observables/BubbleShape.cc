@@ -13,7 +13,8 @@ class BubbleShape : public Observable {
  public:
   BubbleShape(Params& p, const BuildContext&) {
     every = p.integer("every", 100, Bound::at_least(1));
-    file_ = p.text("file", "bubble_shape.csv");
+    file_ = p.file_name("file", "bubble_shape.csv");
+    files = {file_};
   }
   void start(const Simulation&, const std::string& dir, const std::string& hash) override {
     if (dir.empty()) return;

@@ -10,7 +10,8 @@ class Contacts : public Observable {
  public:
   Contacts(Params& p, const BuildContext&) {
     every = p.integer("every", 100, Bound::at_least(1));
-    file_ = p.text("file", "contacts.csv");
+    file_ = p.file_name("file", "contacts.csv");
+    files = {file_};
   }
   void start(const Simulation&, const std::string& dir, const std::string& hash) override {
     if (dir.empty()) return;

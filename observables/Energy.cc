@@ -13,7 +13,8 @@ class Energy : public Observable {
  public:
   Energy(Params& p, const BuildContext&) {
     every = p.integer("every", 100, Bound::at_least(1));
-    file_ = p.text("file", "energy.csv");
+    file_ = p.file_name("file", "energy.csv");
+    files = {file_};
   }
   void start(const Simulation& sim, const std::string& dir, const std::string& hash) override {
     if (dir.empty()) return;

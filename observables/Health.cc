@@ -22,7 +22,8 @@ class Health : public Observable {
  public:
   Health(Params& p, const BuildContext&) {
     every = p.integer("every", 100, Bound::at_least(1));
-    file_ = p.text("file", "health.csv");
+    file_ = p.file_name("file", "health.csv");
+    files = {file_};
   }
   void start(const Simulation& sim, const std::string& dir, const std::string& hash) override {
     total_area0_ = 0;

@@ -10,6 +10,7 @@ namespace dysmal {
 class Layering : public Observable {
  public:
   Layering(Params& p, const BuildContext& ctx) {
+    files = {"layering.csv"};
     every = p.integer("every", 100, Bound::at_least(1));
     bins_ = static_cast<int>(p.integer("bins", 60, Bound::at_least(2)));
     if (ctx.state.walls.size() != 2) p.fail("type", "layering needs the two walls");

@@ -52,7 +52,8 @@ class ShapeOrder : public Observable {
  public:
   ShapeOrder(Params& p, const BuildContext&) {
     every = p.integer("every", 100, Bound::at_least(1));
-    file_ = p.text("file", "deformation.csv");
+    file_ = p.file_name("file", "deformation.csv");
+    files = {file_};
   }
   void start(const Simulation&, const std::string& dir, const std::string& hash) override {
     if (dir.empty()) return;

@@ -59,7 +59,10 @@ std::string vtp_text(const State& s) {
 
 class Snapshots : public Observable {
  public:
-  Snapshots(Params& p, const BuildContext&) { every = p.integer("every", 10000, Bound::at_least(1)); }
+  Snapshots(Params& p, const BuildContext&) {
+    every = p.integer("every", 10000, Bound::at_least(1));
+    files = {"snapshots.pvd", "snapshots"};
+  }
   void start(const Simulation& sim, const std::string& dir, const std::string&) override {
     dir_ = dir;
     if (dir.empty()) return;

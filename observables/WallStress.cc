@@ -13,7 +13,8 @@ class WallStress : public Observable {
  public:
   WallStress(Params& p, const BuildContext& ctx) {
     every = p.integer("every", 100, Bound::at_least(1));
-    file_ = p.text("file", "wall_stress.csv");
+    file_ = p.file_name("file", "wall_stress.csv");
+    files = {file_};
     if (ctx.state.walls.size() != 2 || !ctx.state.box.periodic_x)
       p.fail("type", "wall_stress needs two walls and a periodic box (scene.box)");
   }

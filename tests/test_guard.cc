@@ -147,3 +147,17 @@ TEST_CASE("a key given twice in one JSON object is refused naming its path and b
   CHECK_NOTHROW(read_json_file(file));
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("observable outputs are plain unique names that are not the engine's own files") {
+  json c = testing::single_bubble(20);
+  c["observables"] = {{{"type", "energy"}, {"file", "../x.csv"}}};
+  CHECK(testing::load_error(c).find("observables[0].file") != std::string::npos);
+  c["observables"] = {{{"type", "energy"}, {"file", "pipeline.json"}}};
+  CHECK(testing::load_error(c).find("engine's own") != std::string::npos);
+  c["observables"] = {{{"type", "energy"}, {"file", "a.csv"}}, {{"type", "bubble_shape"}, {"file", "a.csv"}}};
+  const std::string e = testing::load_error(c);
+  CHECK(e.find("observables[1].file") != std::string::npos);
+  CHECK(e.find("observables[0]") != std::string::npos);
+  c["observables"] = {{{"type", "energy"}, {"file", "a.csv"}}, {{"type", "bubble_shape"}, {"file", "b.csv"}}};
+  CHECK(testing::load_error(c).empty());
+}
