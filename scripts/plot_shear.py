@@ -53,7 +53,10 @@ def flow_curve(runs, out):
         label = os.path.basename(os.path.normpath(d))
         ax1.errorbar(s["wall_shear_rate"], s["shear_stress"], yerr=s["shear_stress_std"], fmt="o-", ms=4,
                      label=f"{label}: wall rate")
-        ax1.plot(s["foam_shear_rate"], s["shear_stress"], "s--", ms=3, label=f"{label}: foam rate")
+        # The foam rate's spread (std of the single profiles' slopes), where the summary has it.
+        xerr = s["foam_shear_rate_std"] if "foam_shear_rate_std" in s else None
+        ax1.errorbar(s["foam_shear_rate"], s["shear_stress"], xerr=xerr, fmt="s--", ms=3, capsize=2,
+                     label=f"{label}: foam rate")
         ax2.plot(s["capillary_number"], s["stress_dimless"], "o-", ms=4, label=label)
     for ax in (ax1, ax2):
         ax.set_xscale("log")
