@@ -15,6 +15,9 @@ namespace dysmal {
 
 json load_config(const std::string& path, const std::vector<std::string>& overrides) {
   json config = read_json_file(path);
+  if (!config.is_object())
+    throw ConfigError("", fmt::format("{} holds a JSON {}, but a pipeline is a JSON object ({{\"scene\": ..., "
+                                      "\"forces\": [...], ...}}, docs/pipeline.md)", path, config.type_name()));
   for (const auto& o : overrides) apply_override(config, o);
   apply_preset(config);  // after --set: what the pipeline or the command line gives wins
   return config;

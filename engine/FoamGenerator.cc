@@ -21,10 +21,10 @@ double next_uniform(std::uint64_t& state) {
 
 void generate_foam(Params p, State& s) {
   FoamSpec f;
-  f.count = static_cast<int>(p.integer("count", 240, Bound::at_least(1)));
+  f.count = static_cast<int>(p.integer("count", 240, Bound::closed(1, 100000)));
   f.packing_fraction = p.real("packing_fraction", 0.93, Bound::above_below(0, 1));
   f.radius_spread = p.real("radius_spread", 0.05, {0.0, 1.0, false, true});
-  f.nodes = static_cast<int>(p.integer("nodes", 40, Bound::at_least(3)));
+  f.nodes = static_cast<int>(p.integer("nodes", 40, Bound::closed(3, 10000)));
   f.seed = static_cast<std::uint64_t>(p.integer("seed", 1, Bound::non_negative()));
   f.initial_scale = p.real("initial_scale", 0.9, {0.0, 1.0, true, false});
   p.finish();

@@ -116,10 +116,17 @@ void state_from_json(const json& j, State& s, const std::string& path, bool wall
     if (n < 3 || jb["y"].size() != n || jb["vx"].size() != n || jb["vy"].size() != n)
       fail(fmt::format("state {}: node lists must have equal length >= 3", where));
     std::vector<Vec2> ring(n), vel(n);
+    auto number = [&](const char* key, std::size_t k) {
+      const json& v = jb[key][k];
+      if (!v.is_number()) fail(fmt::format("state {}.{}[{}]: expected a number, got {}", where, key, k, v.dump()));
+      return v.get<double>();
+    };
     for (std::size_t k = 0; k < n; ++k) {
-      ring[k] = {jb["x"][k].get<double>(), jb["y"][k].get<double>()};
-      vel[k] = {jb["vx"][k].get<double>(), jb["vy"][k].get<double>()};
+      ring[k] = {number("x", k), number("y", k)};
+      vel[k] = {number("vx", k), number("vy", k)};
     }
+    for (const char* key : {"nominal_radius", "gas_constant"})
+      if (!jb[key].is_number()) fail(fmt::format("state {}.{}: expected a number, got {}", where, key, jb[key].dump()));
     const int id = s.add_bubble(ring, vel, jb["nominal_radius"].get<double>(), jb["gas_constant"].get<double>());
     if (jb.contains("segment_weight")) {
       const json& w = jb["segment_weight"];

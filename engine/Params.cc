@@ -51,7 +51,7 @@ void Params::fail(const std::string& key, const std::string& what) const {
 
 const json& Params::need(const std::string& key) {
   used_.push_back(key);
-  if (!j_->contains(key)) fail(key, "required value is missing");
+  if (!j_->contains(key)) fail_missing(key, "required value is missing");
   return j_->at(key);
 }
 
@@ -59,7 +59,7 @@ double Params::real(const std::string& key, std::optional<double> def, Bound bou
   used_.push_back(key);
   double v;
   if (!j_->contains(key)) {
-    if (!def) fail(key, fmt::format("required number is missing (must be {})", bound.describe()));
+    if (!def) fail_missing(key, fmt::format("required number is missing (must be {})", bound.describe()));
     v = *def;
   } else {
     const json& x = j_->at(key);
@@ -75,7 +75,7 @@ long long Params::integer(const std::string& key, std::optional<long long> def, 
   used_.push_back(key);
   long long v;
   if (!j_->contains(key)) {
-    if (!def) fail(key, fmt::format("required integer is missing (must be {})", bound.describe()));
+    if (!def) fail_missing(key, fmt::format("required integer is missing (must be {})", bound.describe()));
     v = *def;
   } else {
     const json& x = j_->at(key);
@@ -95,7 +95,7 @@ bool Params::flag(const std::string& key, std::optional<bool> def) {
   used_.push_back(key);
   bool v;
   if (!j_->contains(key)) {
-    if (!def) fail(key, "required boolean is missing");
+    if (!def) fail_missing(key, "required boolean is missing");
     v = *def;
   } else {
     const json& x = j_->at(key);
@@ -119,7 +119,7 @@ std::string Params::text(const std::string& key, std::optional<std::string> def)
   used_.push_back(key);
   std::string v;
   if (!j_->contains(key)) {
-    if (!def) fail(key, "required string is missing");
+    if (!def) fail_missing(key, "required string is missing");
     v = *def;
   } else {
     const json& x = j_->at(key);
@@ -148,7 +148,7 @@ std::vector<double> Params::reals(const std::string& key, std::optional<std::vec
   used_.push_back(key);
   std::vector<double> v;
   if (!j_->contains(key)) {
-    if (!def) fail(key, "required list of numbers is missing");
+    if (!def) fail_missing(key, "required list of numbers is missing");
     v = *def;
   } else {
     const json& x = j_->at(key);
@@ -171,7 +171,7 @@ Params Params::object(const std::string& key, bool required) {
   static const json empty = json::object();
   used_.push_back(key);
   if (!j_->contains(key)) {
-    if (required) fail(key, "required object is missing");
+    if (required) fail_missing(key, "required object is missing");
     return Params(empty, path_of(key), resolved_ ? &(*resolved_)[key] : nullptr);
   }
   return Params(j_->at(key), path_of(key), resolved_ ? &(*resolved_)[key] : nullptr);
@@ -181,7 +181,7 @@ std::vector<Params> Params::objects(const std::string& key, bool required) {
   used_.push_back(key);
   std::vector<Params> out;
   if (!j_->contains(key)) {
-    if (required) fail(key, "required list is missing");
+    if (required) fail_missing(key, "required list is missing");
     if (resolved_) (*resolved_)[key] = json::array();
     return out;
   }
@@ -202,6 +202,16 @@ const json& Params::raw(const std::string& key) {
   const json& x = need(key);
   if (resolved_) (*resolved_)[key] = x;
   return x;
+}
+
+void Params::fail_missing(const std::string& key, const std::string& what) const {
+  // A misspelling of the missing key is the likelier mistake: name it rather than the absence.
+  for (auto it = j_->begin(); it != j_->end(); ++it) {
+    if (std::find(used_.begin(), used_.end(), it.key()) != used_.end()) continue;
+    if (nearest_word(it.key(), {key}) == key)
+      fail(it.key(), fmt::format("unknown key (did you mean \"{}\"? {} is required here)", key, key));
+  }
+  fail(key, what);
 }
 
 void Params::finish() const {

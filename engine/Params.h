@@ -49,6 +49,8 @@ class Params {
   long long integer(const std::string& key, std::optional<long long> def, Bound bound = {});
   bool flag(const std::string& key, std::optional<bool> def);
   std::string text(const std::string& key, std::optional<std::string> def);
+  // Fails for a missing required key, naming instead an unknown key that looks like it.
+  [[noreturn]] void fail_missing(const std::string& key, const std::string& what) const;
   // An output file name: a plain name inside the run's output directory (no path separators,
   // not "." or "..", not empty, at most 100 characters).
   std::string file_name(const std::string& key, const std::string& def);

@@ -23,6 +23,12 @@ namespace dysmal {
 namespace fs = std::filesystem;
 
 json read_json_file(const std::string& path) {
+  // A pipeline is a regular file of at most 64 MiB (not a device or a pipe that never ends).
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw ConfigError("", fmt::format("pipeline file \"{}\" {}", path, fs::exists(path, ec) ? "is not a regular file" : "does not exist"));
+  if (fs::file_size(path, ec) > (64u << 20))
+    throw ConfigError("", fmt::format("pipeline file \"{}\" is larger than the limit of 64 MiB", path));
   std::ifstream in(path);
   if (!in) throw ConfigError("", fmt::format("cannot open pipeline file \"{}\"", path));
   std::stringstream text;

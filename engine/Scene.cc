@@ -78,7 +78,7 @@ void read_bubbles(std::vector<Params> list, State& s) {
   for (auto& p : list) {
     const auto c = p.reals("center", std::nullopt, 2);
     const double r = p.real("radius", std::nullopt, Bound::positive());
-    const int n = static_cast<int>(p.integer("nodes", 40, Bound::at_least(3)));
+    const int n = static_cast<int>(p.integer("nodes", 40, Bound::closed(3, 10000)));
     const double aspect = p.real("aspect", 1.0, Bound::positive());
     const double angle = p.real("angle", 0.0);
     const auto v = p.reals("velocity", std::vector<double>{0.0, 0.0}, 2);

@@ -22,9 +22,10 @@ ShearProtocol read_protocol(Params p) {
     Params r = p.object("rates");
     const double from = r.real("from", 116.0, Bound::positive());
     const double to = r.real("to", 1.16, Bound::positive());
-    const double per_decade = r.real("per_decade", 10.0, Bound::positive());
+    const double per_decade = r.real("per_decade", 10.0, {0.0, 1000.0, true, false});
     r.finish();
     const long long n = std::llround(std::abs(std::log10(from / to)) * per_decade);
+    if (n > 10000) p.fail("rates", fmt::format("{} rates from {:g} to {:g} 1/s: more than the limit of 10000", n + 1, from, to));
     const double sign = to < from ? -1 : 1;
     for (long long k = 0; k <= n; ++k) pr.rates.push_back(from * std::pow(10.0, sign * k / per_decade));
   }

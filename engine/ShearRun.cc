@@ -42,6 +42,9 @@ int run_shear_study(const ShearOptions& o) {
     spdlog::info("no --config given: running the small default study {}", config_path);
   }
   if (resuming && !o.sets.empty()) throw ConfigError("", "--set cannot change a run being resumed");
+  if (resuming && !o.config.empty())
+    throw ConfigError("--config", fmt::format("--resume continues {} with its own pipeline.json; drop --config {}",
+                                              o.resume, o.config));
   std::vector<std::string> sets = o.sets;
   if (!o.out.empty() && !resuming) sets.push_back("output.dir=" + json(o.out).dump());
   if (resuming) sets.push_back("output.dir=" + json(o.resume).dump());

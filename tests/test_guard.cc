@@ -161,3 +161,42 @@ TEST_CASE("observable outputs are plain unique names that are not the engine's o
   c["observables"] = {{{"type", "energy"}, {"file", "a.csv"}}, {{"type", "bubble_shape"}, {"file", "b.csv"}}};
   CHECK(testing::load_error(c).empty());
 }
+
+TEST_CASE("bad inputs are named: a top-level list, a misspelled section, a device as config, sizes past the limits") {
+  const std::string dir = testing::fresh_dir("bad_inputs");
+  std::filesystem::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir + "/" + name) << text;
+    return dir + "/" + name;
+  };
+  const std::string shear = std::string(DYSMAL_SHEAR_PATH), run = std::string(DYSMAL_RUN_PATH);
+  CHECK(testing::run_command(shear + " --check --config " + write("list.json", "[1, 2]")) == 2);
+  CHECK(testing::run_command(shear + " --check --config /dev/zero") == 2);
+  CHECK_THROWS_AS(read_json_file("/dev/zero"), ConfigError);
+  // "integratr": reported as the unknown key with its suggestion, not as a missing integrator.
+  json c = testing::single_bubble(20);
+  c["integratr"] = c["integrator"];
+  c.erase("integrator");
+  const std::string e = testing::load_error(c);
+  CHECK(e.find("integratr") != std::string::npos);
+  CHECK(e.find("did you mean \"integrator\"") != std::string::npos);
+  json foam = {{"scene", {{"box", {{"periodic_x", true}, {"length_x", 0.01}, {"walls", true}, {"height_y", 0.01}}},
+                          {"foam", {{"count", 1e9}}}}},
+               {"forces", {{{"type", "surface_tension"}}}},
+               {"integrator", {{"type", "euler"}}},
+               {"run", {{"steps", 1}}},
+               {"output", {{"dir", ""}}}};
+  CHECK(testing::load_error(foam).find("scene.foam.count") != std::string::npos);
+  // A state file whose coordinates are not numbers names the entry.
+  json state = {{"format", "dysmal-state-1"},
+                {"bubbles", {{{"nominal_radius", 1e-3}, {"gas_constant", 1.0}, {"x", {0.0, 1e-3, nullptr}},
+                              {"y", {0.0, 0.0, 1e-3}}, {"vx", {0, 0, 0}}, {"vy", {0, 0, 0}}}}}};
+  State s;
+  try {
+    state_from_json(state, s, "scene.state", false);
+    FAIL("no error");
+  } catch (const ConfigError& err) {
+    CHECK(std::string(err.what()).find("bubbles[0].x[2]") != std::string::npos);
+  }
+  std::filesystem::remove_all(dir);
+}

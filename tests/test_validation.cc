@@ -80,7 +80,7 @@ TEST_CASE("out-of-range values are named with the allowed range") {
   CHECK(contains(load_error(c), "integrator.dt: must be > 0"));
   c = single_bubble(10);
   c["scene"]["bubbles"][0]["nodes"] = 2;
-  CHECK(contains(load_error(c), "scene.bubbles[0].nodes: must be >= 3, got 2"));
+  CHECK(contains(load_error(c), "scene.bubbles[0].nodes: must be in [3, 10000], got 2"));
   c = single_bubble(10);
   c["integrator"]["variant"] = "semi-implicit";
   CHECK(contains(load_error(c), "did you mean \"semi_implicit\""));
