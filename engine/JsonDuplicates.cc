@@ -41,7 +41,9 @@ class DuplicateScan : public nlohmann::json_sax<json> {
     f.key = k;
     return true;
   }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    return false;
+  }
 
  private:
   struct Frame {
@@ -53,8 +55,10 @@ class DuplicateScan : public nlohmann::json_sax<json> {
   std::string path() const {
     std::string p;
     for (const Frame& f : frames_) {
-      if (f.object) p += (p.empty() ? "" : ".") + f.key;
-      else p += fmt::format("[{}]", f.index);
+      if (f.object)
+        p += (p.empty() ? "" : ".") + f.key;
+      else
+        p += fmt::format("[{}]", f.index);
     }
     return p;
   }
@@ -68,8 +72,10 @@ class DuplicateScan : public nlohmann::json_sax<json> {
       return true;
     }
     if (duplicate_)
-      throw ConfigError(path(), fmt::format("{} gives the key \"{}\" twice in one object: first {}, then {}; "
-                                            "keep one", file_, f.key, duplicate_first_, text));
+      throw ConfigError(
+          path(), fmt::format("{} gives the key \"{}\" twice in one object: first {}, then {}; "
+                              "keep one",
+                              file_, f.key, duplicate_first_, text));
     f.values[f.key] = text;
     return true;
   }

@@ -13,8 +13,8 @@ namespace dysmal {
 // Node x against segment s0-s1: gap, closest point's parameter, unit normal from the closest
 // point towards the node.
 struct NodeGap {
-  double gap = 0;    // h (m)
-  double t = 0;      // closest point q = (1 - t) s0 + t s1, t in [0, 1]
+  double gap = 0;  // h (m)
+  double t = 0;    // closest point q = (1 - t) s0 + t s1, t in [0, 1]
   double nx = 0, ny = 0;
 };
 

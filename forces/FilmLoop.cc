@@ -1,8 +1,9 @@
 // The film-law loop between bubbles: see FilmLoop.h.
 #include "forces/FilmLoop.h"
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "engine/ThreadPool.h"
 #include "forces/FilmLaw.h"
@@ -28,8 +29,8 @@ void FilmLoop::rebuild(const State& s, const SegmentNeighbours& list) {
   node_starts_.push_back(candidates_.size());
 }
 
-FilmTally FilmLoop::evaluate_range(const State& s, const ContactParams& p, std::size_t c0, std::size_t c1,
-                                   double* fx, double* fy) const {
+FilmTally FilmLoop::evaluate_range(const State& s, const ContactParams& p, std::size_t c0,
+                                   std::size_t c1, double* fx, double* fy) const {
   FilmTally tally;
   const auto& x = s.nodes.x;
   const auto& y = s.nodes.y;
@@ -46,12 +47,14 @@ FilmTally FilmLoop::evaluate_range(const State& s, const ContactParams& p, std::
     double shift = 0;
     NodeGap gap;
     const Vec2 xi{x[i], y[i]};
-    for (; end < c1 && candidates_[end].node == i && candidates_[end].other_bubble == other; ++end) {
+    for (; end < c1 && candidates_[end].node == i && candidates_[end].other_bubble == other;
+         ++end) {
       const int j = candidates_[end].segment, j1 = s.next_node(j);
       const double sh = s.box.wrap_dx(x[j] - x[i]) - (x[j] - x[i]);
       // Cheap rejection by the segment's bounding box (exact: the gap is at least this far).
-      const double lo_x = std::min(x[j], x[j1]) + sh - x[i], hi_x = x[i] - std::max(x[j], x[j1]) - sh,
-                   lo_y = std::min(y[j], y[j1]) - y[i], hi_y = y[i] - std::max(y[j], y[j1]);
+      const double lo_x = std::min(x[j], x[j1]) + sh - x[i],
+                   hi_x = x[i] - std::max(x[j], x[j1]) - sh, lo_y = std::min(y[j], y[j1]) - y[i],
+                   hi_y = y[i] - std::max(y[j], y[j1]);
       if (lo_x >= range || hi_x >= range || lo_y >= range || hi_y >= range) continue;
       const NodeGap g = node_segment_gap(xi, {x[j] + sh, y[j]}, {x[j1] + sh, y[j1]});
       if (g.gap < best) best = g.gap, seg = j, gap = g, shift = sh;
@@ -66,7 +69,8 @@ FilmTally FilmLoop::evaluate_range(const State& s, const ContactParams& p, std::
     }
     const int ip = s.prev_node(i), in = s.next_node(i);
     const Vec2 xp{x[ip], y[ip]}, xn{x[in], y[in]};
-    const double share = 0.5 * (length(xi.x - xp.x, xi.y - xp.y) + length(xn.x - xi.x, xn.y - xi.y));
+    const double share =
+        0.5 * (length(xi.x - xp.x, xi.y - xp.y) + length(xn.x - xi.x, xn.y - xi.y));
     const Vec2 vq{(1 - gap.t) * vx[j] + gap.t * vx[j1], (1 - gap.t) * vy[j] + gap.t * vy[j1]};
     const FilmForce f = film_force(gap, share, 0.5, {vx[i], vy[i]}, vq, p);
     ++tally.contacts;
@@ -86,7 +90,8 @@ FilmTally FilmLoop::evaluate_range(const State& s, const ContactParams& p, std::
 }
 
 FilmTally FilmLoop::evaluate(const State& s, const ContactParams& p, ThreadPool* pool,
-                             std::vector<std::vector<double>>* fx, std::vector<std::vector<double>>* fy) const {
+                             std::vector<std::vector<double>>* fx,
+                             std::vector<std::vector<double>>* fy) const {
   const int threads = pool && fx ? pool->size() : 1;
   tallies_.assign(threads, FilmTally{});
   // Thread t takes the nodes of block t (whole groups: a node's candidates stay together).
@@ -94,11 +99,13 @@ FilmTally FilmLoop::evaluate(const State& s, const ContactParams& p, ThreadPool*
   auto work = [&](int t) {
     const auto [n0, n1] = ThreadPool::block(nodes, t, threads);
     tallies_[t] = evaluate_range(s, p, node_starts_.empty() ? 0 : node_starts_[n0],
-                                 node_starts_.empty() ? 0 : node_starts_[n1], fx ? (*fx)[t].data() : nullptr,
-                                 fy ? (*fy)[t].data() : nullptr);
+                                 node_starts_.empty() ? 0 : node_starts_[n1],
+                                 fx ? (*fx)[t].data() : nullptr, fy ? (*fy)[t].data() : nullptr);
   };
-  if (threads > 1) pool->run(work);
-  else work(0);
+  if (threads > 1)
+    pool->run(work);
+  else
+    work(0);
   FilmTally total;
   for (const FilmTally& t : tallies_) {  // in thread order: reproducible for a thread count
     total.contacts += t.contacts;

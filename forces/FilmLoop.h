@@ -42,7 +42,8 @@ class FilmLoop {
   // Adds the forces of every film into the per-thread buffers fx[t], fy[t] (sized to the node
   // count by the caller) and returns the tally; with forces == false only the energy.
   FilmTally evaluate(const State& s, const ContactParams& p, ThreadPool* pool,
-                     std::vector<std::vector<double>>* fx, std::vector<std::vector<double>>* fy) const;
+                     std::vector<std::vector<double>>* fx,
+                     std::vector<std::vector<double>>* fy) const;
   const std::vector<NodeSegmentCandidate>& candidates() const { return candidates_; }
 
  private:

@@ -15,8 +15,8 @@ namespace dysmal {
 class Redistribute : public PostStep {
  public:
   Redistribute(Params& p, const BuildContext& ctx) : pool_(ctx.pool) {
-    rate_ = p.real("rate", 1e4, Bound::positive());              // 1/s: fraction of the offset per second
-    max_step_ = p.real("max_step", 1e-7, Bound::positive());     // m per application
+    rate_ = p.real("rate", 1e4, Bound::positive());  // 1/s: fraction of the offset per second
+    max_step_ = p.real("max_step", 1e-7, Bound::positive());  // m per application
     every = p.integer("every", 1, Bound::at_least(1));
     scratch_.resize(pool_ ? pool_->size() : 1);
   }
@@ -30,8 +30,10 @@ class Redistribute : public PostStep {
       const auto [b0, b1] = ThreadPool::block(s.bubble_count(), t, threads);
       for (std::size_t b = b0; b < b1; ++b) w.added += bubble(s, int(b), fraction, w);
     };
-    if (pool_ && threads > 1) pool_->run(work);
-    else work(0);
+    if (pool_ && threads > 1)
+      pool_->run(work);
+    else
+      work(0);
     double added = 0;
     for (const Scratch& w : scratch_) added += w.added;
     power_ = added / (dt * double(every));
@@ -51,7 +53,8 @@ class Redistribute : public PostStep {
     auto& n = s.nodes;
     const int first = s.bubbles.first[b], count = s.bubbles.count[b];
     w.len.resize(count), w.move.resize(count);
-    w.nx.resize(count), w.ny.resize(count), w.nvx.resize(count), w.nvy.resize(count), w.nw.resize(count);
+    w.nx.resize(count), w.ny.resize(count), w.nvx.resize(count), w.nvy.resize(count),
+        w.nw.resize(count);
     double perimeter = 0;
     for (int k = 0; k < count; ++k) {
       const int i = first + k, j = k + 1 == count ? first : i + 1;
@@ -88,7 +91,8 @@ class Redistribute : public PostStep {
       }
       // The circle through the neighbours: tangent ~ a/|a| |b| + b/|b| |a|, curvature
       // 2 (a x b) / (|a| |b| |a + b|); the node moves by arc length d along it (second order).
-      const double ax = n.x[i] - n.x[ip], ay = n.y[i] - n.y[ip], bx = n.x[in] - n.x[i], by = n.y[in] - n.y[i];
+      const double ax = n.x[i] - n.x[ip], ay = n.y[i] - n.y[ip], bx = n.x[in] - n.x[i],
+                   by = n.y[in] - n.y[i];
       const double la = w.len[kp], lb = w.len[k];
       double tx = ax / la * lb + bx / lb * la, ty = ay / la * lb + by / lb * la;
       const double tl = length(tx, ty);
@@ -101,7 +105,8 @@ class Redistribute : public PostStep {
       const double f = std::abs(d) / (d > 0 ? lb : la);
       w.nvx[k] = n.vx[i] + f * (n.vx[toward] - n.vx[i]);
       w.nvy[k] = n.vy[i] + f * (n.vy[toward] - n.vy[i]);
-      added += 0.5 * n.mass[i] * (w.nvx[k] * w.nvx[k] + w.nvy[k] * w.nvy[k] - n.vx[i] * n.vx[i] - n.vy[i] * n.vy[i]);
+      added += 0.5 * n.mass[i] *
+               (w.nvx[k] * w.nvx[k] + w.nvy[k] * w.nvy[k] - n.vx[i] * n.vx[i] - n.vy[i] * n.vy[i]);
       added -= n.fx[i] * (w.nx[k] - n.x[i]) + n.fy[i] * (w.ny[k] - n.y[i]);
     }
     // Material hand-over (from the old weights): a node moving forward by d passes over d / l_k
@@ -132,7 +137,8 @@ class Redistribute : public PostStep {
   double power_ = 0;
 };
 
-DYSMAL_REGISTER_POST_STEP("redistribute", Redistribute,
-                          "outline redistribution (spec 4b): nodes drift along the outline to even spacing")
+DYSMAL_REGISTER_POST_STEP(
+    "redistribute", Redistribute,
+    "outline redistribution (spec 4b): nodes drift along the outline to even spacing")
 
 }  // namespace dysmal

@@ -20,7 +20,8 @@ ContactParams film_params() {
 }
 double bubble_fx(const State& s, int b) {
   double f = 0;
-  for (int i = s.bubbles.first[b]; i < s.bubbles.first[b] + s.bubbles.count[b]; ++i) f += s.nodes.fx[i];
+  for (int i = s.bubbles.first[b]; i < s.bubbles.first[b] + s.bubbles.count[b]; ++i)
+    f += s.nodes.fx[i];
   return f;
 }
 double share_of(const State& s, int i) {
@@ -51,7 +52,8 @@ TEST_CASE("film kernel: node facing a facet interior a vertex and past the end")
   CHECK(f.on_s1.y == doctest::Approx(-0.4 * push).epsilon(1e-12));
   CHECK(f.energy == doctest::Approx(0.5 * 0.5 * w * p.depth * p.k_e * p.d_e * 0.16).epsilon(1e-12));
   // Beyond d_e no elastic force; beyond d_int nothing.
-  CHECK(film_force(node_segment_gap({4e-5, 1.5e-5}, s0, s1), w, 0.5, {0, 0}, {0, 0}, p).on_node.y == 0);
+  CHECK(film_force(node_segment_gap({4e-5, 1.5e-5}, s0, s1), w, 0.5, {0, 0}, {0, 0}, p).on_node.y ==
+        0);
 }
 
 TEST_CASE("film kernel: a node inside the outline is reported as crossing") {
@@ -70,7 +72,7 @@ TEST_CASE("film kernel: a node inside the outline is reported as crossing") {
   CHECK_FALSE(inside({5e-5, -2e-6}));
   CHECK(inside({5e-5, 2e-6}));
   CHECK_FALSE(inside({-1e-6, -1e-6}));  // outside a corner: the vertex is nearest
-  CHECK(inside({1e-6, 2e-6}));           // inside near the corner
+  CHECK(inside({1e-6, 2e-6}));          // inside near the corner
   CHECK_FALSE(inside({1e-4 + 1e-6, 1e-4 + 3e-6}));
   CHECK(inside({1e-4 - 1e-6, 1e-4 - 3e-6}));
   CHECK(inside({5e-5, 0}));  // on the outline: h = 0 counts as crossing
@@ -89,8 +91,8 @@ TEST_CASE("film kernel: viscous power is minus mu dz w |v - v_q|^2 / h at every 
     ContactParams viscous = p;
     viscous.k_e = 0;
     const FilmForce f = film_force(g, 1e-4, 0.5, vi, vq, viscous);
-    const double power = f.on_node.x * vi.x + f.on_node.y * vi.y + f.on_s0.x * v0.x + f.on_s0.y * v0.y +
-                         f.on_s1.x * v1.x + f.on_s1.y * v1.y;
+    const double power = f.on_node.x * vi.x + f.on_node.y * vi.y + f.on_s0.x * v0.x +
+                         f.on_s0.y * v0.y + f.on_s1.x * v1.x + f.on_s1.y * v1.y;
     CHECK(power <= 0);
     CHECK(power == doctest::Approx(-f.dissipated).epsilon(1e-10));
     // Newton's third law in the kernel.
@@ -158,7 +160,8 @@ struct PressedPair {
     const double r = 5e-4;
     for (int b = 0; b < 2; ++b) {
       std::vector<Vec2> ring;
-      const double cx = 5e-3 + (b == 0 ? -r - 1e-6 : r + 1e-6), cy = r + 5e-6 + (b == 0 ? 0.0 : 2e-5);
+      const double cx = 5e-3 + (b == 0 ? -r - 1e-6 : r + 1e-6),
+                   cy = r + 5e-6 + (b == 0 ? 0.0 : 2e-5);
       for (int k = 0; k < 30; ++k) {
         const double a = 2 * M_PI * (k + 0.3 * u(rng)) / 30;
         const double rr = r * (1 + 2e-3 * u(rng));
@@ -176,7 +179,8 @@ double module_energy(Force& f, State& s) {
 }
 }  // namespace
 
-TEST_CASE("film law: elastic forces are minus the gradient of the film energy (finite differences)") {
+TEST_CASE(
+    "film law: elastic forces are minus the gradient of the film energy (finite differences)") {
   for (const std::string type : {"segment_contact", "wall_contact"}) {
     for (std::uint64_t seed : {1, 2, 3}) {
       CAPTURE(type);
@@ -189,7 +193,8 @@ TEST_CASE("film law: elastic forces are minus the gradient of the film energy (f
       f->compute(s);
       const std::vector<double> fx = s.nodes.fx, fy = s.nodes.fy;
       double largest = 0;
-      for (std::size_t i = 0; i < s.node_count(); ++i) largest = std::max({largest, std::abs(fx[i]), std::abs(fy[i])});
+      for (std::size_t i = 0; i < s.node_count(); ++i)
+        largest = std::max({largest, std::abs(fx[i]), std::abs(fy[i])});
       REQUIRE(largest > 0);
       // Central differences with step eps: error ~ eps^2 U''' ~ 1e-9 of the force at 1e-10 m;
       // the bound, 1e-6 of the largest node force, leaves room for round-off of U (1e-16 / eps).
@@ -232,8 +237,9 @@ TEST_CASE("film law: staggered pressed facets settle at Eq. 4's balance without 
   // turned by half a segment so that its nodes face the first's segment midpoints.
   const double k_e = 1e3, d_e = 1e-5, a = 300.0, rho_dm = 1000 * 1e-5;
   json c = testing::single_bubble(40);
-  c["scene"]["bubbles"] = {{{"center", {-1.0e-3 - 6e-6, 0.0}}, {"radius", 1e-3}, {"nodes", 80}},
-                           {{"center", {1.0e-3 + 6e-6, 0.0}}, {"radius", 1e-3}, {"nodes", 80}, {"angle", M_PI / 80}}};
+  c["scene"]["bubbles"] = {
+      {{"center", {-1.0e-3 - 6e-6, 0.0}}, {"radius", 1e-3}, {"nodes", 80}},
+      {{"center", {1.0e-3 + 6e-6, 0.0}}, {"radius", 1e-3}, {"nodes", 80}, {"angle", M_PI / 80}}};
   c["forces"].push_back({{"type", "segment_contact"}, {"k_e", k_e}});
   c["forces"].push_back({{"type", "body_force"}, {"acceleration", {a, 0.0}}, {"bubbles", {0}}});
   c["forces"].push_back({{"type", "body_force"}, {"acceleration", {-a, 0.0}}, {"bubbles", {1}}});
@@ -243,7 +249,8 @@ TEST_CASE("film law: staggered pressed facets settle at Eq. 4's balance without 
   sim.start();
   sim.run_steps(40000);
   const State& s = sim.state;
-  const double dp = s.bubbles.gas_constant[0] / (bubble_area(s, 0) * s.box.depth) - s.materials.p_out;
+  const double dp =
+      s.bubbles.gas_constant[0] / (bubble_area(s, 0) * s.box.depth) - s.materials.p_out;
   const double predicted = d_e * (1 - (dp + rho_dm * a) / k_e);
   // Each node's own gap (to the other outline), per bubble, for the nodes in elastic range.
   for (int b = 0; b < 2; ++b) {
@@ -252,16 +259,17 @@ TEST_CASE("film law: staggered pressed facets settle at Eq. 4's balance without 
       double best = 1;
       const int o = s.bubbles.first[1 - b];
       for (int j = o; j < o + 80; ++j)
-        best = std::min(best, node_segment_gap({s.nodes.x[i], s.nodes.y[i]}, {s.nodes.x[j], s.nodes.y[j]},
-                                               {s.nodes.x[s.next_node(j)], s.nodes.y[s.next_node(j)]})
-                                  .gap);
+        best = std::min(best,
+                        node_segment_gap({s.nodes.x[i], s.nodes.y[i]}, {s.nodes.x[j], s.nodes.y[j]},
+                                         {s.nodes.x[s.next_node(j)], s.nodes.y[s.next_node(j)]})
+                            .gap);
       if (best < d_e) gaps.push_back(best);
     }
     std::sort(gaps.begin(), gaps.end());
     REQUIRE(gaps.size() >= 10);
     const double median = gaps[gaps.size() / 2];
-    MESSAGE("bubble ", b, ": ", gaps.size(), " nodes in range, median gap ", median, " m, smallest ", gaps[0],
-            " m (the facet's end node), predicted ", predicted, " m");
+    MESSAGE("bubble ", b, ": ", gaps.size(), " nodes in range, median gap ", median,
+            " m, smallest ", gaps[0], " m (the facet's end node), predicted ", predicted, " m");
     // Measured: medians within 0.003 % and 0.03 % of the compression d_e - h (eq4: the film's
     // minimum 50 % further compressed, docs/model.md); bound 1 %. The end nodes of a facet,
     // where the other outline turns away, carry more (measured 18 % more compression).

@@ -30,7 +30,8 @@ State bunched_circle(double bunching, Vec2 velocity = {0, 0}) {
   s.update_masses();
   return s;
 }
-std::unique_ptr<PostStep> redistribute(const State& s, ThreadPool& pool, json extra = json::object()) {
+std::unique_ptr<PostStep> redistribute(const State& s, ThreadPool& pool,
+                                       json extra = json::object()) {
   extra["type"] = "redistribute";
   Params p(extra, "post_step[0]", nullptr);
   return make_post_step(p, BuildContext{s, &pool});
@@ -44,7 +45,9 @@ double spacing_ratio(const State& s) {
   }
   return hi / lo;
 }
-double regular_area() { return 0.5 * kN * kR * kR * std::sin(2 * M_PI / kN); }
+double regular_area() {
+  return 0.5 * kN * kR * kR * std::sin(2 * M_PI / kN);
+}
 }  // namespace
 
 TEST_CASE("redistribution: a regular polygon stays put") {
@@ -55,7 +58,8 @@ TEST_CASE("redistribution: a regular polygon stays put") {
   for (int n = 0; n < 1000; ++n) r->apply(s, 1e-6);
   double worst = 0;
   for (int i = 0; i < kN; ++i)
-    worst = std::max({worst, std::abs(s.nodes.x[i] - before.nodes.x[i]), std::abs(s.nodes.y[i] - before.nodes.y[i])});
+    worst = std::max({worst, std::abs(s.nodes.x[i] - before.nodes.x[i]),
+                      std::abs(s.nodes.y[i] - before.nodes.y[i])});
   // Offsets of a regular polygon are round-off (1e-19 m): measured 0 after 1000 steps.
   CHECK(worst < 1e-15 * kR);
   CHECK(s.version == before.version + 1000);
@@ -80,16 +84,19 @@ TEST_CASE("redistribution: a bunched bubble relaxes to even spacing on its outli
   for (int n = 0; n < 3000; ++n) r->apply(s, 1e-6);
   const double ratio = spacing_ratio(s);
   double radius_err = 0;
-  for (int i = 0; i < kN; ++i) radius_err = std::max(radius_err, std::abs(length(s.nodes.x[i], s.nodes.y[i]) - kR));
+  for (int i = 0; i < kN; ++i)
+    radius_err = std::max(radius_err, std::abs(length(s.nodes.x[i], s.nodes.y[i]) - kR));
   const Vec2 c = bubble_centroid(s, 0);
   MESSAGE("spacing ratio ", ratio0, " -> ", ratio, "; largest radius error ", radius_err / kR,
-          " R; centroid (", c.x / kR, ", ", c.y / kR, ") R; area / regular 40-gon - 1 = ",
-          bubble_area(s, 0) / regular_area() - 1, "; phase ", phase0, " -> ", phase(s));
+          " R; centroid (", c.x / kR, ", ", c.y / kR,
+          ") R; area / regular 40-gon - 1 = ", bubble_area(s, 0) / regular_area() - 1, "; phase ",
+          phase0, " -> ", phase(s));
   // 3 ms at 1e4 1/s is 30 e-foldings: even to round-off in the spacing. Measured ratio
   // 1.000000, radius error 5e-11 R (the moves follow the circle to second order: the neglected
   // third-order term, d^3 kappa^2 with d <= 1 um, is 1e-15 m per move), the area of the regular
-  // 40-gon to 6e-11, its centroid at the circle's centre within 4e-12 R, phase kept to 1e-16. Bounds: 1.0001,
-  // 1e-6 R, 1e-6, 1e-6 R; the mean phase within 1e-3 rad (arc on the polygon, not on the circle).
+  // 40-gon to 6e-11, its centroid at the circle's centre within 4e-12 R, phase kept to 1e-16.
+  // Bounds: 1.0001, 1e-6 R, 1e-6, 1e-6 R; the mean phase within 1e-3 rad (arc on the polygon, not
+  // on the circle).
   CHECK(ratio < 1.0001);
   CHECK(radius_err < 1e-6 * kR);
   CHECK(std::abs(bubble_area(s, 0) / regular_area() - 1) < 1e-6);
@@ -120,14 +127,17 @@ TEST_CASE("redistribution: material is handed over with the outline") {
   double sum = 0, worst = 0, spread = 0;
   for (int k = 0; k < kN; ++k) {
     const int j = (k + 1) % kN;
-    double m = material_at(std::atan2(s.nodes.y[j], s.nodes.x[j])) - material_at(std::atan2(s.nodes.y[k], s.nodes.x[k]));
+    double m = material_at(std::atan2(s.nodes.y[j], s.nodes.x[j])) -
+               material_at(std::atan2(s.nodes.y[k], s.nodes.x[k]));
     if (m < 0) m += 1;
     sum += s.nodes.segment_weight[k];
     worst = std::max(worst, std::abs(s.nodes.segment_weight[k] / kN - m) * kN);
     spread = std::max(spread, std::abs(s.nodes.segment_weight[k] - 1));
   }
-  MESSAGE("weights sum to ", sum, "; largest weight - 1: ", spread, "; largest error against the material "
-          "between the nodes: ", worst, " (in units of 1/N)");
+  MESSAGE("weights sum to ", sum, "; largest weight - 1: ", spread,
+          "; largest error against the material "
+          "between the nodes: ",
+          worst, " (in units of 1/N)");
   CHECK(sum == doctest::Approx(kN).epsilon(1e-13));  // hand-over conserves material exactly
   REQUIRE(spread > 0.3);
   // The hand-over takes the material as evenly spread within each segment (piecewise constant),
@@ -136,7 +146,9 @@ TEST_CASE("redistribution: material is handed over with the outline") {
   CHECK(worst < 0.06);
 }
 
-TEST_CASE("redistribution: velocities are carried - uniform motion exactly - and momentum drift is bounded") {
+TEST_CASE(
+    "redistribution: velocities are carried - uniform motion exactly - and momentum drift is "
+    "bounded") {
   State s = bunched_circle(0.5, {0.3, -0.1});
   ThreadPool pool(1);
   auto r = redistribute(s, pool);
@@ -152,11 +164,13 @@ TEST_CASE("redistribution: velocities are carried - uniform motion exactly - and
   State t = bunched_circle(0.5);
   for (int i = 0; i < kN; ++i) t.nodes.vx[i] = u(rng), t.nodes.vy[i] = u(rng);
   double px = 0, py = 0, scale = 0;
-  for (int i = 0; i < kN; ++i) px += t.nodes.mass[i] * t.nodes.vx[i], py += t.nodes.mass[i] * t.nodes.vy[i],
-                               scale += t.nodes.mass[i] * length(t.nodes.vx[i], t.nodes.vy[i]);
+  for (int i = 0; i < kN; ++i)
+    px += t.nodes.mass[i] * t.nodes.vx[i], py += t.nodes.mass[i] * t.nodes.vy[i],
+        scale += t.nodes.mass[i] * length(t.nodes.vx[i], t.nodes.vy[i]);
   r->apply(t, 1e-6);
   double qx = 0, qy = 0;
-  for (int i = 0; i < kN; ++i) qx += t.nodes.mass[i] * t.nodes.vx[i], qy += t.nodes.mass[i] * t.nodes.vy[i];
+  for (int i = 0; i < kN; ++i)
+    qx += t.nodes.mass[i] * t.nodes.vx[i], qy += t.nodes.mass[i] * t.nodes.vy[i];
   MESSAGE("momentum change in one step: ", length(qx - px, qy - py) / scale, " of sum m|v|");
   CHECK(length(qx - px, qy - py) < 2e-3 * scale);
 }
