@@ -22,7 +22,6 @@
 #include "engine/Pipeline.h"
 #include "engine/Registry.h"
 #include "engine/Simulation.h"
-#include "forces/ContactKernel.h"
 
 using namespace dysmal;
 

@@ -1,10 +1,25 @@
-// Reading the contact parameters shared by segment_contact and wall_contact from their JSON.
+// The contact parameters shared by segment_contact and wall_contact, and reading them from JSON.
 #pragma once
 
+#include <cmath>
+
 #include "engine/Module.h"
-#include "forces/ContactKernel.h"
 
 namespace dysmal {
+
+struct ContactParams {
+  double k_e = 1e5;       // elastic modulus (Pa)
+  double d_e = 1e-5;      // elastic range (m)
+  double d_int = 2e-5;    // viscous range (m)
+  double viscosity = 1.8e-3;
+  double depth = 2e-3;    // dz (m)
+  double l_floor = 1e-6;  // guard of the viscous division (m), default d_e/10
+  bool tangential = false;  // viscous_mode "tangential": only the part of v_a - v_b across l̂
+  bool lever = false;       // split "lever": by the overlap centre instead of equal halves
+  bool closest = false;     // split "closest": by the closest points' parameters (spec's wording)
+  bool film = false;        // wall_contact elastic_law "film" (spec 3a): per-node collocation
+  double range() const { return d_e > d_int ? d_e : d_int; }
+};
 
 inline ContactParams read_contact_params(Params& p, const State& s) {
   ContactParams c;
@@ -23,10 +38,9 @@ inline ContactParams read_contact_params(Params& p, const State& s) {
 
 // A pressed contact is a spring k_e l_con dz / d_e on the node mass rho d_m l dz; two facing
 // segments moving against each other double the stiffness: omega = sqrt(2 k_e / (rho d_m d_e)).
-// The closest-point weights (split "closest", elastic_law "gradient") put a pair's whole
-// spring on one node where the closest point is an end point, half the mass: twice again.
-inline double contact_frequency(const ContactParams& c, const State& s) {
-  const double concentration = c.closest || c.gradient ? 2 : 1;
+// `concentration` is the law's factor on that stiffness per node mass: 2 where a pair's whole
+// spring can sit on one node (closest-point weights), 1 otherwise (forces/laws/).
+inline double contact_frequency(const ContactParams& c, const State& s, double concentration = 1) {
   return std::sqrt(2 * concentration * c.k_e / (s.materials.density * s.materials.mass_thickness * c.d_e));
 }
 

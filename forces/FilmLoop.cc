@@ -6,7 +6,7 @@
 #include <algorithm>
 
 #include "engine/ThreadPool.h"
-#include "forces/FilmLaw.h"
+#include "forces/laws/FilmLaw.h"
 
 namespace dysmal {
 

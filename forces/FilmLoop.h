@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "forces/ContactKernel.h"
+#include "forces/ContactParams.h"
 #include "forces/SegmentNeighbours.h"
 
 namespace dysmal {

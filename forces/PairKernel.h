@@ -1,6 +1,6 @@
 // The segment-pair contact kernel of the force loop: the geometry of spec section 3 and the
-// forces of Eq. 3 and 4 in one inline function, sharing the cross and dot products between
-// the crossing test, the closest points and the overlap. It computes what segment_geometry()
+// viscous force of Eq. 3 in one inline function, sharing the cross and dot products between
+// the crossing test, the closest points and the overlap; the elastic part is the law's. It computes what segment_geometry()
 // and contact_force() (ContactKernel.cc, the readable reference) compute; a test compares the
 // two on random pairs. Real = float evaluates the geometry in single precision from
 // coordinates taken relative to a0 in double, so the large absolute positions never lose
@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-#include "forces/ContactKernel.h"
+#include "forces/ContactParams.h"
 
 namespace dysmal {
 
@@ -20,40 +20,31 @@ struct PairForce {
   double energy = 0;  // film energy U = k_e dz d_e l_con (1 - l/d_e)^2 / 2 (the gradient law's potential)
 };
 
-namespace detail {
-// Gradient of the clipped projected length |d| (clamp(t1) - clamp(t0)) of q0-q1 on s0-s1
-// (t: parameters of q0, q1 on s), added with weight w to g[s0], g[s1], g[q0], g[q1].
-inline void add_projection_gradient(Vec2 s0, Vec2 s1, Vec2 q0, Vec2 q1, double w, Vec2* gs0,
-                                    Vec2* gs1, Vec2* gq0, Vec2* gq1) {
-  const double dx = s1.x - s0.x, dy = s1.y - s0.y, len = std::sqrt(dx * dx + dy * dy);
-  if (len == 0) return;
-  const double ux = dx / len, uy = dy / len;
-  const Vec2 q[2] = {q0, q1};
-  Vec2* gq[2] = {gq0, gq1};
-  const double proj[2] = {(q0.x - s0.x) * ux + (q0.y - s0.y) * uy, (q1.x - s0.x) * ux + (q1.y - s0.y) * uy};
-  const double sign = proj[1] >= proj[0] ? 1 : -1;  // the length is |g(t1) - g(t0)|
-  for (int j = 0; j < 2; ++j) {
-    const double c = (j == 1 ? sign : -sign) * w;  // + for the upper end, - for the lower
-    if (proj[j] <= 0) continue;                   // clipped at s0: g = 0
-    if (proj[j] >= len) {                          // clipped at s1: g = |d|
-      gs1->x += c * ux, gs1->y += c * uy;
-      gs0->x -= c * ux, gs0->y -= c * uy;
-      continue;
-    }
-    // g = (q - s0) . u: d/dq = u; d/ds1 = perpendicular part of (q - s0) over |d|; d/ds0 the rest.
-    const double rx = q[j].x - s0.x - proj[j] * ux, ry = q[j].y - s0.y - proj[j] * uy;
-    gq[j]->x += c * ux, gq[j]->y += c * uy;
-    gs1->x += c * rx / len, gs1->y += c * ry / len;
-    gs0->x -= c * (ux + rx / len), gs0->y -= c * (uy + ry / len);
-  }
+// What an elastic law (forces/laws/) sees of a pressed pair, after the shared geometry.
+struct PairShape {
+  Vec2 a0, a1, b0, b1;   // the segments (b at a's periodic image)
+  double distance = 0;   // l_int
+  double ux = 0, uy = 0; // l̂, from a towards b
+  double overlap = 0;    // l_con
+  double q = 0;          // 1 - l_int / d_e > 0
+  double pa = 0, pb = 0; // closest points' parameters on a and b
+  double sa = 0.5, sb = 0.5;  // the split option's weights (equal, lever or closest)
+};
+
+// Adds a force (fx, fy) on a, shared (1 - wa, wa) by a0, a1, and its opposite on b by (1 - wb, wb).
+inline void add_split(PairForce& out, double fx, double fy, double wa, double wb) {
+  out.fx[0] += fx * (1 - wa), out.fy[0] += fy * (1 - wa);
+  out.fx[1] += fx * wa, out.fy[1] += fy * wa;
+  out.fx[2] -= fx * (1 - wb), out.fy[2] -= fy * (1 - wb);
+  out.fx[3] -= fx * wb, out.fy[3] -= fy * wb;
 }
-}  // namespace detail
 
 enum class PairOutcome { none, active, crossing };
 
 // Segment a = a0-a1 and segment b = b0-b1 (b already moved to a's periodic image); va, vb the
-// segments' mean velocities.
-template <class Real = double>
+// segments' mean velocities. Law is the elastic evaluator (forces/laws/Eq4Law.h,
+// GradientLaw.h): the geometry and the viscous part (Eq. 3) are shared.
+template <class Real, class Law>
 [[gnu::always_inline]] inline PairOutcome pair_kernel(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1, Vec2 va, Vec2 vb,
                                const ContactParams& p, PairForce& out) {
   using R = Real;
@@ -102,29 +93,14 @@ template <class Real = double>
   if (p.lever) sa = 0.5 * double(lo_a + hi_a), sb = 0.5 * double(lo_b + hi_b);
   if (p.closest) sa = double(pa), sb = double(pb);
   for (int k = 0; k < 4; ++k) out.fx[k] = 0, out.fy[k] = 0;
-  auto put = [&out](double fx, double fy, double wa, double wb) {
-    out.fx[0] += fx * (1 - wa), out.fy[0] += fy * (1 - wa);
-    out.fx[1] += fx * wa, out.fy[1] += fy * wa;
-    out.fx[2] -= fx * (1 - wb), out.fy[2] -= fy * (1 - wb);
-    out.fx[3] -= fx * wb, out.fy[3] -= fy * wb;
-  };
   out.energy = 0;
   if (dist < p.d_e) {
-    const double q = 1 - dist / p.d_e;
-    const double magnitude = p.k_e * overlap * p.depth * q;
-    out.energy = 0.5 * magnitude * p.d_e * q;
-    if (!p.gradient) {
-      put(-magnitude * ux, -magnitude * uy, sa, sb);
-    } else {
-      // -grad of U = k_e dz d_e l_con q^2 / 2: Eq. 4 by the closest points' weights (the
-      // gradient of l), and the overlap's own gradient, which Eq. 4 leaves out.
-      put(-magnitude * ux, -magnitude * uy, double(pa), double(pb));
-      const double w = -0.25 * p.k_e * p.depth * p.d_e * q * q;  // -dU/dl_con times 1/2 (mean)
-      Vec2 g[4] = {{0, 0}, {0, 0}, {0, 0}, {0, 0}};
-      detail::add_projection_gradient(a0, a1, b0, b1, w, &g[0], &g[1], &g[2], &g[3]);
-      detail::add_projection_gradient(b0, b1, a0, a1, w, &g[2], &g[3], &g[0], &g[1]);
-      for (int k = 0; k < 4; ++k) out.fx[k] += g[k].x, out.fy[k] += g[k].y;
-    }
+    PairShape shape;
+    shape.a0 = a0, shape.a1 = a1, shape.b0 = b0, shape.b1 = b1;
+    shape.distance = dist, shape.ux = ux, shape.uy = uy, shape.overlap = overlap;
+    shape.q = 1 - dist / p.d_e;
+    shape.pa = double(pa), shape.pb = double(pb), shape.sa = sa, shape.sb = sb;
+    Law::add_elastic(shape, p, out);
   }
   out.dissipated = 0;
   if (dist < p.d_int) {
@@ -134,7 +110,7 @@ template <class Real = double>
       dvx = -uy * along, dvy = ux * along;
     }
     const double c = p.viscosity * overlap * p.depth / (dist > p.l_floor ? dist : p.l_floor);
-    put(-c * dvx, -c * dvy, sa, sb);
+    add_split(out, -c * dvx, -c * dvy, sa, sb);
     out.dissipated = c * (dvx * dvx + dvy * dvy);
   }
   return PairOutcome::active;

@@ -11,6 +11,8 @@
 #include "forces/ContactParams.h"
 #include "forces/FilmLoop.h"
 #include "forces/PairKernel.h"
+#include "forces/laws/Eq4Law.h"
+#include "forces/laws/GradientLaw.h"
 #include "forces/SegmentNeighbours.h"
 
 namespace dysmal {
@@ -30,11 +32,24 @@ class SegmentContact : public Force, public HealthCheck {
     // "film" (spec 3a, the default): each node against the nearest segment of each other
     // bubble, Eq. 3 and 4 as stress densities over the node's share of its outline.
     const std::string law = p.choice("elastic_law", "film", {"film", "eq4", "gradient"});
-    c_.gradient = law == "gradient";
-    c_.film = law == "film";
-    if (c_.film && p.flag("self_contact", false))
+    film_ = law == "film";
+    if (film_ && p.flag("self_contact", false))
       p.fail("self_contact", "the film law acts between bubbles only; use elastic_law \"eq4\" for self contact");
-    if (c_.film && single_) p.fail("precision", "the film law runs in double precision only");
+    if (film_ && single_) p.fail("precision", "the film law runs in double precision only");
+    // The loop is chosen once: one instantiation per law and precision, no branch per pair.
+    if (film_) {
+      compute_law_ = &SegmentContact::compute_film;
+    } else if (law == "gradient") {
+      compute_law_ = single_ ? &SegmentContact::compute_pairs<GradientLaw, float>
+                             : &SegmentContact::compute_pairs<GradientLaw, double>;
+      energy_law_ = &SegmentContact::pair_energy<GradientLaw>;
+      concentration_ = GradientLaw::concentration(c_);
+    } else {
+      compute_law_ = single_ ? &SegmentContact::compute_pairs<Eq4Law, float>
+                             : &SegmentContact::compute_pairs<Eq4Law, double>;
+      energy_law_ = &SegmentContact::pair_energy<Eq4Law>;
+      concentration_ = Eq4Law::concentration(c_);
+    }
     const int t = pool_->size();
     buffers_.resize(t);
     tallies_.resize(t);
@@ -45,11 +60,16 @@ class SegmentContact : public Force, public HealthCheck {
     if (neighbours_.update(s, pool_)) ++s.contacts.neighbour_rebuilds;
     s.contacts.neighbour_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    s.contacts.listed_pairs = static_cast<long long>(neighbours_.pairs().size());
+    (this->*compute_law_)(s);
+  }
+
+  // The segment-pair loop of the laws eq4 and gradient (forces/laws/), per-thread buffers.
+  template <class Law, class Real>
+  void compute_pairs(State& s) {
     const auto& pairs = neighbours_.pairs();
-    s.contacts.listed_pairs = static_cast<long long>(pairs.size());
     const int threads = pool_->size();
     const std::size_t n = s.node_count();
-    if (c_.film) return compute_film(s);
     auto work = [&](int t) {
       auto& buf = buffers_[t];
       buf.fx.assign(n, 0.0);
@@ -74,8 +94,7 @@ class SegmentContact : public Force, public HealthCheck {
         const Vec2 va{0.5 * (vx[a] + vx[a1]), 0.5 * (vy[a] + vy[a1])};
         const Vec2 vb{0.5 * (vx[b] + vx[b1]), 0.5 * (vy[b] + vy[b1])};
         PairForce f;
-        const PairOutcome o = single_ ? pair_kernel<float>(pa0, pa1, pb0, pb1, va, vb, c_, f)
-                                      : pair_kernel<double>(pa0, pa1, pb0, pb1, va, vb, c_, f);
+        const PairOutcome o = pair_kernel<Real, Law>(pa0, pa1, pb0, pb1, va, vb, c_, f);
         if (o == PairOutcome::none) continue;
         if (o == PairOutcome::crossing) {
           if (!tally.crossing) tally.crossing = std::make_pair(a, b);
@@ -120,14 +139,14 @@ class SegmentContact : public Force, public HealthCheck {
   // The film law: node-segment candidates refreshed with the Verlet list, per-thread buffers.
   void compute_film(State& s) {
     if (film_built_at_ != neighbours_.rebuilds()) {
-      film_.rebuild(s, neighbours_);
+      film_loop_.rebuild(s, neighbours_);
       film_built_at_ = neighbours_.rebuilds();
     }
     const int threads = pool_->size();
     const std::size_t n = s.node_count();
     film_fx_.resize(threads), film_fy_.resize(threads);
     for (int t = 0; t < threads; ++t) film_fx_[t].assign(n, 0.0), film_fy_[t].assign(n, 0.0);
-    const FilmTally total = film_.evaluate(s, c_, pool_, &film_fx_, &film_fy_);
+    const FilmTally total = film_loop_.evaluate(s, c_, pool_, &film_fx_, &film_fy_);
     pool_->for_blocks(n, [&](std::size_t i0, std::size_t i1) {
       double* fx = s.nodes.fx.data();
       double* fy = s.nodes.fy.data();
@@ -145,7 +164,7 @@ class SegmentContact : public Force, public HealthCheck {
   }
 
   std::optional<std::string> check(const State&) override { return crossing_; }
-  double max_frequency(const State& s) const override { return contact_frequency(c_, s); }
+  double max_frequency(const State& s) const override { return contact_frequency(c_, s, concentration_); }
   double dissipated_power() const override { return dissipated_; }
   // The film energy sum of U = k_e dz d_e l_con (1 - l/d_e)^2 / 2 over the pairs in the
   // current state: the exact potential of elastic_law "gradient"; with Eq. 4 the energy the
@@ -153,7 +172,11 @@ class SegmentContact : public Force, public HealthCheck {
   // Verlet list of the last force evaluation, still complete one step later (skin >> v dt).
   double potential_energy(const State& s) const override {
     if (neighbours_.pairs().empty() && neighbours_.rebuilds() == 0) return 0;
-    if (c_.film) return film_.evaluate(s, c_, nullptr, nullptr, nullptr).energy;
+    if (film_) return film_loop_.evaluate(s, c_, nullptr, nullptr, nullptr).energy;
+    return (this->*energy_law_)(s);
+  }
+  template <class Law>
+  double pair_energy(const State& s) const {
     double u = 0;
     const auto& x = s.nodes.x;
     const auto& y = s.nodes.y;
@@ -161,8 +184,8 @@ class SegmentContact : public Force, public HealthCheck {
       const int a = pr.a, b = pr.b, a1 = neighbours_.next(a), b1 = neighbours_.next(b);
       const double shift = s.box.wrap_dx(x[b] - x[a]) - (x[b] - x[a]);
       PairForce f;
-      if (pair_kernel<double>({x[a], y[a]}, {x[a1], y[a1]}, {x[b] + shift, y[b]}, {x[b1] + shift, y[b1]},
-                              {0, 0}, {0, 0}, c_, f) == PairOutcome::active)
+      if (pair_kernel<double, Law>({x[a], y[a]}, {x[a1], y[a1]}, {x[b] + shift, y[b]}, {x[b1] + shift, y[b1]},
+                                   {0, 0}, {0, 0}, c_, f) == PairOutcome::active)
         u += f.energy;
     }
     return u;
@@ -190,8 +213,12 @@ class SegmentContact : public Force, public HealthCheck {
   ThreadPool* pool_;
   std::vector<Buffer> buffers_;
   std::vector<Tally> tallies_;
-  FilmLoop film_;
+  bool film_ = false;
+  FilmLoop film_loop_;
   long long film_built_at_ = -1;
+  void (SegmentContact::*compute_law_)(State&) = nullptr;
+  double (SegmentContact::*energy_law_)(const State&) const = nullptr;
+  double concentration_ = 1;
   std::vector<std::vector<double>> film_fx_, film_fy_;
   std::optional<std::string> crossing_;
   double dissipated_ = 0;

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "engine/ThreadPool.h"
-#include "forces/ContactKernel.h"
 
 namespace dysmal {
 

@@ -9,7 +9,8 @@
 #include "engine/Simulation.h"
 #include "engine/ThreadPool.h"
 #include "forces/ContactParams.h"
-#include "forces/FilmLaw.h"
+#include "forces/laws/FilmLaw.h"
+#include "forces/laws/WallSegmentLaw.h"
 
 namespace dysmal {
 
@@ -58,22 +59,22 @@ class WallContact : public Force, public HealthCheck {
             const int i = first + k, j = (k + 1 == count) ? first : i + 1;
             const double hi = (n.y[i] - wall.y) * wall.normal_y, hj = (n.y[j] - wall.y) * wall.normal_y;
             if (std::min(hi, hj) >= reach) continue;
-            const ContactGeometry g = wall_geometry({n.x[i], n.y[i]}, {n.x[j], n.y[j]}, wall.y, wall.normal_y);
-            if (g.crossing) {
+            if (std::min(hi, hj) <= 0) {
               if (!tally.crossing)
                 tally.crossing = fmt::format("node {} of bubble {} is through the {} wall (y = {:.6g} m)",
                                              (hi <= hj ? i : j) - first, b, wall.name, wall.y);
               continue;
             }
             const Vec2 va{0.5 * (n.vx[i] + n.vx[j]), 0.5 * (n.vy[i] + n.vy[j])};
-            const ContactForce f = contact_force(g, va, v_wall, c_);
+            const WallSegmentForce f =
+                wall_segment_law(hi, hj, std::abs(n.x[j] - n.x[i]), wall.normal_y, va, v_wall, c_);
             if (!f.active) continue;
             ++tally.contacts;
-            tally.min_film = std::min(tally.min_film, g.distance);
+            tally.min_film = std::min(tally.min_film, std::min(hi, hj));
             tally.dissipated += f.dissipated;
             Vec2 ei{0.5 * f.elastic.x, 0.5 * f.elastic.y}, ej = ei;
             if (per_node_) {
-              const double push = c_.k_e * 0.5 * g.overlap * c_.depth * wall.normal_y;
+              const double push = c_.k_e * 0.5 * std::abs(n.x[j] - n.x[i]) * c_.depth * wall.normal_y;
               ei = {0, hi < c_.d_e ? push * (1 - hi / c_.d_e) : 0.0};
               ej = {0, hj < c_.d_e ? push * (1 - hj / c_.d_e) : 0.0};
             }

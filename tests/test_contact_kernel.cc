@@ -6,8 +6,11 @@
 #include <cmath>
 
 #include "engine/FoamGenerator.h"
-#include "forces/ContactKernel.h"
+#include "tests/ReferenceKernel.h"
 #include "forces/PairKernel.h"
+#include "forces/laws/Eq4Law.h"
+#include "forces/laws/GradientLaw.h"
+#include "forces/laws/WallSegmentLaw.h"
 
 using namespace dysmal;
 
@@ -174,7 +177,7 @@ TEST_CASE("force-loop kernel agrees with the reference kernel on random pairs in
       p.tangential = mode == 3;
       const auto r = segment_pair(a0, a1, b0, b1, v[0], v[1], v[2], v[3], p);
       PairForce fd;
-      const PairOutcome od = pair_kernel<double>(a0, a1, b0, b1, va, vb, p, fd);
+      const PairOutcome od = pair_kernel<double, Eq4Law>(a0, a1, b0, b1, va, vb, p, fd);
       if (r.geometry.crossing) {
         CHECK(od == PairOutcome::crossing);
         ++crossing;
@@ -200,8 +203,8 @@ TEST_CASE("force-loop kernel agrees with the reference kernel on random pairs in
       if (r.geometry.distance < 1e-6) continue;  // float's bound above assumes l >= 1 um
       PairForce gd, gf;
       const Vec2 c0 = far, c1 = at(far, r1), c2 = at(far, r2), c3 = at(far, r3);
-      const PairOutcome o_double = pair_kernel<double>(c0, c1, c2, c3, va, vb, p, gd);
-      const PairOutcome o_float = pair_kernel<float>(c0, c1, c2, c3, va, vb, p, gf);
+      const PairOutcome o_double = pair_kernel<double, Eq4Law>(c0, c1, c2, c3, va, vb, p, gd);
+      const PairOutcome o_float = pair_kernel<float, Eq4Law>(c0, c1, c2, c3, va, vb, p, gf);
       CHECK(o_float == o_double);
       if (o_float == PairOutcome::active && o_double == PairOutcome::active)
         worst_float = std::max(worst_float, difference(nodes(gf), nodes(gd)));
@@ -256,10 +259,11 @@ TEST_CASE("gradient elastic law is minus the gradient of the film energy by fini
     ++used;
     for (int law = 0; law < 2; ++law) {
       ContactParams q = p;
-      q.gradient = law == 1;
       q.closest = law == 0;  // Eq. 4 with the closest-point split: its best chance
       PairForce f;
-      REQUIRE(pair_kernel<double>(n[0], n[1], n[2], n[3], {0, 0}, {0, 0}, q, f) == PairOutcome::active);
+      const PairOutcome o = law == 1 ? pair_kernel<double, GradientLaw>(n[0], n[1], n[2], n[3], {0, 0}, {0, 0}, q, f)
+                                     : pair_kernel<double, Eq4Law>(n[0], n[1], n[2], n[3], {0, 0}, {0, 0}, q, f);
+      REQUIRE(o == PairOutcome::active);
       double err = 0;
       for (int k = 0; k < 8; ++k) err = std::max(err, std::abs((k % 2 ? f.fy[k / 2] : f.fx[k / 2]) - numeric[k]));
       (law == 1 ? worst_gradient : worst_eq4) = std::max(law == 1 ? worst_gradient : worst_eq4, err / scale);
@@ -269,4 +273,34 @@ TEST_CASE("gradient elastic law is minus the gradient of the film energy by fini
   CHECK(used >= 100);
   CHECK(worst_gradient < 1e-5);
   CHECK(worst_eq4 > 1e-3);
+}
+
+TEST_CASE("the wall law of the engine equals the reference kernel on random segments") {
+  // forces/laws/WallSegmentLaw.h against wall_geometry + contact_force (tests/ReferenceKernel.cc):
+  // the same formulas, so equal to round-off (bound 1e-12 relative).
+  std::uint64_t rng = 5;
+  auto u = [&](double lo, double hi) { return lo + (hi - lo) * next_uniform(rng); };
+  for (bool tangential : {false, true}) {
+    ContactParams p = seed();
+    p.tangential = tangential;
+    int active = 0;
+    for (int trial = 0; trial < 500; ++trial) {
+      const double wall_y = u(-1e-3, 1e-3), normal_y = trial % 2 ? 1.0 : -1.0;
+      const Vec2 a0{u(0, 1e-3), wall_y + normal_y * u(1e-7, 2.5e-5)};
+      const Vec2 a1{a0.x + u(-2e-4, 2e-4), wall_y + normal_y * u(1e-7, 2.5e-5)};
+      const Vec2 va{u(-1, 1), u(-1, 1)}, vw{u(-1, 1), 0};
+      const ContactForce ref = contact_force(wall_geometry(a0, a1, wall_y, normal_y), va, vw, p);
+      const WallSegmentForce f = wall_segment_law((a0.y - wall_y) * normal_y, (a1.y - wall_y) * normal_y,
+                                                  std::abs(a1.x - a0.x), normal_y, va, vw, p);
+      REQUIRE(f.active == ref.active);
+      if (!f.active) continue;
+      ++active;
+      const double scale = std::abs(ref.elastic.y) + std::abs(ref.viscous.x) + std::abs(ref.viscous.y);
+      CHECK(std::abs(f.elastic.y - ref.elastic.y) <= 1e-12 * scale);
+      CHECK(std::abs(f.viscous.x - ref.viscous.x) <= 1e-12 * scale);
+      CHECK(std::abs(f.viscous.y - ref.viscous.y) <= 1e-12 * scale);
+      CHECK(f.dissipated == doctest::Approx(ref.dissipated).epsilon(1e-12));
+    }
+    CHECK(active > 100);
+  }
 }

@@ -6,7 +6,7 @@
 #include <set>
 
 #include "engine/Geometry.h"
-#include "forces/ContactKernel.h"
+#include "tests/ReferenceKernel.h"
 #include "tests/ContactScenes.h"
 
 using namespace dysmal;

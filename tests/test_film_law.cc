@@ -6,7 +6,7 @@
 #include <random>
 
 #include "engine/Geometry.h"
-#include "forces/FilmLaw.h"
+#include "forces/laws/FilmLaw.h"
 #include "tests/ContactScenes.h"
 
 using namespace dysmal;

@@ -5,7 +5,7 @@
 #include <set>
 
 #include "engine/Geometry.h"
-#include "forces/ContactKernel.h"
+#include "tests/ReferenceKernel.h"
 #include "forces/SegmentNeighbours.h"
 #include "tests/ContactScenes.h"
 

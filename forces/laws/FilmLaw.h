@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "forces/ContactKernel.h"
+#include "forces/ContactParams.h"
 
 namespace dysmal {
 

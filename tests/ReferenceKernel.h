@@ -1,25 +1,16 @@
-// The pure contact kernel of spec section 3, apart from any loop: the geometry of one segment
-// pair (or one segment and a wall) and the elastic (Eq. 4) and viscous (Eq. 3) force laws.
+// The readable reference of version 1's contact kernel (spec section 3), written step by step:
+// the geometry of one segment pair (or one segment and a wall) and the elastic (Eq. 4) and
+// viscous (Eq. 3) force laws. Not used by the engine: the tests check the fast kernel
+// (forces/PairKernel.h with forces/laws/Eq4Law.h) and the wall laws against it. The gradient and
+// film laws are checked against finite differences of their energies instead.
 #pragma once
 
 #include "engine/State.h"
+#include "forces/ContactParams.h"
 
 namespace dysmal {
 
-struct ContactParams {
-  double k_e = 1e5;       // elastic modulus (Pa)
-  double d_e = 1e-5;      // elastic range (m)
-  double d_int = 2e-5;    // viscous range (m)
-  double viscosity = 1.8e-3;
-  double depth = 2e-3;    // dz (m)
-  double l_floor = 1e-6;  // guard of the viscous division (m), default d_e/10
-  bool tangential = false;  // viscous_mode "tangential": only the part of v_a - v_b across l̂
-  bool lever = false;       // split "lever": by the overlap centre instead of equal halves
-  bool closest = false;     // split "closest": by the closest points' parameters (spec's wording)
-  bool gradient = false;    // segment_contact elastic_law "gradient": -grad of the film energy
-  bool film = false;        // elastic_law "film" (spec 3a): node-to-outline collocation, both parts
-  double range() const { return d_e > d_int ? d_e : d_int; }
-};
+
 
 // Where two bodies face each other.
 struct ContactGeometry {

@@ -1,5 +1,5 @@
-// Contact kernel: see ContactKernel.h and docs/contacts.md for the geometry.
-#include "forces/ContactKernel.h"
+// The reference contact kernel: see ReferenceKernel.h and docs/contacts.md for the geometry.
+#include "tests/ReferenceKernel.h"
 
 #include <algorithm>
 #include <cmath>
