@@ -113,17 +113,13 @@ void load_plugins(const std::vector<std::string>& files, const std::string& conf
     std::string file = files[i];
     if (fs::path(file).is_relative() && !config_dir.empty() && !fs::exists(file))
       file = (fs::path(config_dir) / file).string();
-    const auto before = force_registry().duplicates().size() +
-                        integrator_registry().duplicates().size() +
-                        observable_registry().duplicates().size() + post_step_registry().duplicates().size();
+    const auto before = duplicate_registrations();
     if (!dlopen(file.c_str(), RTLD_NOW | RTLD_GLOBAL)) {
       const char* err = dlerror();
       throw ConfigError(fmt::format("{}[{}]", path, i),
                         fmt::format("cannot load plugin \"{}\": {}", file, err ? err : "unknown"));
     }
-    const auto after = force_registry().duplicates().size() +
-                       integrator_registry().duplicates().size() +
-                       observable_registry().duplicates().size() + post_step_registry().duplicates().size();
+    const auto after = duplicate_registrations();
     if (after != before)
       throw ConfigError(fmt::format("{}[{}]", path, i),
                         fmt::format("plugin \"{}\" registers a module name that already exists", file));

@@ -54,6 +54,22 @@ ModuleRegistry<Integrator>& integrator_registry();
 ModuleRegistry<Observable>& observable_registry();
 ModuleRegistry<PostStep>& post_step_registry();
 
+// Calls f on every kind's registry, in the order a pipeline runs them (one place that knows the
+// kinds: listing, plugin checks).
+template <class F>
+void for_each_registry(F&& f) {
+  f(force_registry());
+  f(integrator_registry());
+  f(post_step_registry());
+  f(observable_registry());
+}
+// Module names registered twice so far, over all kinds (a plugin that repeats a name).
+inline std::size_t duplicate_registrations() {
+  std::size_t n = 0;
+  for_each_registry([&n](const auto& r) { n += r.duplicates().size(); });
+  return n;
+}
+
 // Reads p's "type", builds the module and checks that every key of p was understood.
 std::unique_ptr<Force> make_force(Params& p, const BuildContext& ctx);
 std::unique_ptr<Integrator> make_integrator(Params& p, const BuildContext& ctx);

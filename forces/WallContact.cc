@@ -194,6 +194,6 @@ class WallContact : public Force, public HealthCheck {
 };
 
 DYSMAL_REGISTER_FORCE("wall_contact", WallContact,
-                      "Eq. 3 and 4 between bubble segments and the walls; walls record forces")
+                      "films at the walls: the film law (spec 3a, default) or version 1 by segments; walls record forces")
 
 }  // namespace dysmal

@@ -19,10 +19,7 @@ void list_modules() {
     std::cout << reg.kind() << "s:\n";
     for (const auto& [name, entry] : reg.entries()) std::cout << "  " << name << "  " << entry.summary << "\n";
   };
-  show(force_registry());
-  show(integrator_registry());
-  show(post_step_registry());
-  show(observable_registry());
+  for_each_registry(show);
 }
 }  // namespace
 
