@@ -36,13 +36,28 @@ class Force {
   std::string type;  // the registered name, set by the registry
 };
 
+// What an integrator sees of the run: the state, the worker threads, and the force evaluation
+// (clear, update masses, every force module in order), not the whole Simulation.
+class ForceEvaluation {
+ public:
+  virtual ~ForceEvaluation() = default;
+  virtual void compute_forces() = 0;
+  // True when state.nodes.fx/fy already hold the forces of the current state (a resume).
+  virtual bool forces_valid() const = 0;
+};
+struct StepContext {
+  State& state;
+  ThreadPool& pool;
+  ForceEvaluation& forces;
+};
+
 class Integrator {
  public:
   virtual ~Integrator();
   // Called once before the first step, after forces exist.
-  virtual void start(Simulation&) {}
-  // Advances state by dt, calling sim.compute_forces() as the scheme needs.
-  virtual void step(Simulation& sim) = 0;
+  virtual void start(StepContext&) {}
+  // Advances the state by dt, calling forces.compute_forces() as the scheme needs.
+  virtual void step(StepContext& run) = 0;
   // The scheme's stability bound on omega*dt (2 for the symplectic schemes, 0 if unconditional
   // instability on undamped oscillators, as for forward Euler).
   virtual double stability_bound() const { return 2.0; }

@@ -49,9 +49,10 @@ void Simulation::compute_forces() {
 
 void Simulation::start(bool resumed, bool with_observables) {
   if (!resumed) state.update_masses();
-  forces_valid = resumed;
-  integrator->start(*this);
-  forces_valid = false;
+  forces_restored = resumed;
+  StepContext run = context();
+  integrator->start(run);
+  forces_restored = false;
   check_health(true);
   started_ = true;
   if (with_observables) start_observables(resumed);
@@ -137,8 +138,9 @@ void Simulation::check_health(bool full) {
 void Simulation::run_steps(long long steps, const std::string& label) {
   if (!started_) start();
   const auto t0 = Clock::now();
+  StepContext run = context();
   for (long long i = 0; i < steps; ++i) {
-    integrator->step(*this);
+    integrator->step(run);
     if (!post_steps.empty()) {
       const auto tp = Clock::now();
       for (auto& m : post_steps)

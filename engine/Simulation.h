@@ -40,11 +40,13 @@ struct Timing {
   std::vector<double> per_force;
 };
 
-class Simulation {
+class Simulation : public ForceEvaluation {
   using Clock = std::chrono::steady_clock;
 
  public:
   explicit Simulation(int threads = 1) : pool(threads) {}
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
 
   State state;
   std::vector<std::unique_ptr<Force>> forces;
@@ -60,10 +62,11 @@ class Simulation {
   std::function<std::string()> progress_extra;  // more text for the progress line (shear: strain)
   std::function<long long()> progress_remaining;  // steps left in the whole job, for "time left"
   bool averaging = false;  // observables accumulate into their window (shear driver)
-  bool forces_valid = false;  // state.nodes.fx/fy hold the forces of the current state (resume)
+  bool forces_restored = false;  // state.nodes.fx/fy hold the forces of the current state (resume)
 
   // Clears forces, updates masses (mass "current") and runs every force module in order.
-  void compute_forces();
+  void compute_forces() override;
+  bool forces_valid() const override { return forces_restored; }
   // Lets the integrator prime itself, takes the first valid snapshot, opens the observables
   // and samples them. A resumed run keeps the restored masses and forces and does not sample
   // the step it resumes at (it was sampled before the checkpoint).
@@ -84,6 +87,7 @@ class Simulation {
   bool started() const { return started_; }
 
  private:
+  StepContext context() { return StepContext{state, pool, *this}; }
   void check_health(bool full);
   [[noreturn]] void blow_up(const std::string& what);
   void sample_observables();

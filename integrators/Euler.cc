@@ -1,7 +1,6 @@
 // Explicit Euler: "semi_implicit" (symplectic: v from F, then x from the new v) and "forward"
 // (x from the old v), spec section 4.
 #include "engine/Registry.h"
-#include "engine/Simulation.h"
 #include "engine/ThreadPool.h"
 
 namespace dysmal {
@@ -13,10 +12,10 @@ class Euler : public Integrator {
     read_dt(p);
   }
 
-  void step(Simulation& sim) override {
-    sim.compute_forces();
-    auto& n = sim.state.nodes;
-    sim.pool.for_blocks(n.size(), [&](std::size_t i0, std::size_t i1) {
+  void step(StepContext& run) override {
+    run.forces.compute_forces();
+    auto& n = run.state.nodes;
+    run.pool.for_blocks(n.size(), [&](std::size_t i0, std::size_t i1) {
       double* x = n.x.data();
       double* y = n.y.data();
       double* vx = n.vx.data();

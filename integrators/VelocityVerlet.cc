@@ -4,7 +4,6 @@
 // order extrapolation). The error this adds is O(dt^2) per unit time, so the scheme stays
 // second order (tests/test_integrators.cc measures it).
 #include "engine/Registry.h"
-#include "engine/Simulation.h"
 
 namespace dysmal {
 
@@ -12,22 +11,22 @@ class VelocityVerlet : public Integrator {
  public:
   VelocityVerlet(Params& p, const BuildContext&) { read_dt(p); }
 
-  void start(Simulation& sim) override {
-    half_vx_.assign(sim.state.node_count(), 0.0);
-    half_vy_.assign(sim.state.node_count(), 0.0);
+  void start(StepContext& run) override {
+    half_vx_.assign(run.state.node_count(), 0.0);
+    half_vy_.assign(run.state.node_count(), 0.0);
     // F(x_0, v_0) for the first half kick, unless a checkpoint restored the forces of the
     // interrupted run (which saw the predicted velocity, so recomputing would not be exact).
-    if (!sim.forces_valid) sim.compute_forces();
-    forces_version_ = sim.state.version;
+    if (!run.forces.forces_valid()) run.forces.compute_forces();
+    forces_version_ = run.state.version;
   }
 
-  void step(Simulation& sim) override {
-    auto& n = sim.state.nodes;
+  void step(StepContext& run) override {
+    auto& n = run.state.nodes;
     const std::size_t count = n.size();
-    if (half_vx_.size() != count) start(sim);
+    if (half_vx_.size() != count) start(run);
     // A post-step module moved nodes since the last evaluation: the forces held are not those
     // of the current positions, and the first half kick needs them.
-    if (sim.state.version != forces_version_) sim.compute_forces();
+    if (run.state.version != forces_version_) run.forces.compute_forces();
     const double h = 0.5 * dt;
     for (std::size_t i = 0; i < count; ++i) {
       const double ax = n.fx[i] / n.mass[i], ay = n.fy[i] / n.mass[i];
@@ -38,8 +37,8 @@ class VelocityVerlet : public Integrator {
       n.vx[i] = half_vx_[i] + h * ax;  // predicted velocity for the force evaluation
       n.vy[i] = half_vy_[i] + h * ay;
     }
-    sim.compute_forces();
-    forces_version_ = sim.state.version;
+    run.forces.compute_forces();
+    forces_version_ = run.state.version;
     for (std::size_t i = 0; i < count; ++i) {
       n.vx[i] = half_vx_[i] + h * n.fx[i] / n.mass[i];
       n.vy[i] = half_vy_[i] + h * n.fy[i] / n.mass[i];
