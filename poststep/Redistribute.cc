@@ -18,17 +18,25 @@ class Redistribute : public PostStep {
     rate_ = p.real("rate", 1e4, Bound::positive());  // 1/s: fraction of the offset per second
     max_step_ = p.real("max_step", 1e-7, Bound::positive());  // m per application
     every = p.integer("every", 1, Bound::at_least(1));
+    // Not in the spec (docs/model.md, "Slack segments"): the segment weights relax towards 1 at
+    // this rate (1/s), so that material piled up by the films' drag cannot leave a segment
+    // without tension. 0 (the default) is the spec's letter: material moves with the outline only.
+    material_relaxation_ = p.real("material_relaxation", 0.0, Bound::non_negative());
     scratch_.resize(pool_ ? pool_->size() : 1);
   }
 
   void apply(State& s, double dt) override {
     const double fraction = std::min(0.5, rate_ * dt * double(every));
+    const double relax = std::min(1.0, material_relaxation_ * dt * double(every));
     const int threads = pool_ ? pool_->size() : 1;
     auto work = [&](int t) {
       Scratch& w = scratch_[t];
       w.added = 0;
       const auto [b0, b1] = ThreadPool::block(s.bubble_count(), t, threads);
-      for (std::size_t b = b0; b < b1; ++b) w.added += bubble(s, int(b), fraction, w);
+      for (std::size_t b = b0; b < b1; ++b) {
+        w.added += bubble(s, int(b), fraction, w);
+        if (relax > 0) relax_weights(s, int(b), relax);
+      }
     };
     if (pool_ && threads > 1)
       pool_->run(work);
@@ -131,8 +139,18 @@ class Redistribute : public PostStep {
     return added;
   }
 
+  // w <- w + relax (1 - w), then rescaled to mean 1 exactly (material is conserved).
+  static void relax_weights(State& s, int b, double relax) {
+    const int first = s.bubbles.first[b], count = s.bubbles.count[b];
+    double* w = s.nodes.segment_weight.data() + first;
+    double sum = 0;
+    for (int k = 0; k < count; ++k) w[k] += relax * (1 - w[k]), sum += w[k];
+    const double scale = count / sum;
+    for (int k = 0; k < count; ++k) w[k] *= scale;
+  }
+
   ThreadPool* pool_;
-  double rate_ = 1e4, max_step_ = 1e-7;
+  double rate_ = 1e4, max_step_ = 1e-7, material_relaxation_ = 0;
   mutable std::vector<Scratch> scratch_;
   double power_ = 0;
 };

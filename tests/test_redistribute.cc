@@ -188,3 +188,20 @@ TEST_CASE("redistribution runs as a post-step stage of a pipeline and is refused
   c["post_step"][0]["type"] = "redistribution";
   CHECK(testing::load_error(c).find("did you mean \"redistribute\"") != std::string::npos);
 }
+
+TEST_CASE("redistribution: material_relaxation brings segment weights back to 1 and conserves material") {
+  State s = bunched_circle(0);  // regular: no moves, only the relaxation acts
+  for (int k = 0; k < kN; ++k) s.nodes.segment_weight[k] = 1 + 0.5 * std::sin(2 * M_PI * k / kN);
+  ThreadPool pool(1);
+  auto r = redistribute(s, pool, {{"material_relaxation", 100.0}});
+  for (int n = 0; n < 10000; ++n) r->apply(s, 1e-6);  // 10 ms at 100 1/s: a factor e^-1
+  double sum = 0, worst = 0;
+  for (int k = 0; k < kN; ++k) {
+    sum += s.nodes.segment_weight[k];
+    const double expected = 1 + 0.5 * std::sin(2 * M_PI * k / kN) * std::exp(-1.0);
+    worst = std::max(worst, std::abs(s.nodes.segment_weight[k] - expected));
+  }
+  CHECK(sum == doctest::Approx(kN).epsilon(1e-13));
+  // (1 - 1e-4)^10000 against e^-1: 2e-5 relative in the decay; bound 1e-4 on the weights.
+  CHECK(worst < 1e-4);
+}
