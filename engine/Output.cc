@@ -2,6 +2,7 @@
 #include "engine/Output.h"
 
 #include <algorithm>
+#include <spdlog/spdlog.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +23,25 @@ void prepare_output_dir(const std::string& dir, bool overwrite) {
                         fmt::format("\"{}\" already exists and is not empty; choose another "
                                     "directory or set output.overwrite (--overwrite)",
                                     dir));
+    // Overwriting a previous run: its outputs go first, so none is left stale beside the new
+    // ones. Only the engine's own kinds of file (CSV, checkpoints, snapshots, figures, its own
+    // JSON files by name) are removed, and only from a run directory (one with a pipeline.json);
+    // anything else there, a user's pipeline included, is kept.
+    if (overwrite && fs::exists(fs::path(dir) / "pipeline.json")) {
+      static const std::vector<std::string> kinds = {".csv", ".dat", ".tmp", ".pvd", ".png"};
+      static const std::vector<std::string> own_json = {"pipeline.json", "final_state.json", "last_valid_state.json",
+                                                        "relaxed_state.json"};
+      int removed = 0;
+      for (const auto& entry : fs::directory_iterator(dir)) {
+        if (!entry.is_regular_file()) continue;
+        const auto ext = entry.path().extension().string(), name = entry.path().filename().string();
+        if (std::find(kinds.begin(), kinds.end(), ext) != kinds.end() ||
+            std::find(own_json.begin(), own_json.end(), name) != own_json.end())
+          removed += fs::remove(entry.path()) ? 1 : 0;
+      }
+      if (fs::is_directory(fs::path(dir) / "snapshots")) removed += int(fs::remove_all(fs::path(dir) / "snapshots"));
+      spdlog::info("--overwrite: removed {} files of the previous run in {}", removed, dir);
+    }
   }
   fs::create_directories(dir);
 }

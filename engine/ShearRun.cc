@@ -83,6 +83,10 @@ int run_shear_study(const ShearOptions& o) {
   long long first_step = 0;
   if (resuming) {
     json c;
+    if (!std::filesystem::exists(driver.checkpoint_path()))
+      throw ConfigError("--resume", fmt::format("{} has no checkpoint: the run stopped before its first one (during "
+                                                "the foam's relaxation or its first {:g} s); start it again with "
+                                                "--overwrite", o.resume, protocol.checkpoint_every));
     try {
       c = read_checkpoint(driver.checkpoint_path());
     } catch (const std::exception& e) {
@@ -94,6 +98,9 @@ int run_shear_study(const ShearOptions& o) {
     state_from_json(c.at("state"), sim.state, driver.checkpoint_path());
     first_step = sim.state.step;
     const auto index = c.at("driver").at("rate_index").get<std::size_t>();
+    if (index >= protocol.rates.size())
+      throw ConfigError("--resume", fmt::format("{} finished its {} rates: there is nothing to resume", o.resume,
+                                                protocol.rates.size()));
     trim_outputs_for_resume(o.resume, sim.state.step,
                             std::vector<double>(protocol.rates.begin(), protocol.rates.begin() + std::min(index, protocol.rates.size())));
     CsvWriter::set_append_existing(true);

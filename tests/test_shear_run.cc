@@ -133,6 +133,8 @@ TEST_CASE("checkpoint and resume reproduce the straight run bit for bit") {
   CHECK(read_text(dir + "/straight/summary.csv") == read_text(dir + "/split/summary.csv"));
   CHECK(read_text(dir + "/straight/wall_stress.csv") == read_text(dir + "/split/wall_stress.csv"));
   CHECK(read_text(dir + "/straight/velocity_profile.csv") == read_text(dir + "/split/velocity_profile.csv"));
+  // The finished run has nothing left to resume, and says so (exit 2) instead of "rate 4/3".
+  CHECK(testing::run_command(shear_exe() + " --resume " + dir + "/split") == 2);
   fs::remove_all(dir);
 }
 
@@ -207,4 +209,23 @@ TEST_CASE("a sheared pack at 1000 1/s for 3 ms: runs clean or is stopped and nev
     }
   CHECK(crossings == 0);
   fs::remove_all(dir);
+}
+
+TEST_CASE("overwrite removes the previous run's outputs and keeps other files - resume refuses a finished run") {
+  const std::string dir = testing::fresh_dir("overwrite");
+  std::filesystem::create_directories(dir);
+  const std::string config = std::string(DYSMAL_SOURCE_DIR) + "/examples/single_bubble.json";
+  const std::string run = std::string(DYSMAL_RUN_PATH) + " --config " + config + " --out " + dir;
+  REQUIRE(testing::run_command(run + " --set 'run={\"steps\": 20}'") == 0);
+  std::ofstream(dir + "/stale_observable.csv") << "x\n";
+  std::ofstream(dir + "/my_notes.txt") << "keep\n";
+  std::ofstream(dir + "/my_pipeline.json") << "{}\n";
+  REQUIRE(testing::run_command(run + " --overwrite --set 'run={\"steps\": 20}'") == 0);
+  CHECK_FALSE(std::filesystem::exists(dir + "/stale_observable.csv"));
+  CHECK(std::filesystem::exists(dir + "/my_notes.txt"));
+  CHECK(std::filesystem::exists(dir + "/my_pipeline.json"));
+  CHECK(std::filesystem::exists(dir + "/final_state.json"));
+  // A directory without a checkpoint cannot be resumed, and says so.
+  CHECK(testing::run_command(std::string(DYSMAL_SHEAR_PATH) + " --resume " + dir) == 2);
+  std::filesystem::remove_all(dir);
 }
