@@ -23,10 +23,6 @@ void FilmLoop::rebuild(const State& s, const SegmentNeighbours& list) {
   }
   std::sort(candidates_.begin(), candidates_.end());
   candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
-  node_starts_.clear();
-  for (std::size_t k = 0; k < candidates_.size(); ++k)
-    if (k == 0 || candidates_[k].node != candidates_[k - 1].node) node_starts_.push_back(k);
-  node_starts_.push_back(candidates_.size());
 }
 
 FilmTally FilmLoop::evaluate_range(const State& s, const ContactParams& p, std::size_t c0,
@@ -94,13 +90,18 @@ FilmTally FilmLoop::evaluate(const State& s, const ContactParams& p, ThreadPool*
                              std::vector<std::vector<double>>* fy) const {
   const int threads = pool && fx ? pool->size() : 1;
   tallies_.assign(threads, FilmTally{});
-  // Thread t takes the nodes of block t (whole groups: a node's candidates stay together).
-  const std::size_t nodes = node_starts_.empty() ? 0 : node_starts_.size() - 1;
+  // Thread t takes the candidates of the nodes in block t of all nodes: a fixed split by node
+  // index, whatever the candidate list holds, so that a list rebuilt at another moment (after a
+  // restart) gives every node's forces to the same thread and the sums agree bit for bit.
   auto work = [&](int t) {
-    const auto [n0, n1] = ThreadPool::block(nodes, t, threads);
-    tallies_[t] = evaluate_range(s, p, node_starts_.empty() ? 0 : node_starts_[n0],
-                                 node_starts_.empty() ? 0 : node_starts_[n1],
-                                 fx ? (*fx)[t].data() : nullptr, fy ? (*fy)[t].data() : nullptr);
+    const auto [n0, n1] = ThreadPool::block(s.node_count(), t, threads);
+    auto first_of = [&](std::size_t node) {
+      return std::size_t(std::lower_bound(candidates_.begin(), candidates_.end(), int(node),
+                                          [](const NodeSegmentCandidate& c, int n) { return c.node < n; }) -
+                         candidates_.begin());
+    };
+    tallies_[t] = evaluate_range(s, p, first_of(n0), first_of(n1), fx ? (*fx)[t].data() : nullptr,
+                                 fy ? (*fy)[t].data() : nullptr);
   };
   if (threads > 1)
     pool->run(work);

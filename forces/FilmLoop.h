@@ -50,7 +50,6 @@ class FilmLoop {
   FilmTally evaluate_range(const State& s, const ContactParams& p, std::size_t c0, std::size_t c1,
                            double* fx, double* fy) const;
   std::vector<NodeSegmentCandidate> candidates_;
-  std::vector<std::size_t> node_starts_;  // indices where a new node's candidates begin
   mutable std::vector<FilmTally> tallies_;
 };
 

@@ -1,5 +1,6 @@
 // Bubble-bubble contacts (spec section 3): elastic and viscous film forces between segments of
 // different bubbles, over a Verlet list, in parallel with per-thread force buffers.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
@@ -75,7 +76,15 @@ class SegmentContact : public Force, public HealthCheck {
       buf.fx.assign(n, 0.0);
       buf.fy.assign(n, 0.0);
       Tally tally;
-      const auto [p0, p1] = ThreadPool::block(pairs.size(), t, threads);
+      // Pairs by a fixed split of the first segment's index (the list is sorted by it), not of
+      // the list's length: a list rebuilt at another moment gives each pair to the same thread.
+      const auto [n0, n1] = ThreadPool::block(n, t, threads);
+      auto first_of = [&](std::size_t seg) {
+        return std::size_t(std::lower_bound(pairs.begin(), pairs.end(), int(seg),
+                                            [](const SegmentPair& q, int a) { return q.a < a; }) -
+                           pairs.begin());
+      };
+      const std::size_t p0 = first_of(n0), p1 = first_of(n1);
       const auto& x = s.nodes.x;
       const auto& y = s.nodes.y;
       const auto& vx = s.nodes.vx;

@@ -138,6 +138,27 @@ TEST_CASE("checkpoint and resume reproduce the straight run bit for bit") {
   fs::remove_all(dir);
 }
 
+TEST_CASE("checkpoint and resume reproduce the straight run bit for bit at 2 threads") {
+  // The contact loops split their work by fixed node ranges, not by the length of a neighbour
+  // list that a restart rebuilds at another moment, so 2 threads reproduce themselves too. (The
+  // difference issue 12 reported was not reproduced with this session's builds, before or after
+  // that change: tiny sweep stopped at 3000, 5500, 7000, 9000 steps; a 48-bubble foam, film law
+  // and eq4. This test keeps the identity.)
+  const std::string dir = testing::fresh_dir("shear_resume2");
+  json c = tiny_sweep();
+  c["threads"] = 2;
+  const std::string config = write_config(dir, c);
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir + "/straight") == 0);
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir + "/split --stop-at-step 5500") == 0);
+  REQUIRE(testing::run_command(shear_exe() + " --resume " + dir + "/split") == 0);
+  const json a = json::parse(read_text(dir + "/straight/final_state.json"));
+  const json b = json::parse(read_text(dir + "/split/final_state.json"));
+  CHECK(a["bubbles"] == b["bubbles"]);
+  CHECK(read_text(dir + "/straight/summary.csv") == read_text(dir + "/split/summary.csv"));
+  CHECK(read_text(dir + "/straight/wall_stress.csv") == read_text(dir + "/split/wall_stress.csv"));
+  fs::remove_all(dir);
+}
+
 TEST_CASE("a corrupted or truncated checkpoint is refused with a clear message") {
   const std::string dir = testing::fresh_dir("shear_corrupt");
   const std::string config = write_config(dir, tiny_sweep());
