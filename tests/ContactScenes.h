@@ -34,6 +34,17 @@ inline State walled_state(double bottom_velocity = 0) {
   return s;
 }
 
+// A walled state (bottom wall moving at u) holding one w x ht rectangle of m nodes per side
+// whose bottom side is tilted: node k of it at 6 + 3k/m um above the bottom wall.
+inline State tilted_bubble_on_wall(double u, double w, double ht, int m) {
+  State s = walled_state(u);
+  auto ring = rectangle(1e-3, 6e-6, w, ht, m);
+  for (int k = 0; k <= m; ++k) ring[k].y += 3e-6 * k / m;
+  s.add_bubble(ring, {}, 1e-3, 1);
+  s.update_masses();
+  return s;
+}
+
 // Builds one force module of `type` with extra JSON parameters against state s.
 inline std::unique_ptr<Force> make_module(const std::string& type, const State& s, ThreadPool& pool,
                                           json extra = json::object()) {

@@ -127,11 +127,8 @@ TEST_CASE("film law: a bubble against a moving wall by hand") {
   // Tilted bottom side: node k at 6 + 3k/m um. Wall force = sum over nodes of mu U dz w_i / h_i.
   const double w = 2e-3, ht = 1e-3, u = 0.3, mu = 1.8e-3, dz = 2e-3;
   const int m = 16;
-  State s = testing::walled_state(u);
-  auto ring = rectangle(1e-3, 6e-6, w, ht, m);
-  for (int k = 0; k <= m; ++k) ring[k].y += 3e-6 * k / m;
-  s.add_bubble(ring, {}, 1e-3, 1);
-  s.update_masses();
+  // A rectangle whose bottom side is tilted slightly: film from 6 to 9 um along it.
+  State s = testing::tilted_bubble_on_wall(u, w, ht, m);
   ThreadPool pool(1);
   auto wall = testing::make_module("wall_contact", s, pool);
   s.clear_forces();
