@@ -45,6 +45,22 @@ inline State tilted_bubble_on_wall(double u, double w, double ht, int m) {
   return s;
 }
 
+// Two 80-node bubbles of radius 1 mm, 12 um apart, pushed together by body forces a (m/s^2)
+// against contacts of modulus k_e, damped so that they settle; the second turned by `angle`.
+inline json pressed_pair_pipeline(double k_e, double a, double angle = 0) {
+  json c = single_bubble(40);
+  // Masses from current lengths: the balance k_e (1 - h/d_e) = dp + rho d_m a counts the body
+  // force per current length of the facet.
+  c["materials"] = {{"mass", "current"}};
+  c["scene"]["bubbles"] = {{{"center", {-1.0e-3 - 6e-6, 0.0}}, {"radius", 1e-3}, {"nodes", 80}},
+                           {{"center", {1.0e-3 + 6e-6, 0.0}}, {"radius", 1e-3}, {"nodes", 80}, {"angle", angle}}};
+  c["forces"].push_back({{"type", "segment_contact"}, {"k_e", k_e}});
+  c["forces"].push_back({{"type", "body_force"}, {"acceleration", {a, 0.0}}, {"bubbles", {0}}});
+  c["forces"].push_back({{"type", "body_force"}, {"acceleration", {-a, 0.0}}, {"bubbles", {1}}});
+  c["forces"].push_back({{"type", "node_damping"}, {"rate", 3e3}});
+  return c;
+}
+
 // Builds one force module of `type` with extra JSON parameters against state s.
 inline std::unique_ptr<Force> make_module(const std::string& type, const State& s, ThreadPool& pool,
                                           json extra = json::object()) {

@@ -40,7 +40,7 @@ TEST_CASE("eq4 law: two bubbles sliding past each other feel mu U l_con dz / h (
     const double overlap = offset == 0 ? w : w - 0.5 * l;
     CHECK(total_fx(s, 0) == doctest::Approx(mu * u * overlap * dz / h).epsilon(1e-12));
     CHECK(total_fx(s, 1) == doctest::Approx(-mu * u * overlap * dz / h).epsilon(1e-12));
-    CHECK(s.contacts.min_film_bubble == doctest::Approx(h).epsilon(1e-9));
+    CHECK(s.contacts.min_film_bubble == doctest::Approx(h).epsilon(1e-9).scale(0));
   }
 }
 
@@ -67,14 +67,7 @@ TEST_CASE("two bubbles pressed by a known force settle at the film thickness of 
   // Each node of the flat facet balances its pressure, the body force on its mass and the film:
   // k_e (1 - h/d_e) = dp + rho d_m a  =>  h = d_e (1 - (dp + rho d_m a) / k_e).
   const double k_e = 1e3, d_e = 1e-5, a = 300.0, rho_dm = 1000 * 1e-5;
-  json c = testing::single_bubble(40);
-  c["scene"]["bubbles"] = {{{"center", {-1.0e-3 - 6e-6, 0.0}}, {"radius", 1e-3}, {"nodes", 80}},
-                           {{"center", {1.0e-3 + 6e-6, 0.0}}, {"radius", 1e-3}, {"nodes", 80}}};
-  c["forces"].push_back({{"type", "segment_contact"}, {"k_e", k_e}});
-  c["forces"].push_back({{"type", "body_force"}, {"acceleration", {a, 0.0}}, {"bubbles", {0}}});
-  c["forces"].push_back({{"type", "body_force"}, {"acceleration", {-a, 0.0}}, {"bubbles", {1}}});
-  c["forces"].push_back({{"type", "node_damping"}, {"rate", 3e3}});
-  auto lp = testing::load(c);
+  auto lp = testing::load(testing::pressed_pair_pipeline(k_e, a));
   Simulation& sim = *lp.sim;
   sim.start();
   sim.run_steps(39000);
@@ -89,7 +82,9 @@ TEST_CASE("two bubbles pressed by a known force settle at the film thickness of 
   // The nodes of the two facets face each other (mirror-image bubbles), so the facet is flat and
   // uniform; measured agreement is 0.1 % of the compression d_e - h, the tolerance is 1 %. (With
   // the facets' nodes staggered, the film is corrugated: docs/contacts.md.)
-  CHECK(s.contacts.min_film_bubble == doctest::Approx(predicted).epsilon(0.01 * (d_e - predicted) / d_e));
+  // An absolute bound: doctest's Approx adds 1 to its scale, which made the earlier relative form
+  // pass for any film of micrometres.
+  CHECK(std::abs(s.contacts.min_film_bubble - predicted) < 0.01 * (d_e - predicted));
 }
 
 TEST_CASE("wall elastic law: nearest node by halves (spec) and per node (variant) and by hand") {

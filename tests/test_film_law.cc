@@ -34,12 +34,12 @@ double share_of(const State& s, int i) {
 TEST_CASE("film kernel: node facing a facet interior a vertex and past the end") {
   const Vec2 s0{0, 0}, s1{1e-4, 0};
   NodeGap g = node_segment_gap({4e-5, 6e-6}, s0, s1);  // over the interior
-  CHECK(g.gap == doctest::Approx(6e-6).epsilon(1e-12));
+  CHECK(g.gap == doctest::Approx(6e-6).epsilon(1e-12).scale(0));  // relative: doctest adds 1 otherwise
   CHECK(g.t == doctest::Approx(0.4).epsilon(1e-12));
   CHECK(g.ny == doctest::Approx(1.0).epsilon(1e-12));
   g = node_segment_gap({1e-4 + 3e-6, 4e-6}, s0, s1);  // past the end: the vertex s1 is nearest
   CHECK(g.t == 1.0);
-  CHECK(g.gap == doctest::Approx(5e-6).epsilon(1e-12));
+  CHECK(g.gap == doctest::Approx(5e-6).epsilon(1e-12).scale(0));
   CHECK(g.nx == doctest::Approx(0.6).epsilon(1e-12));
   CHECK(g.ny == doctest::Approx(0.8).epsilon(1e-12));
   // Elastic force by hand: 1/2 w dz k_e (1 - h/d_e) along the normal; reaction split (1 - t), t.
@@ -50,7 +50,7 @@ TEST_CASE("film kernel: node facing a facet interior a vertex and past the end")
   CHECK(f.on_node.y == doctest::Approx(push).epsilon(1e-12));
   CHECK(f.on_s0.y == doctest::Approx(-0.6 * push).epsilon(1e-12));
   CHECK(f.on_s1.y == doctest::Approx(-0.4 * push).epsilon(1e-12));
-  CHECK(f.energy == doctest::Approx(0.5 * 0.5 * w * p.depth * p.k_e * p.d_e * 0.16).epsilon(1e-12));
+  CHECK(f.energy == doctest::Approx(0.5 * 0.5 * w * p.depth * p.k_e * p.d_e * 0.16).epsilon(1e-12).scale(0));
   // Beyond d_e no elastic force; beyond d_int nothing.
   CHECK(film_force(node_segment_gap({4e-5, 1.5e-5}, s0, s1), w, 0.5, {0, 0}, {0, 0}, p).on_node.y ==
         0);
@@ -119,7 +119,7 @@ TEST_CASE("film law: two bubbles sliding past each other by hand") {
   const double expected = mu * u * dz * (w + ht / m) / h;
   CHECK(bubble_fx(s, 0) == doctest::Approx(expected).epsilon(1e-12));
   CHECK(bubble_fx(s, 1) == doctest::Approx(-expected).epsilon(1e-12));
-  CHECK(s.contacts.min_film_bubble == doctest::Approx(h).epsilon(1e-9));
+  CHECK(s.contacts.min_film_bubble == doctest::Approx(h).epsilon(1e-9).scale(0));
   CHECK(contact->dissipated_power() == doctest::Approx(expected * u).epsilon(1e-12));
 }
 
@@ -233,15 +233,7 @@ TEST_CASE("film law: staggered pressed facets settle at Eq. 4's balance without 
   // (docs/model.md); with the film law each node sees its own gap. Mirror bubbles, the second
   // turned by half a segment so that its nodes face the first's segment midpoints.
   const double k_e = 1e3, d_e = 1e-5, a = 300.0, rho_dm = 1000 * 1e-5;
-  json c = testing::single_bubble(40);
-  c["scene"]["bubbles"] = {
-      {{"center", {-1.0e-3 - 6e-6, 0.0}}, {"radius", 1e-3}, {"nodes", 80}},
-      {{"center", {1.0e-3 + 6e-6, 0.0}}, {"radius", 1e-3}, {"nodes", 80}, {"angle", M_PI / 80}}};
-  c["forces"].push_back({{"type", "segment_contact"}, {"k_e", k_e}});
-  c["forces"].push_back({{"type", "body_force"}, {"acceleration", {a, 0.0}}, {"bubbles", {0}}});
-  c["forces"].push_back({{"type", "body_force"}, {"acceleration", {-a, 0.0}}, {"bubbles", {1}}});
-  c["forces"].push_back({{"type", "node_damping"}, {"rate", 3e3}});
-  auto lp = testing::load(c);
+  auto lp = testing::load(testing::pressed_pair_pipeline(k_e, a, M_PI / 80));
   Simulation& sim = *lp.sim;
   sim.start();
   sim.run_steps(40000);
@@ -270,6 +262,6 @@ TEST_CASE("film law: staggered pressed facets settle at Eq. 4's balance without 
     // Measured: medians within 0.003 % and 0.03 % of the compression d_e - h (eq4: the film's
     // minimum 50 % further compressed, docs/model.md); bound 1 %. The end nodes of a facet,
     // where the other outline turns away, carry more (measured 18 % more compression).
-    CHECK(median == doctest::Approx(predicted).epsilon(0.01 * (d_e - predicted) / d_e));
+    CHECK(std::abs(median - predicted) < 0.01 * (d_e - predicted));
   }
 }
