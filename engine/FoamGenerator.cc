@@ -2,6 +2,8 @@
 // and scaled to the packing fraction, placed as rings small enough not to touch.
 #include "engine/FoamGenerator.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -28,7 +30,20 @@ void generate_foam(Params p, State& s) {
   f.seed = static_cast<std::uint64_t>(p.integer("seed", 1, Bound::non_negative()));
   f.initial_scale = p.real("initial_scale", 0.9, {0.0, 1.0, true, false});
   p.finish();
+  check_scene_size(double(f.count) * f.nodes, p.path_of("count"));
   generate_foam(f, s, p.path());
+}
+
+void check_scene_size(double nodes, const std::string& path) {
+  // About 400 B per node in a run (state, forces, neighbour lists, buffers; docs/performance.md),
+  // and at most half the machine's memory: refused before anything is allocated.
+  const double per_node = 400, pages = double(sysconf(_SC_PHYS_PAGES)), page = double(sysconf(_SC_PAGESIZE));
+  const double memory = pages > 0 && page > 0 ? pages * page : 8e9;
+  const double limit = std::min(5e7, 0.5 * memory / per_node);
+  if (nodes > limit)
+    throw ConfigError(path, fmt::format("{:.3g} nodes would need about {:.3g} GB; the limit here is {:.3g} nodes "
+                                        "(half of this machine's {:.3g} GB at 400 B per node, at most 5e7)",
+                                        nodes, nodes * per_node / 1e9, limit, memory / 1e9));
 }
 
 void generate_foam(const FoamSpec& f, State& s, const std::string& path) {

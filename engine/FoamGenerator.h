@@ -18,6 +18,9 @@ struct FoamSpec {
   double initial_scale = 0.9;   // ring radius / largest radius that fits its lattice cell
 };
 
+// Refuses a scene of more nodes than this machine can hold (about 400 B per node, half the
+// memory, at most 5e7 nodes), naming path.
+void check_scene_size(double nodes, const std::string& path);
 // Reads the "foam" object; fails naming the path when the foam cannot fit the box.
 void generate_foam(Params p, State& s);
 void generate_foam(const FoamSpec& spec, State& s, const std::string& path = "scene.foam");

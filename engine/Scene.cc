@@ -75,6 +75,9 @@ void check_fits(const State& s, int b, const std::string& path) {
 }
 
 void read_bubbles(std::vector<Params> list, State& s) {
+  double nodes = 0;
+  for (auto& p : list) nodes += p.has("nodes") && p.raw("nodes").is_number() ? p.raw("nodes").get<double>() : 40;
+  if (!list.empty()) check_scene_size(nodes, "scene.bubbles");
   for (auto& p : list) {
     const auto c = p.reals("center", std::nullopt, 2);
     const double r = p.real("radius", std::nullopt, Bound::positive());

@@ -187,6 +187,9 @@ TEST_CASE("bad inputs are named: a top-level list, a misspelled section, a devic
                {"run", {{"steps", 1}}},
                {"output", {{"dir", ""}}}};
   CHECK(testing::load_error(foam).find("scene.foam.count") != std::string::npos);
+  // Within each cap but too many nodes together: refused by the memory estimate, naming count.
+  foam["scene"]["foam"] = {{"count", 100000}, {"nodes", 10000}};
+  CHECK(testing::load_error(foam).find("GB") != std::string::npos);
   // A state file whose coordinates are not numbers names the entry.
   json state = {{"format", "dysmal-state-1"},
                 {"bubbles", {{{"nominal_radius", 1e-3}, {"gas_constant", 1.0}, {"x", {0.0, 1e-3, nullptr}},
