@@ -65,8 +65,7 @@ FilmTally FilmLoop::evaluate_range(const State& s, const ContactParams& p, std::
     }
     const int ip = s.prev_node(i), in = s.next_node(i);
     const Vec2 xp{x[ip], y[ip]}, xn{x[in], y[in]};
-    const double share =
-        0.5 * (length(xi.x - xp.x, xi.y - xp.y) + length(xn.x - xi.x, xn.y - xi.y));
+    const double share = node_share(xp, xi, xn);
     const Vec2 vq{(1 - gap.t) * vx[j] + gap.t * vx[j1], (1 - gap.t) * vy[j] + gap.t * vy[j1]};
     const FilmForce f = film_force(gap, share, 0.5, {vx[i], vy[i]}, vq, p);
     ++tally.contacts;

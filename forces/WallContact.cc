@@ -116,19 +116,19 @@ class WallContact : public Force, public HealthCheck {
   double potential_energy(const State& s) const override {
     if (!c_.film) return std::nan("");
     double u = 0;
-    const double q_max = c_.d_e;
     for (const Wall& wall : s.walls)
       for (std::size_t b = 0; b < s.bubble_count(); ++b) {
         const int first = s.bubbles.first[b], count = s.bubbles.count[b];
         for (int k = 0; k < count; ++k) {
           const int i = first + k;
           const double h = (s.nodes.y[i] - wall.y) * wall.normal_y;
-          if (h >= q_max || h <= 0) continue;
-          const int ip = k == 0 ? first + count - 1 : i - 1, in = k + 1 == count ? first : i + 1;
-          const double share = 0.5 * (length(s.nodes.x[i] - s.nodes.x[ip], s.nodes.y[i] - s.nodes.y[ip]) +
-                                       length(s.nodes.x[in] - s.nodes.x[i], s.nodes.y[in] - s.nodes.y[i]));
-          const double q = 1 - h / c_.d_e;
-          u += 0.5 * share * c_.depth * c_.k_e * c_.d_e * q * q;
+          if (h >= c_.d_e || h <= 0) continue;
+          const int ip = s.prev_node(i), in = s.next_node(i);
+          NodeGap g;
+          g.gap = h, g.ny = wall.normal_y;
+          const double share = node_share({s.nodes.x[ip], s.nodes.y[ip]}, {s.nodes.x[i], s.nodes.y[i]},
+                                          {s.nodes.x[in], s.nodes.y[in]});
+          u += film_force(g, share, 1.0, {0, 0}, {0, 0}, c_).energy;
         }
       }
     return u;
@@ -165,7 +165,7 @@ class WallContact : public Force, public HealthCheck {
         }
         const int ip = k == 0 ? first + count - 1 : i - 1, in = k + 1 == count ? first : i + 1;
         const Vec2 xp{n.x[ip], n.y[ip]}, xi{n.x[i], n.y[i]}, xn{n.x[in], n.y[in]};
-        const double share = 0.5 * (length(xi.x - xp.x, xi.y - xp.y) + length(xn.x - xi.x, xn.y - xi.y));
+        const double share = node_share(xp, xi, xn);
         NodeGap g;
         g.gap = h, g.nx = 0, g.ny = wall.normal_y;
         const FilmForce f = film_force(g, share, 1.0, {n.vx[i], n.vy[i]}, v_wall, c_);

@@ -30,6 +30,11 @@ inline NodeGap node_segment_gap(Vec2 x, Vec2 s0, Vec2 s1) {
   return g;
 }
 
+// The node's share of its outline, w = (l_prev + l_next) / 2, from its ring neighbours.
+inline double node_share(Vec2 xp, Vec2 x, Vec2 xn) {
+  return 0.5 * (length(x.x - xp.x, x.y - xp.y) + length(xn.x - x.x, xn.y - x.y));
+}
+
 // Forces of one collocation point: node i (share w of its outline) facing the point q of a
 // segment s0-s1 (or a wall). `sides` is 1/2 between two bubbles (the same film is collocated
 // at the other bubble's nodes too) and 1 against a wall.
