@@ -58,6 +58,10 @@ struct Box {
   // Minimum-image x difference.
   double wrap_dx(double dx) const {
     if (!periodic_x) return dx;
+    // Within half a length nearbyint(dx / length_x) is 0 (ties round to even): the same value
+    // without the library call, which the contact loops make once per candidate.
+    const double half = 0.5 * length_x;
+    if (dx >= -half && dx <= half) return dx;
     return dx - length_x * std::nearbyint(dx / length_x);
   }
 };

@@ -16,6 +16,7 @@ class ThreadPool;
 
 struct NodeSegmentCandidate {
   int node, other_bubble, segment;
+  int segment_end;  // the segment's second node (a function of `segment`: not in the order)
   bool operator<(const NodeSegmentCandidate& o) const {
     if (node != o.node) return node < o.node;
     if (other_bubble != o.other_bubble) return other_bubble < o.other_bubble;
@@ -49,7 +50,8 @@ class FilmLoop {
  private:
   FilmTally evaluate_range(const State& s, const ContactParams& p, std::size_t c0, std::size_t c1,
                            double* fx, double* fy) const;
-  std::vector<NodeSegmentCandidate> candidates_;
+  std::vector<NodeSegmentCandidate> candidates_, unsorted_;  // unsorted_: rebuild's scratch
+  std::vector<int> bucket_start_;                            // rebuild's scratch
   mutable std::vector<FilmTally> tallies_;
 };
 
