@@ -112,6 +112,10 @@ class Observable {
   // Accumulators, for checkpoints taken inside a window.
   virtual json save() const { return json::object(); }
   virtual void restore(const json&) {}
+  // Puts everything sampled so far into the files: called before each checkpoint, so that a
+  // run killed after it resumes with complete files. CsvWriter members are flushed by the
+  // driver already; an observable writing through its own streams overrides this.
+  virtual void flush() {}
   long long every = 100;  // steps between samples
   std::string type;
   // The files (plain names in the output directory) this observable writes; the loader refuses

@@ -60,10 +60,30 @@ bool csv_append_existing = false;
 }
 void CsvWriter::set_append_existing(bool append) { csv_append_existing = append; }
 
+namespace {
+std::vector<CsvWriter*>& open_writers() {
+  static std::vector<CsvWriter*> writers;
+  return writers;
+}
+}  // namespace
+
+CsvWriter::CsvWriter() { open_writers().push_back(this); }
+
+CsvWriter::~CsvWriter() {
+  auto& w = open_writers();
+  w.erase(std::remove(w.begin(), w.end(), this), w.end());
+}
+
+void CsvWriter::flush_all() {
+  for (CsvWriter* w : open_writers())
+    if (w->out_.is_open()) w->out_.flush();
+}
+
 void CsvWriter::open(const std::string& path, const std::string& what, const std::string& hash,
                      const std::vector<std::string>& columns) {
   columns_ = columns.size();
-  if (csv_append_existing && fs::exists(path)) {
+  // An existing file that is empty (a run killed before its first flush) gets its header.
+  if (csv_append_existing && fs::exists(path) && fs::file_size(path) > 0) {
     out_.open(path, std::ios::app);
     if (!out_) throw std::runtime_error(fmt::format("cannot append to {}", path));
     return;
@@ -73,6 +93,7 @@ void CsvWriter::open(const std::string& path, const std::string& what, const std
   out_ << "# dysmal " << what << " pipeline_hash=" << hash << "\n";
   for (std::size_t i = 0; i < columns.size(); ++i) out_ << (i ? "," : "") << columns[i];
   out_ << "\n";
+  out_.flush();  // the header is on disk before the first row, whatever happens later
 }
 
 void CsvWriter::row(const std::vector<double>& values) {

@@ -24,7 +24,13 @@ class CsvWriter {
  public:
   // When set (a resumed run), open() appends to an existing file instead of replacing it.
   static void set_append_existing(bool append);
-  CsvWriter() = default;
+  CsvWriter();
+  ~CsvWriter();
+  CsvWriter(const CsvWriter&) = delete;  // registered by address (flush_all)
+  CsvWriter& operator=(const CsvWriter&) = delete;
+  // Flushes every open CSV of the process: the shear driver calls it before each checkpoint, so
+  // that the files hold at least every row up to the checkpoint (resume trims the rest).
+  static void flush_all();
   void open(const std::string& path, const std::string& what, const std::string& hash,
             const std::vector<std::string>& columns);
   bool is_open() const { return out_.is_open(); }

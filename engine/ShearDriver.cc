@@ -146,6 +146,9 @@ void ShearDriver::save(std::size_t rate_index, long long done) {
   }
   json obs = json::array();
   for (const auto& o : sim_.observables) obs.push_back(o->save());
+  // Files first, then the checkpoint: a kill after it finds every row up to it on disk.
+  CsvWriter::flush_all();
+  for (const auto& o : sim_.observables) o->flush();
   write_checkpoint(checkpoint_path(),
                    {{"pipeline_hash", sim_.pipeline_hash},
                     {"state", state_to_json(sim_.state, true)},

@@ -1,5 +1,5 @@
 // Worker team: spin briefly for the next task (steps come every few hundred microseconds), then
-// sleep on a condition variable so idle runs cost nothing.
+// sleep on a condition variable so idle runs cost nothing; the spin adapts to a busy machine.
 #include "engine/ThreadPool.h"
 
 #include <chrono>
@@ -7,8 +7,36 @@
 namespace dysmal {
 
 namespace {
-constexpr int kSpins = 200000;
+// Spinning: up to kSpins polls, with a pause in each and a yield every kYieldEvery polls, so
+// that on a machine where another process holds a core the thread being waited for can run
+// (a pure spin burnt whole time slices: a tiny 2-thread run beside a 2-thread job took 60
+// times its 1-thread time). After a wait that had to block, the next waits spin less
+// (halved, down to kMinSpins); successful spins let it grow back.
+constexpr int kSpins = 200000, kMinSpins = 256, kYieldEvery = 128;
+
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
 }
+
+// Polls ready() up to `limit` times; true if it became true.
+template <class F>
+bool spin_until(F&& ready, int limit) {
+  for (int i = 0; i < limit; ++i) {
+    if (ready()) return true;
+    cpu_relax();
+    if ((i + 1) % kYieldEvery == 0) std::this_thread::yield();
+  }
+  return ready();
+}
+
+void adapt(std::atomic<int>& limit, bool spun) {
+  const int l = limit.load(std::memory_order_relaxed);
+  limit.store(spun ? std::min(kSpins, l + l / 8 + 1) : std::max(kMinSpins, l / 2),
+              std::memory_order_relaxed);
+}
+}  // namespace
 
 ThreadPool::ThreadPool(int threads) : threads_(threads < 1 ? 1 : threads) {
   for (int t = 1; t < threads_; ++t) workers_.emplace_back([this, t] { work(t); });
@@ -44,9 +72,11 @@ void ThreadPool::run_task(Task task) {
   }
   wake_.notify_all();
   task(0);
-  for (int i = 0; i < kSpins && remaining_.load(std::memory_order_acquire) != 0; ++i) {
-  }
-  if (remaining_.load(std::memory_order_acquire) != 0) {
+  const bool spun =
+      spin_until([this] { return remaining_.load(std::memory_order_acquire) == 0; },
+                 spin_limit_.load(std::memory_order_relaxed));
+  adapt(spin_limit_, spun);
+  if (!spun) {
     std::unique_lock<std::mutex> lock(mutex_);
     done_.wait(lock, [this] { return remaining_.load(std::memory_order_acquire) == 0; });
   }
@@ -56,9 +86,12 @@ void ThreadPool::run_task(Task task) {
 void ThreadPool::work(int id) {
   std::uint64_t seen = 0;
   for (;;) {
-    std::uint64_t g = generation_.load(std::memory_order_acquire);
-    for (int i = 0; i < kSpins && g == seen; ++i) g = generation_.load(std::memory_order_acquire);
-    if (g == seen) {
+    std::uint64_t g = seen;
+    const bool spun = spin_until(
+        [&] { return (g = generation_.load(std::memory_order_acquire)) != seen; },
+        worker_spin_limit_.load(std::memory_order_relaxed));
+    adapt(worker_spin_limit_, spun);
+    if (!spun) {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [&] { return generation_.load(std::memory_order_acquire) != seen; });
       g = generation_.load(std::memory_order_acquire);

@@ -54,6 +54,8 @@ class ThreadPool {
   std::atomic<std::uint64_t> generation_{0};
   std::atomic<int> remaining_{0};
   std::atomic<bool> stop_{false};
+  // Polls before blocking, adapted to how waits went (ThreadPool.cc); the workers share one.
+  std::atomic<int> spin_limit_{200000}, worker_spin_limit_{200000};
   std::mutex mutex_;
   std::condition_variable wake_, done_;
 };

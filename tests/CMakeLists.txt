@@ -14,3 +14,17 @@ add_dependencies(dysmal_tests harmonic_anchor dysmal-run shear)
 # Each test case becomes one ctest entry filtered by name: keep commas, semicolons and glob
 # characters out of TEST_CASE names, or the filter matches nothing and the entry passes empty.
 doctest_discover_tests(dysmal_tests)
+
+# Crash safety (issue 12): a real shear run killed with SIGKILL at random moments and resumed
+# must leave every file byte-identical to an uninterrupted run's. Debian's interpreter by path
+# (the python3 first on PATH may be another one); the script needs only the standard library.
+find_program(DYSMAL_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(DYSMAL_PYTHON3)
+  foreach(threads 1 2)
+    add_test(NAME "kill -9 and resume leave the files of an uninterrupted run at ${threads} threads"
+             COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.py $<TARGET_FILE:shear>
+                     ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_${threads} --threads ${threads})
+  endforeach()
+else()
+  message(WARNING "/usr/bin/python3 not found: the kill -9 resume test is not registered")
+endif()

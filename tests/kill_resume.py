@@ -1,0 +1,150 @@
+#!/usr/bin/python3
+"""Crash safety of the shear driver's files (issue 12): a real run is killed with SIGKILL at
+random moments and resumed from its checkpoint until it finishes; then every file it wrote
+(CSVs, snapshots, final state, summary) must be byte-identical to an uninterrupted run's.
+
+A kill before the first checkpoint (during the foam's relaxation) must make --resume refuse
+with a message that says to start over; the script then starts over with --overwrite.
+
+  tests/kill_resume.py SHEAR_EXE WORK_DIR [--threads N] [--kills K] [--seed S]
+
+Exit 0 when every file agrees; 1 with the differing files named otherwise. The kill times
+are drawn from a seeded generator (printed), but where a kill lands also depends on the
+machine's speed: a failure prints the seed and the kill times so that it can be retried.
+"""
+import argparse
+import filecmp
+import json
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+CONFIG = {
+    "scene": {"box": {"periodic_x": True, "length_x": 8e-3, "walls": True, "height_y": 6e-3},
+              "foam": {"count": 12, "packing_fraction": 0.85, "nodes": 24, "seed": 3}},
+    "forces": [{"type": "surface_tension"}, {"type": "ideal_gas_pressure"},
+               {"type": "segment_contact"}, {"type": "wall_contact"}],
+    "integrator": {"type": "euler", "dt": 1e-6},
+    "post_step": [{"type": "redistribute", "rate": 2e4, "max_step": 1e-6, "every": 2}],
+    "protocol": {"rates": [20.0, 5.0], "hold": 0.15, "transient": 0.25, "checkpoint_every": 0.003},
+    "foam_relaxation": {"ramp": 0.01, "settle": 0.05},
+    "observables": [{"type": "wall_stress", "every": 50},
+                    {"type": "velocity_profile", "every": 50, "bins": 6},
+                    {"type": "deformation", "every": 50},
+                    {"type": "health", "every": 100},
+                    {"type": "snapshots", "every": 10000}],
+}
+
+
+def run_to_end(cmd):
+    r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    return r.returncode, r.stderr
+
+
+def start_and_kill(cmd, after):
+    """Starts cmd, kills it with SIGKILL after `after` seconds; True if it was still running."""
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        p.wait(timeout=after)
+        return False, p.returncode, p.stderr.read()
+    except subprocess.TimeoutExpired:
+        p.send_signal(signal.SIGKILL)
+        p.wait()
+        return True, -9, p.stderr.read()
+
+
+def all_files(root):
+    out = []
+    for d, _, files in os.walk(root):
+        for f in files:
+            out.append(os.path.relpath(os.path.join(d, f), root))
+    return sorted(out)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("shear")
+    ap.add_argument("work")
+    ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--kills", type=int, default=4)
+    ap.add_argument("--seed", type=int, default=int(time.time()) % 100000)
+    a = ap.parse_args()
+    rng = random.Random(a.seed)
+    shutil.rmtree(a.work, ignore_errors=True)
+    os.makedirs(a.work)
+    config = os.path.join(a.work, "tiny.json")
+    with open(config, "w") as f:
+        json.dump(CONFIG, f, indent=1)
+    ref, run = os.path.join(a.work, "ref"), os.path.join(a.work, "killed")
+    threads = ["--threads", str(a.threads)]
+
+    t0 = time.monotonic()
+    rc, err = run_to_end([a.shear, "--config", config, "--out", ref] + threads)
+    if rc != 0:
+        print("uninterrupted run failed:\n" + err, file=sys.stderr)
+        return 1
+    length = time.monotonic() - t0
+    print(f"seed {a.seed}; uninterrupted run {length:.2f} s at {a.threads} thread(s)")
+
+    fresh = [a.shear, "--config", config, "--out", run] + threads
+    resume = [a.shear, "--resume", run] + threads
+    cmd = fresh
+    kills = []
+    finished = False
+    for _ in range(a.kills):
+        after = rng.uniform(0.05, 0.8) * length
+        killed, rc, err = start_and_kill(cmd, after)
+        if not killed:
+            if rc != 0:
+                print(f"run failed before its kill (exit {rc}):\n{err}", file=sys.stderr)
+                return 1
+            finished = True
+            break
+        kills.append(round(after, 3))
+        if os.path.exists(os.path.join(run, "checkpoint.dat")):
+            cmd = resume
+        else:
+            # Killed before the first checkpoint: --resume must refuse and say to start over.
+            rc, err = run_to_end(resume)
+            if rc == 0 or "start over" not in err and "--overwrite" not in err:
+                print(f"resume without a checkpoint: exit {rc}, message:\n{err}", file=sys.stderr)
+                return 1
+            cmd = fresh + ["--overwrite"]
+    rc, err = (0, "") if finished else run_to_end(cmd)
+    if rc != 0:
+        print(f"the last resume failed (exit {rc}):\n{err}", file=sys.stderr)
+        return 1
+    print(f"killed at {kills} s after each start")
+    if not kills:
+        print("no kill landed while the run was going: nothing was tested", file=sys.stderr)
+        return 1
+
+    a_files, b_files = all_files(ref), all_files(run)
+    bad = []
+    if a_files != b_files:
+        bad.append(f"file lists differ: only uninterrupted {sorted(set(a_files) - set(b_files))}, "
+                   f"only killed {sorted(set(b_files) - set(a_files))}")
+    for f in sorted(set(a_files) & set(b_files)):
+        if f == "pipeline.json":  # names its own output directory: compare the rest
+            pa, pb = (json.load(open(os.path.join(d, f))) for d in (ref, run))
+            pa["output"].pop("dir"), pb["output"].pop("dir")
+            if pa != pb:
+                bad.append(f)
+            continue
+        if not filecmp.cmp(os.path.join(ref, f), os.path.join(run, f), shallow=False):
+            bad.append(f)
+    if bad:
+        print(f"differ from the uninterrupted run (seed {a.seed}, kills {kills}): {bad}",
+              file=sys.stderr)
+        return 1
+    print(f"{len(a_files)} files byte-identical to the uninterrupted run")
+    shutil.rmtree(a.work, ignore_errors=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
