@@ -6,7 +6,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
+#include <spdlog/sinks/base_sink.h>
 #include <spdlog/spdlog.h>
+
+#include <memory>
+#include <mutex>
 
 #include "engine/Output.h"
 #include "engine/Presets.h"
@@ -27,7 +31,37 @@ std::string directory_of(const std::string& path) {
   return std::filesystem::absolute(path).parent_path().string();
 }
 
+namespace {
+// Results and progress (info) to stdout, warnings and errors to stderr, so that a script that
+// keeps stdout still sees every problem, and `2>errors.txt` gathers them.
+class SplitSink : public spdlog::sinks::base_sink<std::mutex> {
+ protected:
+  void sink_it_(const spdlog::details::log_msg& msg) override {
+    spdlog::memory_buf_t text;
+    formatter_->format(msg, text);
+    const bool problem = msg.level >= spdlog::level::warn;
+    if (problem) std::fflush(stdout);  // keep the two streams in order on a terminal
+    std::fwrite(text.data(), 1, text.size(), problem ? stderr : stdout);
+    if (problem) std::fflush(stderr);
+  }
+  void flush_() override {
+    std::fflush(stdout);
+    std::fflush(stderr);
+  }
+};
+}  // namespace
+
+void install_logger() {
+  static bool done = false;
+  if (done) return;
+  done = true;
+  auto logger = std::make_shared<spdlog::logger>("", std::make_shared<SplitSink>());
+  logger->set_level(spdlog::default_logger()->level());
+  spdlog::set_default_logger(logger);
+}
+
 int guarded_main(const std::function<int()>& body) {
+  install_logger();
   try {
     return body();
   } catch (const ConfigError& e) {

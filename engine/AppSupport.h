@@ -15,6 +15,8 @@ enum ExitCode { kOk = 0, kFailure = 1, kBadConfig = 2, kBlowUp = 3 };
 // Reads the pipeline file and applies --set style overrides in order.
 json load_config(const std::string& path, const std::vector<std::string>& overrides);
 std::string directory_of(const std::string& path);
+// Sends info to stdout and warnings and errors to stderr (guarded_main calls it).
+void install_logger();
 // Runs body, turning ConfigError, BlowUp and other exceptions into a message and an exit code.
 int guarded_main(const std::function<int()>& body);
 // Resolves, hashes, and either prints (check) or prepares the output directory and writes

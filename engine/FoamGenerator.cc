@@ -49,7 +49,7 @@ void check_scene_size(double nodes, const std::string& path) {
 void generate_foam(const FoamSpec& f, State& s, const std::string& path) {
   const double pi = std::acos(-1.0);
   if (!s.box.periodic_x || s.walls.size() != 2)
-    throw ConfigError(path, "the foam generator needs scene.box with periodic_x and walls");
+    throw ConfigError(path, "the foam generator needs a sheared box: scene.box.periodic_x and scene.box.walls true, with height_y");
   if (!(f.packing_fraction > 0 && f.packing_fraction < 1))
     throw ConfigError(path + ".packing_fraction",
                       fmt::format("must be in (0, 1), got {}", f.packing_fraction));

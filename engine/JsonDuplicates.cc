@@ -96,4 +96,17 @@ void refuse_duplicate_keys(const std::string& text, const std::string& file) {
   json::sax_parse(text, &scan);
 }
 
+std::string plain_json_message(const std::string& what) {
+  std::string m = what;
+  if (m.rfind("[json.exception.", 0) == 0) {
+    const auto close = m.find("] ");
+    if (close != std::string::npos) m = m.substr(close + 2);
+  }
+  if (m.rfind("parse error", 0) == 0) {
+    const auto colon = m.find(": ");
+    if (colon != std::string::npos) m = m.substr(colon + 2);
+  }
+  return m;
+}
+
 }  // namespace dysmal

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
@@ -141,34 +142,56 @@ json state_to_json(const State& s, bool with_dynamics) {
 
 void state_from_json(const json& j, State& s, const std::string& path, bool wall_motion) {
   auto fail = [&](const std::string& what) { throw ConfigError(path, what); };
-  if (!j.is_object() || j.value("format", "") != "dysmal-state-1")
-    fail("not a dysmal state (expected \"format\": \"dysmal-state-1\")");
+  // Every typed read goes through these, so that a value of the wrong type is a message naming
+  // its place in the state, never a raw library exception.
+  auto number = [&](const json& v, const std::string& where) {
+    if (!v.is_number()) fail(fmt::format("state {}: expected a number, got {}", where, v.dump()));
+    return v.get<double>();
+  };
+  auto list_of = [&](const json& owner, const char* key, std::size_t n, const std::string& where) -> const json& {
+    const json& v = owner[key];
+    if (!v.is_array() || v.size() != n)
+      fail(fmt::format("state {}.{}: expected a list of {} numbers, got {}", where, key, n,
+                       v.is_array() ? fmt::format("a list of {}", v.size()) : std::string(v.type_name())));
+    return v;
+  };
+  if (!j.is_object() || !j.contains("format") || j["format"] != "dysmal-state-1")
+    fail(fmt::format("not a dysmal state (expected \"format\": \"dysmal-state-1\", found {})",
+                     !j.is_object() ? std::string("a JSON ") + j.type_name()
+                                    : j.contains("format") ? j["format"].dump() : std::string("no \"format\"")));
   if (!j.contains("bubbles") || !j["bubbles"].is_array()) fail("state has no \"bubbles\" list");
   s.nodes = NodeArrays{};
   s.bubbles = BubbleArrays{};
-  s.time = j.value("time", 0.0);
-  s.step = j.value("step", 0LL);
+  s.time = j.contains("time") ? number(j["time"], "time") : 0.0;
+  if (j.contains("step")) {
+    const double step = number(j["step"], "step");
+    if (!(step >= 0 && step <= 1e15 && step == std::floor(step)))
+      fail(fmt::format("state step: expected a whole number of steps >= 0, got {}", j["step"].dump()));
+    s.step = static_cast<long long>(step);
+  } else {
+    s.step = 0;
+  }
   for (std::size_t b = 0; b < j["bubbles"].size(); ++b) {
     const json& jb = j["bubbles"][b];
     const std::string where = fmt::format("bubbles[{}]", b);
+    if (!jb.is_object()) fail(fmt::format("state {}: expected an object, got a JSON {}", where, jb.type_name()));
     for (const char* key : {"x", "y", "vx", "vy", "nominal_radius", "gas_constant"})
       if (!jb.contains(key)) fail(fmt::format("state {} lacks \"{}\"", where, key));
+    if (!jb["x"].is_array()) fail(fmt::format("state {}.x: expected a list of numbers", where));
     const std::size_t n = jb["x"].size();
-    if (n < 3 || jb["y"].size() != n || jb["vx"].size() != n || jb["vy"].size() != n)
-      fail(fmt::format("state {}: node lists must have equal length >= 3", where));
+    if (n < 3) fail(fmt::format("state {}: a bubble needs at least 3 nodes, it has {}", where, n));
+    for (const char* key : {"y", "vx", "vy"}) list_of(jb, key, n, where);
     std::vector<Vec2> ring(n), vel(n);
-    auto number = [&](const char* key, std::size_t k) {
-      const json& v = jb[key][k];
-      if (!v.is_number()) fail(fmt::format("state {}.{}[{}]: expected a number, got {}", where, key, k, v.dump()));
-      return v.get<double>();
+    auto at = [&](const char* key, std::size_t k) {
+      return number(jb[key][k], fmt::format("{}.{}[{}]", where, key, k));
     };
     for (std::size_t k = 0; k < n; ++k) {
-      ring[k] = {number("x", k), number("y", k)};
-      vel[k] = {number("vx", k), number("vy", k)};
+      ring[k] = {at("x", k), at("y", k)};
+      vel[k] = {at("vx", k), at("vy", k)};
     }
-    for (const char* key : {"nominal_radius", "gas_constant"})
-      if (!jb[key].is_number()) fail(fmt::format("state {}.{}: expected a number, got {}", where, key, jb[key].dump()));
-    const int id = s.add_bubble(ring, vel, jb["nominal_radius"].get<double>(), jb["gas_constant"].get<double>());
+    const double radius = number(jb["nominal_radius"], where + ".nominal_radius");
+    const double gas = number(jb["gas_constant"], where + ".gas_constant");
+    const int id = s.add_bubble(ring, vel, radius, gas);
     if (jb.contains("segment_weight")) {
       const json& w = jb["segment_weight"];
       if (!w.is_array() || w.size() != n)
@@ -185,22 +208,29 @@ void state_from_json(const json& j, State& s, const std::string& path, bool wall
     }
     if (jb.contains("fx") && jb.contains("fy") && jb.contains("mass")) {
       const int f0 = s.bubbles.first[id];
+      for (const char* key : {"fx", "fy", "mass"}) list_of(jb, key, n, where);
       for (std::size_t k = 0; k < n; ++k) {
-        s.nodes.fx[f0 + k] = jb["fx"][k].get<double>();
-        s.nodes.fy[f0 + k] = jb["fy"][k].get<double>();
-        s.nodes.mass[f0 + k] = jb["mass"][k].get<double>();
+        s.nodes.fx[f0 + k] = at("fx", k);
+        s.nodes.fy[f0 + k] = at("fy", k);
+        s.nodes.mass[f0 + k] = at("mass", k);
       }
     }
   }
   if (j.contains("walls")) {
-    for (const json& jw : j["walls"])
+    if (!j["walls"].is_array()) fail("state walls: expected a list");
+    for (std::size_t k = 0; k < j["walls"].size(); ++k) {
+      const json& jw = j["walls"][k];
+      const std::string where = fmt::format("walls[{}]", k);
+      if (!jw.is_object() || !jw.contains("name") || !jw["name"].is_string())
+        fail(fmt::format("state {}: expected an object with a \"name\"", where));
       for (auto& w : s.walls)
-        if (w.name == jw.value("name", "")) {
-          w.y = jw.value("y", w.y);
+        if (w.name == jw["name"].get<std::string>()) {
+          if (jw.contains("y")) w.y = number(jw["y"], where + ".y");
           if (!wall_motion) continue;
-          w.velocity_x = jw.value("velocity_x", w.velocity_x);
-          w.velocity_y = jw.value("velocity_y", w.velocity_y);
+          if (jw.contains("velocity_x")) w.velocity_x = number(jw["velocity_x"], where + ".velocity_x");
+          if (jw.contains("velocity_y")) w.velocity_y = number(jw["velocity_y"], where + ".velocity_y");
         }
+    }
   }
 }
 

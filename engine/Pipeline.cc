@@ -46,7 +46,7 @@ json read_json_file(const std::string& path) {
       else ++col;
     }
     throw ConfigError("", fmt::format("{} is not valid JSON (line {}, column {}): {}", path, line,
-                                      col, e.what()));
+                                      col, plain_json_message(e.what())));
   }
 }
 
@@ -93,14 +93,14 @@ void apply_override(json& j, const std::string& assignment) {
     const bool index = !name.empty() && std::all_of(name.begin(), name.end(), ::isdigit);
     if (index && node->is_array()) {
       if (name.size() > 9)
-        throw ConfigError(key, fmt::format("index {} is past the end of a list of {}", name, node->size()));
+        throw ConfigError(written, fmt::format("index {} is past the end of a list of {}", name, node->size()));
       const std::size_t k = std::stoul(name);
       if (k >= node->size())
-        throw ConfigError(key, fmt::format("index {} is past the end of a list of {}", k, node->size()));
+        throw ConfigError(written, fmt::format("index {} is past the end of a list of {}", k, node->size()));
       node = &(*node)[k];
     } else {
       if (!node->is_object() && !node->is_null())
-        throw ConfigError(key, fmt::format("\"{}\" is not inside an object", name));
+        throw ConfigError(written, fmt::format("\"{}\" is not inside an object", name));
       node = &(*node)[name];
     }
   }

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "engine/FoamGenerator.h"
+#include "engine/JsonDuplicates.h"
 #include "engine/Output.h"
 
 namespace dysmal {
@@ -76,7 +77,10 @@ void check_fits(const State& s, int b, const std::string& path) {
 
 void read_bubbles(std::vector<Params> list, State& s) {
   double nodes = 0;
-  for (auto& p : list) nodes += p.has("nodes") && p.raw("nodes").is_number() ? p.raw("nodes").get<double>() : 40;
+  // Each bubble's count within its own bound (below), so that one bubble's absurd count is
+  // reported at its own path rather than as the whole scene's memory.
+  for (auto& p : list)
+    nodes += p.has("nodes") && p.raw("nodes").is_number() ? std::clamp(p.raw("nodes").get<double>(), 3.0, 10000.0) : 40;
   if (!list.empty()) check_scene_size(nodes, "scene.bubbles");
   for (auto& p : list) {
     const auto c = p.reals("center", std::nullopt, 2);
@@ -114,11 +118,13 @@ void build_scene(Params p, State& s, const std::string& config_dir) {
     try {
       j = json::parse(in);
     } catch (const json::parse_error& e) {
-      p.fail("state", fmt::format("state file \"{}\" is not valid JSON: {}", file, e.what()));
+      p.fail("state", fmt::format("state file \"{}\" is not valid JSON (byte {}): {}", file, e.byte,
+                                  plain_json_message(e.what())));
     }
-    state_from_json(j, s, p.path_of("state"), false);
+    const std::string where = fmt::format("{} (\"{}\")", p.path_of("state"), file);
+    state_from_json(j, s, where, false);
     for (std::size_t b = 0; b < s.bubble_count(); ++b)
-      check_fits(s, static_cast<int>(b), fmt::format("{} bubble {}", p.path_of("state"), b));
+      check_fits(s, static_cast<int>(b), fmt::format("{} bubble {}", where, b));
   }
   if (s.bubble_count() == 0) p.fail("", "the scene has no bubbles");
   p.finish();

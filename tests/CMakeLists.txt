@@ -25,6 +25,11 @@ if(DYSMAL_PYTHON3)
              COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.py $<TARGET_FILE:shear>
                      ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_${threads} --threads ${threads})
   endforeach()
+  # The bad-input corpus (tests/bad_inputs/cases, written by make_corpus.py): each malformed
+  # pipeline, override, state file or checkpoint exits with its code and names its place.
+  add_test(NAME "bad-input corpus: every case refused with its exit code and the place named"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_corpus.py
+                   $<TARGET_FILE:dysmal-run> $<TARGET_FILE:shear> ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs)
 else()
-  message(WARNING "/usr/bin/python3 not found: the kill -9 resume test is not registered")
+  message(WARNING "/usr/bin/python3 not found: the kill -9 resume test and the bad-input corpus are not registered")
 endif()

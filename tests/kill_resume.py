@@ -95,15 +95,23 @@ def main():
     cmd = fresh
     kills = []
     finished = False
-    for _ in range(a.kills):
+    retries = 0
+    while len(kills) < a.kills:
         after = rng.uniform(0.05, 0.8) * length
         killed, rc, err = start_and_kill(cmd, after)
         if not killed:
             if rc != 0:
                 print(f"run failed before its kill (exit {rc}):\n{err}", file=sys.stderr)
                 return 1
-            finished = True
-            break
+            if kills or retries >= 5:
+                finished = True
+                break
+            # The machine got faster than the uninterrupted run: start over, kill sooner.
+            retries += 1
+            length *= 0.5
+            shutil.rmtree(run)
+            cmd = fresh
+            continue
         kills.append(round(after, 3))
         if os.path.exists(os.path.join(run, "checkpoint.dat")):
             cmd = resume

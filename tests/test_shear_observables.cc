@@ -111,7 +111,7 @@ TEST_CASE("the foam generator refuses what cannot fit and naming the path") {
   };
   CHECK(error({{"count", 20}, {"packing_fraction", 1.0}}, box_with_walls()).find("scene.foam.packing_fraction: must be in (0, 1)") != std::string::npos);
   CHECK(error({{"count", 2}, {"packing_fraction", 0.9}}, box_with_walls()).find("wider than the gap") != std::string::npos);
-  CHECK(error({{"count", 20}}, {{"periodic_x", true}, {"length_x", 0.02}}).find("needs scene.box with periodic_x and walls") != std::string::npos);
+  CHECK(error({{"count", 20}}, {{"periodic_x", true}, {"length_x", 0.02}}).find("scene.box.periodic_x and scene.box.walls") != std::string::npos);
 }
 
 TEST_CASE("the foam generator gives the packing fraction and reproducible and seed-dependent layouts") {
