@@ -7,8 +7,10 @@ import json
 import os
 
 MU0, SIGMA0 = 1.8e-3, 0.014
-# Outline redistribution as measured in docs/model.md ("Model version 2: measured").
-REDISTRIBUTE = {"type": "redistribute", "rate": 2e4, "max_step": 1e-6, "every": 2}
+# Outline redistribution as measured in docs/model.md ("Model version 2: measured"), with the
+# surface material relaxed at 20 1/s: without it run II folded a slack segment at 92 1/s, with
+# it run II ran its first four rates without a guard stop (docs/model.md, "Slack segments").
+REDISTRIBUTE = {"type": "redistribute", "rate": 2e4, "max_step": 1e-6, "every": 2, "material_relaxation": 20}
 RUNS = {"I": (1, 2, 1), "II": (1, 1, 1), "III": (2, 2, 1), "IV": (2, 2, 2), "V": (2, 1, 1), "VI": (4, 2, 1)}
 
 
@@ -16,7 +18,8 @@ def pipeline(name, mu_factor, sigma_factor, seed):
     return {
         "description": f"Run {name} of the seed study: mu = {mu_factor} mu0, sigma = {sigma_factor} sigma0, foam seed {seed}; "
                        "the seed's protocol (21 rates from 116 to 1.16 1/s, 2 s each) with model version 2: the film law "
-                       "and outline redistribution (docs/model.md, 'Model version 2'). \"preset\": \"seed_v1\" (after "
+                       "and outline redistribution with the surface material relaxed at 20 1/s (docs/model.md, 'Model version 2' "
+                       "and 'Slack segments'). \"preset\": \"seed_v1\" (after "
                        "removing post_step) runs version 1's letter instead.",
         "materials": {"surface_tension": SIGMA0 * sigma_factor, "viscosity": MU0 * mu_factor, "density": 1000, "p_out": 1e5,
                       "mass": "initial"},
