@@ -10,6 +10,19 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 add_compile_options(-Wall -Wextra)
 
+# Checks that CI runs beside the plain build (scripts/ci-checks.sh): the whole suite under
+# AddressSanitizer and UndefinedBehaviorSanitizer, and libFuzzer targets (clang only).
+option(DYSMAL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(DYSMAL_FUZZ "Build the libFuzzer targets in fuzz/ (clang), sanitizers on" OFF)
+if(DYSMAL_SANITIZE OR DYSMAL_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(DYSMAL_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -44,6 +57,10 @@ dysmal_app(shear apps/shear/main.cc)
 add_library(harmonic_anchor MODULE examples/plugin/harmonic_anchor.cc)
 target_include_directories(harmonic_anchor PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(harmonic_anchor PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+
+if(DYSMAL_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 option(DYSMAL_BUILD_TESTS "Build the doctest suite" ON)
 if(DYSMAL_BUILD_TESTS)

@@ -34,12 +34,18 @@ void generate_foam(Params p, State& s) {
   generate_foam(f, s, p.path());
 }
 
+namespace {
+double g_node_limit = 5e7;
+}
+
+void set_scene_node_limit(double nodes) { g_node_limit = nodes; }
+
 void check_scene_size(double nodes, const std::string& path) {
   // About 400 B per node in a run (state, forces, neighbour lists, buffers; docs/performance.md),
   // and at most half the machine's memory: refused before anything is allocated.
   const double per_node = 400, pages = double(sysconf(_SC_PHYS_PAGES)), page = double(sysconf(_SC_PAGESIZE));
   const double memory = pages > 0 && page > 0 ? pages * page : 8e9;
-  const double limit = std::min(5e7, 0.5 * memory / per_node);
+  const double limit = std::min(g_node_limit, 0.5 * memory / per_node);
   if (nodes > limit)
     throw ConfigError(path, fmt::format("{:.3g} nodes would need about {:.3g} GB; the limit here is {:.3g} nodes "
                                         "(half of this machine's {:.3g} GB at 400 B per node, at most 5e7)",

@@ -21,6 +21,8 @@ struct FoamSpec {
 // Refuses a scene of more nodes than this machine can hold (about 400 B per node, half the
 // memory, at most 5e7 nodes), naming path.
 void check_scene_size(double nodes, const std::string& path);
+// Lowers the node limit of check_scene_size below the machine's (the fuzz targets: 2e5).
+void set_scene_node_limit(double nodes);
 // Reads the "foam" object; fails naming the path when the foam cannot fit the box.
 void generate_foam(Params p, State& s);
 void generate_foam(const FoamSpec& spec, State& s, const std::string& path = "scene.foam");

@@ -22,15 +22,16 @@ namespace dysmal {
 
 namespace fs = std::filesystem;
 
-json read_json_file(const std::string& path) {
-  // A pipeline is a regular file of at most 64 MiB (not a device or a pipe that never ends).
+json read_json_file(const std::string& path, const JsonFileKind& kind) {
+  // A regular file under a size cap (not a device or a pipe that never ends).
   std::error_code ec;
+  const std::string& what = kind.what;
   if (!fs::is_regular_file(path, ec))
-    throw ConfigError("", fmt::format("pipeline file \"{}\" {}", path, fs::exists(path, ec) ? "is not a regular file" : "does not exist"));
-  if (fs::file_size(path, ec) > (64u << 20))
-    throw ConfigError("", fmt::format("pipeline file \"{}\" is larger than the limit of 64 MiB", path));
+    throw ConfigError(kind.where, fmt::format("{} \"{}\" {}", what, path, fs::exists(path, ec) ? "is not a regular file" : "does not exist"));
+  if (fs::file_size(path, ec) > kind.max_bytes)
+    throw ConfigError(kind.where, fmt::format("{} \"{}\" is larger than the limit of {} MiB", what, path, kind.max_bytes >> 20));
   std::ifstream in(path);
-  if (!in) throw ConfigError("", fmt::format("cannot open pipeline file \"{}\"", path));
+  if (!in) throw ConfigError(kind.where, fmt::format("cannot open {} \"{}\"", what, path));
   std::stringstream text;
   text << in.rdbuf();
   try {
@@ -45,7 +46,7 @@ json read_json_file(const std::string& path) {
       if (s[i] == '\n') ++line, col = 1;
       else ++col;
     }
-    throw ConfigError("", fmt::format("{} is not valid JSON (line {}, column {}): {}", path, line,
+    throw ConfigError(kind.where, fmt::format("{} is not valid JSON (line {}, column {}): {}", path, line,
                                       col, plain_json_message(e.what())));
   }
 }

@@ -10,6 +10,7 @@
 #include "engine/FoamGenerator.h"
 #include "engine/JsonDuplicates.h"
 #include "engine/Output.h"
+#include "engine/Pipeline.h"
 
 namespace dysmal {
 
@@ -112,15 +113,9 @@ void build_scene(Params p, State& s, const std::string& config_dir) {
     std::string file = p.text("state", std::nullopt);
     if (std::filesystem::path(file).is_relative() && !config_dir.empty())
       file = (std::filesystem::path(config_dir) / file).string();
-    std::ifstream in(file);
-    if (!in) p.fail("state", fmt::format("cannot read state file \"{}\"", file));
-    json j;
-    try {
-      j = json::parse(in);
-    } catch (const json::parse_error& e) {
-      p.fail("state", fmt::format("state file \"{}\" is not valid JSON (byte {}): {}", file, e.byte,
-                                  plain_json_message(e.what())));
-    }
+    // A state file of the largest scene allowed (5e7 nodes, ~100 B of text per node) is ~5 GB;
+    // 1 GiB covers a million-node scene and still refuses a device or a runaway file.
+    const json j = read_json_file(file, {"state file", p.path_of("state"), std::uintmax_t(1) << 30});
     const std::string where = fmt::format("{} (\"{}\")", p.path_of("state"), file);
     state_from_json(j, s, where, false);
     for (std::size_t b = 0; b < s.bubble_count(); ++b)

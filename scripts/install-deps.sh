@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the project builds with, only those that are missing; quiet
-# when everything is there. Idempotent. Needs root (or sudo) only when something is missing.
+# when everything is there. Idempotent. Extra package names as arguments (CI's checks:
+# scripts/ci-checks.sh). Needs root (or sudo) only when something is missing.
 set -euo pipefail
 packages=(build-essential cmake libfmt-dev libspdlog-dev nlohmann-json3-dev
-          libboost-program-options-dev doctest-dev python3-matplotlib)
+          libboost-program-options-dev doctest-dev python3-matplotlib "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

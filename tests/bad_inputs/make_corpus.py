@@ -225,6 +225,10 @@ c = with_(RUN, (["scene"], {"box": RUN["scene"]["box"], "state": "missing.json"}
 case("state_missing_file", "run", {"p.json": c}, ["--config", "p.json", "--check"],
      ["scene.state", "missing.json"])
 
+c = with_(RUN, (["scene"], {"box": RUN["scene"]["box"], "state": "/dev/zero"}))
+case("state_dev_zero", "run", {"p.json": c}, ["--config", "p.json", "--check"],
+     ["scene.state", "/dev/zero"])
+
 # --- shear protocol ----------------------------------------------------------------------------
 shear_case("rates_negative", with_(SHEAR, (["protocol", "rates"], [20.0, -5.0])), ["protocol.rates"])
 shear_case("rates_empty", with_(SHEAR, (["protocol", "rates"], [])), ["protocol.rates"])
