@@ -30,6 +30,12 @@ if(DYSMAL_PYTHON3)
   add_test(NAME "bad-input corpus: every case refused with its exit code and the place named"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_corpus.py
                    $<TARGET_FILE:dysmal-run> $<TARGET_FILE:shear> ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs)
+  # Outputs read back by VTK's XML reader and by pandas; skipped (77) where python3-vtk9 or
+  # python3-pandas is missing: scripts/ci-checks.sh readback installs them and runs it.
+  add_test(NAME "readback: snapshots by VTK and CSV files by pandas"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readback.py $<TARGET_FILE:shear>
+                   ${CMAKE_CURRENT_BINARY_DIR}/readback)
+  set_tests_properties("readback: snapshots by VTK and CSV files by pandas" PROPERTIES SKIP_RETURN_CODE 77)
 else()
   message(WARNING "/usr/bin/python3 not found: the kill -9 resume test and the bad-input corpus are not registered")
 endif()
