@@ -21,13 +21,20 @@ using namespace dysmal;
 namespace {
 LoadedPipeline& pipeline() {
   static LoadedPipeline lp = [] {
-    json c = {{"scene", {{"box", {{"periodic_x", true}, {"length_x", 0.01}, {"walls", true}, {"height_y", 0.004}}},
-                         {"bubbles", {{{"center", {0.0035, 0.002}}, {"radius", 1e-3}, {"nodes", 12}}}}}},
-              {"forces", {{{"type", "surface_tension"}}, {{"type", "ideal_gas_pressure"}}}},
-              {"integrator", {{"type", "euler"}, {"dt", 1e-6}}},
-              {"observables", {{{"type", "wall_stress"}}, {{"type", "velocity_profile"}}, {{"type", "deformation"}},
-                               {{"type", "layering"}}, {{"type", "health"}}, {{"type", "energy"}}}},
-              {"run", {{"steps", 1}}}};
+    json c = {
+        {"scene",
+         {{"box", {{"periodic_x", true}, {"length_x", 0.01}, {"walls", true}, {"height_y", 0.004}}},
+          {"bubbles", {{{"center", {0.0035, 0.002}}, {"radius", 1e-3}, {"nodes", 12}}}}}},
+        {"forces", {{{"type", "surface_tension"}}, {{"type", "ideal_gas_pressure"}}}},
+        {"integrator", {{"type", "euler"}, {"dt", 1e-6}}},
+        {"observables",
+         {{{"type", "wall_stress"}},
+          {{"type", "velocity_profile"}},
+          {{"type", "deformation"}},
+          {{"type", "layering"}},
+          {{"type", "health"}},
+          {{"type", "energy"}}}},
+        {"run", {{"steps", 1}}}};
     json resolved;
     Params root(c, "", &resolved);
     LoadedPipeline l = load_pipeline(root, {"", true});
@@ -39,11 +46,13 @@ LoadedPipeline& pipeline() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::string path = "/tmp/dysmal_fuzz_checkpoint_" + std::to_string(getpid()) + ".dat";
+  static const std::string path =
+      "/tmp/dysmal_fuzz_checkpoint_" + std::to_string(getpid()) + ".dat";
   std::string bytes(reinterpret_cast<const char*>(data), size);
   if (!bytes.empty() && bytes[0] == 'P') {
     const std::string body = bytes.substr(1);
-    bytes = "dysmal-checkpoint-1 " + std::to_string(body.size()) + " " + fnv1a_hex(body) + "\n" + body;
+    bytes =
+        "dysmal-checkpoint-1 " + std::to_string(body.size()) + " " + fnv1a_hex(body) + "\n" + body;
   }
   { std::ofstream(path, std::ios::binary) << bytes; }
   try {
@@ -51,7 +60,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Simulation& sim = *pipeline().sim;
     State saved = sim.state;
     try {
-      if (c.is_object() && c.contains("state")) state_from_json(c["state"], sim.state, "checkpoint", true);
+      if (c.is_object() && c.contains("state"))
+        state_from_json(c["state"], sim.state, "checkpoint", true);
       if (c.is_object() && c.contains("observables") && c["observables"].is_array())
         for (std::size_t i = 0; i < sim.observables.size() && i < c["observables"].size(); ++i)
           sim.observables[i]->restore(c["observables"][i]);
