@@ -70,6 +70,13 @@ inline std::size_t duplicate_registrations() {
   return n;
 }
 
+// Module names registered so far, over all kinds (a plugin must add at least one).
+inline std::size_t registered_modules() {
+  std::size_t n = 0;
+  for_each_registry([&n](const auto& r) { n += r.entries().size(); });
+  return n;
+}
+
 // Reads p's "type", builds the module and checks that every key of p was understood.
 std::unique_ptr<Force> make_force(Params& p, const BuildContext& ctx);
 std::unique_ptr<Integrator> make_integrator(Params& p, const BuildContext& ctx);

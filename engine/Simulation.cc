@@ -1,10 +1,12 @@
 // The run loop with its health guard (spec section 7), timing and progress line.
 #include "engine/Simulation.h"
 
-#include <cmath>
-#include <cstdio>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "engine/Geometry.h"
 #include "engine/Output.h"
@@ -194,7 +196,10 @@ std::string Simulation::performance_line(long long steps, double seconds) const 
       "performance: {} steps in {:.3f} s: {:.4g} steps/s, {:.4g} node-steps/s, {:.4g} simulated "
       "s per wall hour, threads={}",
       steps, seconds, sps, sps * state.node_count(), sps * dt() * 3600, pool.size());
-  const double total = std::max(timing_.total, 1e-12);
+  // The parts are timed on their own (the first force evaluation before the loop included), so
+  // the loop's total can fall short of their sum on a tiny run: integration never below zero.
+  const double parts = timing_.forces + timing_.observables + timing_.guard + timing_.post_step;
+  const double total = std::max({timing_.total, parts, 1e-12});
   line += fmt::format(" | time: forces {:.1f}%", 100 * timing_.forces / total);
   for (std::size_t i = 0; i < forces.size() && i < timing_.per_force.size(); ++i)
     line += fmt::format(" ({} {:.1f}%)", forces[i]->type, 100 * timing_.per_force[i] / total);

@@ -160,6 +160,8 @@ run_case("observable_file_twice",
          with_(RUN, (["observables"], [{"type": "energy", "file": "a.csv"},
                                        {"type": "contacts", "file": "a.csv"}])),
          ["observables[1].file"])
+run_case("plugin_registers_nothing", with_(RUN, (["plugins"], ["/lib/x86_64-linux-gnu/libm.so.6"])), ["plugins[0]", "registers no module"])
+run_case("plugin_missing", with_(RUN, (["plugins"], ["./nothere.so"])), ["plugins[0]", "nothere.so"])
 run_case("post_step_unknown", with_(RUN, (["post_step"], [{"type": "smooth"}])),
          ["post_step[0].type"])
 run_case("redistribute_rate_negative",
