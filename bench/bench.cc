@@ -149,8 +149,23 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--scaling") == 0) scaling = true;
     else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) thread_counts = {std::atoi(argv[++i])};
     else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) g_overrides.push_back(argv[++i]);
-    else steps = std::atoll(argv[i]);
+    else if (argv[i][0] != '\0' && std::strspn(argv[i], "0123456789") == std::strlen(argv[i]) &&
+             std::atoll(argv[i]) > 0)
+      steps = std::atoll(argv[i]);
+    else {
+      std::fprintf(
+          stderr,
+          "dysmal-bench: unknown argument \"%s\"\nusage: dysmal-bench [steps (5000)] [--scaling] "
+          "[--threads n] [--set path=value]...\n",
+          argv[i]);
+      return 2;
+    }
   }
+  for (int t : thread_counts)
+    if (t < 1) {
+      std::fprintf(stderr, "dysmal-bench: --threads must be >= 1\n");
+      return 2;
+    }
   const State pack = relaxed(240, kLength240);
   for (const auto& o : g_overrides) std::printf("not the standard scene: --set %s\n", o.c_str());
   std::printf("standard scene: %zu bubbles, %zu nodes, wall shear rate %g 1/s, dt 1 us\n", pack.bubble_count(),
