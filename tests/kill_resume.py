@@ -23,21 +23,17 @@ import subprocess
 import sys
 import time
 
-CONFIG = {
-    "scene": {"box": {"periodic_x": True, "length_x": 8e-3, "walls": True, "height_y": 6e-3},
-              "foam": {"count": 12, "packing_fraction": 0.85, "nodes": 24, "seed": 3}},
-    "forces": [{"type": "surface_tension"}, {"type": "ideal_gas_pressure"},
-               {"type": "segment_contact"}, {"type": "wall_contact"}],
-    "integrator": {"type": "euler", "dt": 1e-6},
-    "post_step": [{"type": "redistribute", "rate": 2e4, "max_step": 1e-6, "every": 2}],
-    "protocol": {"rates": [20.0, 5.0], "hold": 0.15, "transient": 0.25, "checkpoint_every": 0.003},
-    "foam_relaxation": {"ramp": 0.01, "settle": 0.05},
-    "observables": [{"type": "wall_stress", "every": 50},
-                    {"type": "velocity_profile", "every": 50, "bins": 6},
-                    {"type": "deformation", "every": 50},
-                    {"type": "health", "every": 100},
-                    {"type": "snapshots", "every": 10000}],
-}
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tiny_sweep import tiny_sweep  # noqa: E402
+
+CONFIG = tiny_sweep(
+    protocol={"hold": 0.15, "checkpoint_every": 0.003},
+    observables=[{"type": "wall_stress", "every": 50},
+                 {"type": "velocity_profile", "every": 50, "bins": 6},
+                 {"type": "deformation", "every": 50},
+                 {"type": "health", "every": 100},
+                 {"type": "snapshots", "every": 10000}],
+    post_step=[{"type": "redistribute", "rate": 2e4, "max_step": 1e-6, "every": 2}])
 
 
 def run_to_end(cmd):

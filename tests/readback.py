@@ -28,20 +28,13 @@ except ImportError as e:
     print(f"skipped: {e} (install python3-pandas python3-vtk9)")
     sys.exit(77)
 
-CONFIG = {
-    "scene": {"box": {"periodic_x": True, "length_x": 8e-3, "walls": True, "height_y": 6e-3},
-              "foam": {"count": 12, "packing_fraction": 0.85, "nodes": 24, "seed": 3}},
-    "forces": [{"type": "surface_tension"}, {"type": "ideal_gas_pressure"},
-               {"type": "segment_contact"}, {"type": "wall_contact"}],
-    "integrator": {"type": "euler", "dt": 1e-6},
-    "protocol": {"rates": [20.0, 5.0], "hold": 0.004, "transient": 0.25},
-    "foam_relaxation": {"ramp": 0.01, "settle": 0.05},
-    "observables": [{"type": "wall_stress", "every": 50},
-                    {"type": "velocity_profile", "every": 50, "bins": 6},
-                    {"type": "deformation", "every": 50},
-                    {"type": "snapshots", "every": 2000}],
-}
-BUBBLES, NODES = 12, 24
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tiny_sweep import BUBBLES, NODES, tiny_sweep  # noqa: E402
+
+CONFIG = tiny_sweep(observables=[{"type": "wall_stress", "every": 50},
+                                 {"type": "velocity_profile", "every": 50, "bins": 6},
+                                 {"type": "deformation", "every": 50},
+                                 {"type": "snapshots", "every": 2000}])
 
 
 class ErrorCatcher:

@@ -17,6 +17,7 @@ import json
 import math
 import os
 import shutil
+import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 CASES = os.path.join(HERE, "cases")
@@ -33,16 +34,11 @@ RUN = {
     "run": {"steps": 10},
 }
 
-# A valid tiny shear sweep for shear.
-SHEAR = {
-    "scene": {"box": {"periodic_x": True, "length_x": 8e-3, "walls": True, "height_y": 6e-3},
-              "foam": {"count": 12, "packing_fraction": 0.85, "nodes": 24, "seed": 3}},
-    "forces": [{"type": "surface_tension"}, {"type": "ideal_gas_pressure"},
-               {"type": "segment_contact"}, {"type": "wall_contact"}],
-    "integrator": {"type": "euler", "dt": 1e-6},
-    "protocol": {"rates": [20.0, 5.0], "hold": 0.002, "transient": 0.25},
-    "foam_relaxation": {"ramp": 0.005, "settle": 0.005},
-}
+# A valid tiny shear sweep for shear (tests/tiny_sweep.py), with short holds.
+sys.path.insert(0, os.path.dirname(HERE))
+from tiny_sweep import tiny_sweep  # noqa: E402
+
+SHEAR = tiny_sweep(protocol={"hold": 0.002}, foam_relaxation={"ramp": 0.005, "settle": 0.005})
 
 
 def circle(cx, cy, r, n):
