@@ -3,11 +3,18 @@
 // then sheared at a wall rate of 116 1/s with the shear observables sampling as in a run.
 // Prints steps/s, node-steps/s and where the time goes for 1 and 2 threads, peak memory, and
 // last `node-steps/s: <number> (threads=<n>)` for the best thread count.
-//   dysmal-bench [steps (5000)] [--scaling] [--threads n] [--set path=value]...   --scaling: 60, 240, 960, 3840 bubbles;
+//   dysmal-bench [steps (5000)] [--scaling] [--threads n] [--set path=value]...   --scaling: 60,
+//   240, 960, 3840 bubbles;
 //   --threads: only that thread count (for profiling); --set path=value: change the measured
-//   pipeline (forces: 0 surface_tension, 1 ideal_gas_pressure, 2 segment_contact, 3 wall_contact)
+//   pipeline (forces: 0 surface_tension, 1 ideal_gas_pressure, 2 segment_contact, 3 wall_contact);
+//   --contend: one CPU-bound process (a busy loop) runs beside the measurement, as on a shared
+//   machine (issue 11: two threads must never be slower than one then).
 // The relaxed pack is cached as bench_pack_<bubbles>.json in the working directory.
+#include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -143,10 +150,12 @@ double peak_memory_mib() {
 
 int main(int argc, char** argv) {
   long long steps = 5000;
-  bool scaling = false;
+  bool scaling = false, contend = false;
   std::vector<int> thread_counts{1, 2};
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--scaling") == 0) scaling = true;
+    else if (std::strcmp(argv[i], "--contend") == 0)
+      contend = true;
     else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) thread_counts = {std::atoi(argv[++i])};
     else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) g_overrides.push_back(argv[++i]);
     else if (argv[i][0] != '\0' && std::strspn(argv[i], "0123456789") == std::strlen(argv[i]) &&
@@ -156,7 +165,7 @@ int main(int argc, char** argv) {
       std::fprintf(
           stderr,
           "dysmal-bench: unknown argument \"%s\"\nusage: dysmal-bench [steps (5000)] [--scaling] "
-          "[--threads n] [--set path=value]...\n",
+          "[--threads n] [--contend] [--set path=value]...\n",
           argv[i]);
       return 2;
     }
@@ -167,6 +176,16 @@ int main(int argc, char** argv) {
       return 2;
     }
   const State pack = relaxed(240, kLength240);
+  pid_t busy = -1;
+  if (contend) {
+    busy = fork();
+    if (busy == 0) {  // the competitor: spins until killed, or until the benchmark dies
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      volatile unsigned long long spin = 0;
+      for (;;) spin = spin + 1;
+    }
+    std::printf("contended: a busy-loop process (pid %d) runs beside the benchmark\n", int(busy));
+  }
   for (const auto& o : g_overrides) std::printf("not the standard scene: --set %s\n", o.c_str());
   std::printf("standard scene: %zu bubbles, %zu nodes, wall shear rate %g 1/s, dt 1 us\n", pack.bubble_count(),
               pack.node_count(), kRate);
@@ -190,6 +209,10 @@ int main(int argc, char** argv) {
       std::printf("  %zu, %zu, %.4g, %.1f\n", s.bubble_count(), s.node_count(), r.node_steps_per_s, 1e9 / r.node_steps_per_s);
     }
     std::printf("peak memory: %.1f MiB (whole process, largest scene included)\n", peak_memory_mib());
+  }
+  if (busy > 0) {
+    kill(busy, SIGKILL);
+    waitpid(busy, nullptr, 0);
   }
   std::printf("node-steps/s: %.4g (threads=%d)\n", best.node_steps_per_s, best_threads);
   return 0;
