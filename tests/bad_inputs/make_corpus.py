@@ -17,6 +17,7 @@ import json
 import math
 import os
 import shutil
+import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -194,8 +195,9 @@ run_case("option_threads_negative", RUN, ["--threads"], extra=["--threads", "-1"
 run_case("option_unknown", RUN, ["--fast"], extra=["--fast"])
 shear_case("option_stop_at_step_negative", SHEAR, ["--stop-at-step"],
            extra=["--stop-at-step", "-1"], check=False)
-case("output_exists", "run", {"p.json": RUN, "out/keep.txt": "keep"},
-     ["--config", "p.json", "--out", "out"], ["out", "--overwrite"])
+# (not "out/": the repository's .gitignore would leave the file out of a clone)
+case("output_exists", "run", {"p.json": RUN, "results/keep.txt": "keep"},
+     ["--config", "p.json", "--out", "results"], ["results", "--overwrite"])
 
 # --- state files -----------------------------------------------------------------------------
 def state_case(name, st, names):
@@ -264,6 +266,12 @@ def main():
         with open(os.path.join(d, "expect.json"), "w") as f:
             json.dump({k: c[k] for k in ("app", "args", "exit", "names")}, f, indent=1)
             f.write("\n")
+    # A file the repository ignores would be missing from a clone (CI): refuse to write one.
+    written = [os.path.join(d, f) for d, _, fs in os.walk(CASES) for f in fs]
+    r = subprocess.run(["git", "-C", HERE, "check-ignore", "--stdin"], input="\n".join(written),
+                       capture_output=True, text=True)
+    if r.stdout.strip():
+        raise SystemExit(f"these corpus files are git-ignored, rename them:\n{r.stdout}")
     print(f"{len(cases)} cases in {CASES}")
 
 
