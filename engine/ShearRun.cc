@@ -98,14 +98,21 @@ int run_shear_study(const ShearOptions& o) {
     state_from_json(c.at("state"), sim.state, driver.checkpoint_path());
     first_step = sim.state.step;
     const auto index = c.at("driver").at("rate_index").get<std::size_t>();
-    if (index >= protocol.rates.size())
+    // A run killed after its last checkpoint but before its final files is finished here (the
+    // sweep loop has nothing left to do; finish() writes them); one with them is done.
+    if (index >= protocol.rates.size() && std::filesystem::exists(o.resume + "/final_state.json"))
       throw ConfigError("--resume", fmt::format("{} finished its {} rates: there is nothing to resume", o.resume,
                                                 protocol.rates.size()));
     trim_outputs_for_resume(o.resume, sim.state.step,
                             std::vector<double>(protocol.rates.begin(), protocol.rates.begin() + std::min(index, protocol.rates.size())));
     CsvWriter::set_append_existing(true);
-    spdlog::info("resuming {} at step {} (t = {:.6g} s), rate {}/{}", o.resume, sim.state.step, sim.state.time,
-                 index + 1, protocol.rates.size());
+    if (index >= protocol.rates.size())
+      spdlog::info(
+          "resuming {} at step {} (t = {:.6g} s): every rate is done; writing the final files",
+          o.resume, sim.state.step, sim.state.time);
+    else
+      spdlog::info("resuming {} at step {} (t = {:.6g} s), rate {}/{}", o.resume, sim.state.step,
+                   sim.state.time, index + 1, protocol.rates.size());
     sim.start(true);
     driver.resume(c);
   } else {

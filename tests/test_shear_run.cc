@@ -135,6 +135,14 @@ TEST_CASE("checkpoint and resume reproduce the straight run bit for bit") {
   CHECK(read_text(dir + "/straight/velocity_profile.csv") == read_text(dir + "/split/velocity_profile.csv"));
   // The finished run has nothing left to resume, and says so (exit 2) instead of "rate 4/3".
   CHECK(testing::run_command(shear_exe() + " --resume " + dir + "/split") == 2);
+  // Killed after its last checkpoint but before its final state (summary.csv is written,
+  // atomically, as each rate closes): --resume writes it, the same as the straight run's.
+  fs::remove(dir + "/split/final_state.json");
+  REQUIRE(testing::run_command(shear_exe() + " --resume " + dir + "/split") == 0);
+  CHECK(read_text(dir + "/straight/final_state.json") ==
+        read_text(dir + "/split/final_state.json"));
+  CHECK(read_text(dir + "/straight/summary.csv") == read_text(dir + "/split/summary.csv"));
+  CHECK(read_text(dir + "/straight/wall_stress.csv") == read_text(dir + "/split/wall_stress.csv"));
   fs::remove_all(dir);
 }
 
