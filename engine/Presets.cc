@@ -12,27 +12,39 @@ const std::vector<Preset>& presets() {
   static const std::vector<Preset> list = {
       {"reference",
        "the validation reference: semi-implicit Euler at dt = 0.25 us, seed parameters otherwise",
-       {{"integrator", "", "type", "euler"}, {"integrator", "", "variant", "semi_implicit"},
+       {{"integrator", "", "type", "euler"},
+        {"integrator", "", "variant", "semi_implicit"},
         {"integrator", "", "dt", 2.5e-7}},
        {}},
       {"seed",
        "the seed's settings: semi-implicit Euler at dt = 1 us",
-       {{"integrator", "", "type", "euler"}, {"integrator", "", "variant", "semi_implicit"},
+       {{"integrator", "", "type", "euler"},
+        {"integrator", "", "variant", "semi_implicit"},
         {"integrator", "", "dt", 1e-6}},
        {}},
       {"seed_v1",
-       "version 1 of the spec to the letter, for comparison: Eq. 4 between bubbles and at the walls, masses "
+       "version 1 of the spec to the letter, for comparison: Eq. 4 between bubbles and at the "
+       "walls, masses "
        "from current lengths, no outline redistribution, semi-implicit Euler at dt = 1 us",
-       {{"forces", "segment_contact", "elastic_law", "eq4"}, {"forces", "wall_contact", "elastic_law", "nearest"},
-        {"materials", "", "mass", "current"}, {"integrator", "", "type", "euler"},
-        {"integrator", "", "variant", "semi_implicit"}, {"integrator", "", "dt", 1e-6}},
+       {{"forces", "segment_contact", "elastic_law", "eq4"},
+        {"forces", "wall_contact", "elastic_law", "nearest"},
+        {"materials", "", "mass", "current"},
+        {"integrator", "", "type", "euler"},
+        {"integrator", "", "variant", "semi_implicit"},
+        {"integrator", "", "dt", 1e-6}},
        {"post_step"}},
       {"fast",
-       "films ten times softer (k_e = 1e4 Pa) and dt = 2 us: 1.8 times faster than the seed's settings, "
-       "wall stress within 2 % of the reference in the validation study of version 1's Eq. 4 (measured at "
-       "most 1.1 %); not yet re-measured with the film law",
-       {{"forces", "segment_contact", "k_e", 1e4}, {"forces", "wall_contact", "k_e", 1e4},
-        {"integrator", "", "type", "euler"}, {"integrator", "", "variant", "semi_implicit"},
+       "films ten times softer (k_e = 1e4 Pa) and dt = 2 us: 1.8 times faster than the seed's "
+       "settings, "
+       "wall stress within 2 % of the reference in the validation study of version 1's Eq. 4 "
+       "(measured at "
+       "most 1.1 %); with the film law +0.2, +0.4 and +2.4 +- 1.8 % at 116, 36.7 and 11.6 1/s (3 "
+       "seeds, "
+       "docs/performance.md)",
+       {{"forces", "segment_contact", "k_e", 1e4},
+        {"forces", "wall_contact", "k_e", 1e4},
+        {"integrator", "", "type", "euler"},
+        {"integrator", "", "variant", "semi_implicit"},
         {"integrator", "", "dt", 2e-6}},
        {}},
   };

@@ -109,6 +109,8 @@ def time_variant(out, name, run_exe, steps=20000):
     from the final state of its first finished seed, at the last rate (11.6 1/s), observables
     as in the study, for `steps` steps. Returns wall seconds per simulated second, or None."""
     import json
+    if not os.path.isdir(os.path.join(out, slug(name))):
+        return None  # not run (--only)
     for seed_dir in sorted(os.listdir(os.path.join(out, slug(name)))):
         d = os.path.join(out, slug(name), seed_dir)
         if not (os.path.isdir(d) and os.path.exists(os.path.join(d, "final_state.json"))):
@@ -118,7 +120,7 @@ def time_variant(out, name, run_exe, steps=20000):
             p.pop(k, None)
         u = RATES[-1] * p["scene"]["box"]["height_y"]
         p["scene"] = {"box": dict(p["scene"]["box"], wall_velocity=[-u / 2, u / 2]),
-                      "state": os.path.join(d, "final_state.json")}
+                      "state": os.path.abspath(os.path.join(d, "final_state.json"))}
         for o in p["observables"]:
             o.pop("file", None)
         p["run"] = {"steps": steps}
@@ -144,6 +146,8 @@ def mean_std(xs):
 def tabulate(out, seeds, clean_costs):
     results = {}
     for name in VARIANTS:
+        if not os.path.isdir(os.path.join(out, slug(name))):
+            continue  # not run (--only)
         runs = [read_summary(os.path.join(out, slug(name), f"seed{s}")) for s in seeds]
         costs = [wall_per_simulated_second(os.path.join(out, slug(name), f"seed{s}")) for s in seeds]
         ok = [r for r in runs if r and all(rate in r for rate in RATES)]
