@@ -75,9 +75,13 @@ for step in "${steps[@]}"; do
     echo "== outputs read back by VTK and pandas"
     scripts/install-deps.sh python3-vtk9 python3-pandas
     [ -d build ] || scripts/build.sh
-    ctest --test-dir build -R readback --output-on-failure
-    # ctest counts a skip as a pass: here the readers are installed, so a skip is a failure.
-    if ctest --test-dir build -R readback 2>&1 | grep -qi "skipped"; then
+    # One run; ctest counts a skip as a pass, but here the readers are installed: a skip fails.
+    if ! out="$(ctest --test-dir build -R readback --output-on-failure 2>&1)"; then
+      echo "$out"
+      exit 1
+    fi
+    echo "$out"
+    if grep -qi "skipped" <<< "$out"; then
       echo "the readback test was skipped although python3-vtk9 and python3-pandas are installed" >&2
       exit 1
     fi
