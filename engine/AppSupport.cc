@@ -42,7 +42,8 @@ class SplitSink : public spdlog::sinks::base_sink<std::mutex> {
     const bool problem = msg.level >= spdlog::level::warn;
     if (problem) std::fflush(stdout);  // keep the two streams in order on a terminal
     std::fwrite(text.data(), 1, text.size(), problem ? stderr : stdout);
-    if (problem) std::fflush(stderr);
+    // Every line at once, also into a file or a pipe (a batch job's log): they are few.
+    std::fflush(problem ? stderr : stdout);
   }
   void flush_() override {
     std::fflush(stdout);
@@ -91,7 +92,9 @@ std::string finish_loading(Params& root, json& resolved, LoadedPipeline& lp, boo
   }
   prepare_output_dir(lp.sim->output_dir, overwrite || lp.overwrite);
   write_file_atomic(lp.sim->output_dir + "/pipeline.json", resolved.dump(2) + "\n");
-  lp.sim->progress = isatty(STDERR_FILENO);
+  // A terminal gets a progress line rewritten in place; a log file (a batch job) a line a minute.
+  lp.sim->progress = true;
+  lp.sim->progress_tty = isatty(STDERR_FILENO);
   return hash;
 }
 

@@ -121,6 +121,9 @@ class Observable {
   // The files (plain names in the output directory) this observable writes; the loader refuses
   // two observables writing the same one and any of the engine's own files.
   std::vector<std::string> files;
+  // Those of files whose rows are keyed by window (first column: the window's label, a wall
+  // shear rate) rather than by step: a resumed run keeps their rows of finished windows only.
+  std::vector<std::string> window_files;
 };
 
 }  // namespace dysmal

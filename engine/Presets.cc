@@ -51,6 +51,19 @@ const std::vector<Preset>& presets() {
   return list;
 }
 
+nlohmann::json presets_json() {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : presets()) {
+    nlohmann::json values = nlohmann::json::array();
+    for (const auto& v : p.values)
+      values.push_back(
+          {{"section", v.section}, {"type", v.type}, {"key", v.key}, {"value", v.value}});
+    out.push_back(
+        {{"name", p.name}, {"summary", p.summary}, {"values", values}, {"absent", p.absent}});
+  }
+  return out;
+}
+
 void apply_preset(nlohmann::json& config) {
   if (!config.is_object() || !config.contains("preset")) return;
   const nlohmann::json& name_value = config["preset"];

@@ -25,6 +25,9 @@ struct Preset {
 };
 
 const std::vector<Preset>& presets();
+// The table as JSON: [{name, summary, values: [{section, type, key, value}], absent}], for tools
+// (workflow/scripts/make_pipeline.py) that put a preset in place of a pipeline's own values.
+nlohmann::json presets_json();
 // Expands config["preset"] in place (no-op without one). Throws ConfigError naming "preset"
 // for an unknown name.
 void apply_preset(nlohmann::json& config);

@@ -1,10 +1,12 @@
 // The shear driver: see ShearDriver.h and docs/shear.md.
 #include "engine/ShearDriver.h"
 
-#include <cmath>
-#include <filesystem>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
 
 #include "engine/Checkpoint.h"
 #include "engine/Geometry.h"
@@ -31,8 +33,19 @@ ShearProtocol read_protocol(Params p) {
   }
   if (p.has("hold") && p.has("hold_strain"))
     p.fail("hold_strain", "give either hold (s) or hold_strain (wall strain per rate), not both");
-  if (p.has("hold_strain")) pr.hold_strain = p.real("hold_strain", std::nullopt, Bound::positive());
-  else pr.hold = p.real("hold", 2.0, Bound::positive());
+  if (p.has("hold_strain")) {
+    pr.hold_strain = p.real("hold_strain", std::nullopt, Bound::positive());
+    pr.hold_min = p.real("hold_min", 0.0, Bound::non_negative());
+    pr.hold_max = p.real("hold_max", 0.0, Bound::non_negative());
+    if (pr.hold_min > 0 && pr.hold_max > 0 && pr.hold_max < pr.hold_min)
+      p.fail("hold_max", fmt::format("the cap {:g} s is below the floor hold_min = {:g} s",
+                                     pr.hold_max, pr.hold_min));
+  } else {
+    for (const char* k : {"hold_min", "hold_max"})
+      if (p.has(k))
+        p.fail(k, "a floor or cap on the hold goes with hold_strain (a hold set by strain)");
+    pr.hold = p.real("hold", 2.0, Bound::positive());
+  }
   pr.transient = p.real("transient", 0.25, {0.0, 1.0, false, true});
   pr.checkpoint_every = p.real("checkpoint_every", 0.1, Bound::non_negative());
   p.finish();
@@ -131,6 +144,8 @@ void ShearDriver::resume(const json& c) {
     for (const auto& kv : row) r.emplace_back(kv[0].get<std::string>(), kv[1].is_number() ? kv[1].get<double>() : NAN);
     summary_.push_back(r);
   }
+  write_summary();  // a resumed run whose summary.csv went missing (a workflow removes a failed
+                    // job's outputs)
   const auto& saved = c.at("observables");
   for (std::size_t i = 0; i < sim_.observables.size() && i < saved.size(); ++i) sim_.observables[i]->restore(saved[i]);
   run_from(d.at("rate_index").get<std::size_t>(), d.at("done").get<long long>(), d.at("averaging").get<bool>());
@@ -256,21 +271,25 @@ void ShearDriver::write_summary() const {
   write_file_atomic(sim_.output_dir + "/summary.csv", text);
 }
 
-void trim_outputs_for_resume(const std::string& dir, long long step, const std::vector<double>& completed) {
+void trim_outputs_for_resume(const std::string& dir, long long step,
+                             const std::vector<double>& completed,
+                             const std::vector<std::unique_ptr<Observable>>& observables) {
   namespace fs = std::filesystem;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (entry.path().extension() != ".csv" || name == "summary.csv") continue;
-    if (name == "velocity_profile.csv" || name == "layering.csv") {
-      filter_csv_rows(entry.path().string(), [&](double rate) {
-        for (double r : completed)
-          if (std::abs(r - rate) <= 1e-9 * r) return true;
-        return false;
-      });
-    } else {
-      filter_csv_rows(entry.path().string(), [&](double s) { return s <= double(step); });
+  for (const auto& o : observables)
+    for (const auto& name : o->files) {
+      const fs::path path = fs::path(dir) / name;
+      if (path.extension() != ".csv" || !fs::is_regular_file(path)) continue;
+      const bool per_window =
+          std::find(o->window_files.begin(), o->window_files.end(), name) != o->window_files.end();
+      if (per_window)
+        filter_csv_rows(path.string(), [&](double rate) {
+          for (double r : completed)
+            if (std::abs(r - rate) <= 1e-9 * r) return true;
+          return false;
+        });
+      else
+        filter_csv_rows(path.string(), [&](double s) { return s <= double(step); });
     }
-  }
 }
 
 }  // namespace dysmal

@@ -14,7 +14,14 @@ struct ShearProtocol {
   std::vector<double> rates;      // wall shear rates U/Ly (1/s), in order
   double hold = 2.0;              // s per rate
   double hold_strain = 0;         // > 0: hold each rate for this wall strain instead (s = strain / rate)
-  double hold_for(std::size_t i) const { return hold_strain > 0 ? hold_strain / rates[i] : hold; }
+  double hold_min = 0, hold_max = 0;  // with hold_strain: the hold's floor and cap in s (0: none)
+  double hold_for(std::size_t i) const {
+    if (hold_strain <= 0) return hold;
+    double t = hold_strain / rates[i];
+    if (hold_min > 0 && t < hold_min) t = hold_min;
+    if (hold_max > 0 && t > hold_max) t = hold_max;
+    return t;
+  }
   double transient = 0.25;        // fraction of each hold left out of averages
   double checkpoint_every = 0.1;  // s of simulated time between checkpoints (0: rate boundaries)
 };
@@ -60,8 +67,11 @@ class ShearDriver {
   bool stopped_early_ = false;
 };
 
-// Prepares the files of dir for resuming at checkpoint step `step` after `completed_rates`
-// rates: drops time-series rows past the step and per-rate rows of unfinished rates.
-void trim_outputs_for_resume(const std::string& dir, long long step, const std::vector<double>& completed_rates);
+// Prepares the observables' CSV files in dir for resuming at checkpoint step `step` after
+// `completed_rates` rates: drops per-rate rows of unfinished rates from each observable's
+// window_files and time-series rows past the step from its other CSV files.
+void trim_outputs_for_resume(const std::string& dir, long long step,
+                             const std::vector<double>& completed_rates,
+                             const std::vector<std::unique_ptr<Observable>>& observables);
 
 }  // namespace dysmal

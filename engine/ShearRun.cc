@@ -63,11 +63,18 @@ int run_shear_study(const ShearOptions& o) {
   } else {
     finish_loading(root, resolved, lp, o.check, o.overwrite);
     if (o.check) {
-      if (protocol.hold_strain > 0)
-        std::printf("# %zu rates from %g to %g 1/s, each for a wall strain of %g (%g to %g s), transient %g\n",
-                    protocol.rates.size(), protocol.rates.front(), protocol.rates.back(), protocol.hold_strain,
-                    protocol.hold_for(0), protocol.hold_for(protocol.rates.size() - 1), protocol.transient);
-      else
+      if (protocol.hold_strain > 0) {
+        double total = 0;
+        for (std::size_t i = 0; i < protocol.rates.size(); ++i) total += protocol.hold_for(i);
+        std::printf(
+            "# %zu rates from %g to %g 1/s, each for a wall strain of %g (%g to %g s, floor %g s, "
+            "cap %g s; "
+            "%g s in all), transient %g\n",
+            protocol.rates.size(), protocol.rates.front(), protocol.rates.back(),
+            protocol.hold_strain, protocol.hold_for(0),
+            protocol.hold_for(protocol.rates.size() - 1), protocol.hold_min, protocol.hold_max,
+            total, protocol.transient);
+      } else
         std::printf("# %zu rates from %g to %g 1/s, %g s each (%lld steps), transient %g\n", protocol.rates.size(),
                     protocol.rates.front(), protocol.rates.back(), protocol.hold,
                     std::llround(protocol.hold / sim.dt()), protocol.transient);
@@ -103,8 +110,11 @@ int run_shear_study(const ShearOptions& o) {
     if (index >= protocol.rates.size() && std::filesystem::exists(o.resume + "/final_state.json"))
       throw ConfigError("--resume", fmt::format("{} finished its {} rates: there is nothing to resume", o.resume,
                                                 protocol.rates.size()));
-    trim_outputs_for_resume(o.resume, sim.state.step,
-                            std::vector<double>(protocol.rates.begin(), protocol.rates.begin() + std::min(index, protocol.rates.size())));
+    trim_outputs_for_resume(
+        o.resume, sim.state.step,
+        std::vector<double>(protocol.rates.begin(),
+                            protocol.rates.begin() + std::min(index, protocol.rates.size())),
+        sim.observables);
     CsvWriter::set_append_existing(true);
     if (index >= protocol.rates.size())
       spdlog::info(
@@ -116,9 +126,17 @@ int run_shear_study(const ShearOptions& o) {
     sim.start(true);
     driver.resume(c);
   } else {
+    if (o.relax_only && !relax.enabled)
+      throw ConfigError("foam_relaxation.enabled",
+                        "--relax-only asks for the foam's relaxation, which this pipeline "
+                        "does not run (a scene from a state file is not relaxed by default)");
     if (relax.enabled) {
       relax_foam(sim, relax);
       write_state_file(sim.state, sim.output_dir + "/relaxed_state.json");
+      if (o.relax_only) {
+        spdlog::info("relaxed state: {}/relaxed_state.json", sim.output_dir);
+        return kOk;
+      }
     }
     driver.run();
   }

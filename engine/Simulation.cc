@@ -172,18 +172,21 @@ void Simulation::print_progress(const std::string& label, long long left_in_call
     return;
   }
   const double elapsed = std::chrono::duration<double>(now - progress_clock_).count();
-  if (elapsed < 0.5) return;
+  if (elapsed < (progress_tty ? 0.5 : 60.0)) return;
   const double rate = (state.step - progress_steps_) / elapsed;
   progress_clock_ = now, progress_steps_ = state.step;
   const long long left = progress_remaining ? progress_remaining() : left_in_call;
   const std::string extra = progress_extra ? progress_extra() : "";
-  std::fprintf(stderr, "\r%s step %lld  t = %.6g s%s  %.0f steps/s  %.0f s left   ", label.c_str(),
-               static_cast<long long>(state.step), state.time, extra.c_str(), rate, left / std::max(rate, 1e-9));
+  std::fprintf(stderr,
+               progress_tty ? "\r%s step %lld  t = %.6g s%s  %.0f steps/s  %.0f s left   "
+                            : "progress: %s step %lld  t = %.6g s%s  %.0f steps/s  %.0f s left\n",
+               label.c_str(), static_cast<long long>(state.step), state.time, extra.c_str(), rate,
+               left / std::max(rate, 1e-9));
   std::fflush(stderr);
 }
 
 void Simulation::finish() {
-  if (progress) std::fprintf(stderr, "\r%100s\r", "");
+  if (progress && progress_tty) std::fprintf(stderr, "\r%100s\r", "");
   // The last steps since a guard check are checked before anything is written.
   if (started_) check_health(true);
   for (auto& o : observables) o->finish(*this);

@@ -59,6 +59,7 @@ class Simulation : public ForceEvaluation {
   std::string output_dir;  // empty: no files
   std::string pipeline_hash = "0000000000000000";
   bool progress = false;   // progress line on stderr
+  bool progress_tty = true;  // rewritten in place twice a second; false: a full line every 60 s
   std::function<std::string()> progress_extra;  // more text for the progress line (shear: strain)
   std::function<long long()> progress_remaining;  // steps left in the whole job, for "time left"
   bool averaging = false;  // observables accumulate into their window (shear driver)

@@ -15,6 +15,7 @@ class VelocityProfile : public Observable {
  public:
   VelocityProfile(Params& p, const BuildContext& ctx) {
     files = {"foam_shear_rate.csv", "velocity_profile.csv"};
+    window_files = {"velocity_profile.csv"};
     every = p.integer("every", 100, Bound::at_least(1));
     bins_ = static_cast<int>(p.integer("bins", 20, Bound::at_least(2)));
     exclude_ = static_cast<int>(p.integer("exclude_bins", 1, Bound::non_negative()));

@@ -1,11 +1,13 @@
 // shear: the sheared-foam study. Thin: parse options, hand them to run_shear_study.
-#include <boost/program_options.hpp>
 #include <fmt/format.h>
+
+#include <boost/program_options.hpp>
 #include <iostream>
 
 #include "apps/CommandLine.h"
 #include "engine/AppSupport.h"
 #include "engine/Params.h"
+#include "engine/Presets.h"
 #include "engine/ShearRun.h"
 
 namespace po = boost::program_options;
@@ -17,22 +19,34 @@ int main(int argc, char** argv) {
     po::options_description opts(
         "shear: shear a foam between walls over a sweep of rates (docs/shear.md)\nOptions");
     opts.add_options()("help,h", "show this help")(
-        "config,c", po::value(&o.config), "pipeline JSON file (default: examples/shear_small.json)")(
+        "config,c", po::value(&o.config),
+        "pipeline JSON file (default: examples/shear_small.json)")(
         "out,o", po::value(&o.out), "output directory (overrides output.dir)")(
         "resume", po::value(&o.resume), "continue the run in this directory from its checkpoint")(
         "threads,t", po::value(&o.threads), "worker threads")(
         "check", "validate, print the resolved pipeline and the protocol, and exit")(
         "overwrite", "allow writing into an existing non-empty output directory")(
         "set", po::value(&o.sets)->composing(), "override a value: --set protocol.hold=0.5")(
-        "stop-at-step", po::value(&o.stop_at_step), "write a checkpoint and stop at this step");
+        "stop-at-step", po::value(&o.stop_at_step), "write a checkpoint and stop at this step")(
+        "list-presets", "print the presets (name, summary, the values each sets) as JSON and exit")(
+        "relax-only",
+        "relax the foam, write relaxed_state.json and stop (a sweep starts from it with "
+        "scene.state)");
     po::variables_map vm;
     if (auto stop = parse_command_line(opts, argc, argv, vm)) return *stop;
     if (vm.count("threads") && o.threads < 1)
       throw ConfigError("--threads", fmt::format("expected a thread count >= 1, got {}", o.threads));
     if (vm.count("stop-at-step") && o.stop_at_step < 1)
       throw ConfigError("--stop-at-step", fmt::format("expected a step >= 1, got {}", o.stop_at_step));
+    if (vm.count("list-presets")) {
+      std::cout << presets_json().dump(2) << "\n";
+      return 0;
+    }
     o.check = vm.count("check") > 0;
     o.overwrite = vm.count("overwrite") > 0;
+    o.relax_only = vm.count("relax-only") > 0;
+    if (o.relax_only && !o.resume.empty())
+      throw ConfigError("--relax-only", "a run being resumed has been relaxed already");
     return run_shear_study(o);
   });
 }

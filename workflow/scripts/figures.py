@@ -1,0 +1,264 @@
+#!/usr/bin/python3
+"""The study's figures (docs/study.md), from a finished study's CSV files and snapshots, laid out
+as the seed paper's:
+  fig2a_flow_curves     shear stress against foam shear rate, the six runs, SI units (Fig. 2a)
+  fig2b_dimensionless   tau <d>/sigma against Ca = mu gamma_foam <d>/sigma (Fig. 2b)
+  fig3_layering         layering map over time for one run, wall shear rate and stress below (Fig. 3)
+  fig4_snapshots        the foam with each bubble's fitted ellipse at the end of a high and a
+                        moderate rate's hold (Fig. 4)
+  fig5a_deformation     mean a/b - 1 against tau <d>/sigma (Fig. 5a)
+  fig5b_nematic_order   nematic order S against tau <d>/sigma (Fig. 5b)
+
+  figures.py --results workflow/results/reduced --summary .../study_summary.csv --layering-run V --out .../figures
+
+Fig. 4's ellipses are computed here from the snapshot polygons (the ellipse with the polygon's
+second moments of area, spec section 6), independently of the engine's deformation observable;
+the script checks the two agree (to 1e-6) and fails if they do not.
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.patches import Ellipse  # noqa: E402
+
+MARKERS = {"I": "o", "II": "s", "III": "^", "IV": "v", "V": "D", "VI": "P"}
+
+
+def read_csv(path):
+    with open(path) as f:
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+def by_run(rows):
+    runs = {}
+    for r in rows:
+        runs.setdefault(r["run"], []).append(r)
+    return runs
+
+
+def label(run, rows):
+    r = rows[0]
+    return f"{run}: mu = {float(r['viscosity']) * 1e3:.1f} mPa s, sigma = {float(r['surface_tension']) * 1e3:.0f} mN/m"
+
+
+def loglog(runs, x, y, xlabel, ylabel, title, path, annotate=None):
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for run, rows in runs.items():
+        xs = [float(r[x]) for r in rows]
+        ys = [float(r[y]) for r in rows]
+        ax.plot(xs, ys, marker=MARKERS.get(run, "o"), ms=5, lw=1, label=label(run, rows))
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=10)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
+def semilogx(runs, x, y, xlabel, ylabel, title, path, ylog=False):
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for run, rows in runs.items():
+        ax.plot([float(r[x]) for r in rows], [float(r[y]) for r in rows], marker=MARKERS.get(run, "o"), ms=5, lw=1,
+                label=label(run, rows))
+    ax.set_xscale("log")
+    if ylog:
+        ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=10)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
+def fig3(results, run, summary_rows, path):
+    d = os.path.join(results, f"run_{run}")
+    series = os.path.join(d, "layering_series.csv")
+    if not os.path.exists(series):
+        sys.exit(f"figures.py: error: {series} is missing: Fig. 3 needs the layering observable's series_every")
+    rows = read_csv(series)
+    times = sorted({float(r["time"]) for r in rows})
+    ys = sorted({float(r["y"]) for r in rows})
+    ti = {t: i for i, t in enumerate(times)}
+    yi = {y: i for i, y in enumerate(ys)}
+    grid = [[0.0] * len(times) for _ in ys]
+    for r in rows:
+        grid[yi[float(r["y"])]][ti[float(r["time"])]] = float(r["fraction"])
+    stress = read_csv(os.path.join(d, "wall_stress.csv"))
+    st = [float(r["time"]) for r in stress]
+    sv = [float(r["stress_mean"]) for r in stress]
+    # a running mean over 10 ms, so the stress below the map reads at the map's resolution
+    window = max(1, int(round(0.01 / max(st[1] - st[0], 1e-12)))) if len(st) > 1 else 1
+    smooth, acc = [], 0.0
+    for i, v in enumerate(sv):
+        acc += v
+        if i >= window:
+            acc -= sv[i - window]
+        smooth.append(acc / min(i + 1, window))
+    rates = [(float(r["hold_end_time"]), float(r["wall_shear_rate"])) for r in summary_rows]
+    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True, gridspec_kw={"height_ratios": [3, 1, 1]})
+    dt = times[1] - times[0] if len(times) > 1 else 0.01
+    axes[0].imshow(grid, aspect="auto", origin="lower", cmap="viridis",
+                   extent=[times[0] - dt, times[-1], ys[0] * 1e3 - (ys[1] - ys[0]) * 5e2, ys[-1] * 1e3 + (ys[1] - ys[0]) * 5e2])
+    axes[0].set_ylabel("centroid y (mm)")
+    axes[0].set_title(f"run {run}: fraction of bubble centroids per bin over each {dt * 1e3:.0f} ms", fontsize=10)
+    start = 0.0
+    for end, rate in rates:
+        axes[1].plot([start, end], [rate, rate], color="k")
+        start = end
+    axes[1].set_yscale("log")
+    axes[1].set_ylabel("wall rate (1/s)")
+    axes[2].plot(st, smooth, lw=0.7)
+    axes[2].set_yscale("log")
+    axes[2].set_ylabel("stress (Pa)")
+    axes[2].set_xlabel("time (s)")
+    for ax in axes:
+        for end, _ in rates:
+            ax.axvline(end, color="w" if ax is axes[0] else "0.7", lw=0.5)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
+def read_vtp(path):
+    """Points, the polygons (lists of point indices) and the per-polygon arrays of a snapshot."""
+    root = ET.parse(path).getroot()
+    piece = root.find("PolyData/Piece")
+    pts = [float(v) for v in piece.find("Points/DataArray").text.split()]
+    points = [(pts[3 * i], pts[3 * i + 1]) for i in range(len(pts) // 3)]
+    polys = piece.find("Polys")
+    arrays = {a.get("Name"): a.text.split() for a in polys.findall("DataArray")}
+    conn = [int(v) for v in arrays["connectivity"]]
+    offsets = [int(v) for v in arrays["offsets"]]
+    rings, start = [], 0
+    for end in offsets:
+        rings.append(conn[start:end])
+        start = end
+    cell = {a.get("Name"): [float(v) for v in a.text.split()] for a in piece.findall("CellData/DataArray")}
+    return points, rings, cell
+
+
+def ellipse_of(poly):
+    """Centroid, semi-axes a >= b and major-axis angle of the ellipse with the polygon's second
+    moments of area (Green's theorem over the outline)."""
+    n = len(poly)
+    area = cx = cy = 0.0
+    for i in range(n):
+        x0, y0 = poly[i]
+        x1, y1 = poly[(i + 1) % n]
+        c = x0 * y1 - x1 * y0
+        area += c
+        cx += (x0 + x1) * c
+        cy += (y0 + y1) * c
+    area /= 2
+    cx /= 6 * area
+    cy /= 6 * area
+    ixx = iyy = ixy = 0.0
+    for i in range(n):
+        x0, y0 = poly[i][0] - cx, poly[i][1] - cy
+        x1, y1 = poly[(i + 1) % n][0] - cx, poly[(i + 1) % n][1] - cy
+        c = x0 * y1 - x1 * y0
+        ixx += (y0 * y0 + y0 * y1 + y1 * y1) * c  # integral of y^2
+        iyy += (x0 * x0 + x0 * x1 + x1 * x1) * c  # integral of x^2
+        ixy += (x0 * y1 + 2 * x0 * y0 + 2 * x1 * y1 + x1 * y0) * c
+    ixx /= 12
+    iyy /= 12
+    ixy /= 24
+    cxx, cyy, cxy = iyy / area, ixx / area, ixy / area  # covariance of x and y over the area
+    tr, det = cxx + cyy, cxx * cyy - cxy * cxy
+    disc = math.sqrt(max(tr * tr / 4 - det, 0.0))
+    l1, l2 = tr / 2 + disc, tr / 2 - disc
+    theta = 0.5 * math.atan2(2 * cxy, cxx - cyy)
+    return (cx, cy), 2 * math.sqrt(l1), 2 * math.sqrt(max(l2, 0.0)), theta
+
+
+def snapshot_near(results, run, time):
+    d = os.path.join(results, f"run_{run}")
+    best = None
+    for ds in ET.parse(os.path.join(d, "snapshots.pvd")).getroot().iter("DataSet"):
+        t = float(ds.get("timestep"))
+        f = os.path.join(d, ds.get("file"))
+        if os.path.exists(f) and (best is None or abs(t - time) < abs(best[0] - time)):
+            best = (t, f)
+    return best
+
+
+def fig4(results, run, summary_rows, path, want=(116.0, 11.6)):
+    picks = []
+    for rate in want:
+        row = min(summary_rows, key=lambda r: abs(math.log(float(r["wall_shear_rate"]) / rate)))
+        snap = snapshot_near(results, run, float(row["hold_end_time"]))
+        if snap is None or abs(snap[0] - float(row["hold_end_time"])) > 1e-6:
+            sys.exit(f"figures.py: error: run {run} has no snapshot at the end of its {row['wall_shear_rate']} 1/s "
+                     f"hold (t = {row['hold_end_time']} s): set the snapshots' every to divide the holds")
+        picks.append((row, snap))
+    fig, axes = plt.subplots(len(picks), 1, figsize=(9, 3.6 * len(picks)))
+    for ax, (row, (t, f)) in zip(axes, picks):
+        points, rings, cell = read_vtp(f)
+        ratios = []
+        # VTK orders cells verts, lines (the two walls), polys: the bubbles' values come last.
+        skip = len(cell.get("deformation", [])) - len(rings)
+        for k, ring in enumerate(rings):
+            poly = [points[i] for i in ring]
+            (cx, cy), a, b, theta = ellipse_of(poly)
+            ratios.append(a / b - 1)
+            if "deformation" in cell and abs(cell["deformation"][skip + k] - (a / b - 1)) > 1e-6 * max(1.0, a / b):
+                sys.exit(f"figures.py: error: {f} bubble {k}: the engine's deformation {cell['deformation'][skip + k]:.9g} "
+                         f"differs from this script's {a / b - 1:.9g}")
+            xs = [p[0] * 1e3 for p in poly] + [poly[0][0] * 1e3]
+            ys = [p[1] * 1e3 for p in poly] + [poly[0][1] * 1e3]
+            ax.plot(xs, ys, color="0.4", lw=0.4)
+            ax.add_patch(Ellipse((cx * 1e3, cy * 1e3), 2 * a * 1e3, 2 * b * 1e3, angle=math.degrees(theta),
+                                 fill=False, color="tab:red", lw=0.6))
+        ax.set_aspect("equal")
+        ax.set_title(f"run {run}, end of the {float(row['wall_shear_rate']):.3g} 1/s hold (t = {t:g} s): "
+                     f"stress {float(row['shear_stress']):.3g} Pa, mean a/b - 1 = {sum(ratios) / len(ratios):.3f}, "
+                     f"S = {float(row['nematic_order']):.2f}", fontsize=9)
+        ax.set_xlabel("x (mm)")
+        ax.set_ylabel("y (mm)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--results", required=True)
+    ap.add_argument("--summary", required=True)
+    ap.add_argument("--layering-run", default="V")
+    ap.add_argument("--snapshot-run", default="II")
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    rows = read_csv(a.summary)
+    runs = by_run(rows)
+    loglog(runs, "foam_shear_rate", "shear_stress", "foam shear rate (1/s)", "wall shear stress (Pa)",
+           "Flow curves (cf. the seed's Fig. 2a)", os.path.join(a.out, "fig2a_flow_curves.png"))
+    loglog(runs, "capillary_number", "stress_dimless", "Ca = mu gamma <d> / sigma", "tau <d> / sigma",
+           "Dimensionless flow curves (cf. Fig. 2b)", os.path.join(a.out, "fig2b_dimensionless.png"))
+    layering_run = a.layering_run if a.layering_run in runs else next(iter(runs))
+    fig3(a.results, layering_run, runs[layering_run], os.path.join(a.out, "fig3_layering.png"))
+    snapshot_run = a.snapshot_run if a.snapshot_run in runs else next(iter(runs))
+    fig4(a.results, snapshot_run, runs[snapshot_run], os.path.join(a.out, "fig4_snapshots.png"))
+    semilogx(runs, "stress_dimless", "deformation", "tau <d> / sigma", "mean a/b - 1",
+             "Bubble deformation (cf. Fig. 5a)", os.path.join(a.out, "fig5a_deformation.png"), ylog=True)
+    semilogx(runs, "stress_dimless", "nematic_order", "tau <d> / sigma", "nematic order S",
+             "Nematic order (cf. Fig. 5b)", os.path.join(a.out, "fig5b_nematic_order.png"))
+    print(f"figures in {a.out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,104 @@
+#!/usr/bin/python3
+"""Writes the two pipelines of one run of a study (workflow/Snakefile): the relaxation of the
+run's initial configuration and the sweep that starts from the relaxed state.
+
+The run's own pipeline (examples/runs/run_<name>.json) gives the physics; the study's config
+gives what the study changes: a preset in place of the run's integrator and film stiffness, the
+protocol (rates, holds), the threads, and observable settings. Nothing else is touched.
+
+  make_pipeline.py --run examples/runs/run_II.json --study workflow/config/reduced.yaml \\
+      --shear build/shear --relax OUT_relax.json --sweep OUT_sweep.json --state ../relax_II/relaxed_state.json
+
+--state is written into the sweep pipeline as given: a path relative to the sweep pipeline's
+folder. The workflow puts pipelines/, relax_<run>/ and run_<run>/ side by side, so the same
+relative path also holds from run_<run>/pipeline.json, which a resumed sweep reads.
+"""
+import argparse
+import copy
+import json
+import subprocess
+import sys
+
+
+def fail(msg):
+    print(f"make_pipeline.py: error: {msg}", file=sys.stderr)
+    sys.exit(2)
+
+
+def load_study(path):
+    if path.endswith(".json"):
+        with open(path) as f:
+            return json.load(f)
+    import yaml  # Snakemake depends on PyYAML, so it is there wherever the workflow runs
+    with open(path) as f:
+        return yaml.safe_load(f)
+
+
+def apply_preset_in_place_of_run_values(pipeline, name, shear):
+    """Removes the run's own values of every key the preset sets, then names the preset: the
+    engine then fills them in and records them under preset_applied."""
+    table = json.loads(subprocess.run([shear, "--list-presets"], check=True, capture_output=True, text=True).stdout)
+    preset = next((p for p in table if p["name"] == name), None)
+    if preset is None:
+        fail(f"study preset '{name}' is not one of {', '.join(p['name'] for p in table)}")
+    for v in preset["values"]:
+        if v["section"] == "forces":
+            for f in pipeline.get("forces", []):
+                if f.get("type") == v["type"]:
+                    f.pop(v["key"], None)
+        else:
+            pipeline.get(v["section"], {}).pop(v["key"], None)
+    for section in preset["absent"]:
+        pipeline.pop(section, None)
+    pipeline["preset"] = name
+
+
+def set_observables(pipeline, settings):
+    """settings: {type: {key: value}}; an observable the run does not list is added."""
+    for typ, values in (settings or {}).items():
+        entry = next((o for o in pipeline["observables"] if o.get("type") == typ), None)
+        if entry is None:
+            entry = {"type": typ}
+            pipeline["observables"].append(entry)
+        entry.update(values)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--run", required=True, help="the run's pipeline (examples/runs/run_<name>.json)")
+    ap.add_argument("--study", required=True, help="the study's config (workflow/config/*.yaml)")
+    ap.add_argument("--shear", required=True, help="the shear app (reads its preset table)")
+    ap.add_argument("--relax", required=True, help="relaxation pipeline to write")
+    ap.add_argument("--sweep", required=True, help="sweep pipeline to write")
+    ap.add_argument("--state", required=True, help="relaxed state, relative to the sweep pipeline's folder")
+    a = ap.parse_args()
+    study = load_study(a.study)
+    with open(a.run) as f:
+        base = json.load(f)
+    base.pop("output", None)  # the workflow names the folders
+    if study.get("preset"):
+        apply_preset_in_place_of_run_values(base, study["preset"], a.shear)
+    if "threads" in study:
+        base["threads"] = int(study["threads"])
+    if "foam" in study:  # e.g. a tiny study's bubble count
+        base["scene"]["foam"].update(study["foam"])
+    if "box" in study:
+        base["scene"]["box"].update(study["box"])
+    set_observables(base, study.get("observables"))
+    base["protocol"] = copy.deepcopy(study["protocol"])
+
+    relax = copy.deepcopy(base)
+    relax["description"] = f"{base.get('description', '')} [study {study['name']}: relaxation only]"
+    sweep = copy.deepcopy(base)
+    sweep["description"] = f"{base.get('description', '')} [study {study['name']}: sweep from the relaxed state]"
+    del sweep["scene"]["foam"]
+    sweep["scene"]["state"] = a.state
+    sweep.pop("foam_relaxation", None)
+    for path, p in ((a.relax, relax), (a.sweep, sweep)):
+        with open(path, "w") as f:
+            json.dump(p, f, indent=2)
+            f.write("\n")
+
+
+if __name__ == "__main__":
+    main()
