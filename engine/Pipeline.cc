@@ -273,6 +273,9 @@ std::string pipeline_hash(const json& resolved) {
   json j = resolved;
   j.erase("threads");
   j.erase("output");
+  // What a preset set is recorded here as "set" in a new run and as "already_in_pipeline" when
+  // the run's own pipeline.json is read again (a resume): a record, the values are hashed anyway.
+  j.erase("preset_applied");
   return fnv1a_hex(j.dump());
 }
 

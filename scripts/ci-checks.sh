@@ -7,13 +7,15 @@
 #      FUZZ_SECONDS (default 60); a crash leaves its input in build-fuzz/crashes/ and fails;
 #   3. clang-format on the lines changed since .ci/format-base (the repository's .clang-format);
 #   4. the outputs read back by VTK's reader and pandas (tests/readback.py in build/, after
-#      installing python3-vtk9 and python3-pandas, which only this check needs).
-# Usage: scripts/ci-checks.sh [sanitize] [fuzz] [format] [readback]   (no argument: all four)
+#      installing python3-vtk9 and python3-pandas, which only this check needs);
+#   5. the study workflow through a single-node SLURM (tests/slurm_study.sh in build/, after
+#      installing slurm-wlm, munge and snakemake; the daemons need root, so sudo where needed).
+# Usage: scripts/ci-checks.sh [sanitize] [fuzz] [format] [readback] [slurm]   (no argument: all)
 # Longer fuzzing on demand: FUZZ_SECONDS=3600 scripts/ci-checks.sh fuzz
 set -euo pipefail
 cd "$(dirname "$0")/.."
 steps=("$@")
-[ ${#steps[@]} -eq 0 ] && steps=(format readback sanitize fuzz)
+[ ${#steps[@]} -eq 0 ] && steps=(format readback slurm sanitize fuzz)
 scripts/install-deps.sh clang-14 libclang-rt-14-dev clang-format-14
 jobs="$(nproc)"
 
@@ -86,8 +88,25 @@ for step in "${steps[@]}"; do
       exit 1
     fi
     ;;
+  slurm)
+    echo "== the study workflow through a single-node SLURM"
+    scripts/install-deps.sh slurm-wlm munge snakemake
+    [ -d build ] || scripts/build.sh
+    sudo=""
+    [ "$(id -u)" -ne 0 ] && sudo="sudo"
+    # Run directly (not through ctest), so that a skip shows as one: here it must not skip.
+    set +e
+    $sudo tests/slurm_study.sh build
+    rc=$?
+    set -e
+    if [ $rc -eq 77 ]; then
+      echo "the SLURM test was skipped although slurm-wlm, munge and snakemake are installed" >&2
+      exit 1
+    fi
+    [ $rc -eq 0 ] || exit $rc
+    ;;
   *)
-    echo "unknown step $step (sanitize, fuzz, format, readback)" >&2
+    echo "unknown step $step (sanitize, fuzz, format, readback, slurm)" >&2
     exit 2
     ;;
   esac

@@ -36,6 +36,12 @@ if(DYSMAL_PYTHON3)
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readback.py $<TARGET_FILE:shear>
                    ${CMAKE_CURRENT_BINARY_DIR}/readback)
   set_tests_properties("readback: snapshots by VTK and CSV files by pandas" PROPERTIES SKIP_RETURN_CODE 77)
+  # The study workflow through a single-node SLURM (issue 10): skipped (77) where slurm-wlm,
+  # munge or snakemake is missing; scripts/ci-checks.sh slurm installs them and runs it.
+  add_test(NAME "study workflow: tiny study through a single-node SLURM, a sweep killed and resumed"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_study.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties("study workflow: tiny study through a single-node SLURM, a sweep killed and resumed"
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 else()
   message(WARNING "/usr/bin/python3 not found: the kill -9 resume test and the bad-input corpus are not registered")
 endif()

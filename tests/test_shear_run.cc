@@ -146,6 +146,28 @@ TEST_CASE("checkpoint and resume reproduce the straight run bit for bit") {
   fs::remove_all(dir);
 }
 
+TEST_CASE(
+    "a run of a preset pipeline resumes (its pipeline.json records the preset's values as its "
+    "own)") {
+  // Found by the study workflow's SLURM test: the resumed pipeline's preset record ("already in
+  // the pipeline" instead of "set") changed the pipeline hash, and every resume was refused.
+  const std::string dir = testing::fresh_dir("shear_resume_preset");
+  json c = tiny_sweep();
+  c.erase("integrator");
+  c["preset"] = "fast";
+  c["protocol"]["hold"] = 0.008;  // 4000 steps at the preset's dt = 2 us
+  const std::string config = write_config(dir, c);
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir +
+                               "/straight") == 0);
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir +
+                               "/split --stop-at-step 5000") == 0);
+  REQUIRE(testing::run_command(shear_exe() + " --resume " + dir + "/split") == 0);
+  CHECK(read_text(dir + "/straight/summary.csv") == read_text(dir + "/split/summary.csv"));
+  CHECK(read_text(dir + "/straight/final_state.json") ==
+        read_text(dir + "/split/final_state.json"));
+  fs::remove_all(dir);
+}
+
 TEST_CASE("checkpoint and resume reproduce the straight run bit for bit at 2 threads") {
   // The contact loops split their work by fixed node ranges, not by the length of a neighbour
   // list that a restart rebuilds at another moment, so 2 threads reproduce themselves too. (The

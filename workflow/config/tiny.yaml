@@ -11,7 +11,7 @@ foam: {count: 12, nodes: 24, packing_fraction: 0.85, radius_spread: 0.05}
 box: {length_x: 0.008, height_y: 0.006}
 protocol:
   rates: [40, 10]
-  hold: 0.1
+  hold: 0.3
   transient: 0.25
   checkpoint_every: 0.01
 observables:
@@ -20,7 +20,7 @@ observables:
   deformation: {every: 1000}
   layering: {every: 1000, series_every: 5000, bins: 12}
   health: {every: 1000}
-  snapshots: {every: 25000}
+  snapshots: {every: 25000}   # 0.05 s: divides the holds (Fig. 4)
 layering_run: V
 resources:
   sweep: {mem_mb: 500, runtime: 10}
