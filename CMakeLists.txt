@@ -51,7 +51,13 @@ function(dysmal_app name)
 endfunction()
 
 dysmal_app(dysmal-run apps/run/main.cc)
+# The shear study (spec section 5): its protocol, driver and outputs live with the study, not in
+# the engine (issue 10's layout); the app links them in.
+add_library(dysmal_shear OBJECT studies/shear/ShearDriver.cc studies/shear/ShearRun.cc)
+target_link_libraries(dysmal_shear PUBLIC dysmal_core)
+target_compile_definitions(dysmal_shear PRIVATE DYSMAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
 dysmal_app(shear apps/shear/main.cc)
+target_link_libraries(shear PRIVATE dysmal_shear)
 
 # The example out-of-tree force plugin (docs/adding-a-force.md); the tests load it.
 add_library(harmonic_anchor MODULE examples/plugin/harmonic_anchor.cc)

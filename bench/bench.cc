@@ -24,10 +24,10 @@
 #include <fstream>
 #include <vector>
 
+#include "engine/FoamRelaxation.h"
 #include "engine/Geometry.h"
 #include "engine/Output.h"
 #include "engine/Pipeline.h"
-#include "engine/ShearDriver.h"
 
 using namespace dysmal;
 

@@ -1,6 +1,8 @@
 // Analysis helpers: see Analysis.h.
 #include "engine/Analysis.h"
 
+#include "engine/State.h"
+
 namespace dysmal {
 
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
@@ -28,6 +30,12 @@ Nematic nematic_order(const std::vector<double>& angles) {
   r.order = std::hypot(c, s);
   r.angle = 0.5 * std::atan2(s, c);
   return r;
+}
+
+double mean_nominal_diameter(const State& s) {
+  double sum = 0;
+  for (double r : s.bubbles.nominal_radius) sum += r;
+  return s.bubble_count() ? 2 * sum / double(s.bubble_count()) : NAN;
 }
 
 }  // namespace dysmal

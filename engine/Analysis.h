@@ -22,6 +22,11 @@ struct Nematic {
 };
 Nematic nematic_order(const std::vector<double>& angles);
 
+struct State;
+// The mean nominal diameter <d> = 2 <R_b> of the scene's bubbles (spec section 6: the length
+// of the dimensionless stress and capillary number).
+double mean_nominal_diameter(const State& s);
+
 // Mean and standard deviation of a stream of samples (Welford), saveable.
 class RunningStats {
  public:

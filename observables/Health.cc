@@ -1,6 +1,8 @@
 // Health figures (spec section 6): total area drift, minimum film thickness, contact count,
 // maximum node speed, power put in by the walls and power dissipated in the films. In a steady
 // state the last two balance: a check on the whole force loop.
+#include <spdlog/spdlog.h>
+
 #include <cmath>
 
 #include "engine/Analysis.h"
@@ -62,6 +64,18 @@ class Health : public Observable {
             {"power_post_step", power_post_.mean()},
             {"area_drift_max", worst_drift_},    {"min_film", min_film_},
             {"bubble_contacts", contacts_.mean()}, {"max_speed", max_speed_}};
+  }
+  // Spec 6: films that dissipate more than the walls put in, over a steady window, are making
+  // energy; the window's label is the shear driver's wall shear rate.
+  void end_window(const Simulation&, double label) override {
+    const double in = power_in_.mean(), out = power_out_.mean();
+    if (in > 0 && out > 1.05 * in)
+      spdlog::warn(
+          "rate {:.4g} 1/s: the films dissipate {:.3g} W, {:.1f} times the {:.3g} W the walls put "
+          "in: the "
+          "contact law is making energy (docs/model.md, 'Energy growth'; elastic_law \"film\" "
+          "conserves it)",
+          label, out, out / in, in);
   }
   json save() const override {
     return {power_in_.save(), power_out_.save(), contacts_.save(), worst_drift_,

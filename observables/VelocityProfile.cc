@@ -24,7 +24,9 @@ class VelocityProfile : public Observable {
     sum_.assign(bins_, 0.0);
     count_.assign(bins_, 0.0);
   }
-  void start(const Simulation&, const std::string& dir, const std::string& hash) override {
+  void start(const Simulation& sim, const std::string& dir, const std::string& hash) override {
+    const auto& m = sim.state.materials;
+    rate_scale_ = m.viscosity * mean_nominal_diameter(sim.state) / m.surface_tension;
     if (dir.empty()) return;
     series_.open(dir + "/foam_shear_rate.csv", "foam_shear_rate", hash, {"step", "time", "foam_shear_rate"});
     profiles_.open(dir + "/velocity_profile.csv", "velocity_profile", hash,
@@ -65,7 +67,10 @@ class VelocityProfile : public Observable {
   }
   std::vector<std::pair<std::string, double>> window_results() const override {
     // The spread: the standard deviation of the instantaneous profiles' slopes over the window.
-    return {{"foam_shear_rate", last_rate_}, {"foam_shear_rate_std", instant_.stddev()}};
+    // capillary_number: Ca = mu gamma_foam <d> / sigma (spec section 6).
+    return {{"foam_shear_rate", last_rate_},
+            {"foam_shear_rate_std", instant_.stddev()},
+            {"capillary_number", last_rate_ * rate_scale_}};
   }
   void end_window(const Simulation& sim, double label) override {
     if (!profiles_.is_open()) return;
@@ -88,6 +93,7 @@ class VelocityProfile : public Observable {
   int bins_, exclude_;
   std::vector<double> sum_, count_;
   double last_rate_ = NAN;
+  double rate_scale_ = NAN;  // mu <d> / sigma
   RunningStats instant_;  // slopes of the single samples, for the spread
   CsvWriter series_, profiles_;
 };

@@ -18,7 +18,8 @@ class WallStress : public Observable {
     if (ctx.state.walls.size() != 2 || !ctx.state.box.periodic_x)
       p.fail("type", "wall_stress needs two walls and a periodic box (scene.box)");
   }
-  void start(const Simulation&, const std::string& dir, const std::string& hash) override {
+  void start(const Simulation& sim, const std::string& dir, const std::string& hash) override {
+    stress_scale_ = mean_nominal_diameter(sim.state) / sim.state.materials.surface_tension;
     if (dir.empty()) return;
     csv_.open(dir + "/" + file_, "wall_stress", hash,
               {"step", "time", "stress_bottom", "stress_top", "stress_mean", "elastic_stress_bottom",
@@ -40,9 +41,14 @@ class WallStress : public Observable {
   }
   void begin_window() override { mean_.reset(), bottom_.reset(), top_.reset(), elastic_.reset(); }
   std::vector<std::pair<std::string, double>> window_results() const override {
-    return {{"shear_stress", mean_.mean()},     {"shear_stress_std", mean_.stddev()},
-            {"stress_bottom", bottom_.mean()},  {"stress_top", top_.mean()},
-            {"elastic_stress", elastic_.mean()}, {"stress_samples", double(mean_.count())}};
+    // stress_dimless: tau <d> / sigma (spec section 6).
+    return {{"shear_stress", mean_.mean()},
+            {"shear_stress_std", mean_.stddev()},
+            {"stress_dimless", mean_.mean() * stress_scale_},
+            {"stress_bottom", bottom_.mean()},
+            {"stress_top", top_.mean()},
+            {"elastic_stress", elastic_.mean()},
+            {"stress_samples", double(mean_.count())}};
   }
   json save() const override { return {mean_.save(), bottom_.save(), top_.save(), elastic_.save()}; }
   void restore(const json& j) override {
@@ -53,6 +59,7 @@ class WallStress : public Observable {
   std::string file_;
   CsvWriter csv_;
   RunningStats mean_, bottom_, top_, elastic_;
+  double stress_scale_ = NAN;  // <d> / sigma
 };
 
 DYSMAL_REGISTER_OBSERVABLE("wall_stress", WallStress,

@@ -70,11 +70,45 @@ TEST_CASE("a tiny sweep through the CLI writes every output with the documented 
   REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir + "/run") == 0);
   const std::string run = dir + "/run/";
   const std::string summary = header_of(run + "summary.csv");
-  CHECK(summary.rfind("wall_shear_rate,foam_shear_rate,shear_stress,shear_stress_std,stress_dimless,"
-                      "capillary_number,deformation,nematic_order", 0) == 0);
+  // The rate, then each observable's results in pipeline order (here the shear study's defaults:
+  // wall_stress, velocity_profile, deformation, layering, health), then the hold's end.
+  CHECK(summary.rfind("wall_shear_rate,shear_stress,shear_stress_std,stress_dimless,", 0) == 0);
+  for (const char* column :
+       {",foam_shear_rate,", ",capillary_number,", ",deformation,", ",nematic_order,", ",power_in,",
+        ",power_dissipated,", ",hold_end_time"})
+    CHECK(summary.find(column) != std::string::npos);
   // Two rates: two data rows.
   const std::string text = read_text(run + "summary.csv");
   CHECK(std::count(text.begin(), text.end(), '\n') == 4);
+  {
+    // The dimensionless columns (spec 6), recomputed here from the run's own files: <d> from the
+    // final state's nominal radii, sigma and mu from pipeline.json. Written with 10 digits.
+    const json state = json::parse(read_text(run + "final_state.json"));
+    const json materials = json::parse(read_text(run + "pipeline.json"))["materials"];
+    double d = 0;
+    for (const auto& b : state["bubbles"])
+      d += 2 * b["nominal_radius"].get<double>() / double(state["bubbles"].size());
+    const double sigma = materials["surface_tension"], mu = materials["viscosity"];
+    std::istringstream lines(text);
+    std::string line;
+    std::getline(lines, line);
+    std::getline(lines, line);
+    const auto names = split_csv(line);
+    auto col = [&](const std::vector<std::string>& v, const char* name) {
+      return std::stod(v.at(std::find(names.begin(), names.end(), name) - names.begin()));
+    };
+    int rows = 0;
+    while (std::getline(lines, line)) {
+      const auto v = split_csv(line);
+      const double tau = col(v, "shear_stress"), rate = col(v, "foam_shear_rate");
+      CHECK(std::abs(col(v, "stress_dimless") - tau * d / sigma) <=
+            3e-9 * tau * d / sigma);  // two 10-digit roundings
+      CHECK(std::abs(col(v, "capillary_number") - mu * rate * d / sigma) <=
+            3e-9 * std::abs(mu * rate * d / sigma));
+      ++rows;
+    }
+    CHECK(rows == 2);
+  }
   CHECK(read_text(run + "summary.csv").rfind("# dysmal summary pipeline_hash=", 0) == 0);
   CHECK(header_of(run + "wall_stress.csv").rfind("step,time,stress_bottom,stress_top,stress_mean", 0) == 0);
   CHECK(header_of(run + "velocity_profile.csv") == "wall_shear_rate,y,vx_mean,samples");

@@ -8,7 +8,7 @@
 #include "engine/AppSupport.h"
 #include "engine/Params.h"
 #include "engine/Presets.h"
-#include "engine/ShearRun.h"
+#include "studies/shear/ShearRun.h"
 
 namespace po = boost::program_options;
 using namespace dysmal;

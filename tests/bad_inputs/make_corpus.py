@@ -236,6 +236,11 @@ shear_case("per_decade_huge",
            with_(SHEAR, (["protocol", "rates"], {"from": 116, "to": 1.16, "per_decade": 1e9})),
            ["protocol.rates.per_decade"])
 shear_case("hold_and_hold_strain", with_(SHEAR, (["protocol", "hold_strain"], 3)), ["protocol"])
+shear_case("hold_min_without_hold_strain", with_(SHEAR, (["protocol", "hold_min"], 0.1)), ["protocol.hold_min"])
+shear_case("hold_max_below_hold_min",
+           with_(SHEAR, (["protocol", "hold"], DELETE), (["protocol", "hold_strain"], 2),
+                 (["protocol", "hold_min"], 1.0), (["protocol", "hold_max"], 0.5)), ["protocol.hold_max"])
+case("relax_only_with_resume", "shear", {}, ["--resume", "nothere", "--relax-only"], ["--relax-only"])
 shear_case("transient_one", with_(SHEAR, (["protocol", "transient"], 1.0)), ["protocol.transient"])
 shear_case("foam_count_huge", with_(SHEAR, (["scene", "foam", "count"], 1e9)), ["scene.foam.count"])
 shear_case("packing_fraction_above_one", with_(SHEAR, (["scene", "foam", "packing_fraction"], 1.5)),

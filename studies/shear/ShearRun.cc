@@ -1,15 +1,16 @@
 // Shear study orchestration: load (or resume), relax the foam, sweep, report.
-#include "engine/ShearRun.h"
+#include "studies/shear/ShearRun.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <filesystem>
-#include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include "engine/AppSupport.h"
 #include "engine/Checkpoint.h"
 #include "engine/Output.h"
-#include "engine/ShearDriver.h"
+#include "studies/shear/ShearDriver.h"
 
 #ifndef DYSMAL_EXAMPLES_DIR
 #define DYSMAL_EXAMPLES_DIR "examples"
@@ -18,7 +19,8 @@
 namespace dysmal {
 
 const std::vector<std::string>& shear_required_observables() {
-  static const std::vector<std::string> list{"wall_stress", "velocity_profile", "deformation", "layering", "health"};
+  static const std::vector<std::string> list{"wall_stress", "velocity_profile", "deformation",
+                                             "layering", "health"};
   return list;
 }
 
@@ -28,7 +30,8 @@ void add_missing_observables(json& config) {
   if (!config["observables"].is_array()) return;  // validation reports it
   for (const auto& type : shear_required_observables()) {
     bool listed = false;
-    for (const auto& o : config["observables"]) listed |= o.is_object() && o.value("type", "") == type;
+    for (const auto& o : config["observables"])
+      listed |= o.is_object() && o.value("type", "") == type;
     if (!listed) config["observables"].push_back({{"type", type}});
   }
 }
@@ -43,8 +46,10 @@ int run_shear_study(const ShearOptions& o) {
   }
   if (resuming && !o.sets.empty()) throw ConfigError("", "--set cannot change a run being resumed");
   if (resuming && !o.config.empty())
-    throw ConfigError("--config", fmt::format("--resume continues {} with its own pipeline.json; drop --config {}",
-                                              o.resume, o.config));
+    throw ConfigError(
+        "--config",
+        fmt::format("--resume continues {} with its own pipeline.json; drop --config {}", o.resume,
+                    o.config));
   std::vector<std::string> sets = o.sets;
   if (!o.out.empty() && !resuming) sets.push_back("output.dir=" + json(o.out).dump());
   if (resuming) sets.push_back("output.dir=" + json(o.resume).dump());
@@ -55,7 +60,8 @@ int run_shear_study(const ShearOptions& o) {
   Params root(raw, "", &resolved);
   LoadedPipeline lp = load_pipeline(root, {directory_of(config_path), false});
   const ShearProtocol protocol = read_protocol(root.object("protocol"));
-  const FoamRelaxation relax = read_relaxation(root.object("foam_relaxation"), raw["scene"].contains("foam"));
+  const FoamRelaxation relax =
+      read_relaxation(root.object("foam_relaxation"), raw["scene"].contains("foam"));
   Simulation& sim = *lp.sim;
   if (resuming) {
     root.finish();
@@ -75,41 +81,47 @@ int run_shear_study(const ShearOptions& o) {
             protocol.hold_for(protocol.rates.size() - 1), protocol.hold_min, protocol.hold_max,
             total, protocol.transient);
       } else
-        std::printf("# %zu rates from %g to %g 1/s, %g s each (%lld steps), transient %g\n", protocol.rates.size(),
-                    protocol.rates.front(), protocol.rates.back(), protocol.hold,
-                    std::llround(protocol.hold / sim.dt()), protocol.transient);
+        std::printf("# %zu rates from %g to %g 1/s, %g s each (%lld steps), transient %g\n",
+                    protocol.rates.size(), protocol.rates.front(), protocol.rates.back(),
+                    protocol.hold, std::llround(protocol.hold / sim.dt()), protocol.transient);
       return kOk;
     }
   }
   ShearDriver driver(sim, protocol);
   driver.stop_at_step(o.stop_at_step);
-  spdlog::info("{} bubbles, {} nodes, dt {:g} s, {} threads; output in {}", sim.state.bubble_count(),
-               sim.state.node_count(), sim.dt(), sim.pool.size(), sim.output_dir);
+  spdlog::info("{} bubbles, {} nodes, dt {:g} s, {} threads; output in {}",
+               sim.state.bubble_count(), sim.state.node_count(), sim.dt(), sim.pool.size(),
+               sim.output_dir);
   spdlog::info("stability: {}", sim.stability_hint());
   const auto t0 = std::chrono::steady_clock::now();
   long long first_step = 0;
   if (resuming) {
     json c;
     if (!std::filesystem::exists(driver.checkpoint_path()))
-      throw ConfigError("--resume", fmt::format("{} has no checkpoint: the run stopped before its first one (during "
-                                                "the foam's relaxation or its first {:g} s); start it again with "
-                                                "--overwrite", o.resume, protocol.checkpoint_every));
+      throw ConfigError(
+          "--resume",
+          fmt::format("{} has no checkpoint: the run stopped before its first one (during "
+                      "the foam's relaxation or its first {:g} s); start it again with "
+                      "--overwrite",
+                      o.resume, protocol.checkpoint_every));
     try {
       c = read_checkpoint(driver.checkpoint_path());
     } catch (const std::exception& e) {
       throw ConfigError("--resume", e.what());
     }
     if (c.at("pipeline_hash") != sim.pipeline_hash)
-      throw ConfigError("", fmt::format("{}/pipeline.json does not match its checkpoint (hash {} vs {})", o.resume,
-                                        sim.pipeline_hash, c.at("pipeline_hash").get<std::string>()));
+      throw ConfigError(
+          "", fmt::format("{}/pipeline.json does not match its checkpoint (hash {} vs {})",
+                          o.resume, sim.pipeline_hash, c.at("pipeline_hash").get<std::string>()));
     state_from_json(c.at("state"), sim.state, driver.checkpoint_path());
     first_step = sim.state.step;
     const auto index = c.at("driver").at("rate_index").get<std::size_t>();
     // A run killed after its last checkpoint but before its final files is finished here (the
     // sweep loop has nothing left to do; finish() writes them); one with them is done.
     if (index >= protocol.rates.size() && std::filesystem::exists(o.resume + "/final_state.json"))
-      throw ConfigError("--resume", fmt::format("{} finished its {} rates: there is nothing to resume", o.resume,
-                                                protocol.rates.size()));
+      throw ConfigError(
+          "--resume", fmt::format("{} finished its {} rates: there is nothing to resume", o.resume,
+                                  protocol.rates.size()));
     trim_outputs_for_resume(
         o.resume, sim.state.step,
         std::vector<double>(protocol.rates.begin(),
@@ -142,7 +154,8 @@ int run_shear_study(const ShearOptions& o) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (driver.stopped_early()) {
-    spdlog::info("stopped at step {} as asked; continue with --resume {}", sim.state.step, sim.output_dir);
+    spdlog::info("stopped at step {} as asked; continue with --resume {}", sim.state.step,
+                 sim.output_dir);
     return kOk;
   }
   sim.finish();

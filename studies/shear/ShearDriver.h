@@ -1,19 +1,21 @@
-// The shear study (spec section 5): foam relaxation, a sweep of wall shear rates each held for a
-// duration with a transient left out of the averages, summary.csv, checkpoints and resume.
+// The shear study (spec section 5), after the foam's relaxation (engine/FoamRelaxation.h): a sweep
+// of wall shear rates each held for a duration with a transient left out of the averages,
+// summary.csv, checkpoints and resume.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "engine/FoamRelaxation.h"
 #include "engine/Params.h"
 #include "engine/Simulation.h"
 
 namespace dysmal {
 
 struct ShearProtocol {
-  std::vector<double> rates;      // wall shear rates U/Ly (1/s), in order
-  double hold = 2.0;              // s per rate
-  double hold_strain = 0;         // > 0: hold each rate for this wall strain instead (s = strain / rate)
+  std::vector<double> rates;  // wall shear rates U/Ly (1/s), in order
+  double hold = 2.0;          // s per rate
+  double hold_strain = 0;  // > 0: hold each rate for this wall strain instead (s = strain / rate)
   double hold_min = 0, hold_max = 0;  // with hold_strain: the hold's floor and cap in s (0: none)
   double hold_for(std::size_t i) const {
     if (hold_strain <= 0) return hold;
@@ -26,20 +28,6 @@ struct ShearProtocol {
   double checkpoint_every = 0.1;  // s of simulated time between checkpoints (0: rate boundaries)
 };
 ShearProtocol read_protocol(Params p);
-
-struct FoamRelaxation {
-  bool enabled = true;
-  double ramp = 0.06;             // s over which the gas constants grow to nominal
-  double settle = 0.05;           // s allowed to settle after the ramp
-  double damping = 3e3;           // 1/s, node_damping during relaxation only
-  double kinetic_fraction = 1e-6; // settled when kinetic energy < this x surface energy
-};
-FoamRelaxation read_relaxation(Params p, bool default_enabled);
-
-// Inflates a generated foam into place (the rings start small and touch nothing) and lets it
-// settle; afterwards time and step are zero again. Throws if it does not settle or if a bubble
-// ends more than 0.1 % from its nominal area.
-void relax_foam(Simulation& sim, const FoamRelaxation& r);
 
 class ShearDriver {
  public:

@@ -13,8 +13,8 @@ struct ShearOptions {
   std::vector<std::string> sets;  // key.path=value overrides
   int threads = 0;                // 0: as the pipeline says
   bool check = false, overwrite = false;
-  bool relax_only = false;        // relax the foam, write relaxed_state.json, stop
-  long long stop_at_step = -1;    // checkpoint and stop there
+  bool relax_only = false;      // relax the foam, write relaxed_state.json, stop
+  long long stop_at_step = -1;  // checkpoint and stop there
 };
 
 // The observables summary.csv needs; added to a pipeline that does not list them.

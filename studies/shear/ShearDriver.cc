@@ -1,0 +1,222 @@
+// The shear driver: see ShearDriver.h and docs/shear.md.
+#include "studies/shear/ShearDriver.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "engine/Checkpoint.h"
+#include "engine/Geometry.h"
+#include "engine/Output.h"
+#include "engine/Registry.h"
+
+namespace dysmal {
+
+ShearProtocol read_protocol(Params p) {
+  ShearProtocol pr;
+  if (p.has("rates") && p.raw("rates").is_array()) {
+    pr.rates = p.reals("rates", std::nullopt, 0, Bound::positive());
+    if (pr.rates.empty()) p.fail("rates", "the list of wall shear rates is empty");
+  } else {
+    Params r = p.object("rates");
+    const double from = r.real("from", 116.0, Bound::positive());
+    const double to = r.real("to", 1.16, Bound::positive());
+    const double per_decade = r.real("per_decade", 10.0, {0.0, 1000.0, true, false});
+    r.finish();
+    const long long n = std::llround(std::abs(std::log10(from / to)) * per_decade);
+    if (n > 10000)
+      p.fail("rates", fmt::format("{} rates from {:g} to {:g} 1/s: more than the limit of 10000",
+                                  n + 1, from, to));
+    const double sign = to < from ? -1 : 1;
+    for (long long k = 0; k <= n; ++k)
+      pr.rates.push_back(from * std::pow(10.0, sign * k / per_decade));
+  }
+  if (p.has("hold") && p.has("hold_strain"))
+    p.fail("hold_strain", "give either hold (s) or hold_strain (wall strain per rate), not both");
+  if (p.has("hold_strain")) {
+    pr.hold_strain = p.real("hold_strain", std::nullopt, Bound::positive());
+    pr.hold_min = p.real("hold_min", 0.0, Bound::non_negative());
+    pr.hold_max = p.real("hold_max", 0.0, Bound::non_negative());
+    if (pr.hold_min > 0 && pr.hold_max > 0 && pr.hold_max < pr.hold_min)
+      p.fail("hold_max", fmt::format("the cap {:g} s is below the floor hold_min = {:g} s",
+                                     pr.hold_max, pr.hold_min));
+  } else {
+    for (const char* k : {"hold_min", "hold_max"})
+      if (p.has(k))
+        p.fail(k, "a floor or cap on the hold goes with hold_strain (a hold set by strain)");
+    pr.hold = p.real("hold", 2.0, Bound::positive());
+  }
+  pr.transient = p.real("transient", 0.25, {0.0, 1.0, false, true});
+  pr.checkpoint_every = p.real("checkpoint_every", 0.1, Bound::non_negative());
+  p.finish();
+  return pr;
+}
+
+ShearDriver::ShearDriver(Simulation& sim, ShearProtocol protocol)
+    : sim_(sim), protocol_(std::move(protocol)) {}
+
+long long ShearDriver::steps_per_hold(std::size_t i) const {
+  return std::llround(protocol_.hold_for(i) / sim_.dt());
+}
+
+void ShearDriver::set_rate(double rate) {
+  auto& w = sim_.state.walls;
+  const double u = rate * (w[1].y - w[0].y);
+  w[0].velocity_x = -0.5 * u;
+  w[1].velocity_x = 0.5 * u;
+}
+
+void ShearDriver::run() {
+  if (!sim_.started()) sim_.start();
+  sim_.start_observables();
+  run_from(0, 0, false);
+}
+
+void ShearDriver::resume(const json& c) {
+  const json& d = c.at("driver");
+  summary_.clear();
+  for (const auto& row : d.at("summary")) {
+    std::vector<std::pair<std::string, double>> r;
+    for (const auto& kv : row)
+      r.emplace_back(kv[0].get<std::string>(), kv[1].is_number() ? kv[1].get<double>() : NAN);
+    summary_.push_back(r);
+  }
+  write_summary();  // a resumed run whose summary.csv went missing (a workflow removes a failed
+                    // job's outputs)
+  const auto& saved = c.at("observables");
+  for (std::size_t i = 0; i < sim_.observables.size() && i < saved.size(); ++i)
+    sim_.observables[i]->restore(saved[i]);
+  run_from(d.at("rate_index").get<std::size_t>(), d.at("done").get<long long>(),
+           d.at("averaging").get<bool>());
+}
+
+void ShearDriver::save(std::size_t rate_index, long long done) {
+  if (sim_.output_dir.empty()) return;
+  json rows = json::array();
+  for (const auto& r : summary_) {
+    json row = json::array();
+    for (const auto& [k, v] : r) row.push_back({k, v});
+    rows.push_back(row);
+  }
+  json obs = json::array();
+  for (const auto& o : sim_.observables) obs.push_back(o->save());
+  // Files first, then the checkpoint: a kill after it finds every row up to it on disk.
+  CsvWriter::flush_all();
+  for (const auto& o : sim_.observables) o->flush();
+  write_checkpoint(checkpoint_path(), {{"pipeline_hash", sim_.pipeline_hash},
+                                       {"state", state_to_json(sim_.state, true)},
+                                       {"driver",
+                                        {{"rate_index", rate_index},
+                                         {"done", done},
+                                         {"averaging", sim_.averaging},
+                                         {"summary", rows}}},
+                                       {"observables", obs}});
+}
+
+void ShearDriver::run_from(std::size_t rate_index, long long done, bool averaging) {
+  const long long ckpt =
+      protocol_.checkpoint_every > 0
+          ? std::max<long long>(1, std::llround(protocol_.checkpoint_every / sim_.dt()))
+          : 0;
+  sim_.averaging = averaging;
+  for (std::size_t i = rate_index; i < protocol_.rates.size(); ++i) {
+    const double rate = protocol_.rates[i];
+    const long long hold = steps_per_hold(i);
+    const long long transient = std::llround(protocol_.transient * hold);
+    set_rate(rate);
+    const double hold_start = sim_.state.time - done * sim_.dt();
+    sim_.progress_extra = [this, rate, hold_start] {
+      return fmt::format("  strain {:.3g}", rate * (sim_.state.time - hold_start));
+    };
+    long long end_step = sim_.state.step - done;
+    for (std::size_t k = i; k < protocol_.rates.size(); ++k) end_step += steps_per_hold(k);
+    sim_.progress_remaining = [this, end_step] { return end_step - sim_.state.step; };
+    if (done == 0) {
+      for (auto& o : sim_.observables) o->begin_window();
+      sim_.averaging = false;
+      spdlog::info("rate {}/{}: wall shear rate {:.4g} 1/s for {:g} s ({} steps, strain {:.3g})",
+                   i + 1, protocol_.rates.size(), rate, protocol_.hold_for(i), hold,
+                   rate * protocol_.hold_for(i));
+    }
+    while (done < hold) {
+      if (done >= transient) sim_.averaging = true;
+      long long chunk = hold - done;
+      if (done < transient) chunk = std::min(chunk, transient - done);
+      if (ckpt) chunk = std::min(chunk, ckpt - sim_.state.step % ckpt);
+      if (stop_step_ >= 0)
+        chunk = std::min(chunk, std::max<long long>(0, stop_step_ - sim_.state.step));
+      if (chunk == 0) {
+        save(i, done);
+        stopped_early_ = true;
+        return;
+      }
+      sim_.run_steps(chunk,
+                     fmt::format("rate {}/{} ({:.3g} 1/s)", i + 1, protocol_.rates.size(), rate));
+      done += chunk;
+      if (done >= transient) sim_.averaging = true;
+      if (ckpt && sim_.state.step % ckpt == 0 && done < hold) save(i, done);
+    }
+    close_window(i);
+    done = 0;
+    save(i + 1, 0);
+  }
+  sim_.averaging = false;
+}
+
+void ShearDriver::close_window(std::size_t i) {
+  // The row is the rate, then every observable's window results in pipeline order (each names
+  // its own columns, dimensionless ones included), then the hold's end time.
+  const double rate = protocol_.rates[i];
+  std::vector<std::pair<std::string, double>> row = {{"wall_shear_rate", rate}};
+  std::string brief;
+  for (const auto& o : sim_.observables) {
+    const auto results = o->window_results();
+    for (const auto& kv : results) row.push_back(kv);
+    if (!results.empty()) brief += fmt::format(", {} {:.4g}", results[0].first, results[0].second);
+  }
+  row.push_back({"hold_end_time", sim_.state.time});
+  summary_.push_back(row);
+  for (auto& o : sim_.observables) o->end_window(sim_, rate);
+  write_summary();
+  spdlog::info("rate {:.4g} 1/s{}", rate, brief);
+}
+
+void ShearDriver::write_summary() const {
+  if (sim_.output_dir.empty() || summary_.empty()) return;
+  std::string text = fmt::format("# dysmal summary pipeline_hash={}\n", sim_.pipeline_hash);
+  for (std::size_t k = 0; k < summary_[0].size(); ++k)
+    text += (k ? "," : "") + summary_[0][k].first;
+  text += "\n";
+  for (const auto& row : summary_) {
+    for (std::size_t k = 0; k < row.size(); ++k)
+      text += fmt::format("{}{:.10g}", k ? "," : "", row[k].second);
+    text += "\n";
+  }
+  write_file_atomic(sim_.output_dir + "/summary.csv", text);
+}
+
+void trim_outputs_for_resume(const std::string& dir, long long step,
+                             const std::vector<double>& completed,
+                             const std::vector<std::unique_ptr<Observable>>& observables) {
+  namespace fs = std::filesystem;
+  for (const auto& o : observables)
+    for (const auto& name : o->files) {
+      const fs::path path = fs::path(dir) / name;
+      if (path.extension() != ".csv" || !fs::is_regular_file(path)) continue;
+      const bool per_window =
+          std::find(o->window_files.begin(), o->window_files.end(), name) != o->window_files.end();
+      if (per_window)
+        filter_csv_rows(path.string(), [&](double rate) {
+          for (double r : completed)
+            if (std::abs(r - rate) <= 1e-9 * r) return true;
+          return false;
+        });
+      else
+        filter_csv_rows(path.string(), [&](double s) { return s <= double(step); });
+    }
+}
+
+}  // namespace dysmal
