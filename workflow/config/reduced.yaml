@@ -3,13 +3,17 @@
 #  - 7 rates (3 per decade) from 116 to 1.16 1/s instead of 21 (10 per decade);
 #  - each rate held for a wall strain of 2, at least 0.2 s and at most 1 s, instead of 2 s;
 #  - the `fast` preset (films ten times softer, k_e = 1e4 Pa, and dt = 2 us) instead of the
-#    seed's k_e = 1e5 Pa and dt = 1 us.
+#    seed's k_e = 1e5 Pa and dt = 1 us, for runs I, III and IV (preset_for below).
 # What each costs is measured in docs/study.md ("What the reduction costs").
 name: reduced
 results: workflow/results/reduced
 runs: [I, II, III, IV, V, VI]
 run_configs: examples/runs
 preset: fast
+# Runs II, V and VI at the seed's settings (k_e = 1e5 Pa, dt = 1 us) instead: with `fast` each
+# stopped in its first (116 1/s) hold, a film squeezed through (docs/study.md, "What the
+# reduction costs"); runs I, III and IV ran through at `fast`.
+preset_for: {II: seed, V: seed, VI: seed}
 threads: 1            # two runs side by side on 2 cores (measured faster than one run on two threads)
 protocol:
   rates: {from: 116, to: 1.16, per_decade: 3}

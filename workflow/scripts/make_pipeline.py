@@ -71,13 +71,15 @@ def main():
     ap.add_argument("--relax", required=True, help="relaxation pipeline to write")
     ap.add_argument("--sweep", required=True, help="sweep pipeline to write")
     ap.add_argument("--state", required=True, help="relaxed state, relative to the sweep pipeline's folder")
+    ap.add_argument("--name", required=True, help="the run's name (I ... VI): picks a preset_for entry")
     a = ap.parse_args()
     study = load_study(a.study)
     with open(a.run) as f:
         base = json.load(f)
     base.pop("output", None)  # the workflow names the folders
-    if study.get("preset"):
-        apply_preset_in_place_of_run_values(base, study["preset"], a.shear)
+    preset = (study.get("preset_for") or {}).get(a.name, study.get("preset"))
+    if preset:
+        apply_preset_in_place_of_run_values(base, preset, a.shear)
     if "threads" in study:
         base["threads"] = int(study["threads"])
     if "foam" in study:  # e.g. a tiny study's bubble count

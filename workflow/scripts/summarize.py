@@ -46,8 +46,10 @@ def main():
         for r in summary:
             if columns is None:
                 columns = ["run", "viscosity", "surface_tension", "bubbles", "mean_diameter"] + list(r.keys())
-            elif list(r.keys()) != columns[5:]:
-                sys.exit(f"summarize.py: error: {run_dir}/summary.csv has other columns than the runs before it")
+            elif set(r.keys()) != set(columns[5:]):
+                # the same columns, in any order (a summary's order is its pipeline's observables')
+                sys.exit(f"summarize.py: error: {run_dir}/summary.csv has other columns than the runs before it: "
+                         f"{sorted(set(r.keys()) ^ set(columns[5:]))}")
             row = {"run": run, **facts, **r}
             rows.append(row)
     # Check the dimensionless columns against the facts (an independent recomputation).
