@@ -40,7 +40,11 @@ const std::vector<Preset>& presets() {
        "(measured at "
        "most 1.1 %); with the film law +0.2, +0.4 and +2.4 +- 1.8 % at 116, 36.7 and 11.6 1/s (3 "
        "seeds, "
-       "docs/performance.md)",
+       "docs/performance.md); less robust than seed at full size: in the six-run study it stopped "
+       "run II "
+       "(240 bubbles) with a film squeezed through just after its 116 1/s hold, which seed ran "
+       "through "
+       "(docs/study.md)",
        {{"forces", "segment_contact", "k_e", 1e4},
         {"forces", "wall_contact", "k_e", 1e4},
         {"integrator", "", "type", "euler"},

@@ -36,6 +36,10 @@ if(DYSMAL_PYTHON3)
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readback.py $<TARGET_FILE:shear>
                    ${CMAKE_CURRENT_BINARY_DIR}/readback)
   set_tests_properties("readback: snapshots by VTK and CSV files by pandas" PROPERTIES SKIP_RETURN_CODE 77)
+  # The study workflow's pipeline maker: presets, per-run settings, sweeps from relaxed states.
+  add_test(NAME "study workflow: make_pipeline.py puts a study's preset and protocol into a run's pipeline"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/workflow_pipelines.py $<TARGET_FILE:shear>
+                   ${CMAKE_CURRENT_BINARY_DIR}/workflow_pipelines)
   # The study workflow through a single-node SLURM (issue 10): skipped (77) where slurm-wlm,
   # munge or snakemake is missing; scripts/ci-checks.sh slurm installs them and runs it.
   add_test(NAME "study workflow: tiny study through a single-node SLURM, a sweep killed and resumed"

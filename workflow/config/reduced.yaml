@@ -14,6 +14,12 @@ preset: fast
 # stopped in its first (116 1/s) hold, a film squeezed through (docs/study.md, "What the
 # reduction costs"); runs I, III and IV ran through at `fast`.
 preset_for: {II: seed, V: seed, VI: seed}
+# Runs V and VI start at the second rate, 53.8 1/s: at 116 1/s both stopped with a film squeezed
+# through at the seed's settings too (V at t = 0.117 s, VI at 0.145 s; docs/study.md). Their
+# other six rates are the study's (116 x 10^(-k/3), k = 1..6).
+protocol_for:
+  V: {rates: [53.84243046990824, 24.991442404369852, 11.600000000000001, 5.384243046990824, 2.4991442404369844, 1.16]}
+  VI: {rates: [53.84243046990824, 24.991442404369852, 11.600000000000001, 5.384243046990824, 2.4991442404369844, 1.16]}
 threads: 1            # two runs side by side on 2 cores (measured faster than one run on two threads)
 protocol:
   rates: {from: 116, to: 1.16, per_decade: 3}

@@ -48,30 +48,14 @@ def label(run, rows):
     return f"{run}: mu = {float(r['viscosity']) * 1e3:.1f} mPa s, sigma = {float(r['surface_tension']) * 1e3:.0f} mN/m"
 
 
-def loglog(runs, x, y, xlabel, ylabel, title, path, annotate=None):
-    fig, ax = plt.subplots(figsize=(6, 4.5))
-    for run, rows in runs.items():
-        xs = [float(r[x]) for r in rows]
-        ys = [float(r[y]) for r in rows]
-        ax.plot(xs, ys, marker=MARKERS.get(run, "o"), ms=5, lw=1, label=label(run, rows))
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    ax.set_title(title, fontsize=10)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
-
-
-def semilogx(runs, x, y, xlabel, ylabel, title, path, ylog=False):
+def curves(runs, x, y, xlabel, ylabel, title, path, xlog=True, ylog=True):
+    """One curve per run of column y against column x of the study summary."""
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for run, rows in runs.items():
         ax.plot([float(r[x]) for r in rows], [float(r[y]) for r in rows], marker=MARKERS.get(run, "o"), ms=5, lw=1,
                 label=label(run, rows))
-    ax.set_xscale("log")
+    if xlog:
+        ax.set_xscale("log")
     if ylog:
         ax.set_yscale("log")
     ax.set_xlabel(xlabel)
@@ -220,9 +204,10 @@ def fig4(results, run, summary_rows, path, want=(116.0, 11.6)):
                          f"differs from this script's {a / b - 1:.9g}")
             xs = [p[0] * 1e3 for p in poly] + [poly[0][0] * 1e3]
             ys = [p[1] * 1e3 for p in poly] + [poly[0][1] * 1e3]
-            ax.plot(xs, ys, color="0.4", lw=0.4)
+            ax.fill(xs, ys, color="0.88", lw=0)
+            ax.plot(xs, ys, color="0.55", lw=0.4)
             ax.add_patch(Ellipse((cx * 1e3, cy * 1e3), 2 * a * 1e3, 2 * b * 1e3, angle=math.degrees(theta),
-                                 fill=False, color="tab:red", lw=0.6))
+                                 fill=False, color="tab:red", lw=0.8))
         ax.set_aspect("equal")
         ax.set_title(f"run {run}, end of the {float(row['wall_shear_rate']):.3g} 1/s hold (t = {t:g} s): "
                      f"stress {float(row['shear_stress']):.3g} Pa, mean a/b - 1 = {sum(ratios) / len(ratios):.3f}, "
@@ -245,18 +230,18 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     rows = read_csv(a.summary)
     runs = by_run(rows)
-    loglog(runs, "foam_shear_rate", "shear_stress", "foam shear rate (1/s)", "wall shear stress (Pa)",
+    curves(runs, "foam_shear_rate", "shear_stress", "foam shear rate (1/s)", "wall shear stress (Pa)",
            "Flow curves (cf. the seed's Fig. 2a)", os.path.join(a.out, "fig2a_flow_curves.png"))
-    loglog(runs, "capillary_number", "stress_dimless", "Ca = mu gamma <d> / sigma", "tau <d> / sigma",
+    curves(runs, "capillary_number", "stress_dimless", "Ca = mu gamma <d> / sigma", "tau <d> / sigma",
            "Dimensionless flow curves (cf. Fig. 2b)", os.path.join(a.out, "fig2b_dimensionless.png"))
     layering_run = a.layering_run if a.layering_run in runs else next(iter(runs))
     fig3(a.results, layering_run, runs[layering_run], os.path.join(a.out, "fig3_layering.png"))
     snapshot_run = a.snapshot_run if a.snapshot_run in runs else next(iter(runs))
     fig4(a.results, snapshot_run, runs[snapshot_run], os.path.join(a.out, "fig4_snapshots.png"))
-    semilogx(runs, "stress_dimless", "deformation", "tau <d> / sigma", "mean a/b - 1",
-             "Bubble deformation (cf. Fig. 5a)", os.path.join(a.out, "fig5a_deformation.png"), ylog=True)
-    semilogx(runs, "stress_dimless", "nematic_order", "tau <d> / sigma", "nematic order S",
-             "Nematic order (cf. Fig. 5b)", os.path.join(a.out, "fig5b_nematic_order.png"))
+    curves(runs, "stress_dimless", "deformation", "tau <d> / sigma", "mean a/b - 1",
+           "Bubble deformation (cf. Fig. 5a)", os.path.join(a.out, "fig5a_deformation.png"), xlog=False, ylog=False)
+    curves(runs, "stress_dimless", "nematic_order", "tau <d> / sigma", "nematic order S",
+           "Nematic order (cf. Fig. 5b)", os.path.join(a.out, "fig5b_nematic_order.png"), xlog=False, ylog=False)
     print(f"figures in {a.out}")
 
 

@@ -4,7 +4,8 @@ run's initial configuration and the sweep that starts from the relaxed state.
 
 The run's own pipeline (examples/runs/run_<name>.json) gives the physics; the study's config
 gives what the study changes: a preset in place of the run's integrator and film stiffness, the
-protocol (rates, holds), the threads, and observable settings. Nothing else is touched.
+protocol (rates, holds), the threads, and observable settings; `preset_for` and `protocol_for`
+change the preset or protocol keys of single runs. Nothing else is touched.
 
   make_pipeline.py --run examples/runs/run_II.json --study workflow/config/reduced.yaml \\
       --shear build/shear --relax OUT_relax.json --sweep OUT_sweep.json --state ../relax_II/relaxed_state.json
@@ -88,6 +89,7 @@ def main():
         base["scene"]["box"].update(study["box"])
     set_observables(base, study.get("observables"))
     base["protocol"] = copy.deepcopy(study["protocol"])
+    base["protocol"].update(copy.deepcopy((study.get("protocol_for") or {}).get(a.name, {})))
 
     relax = copy.deepcopy(base)
     relax["description"] = f"{base.get('description', '')} [study {study['name']}: relaxation only]"

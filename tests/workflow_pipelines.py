@@ -1,0 +1,82 @@
+#!/usr/bin/python3
+"""workflow/scripts/make_pipeline.py, checked against what a study config asks for (issue 10):
+the study's preset replaces the run's own integrator and film stiffness (the engine then fills
+them in, and `shear --check` accepts the result), preset_for and protocol_for change single
+runs, the sweep pipeline starts from the relaxed state (no generator, no relaxation) and the
+run's physics (materials, forces' other keys, post-step) is untouched. The study file is JSON
+here, so the test needs no PyYAML.
+  workflow_pipelines.py SHEAR WORKDIR"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def main():
+    shear, work = sys.argv[1], sys.argv[2]
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    study = {"name": "t", "preset": "fast", "preset_for": {"II": "seed"}, "threads": 1,
+             "protocol": {"rates": [116, 11.6], "hold_strain": 2, "hold_min": 0.2, "hold_max": 1.0},
+             "protocol_for": {"V": {"rates": [11.6]}},
+             "observables": {"layering": {"series_every": 5000}}}
+    with open(os.path.join(work, "study.json"), "w") as f:
+        json.dump(study, f)
+    failures = []
+
+    def check(cond, what):
+        if not cond:
+            failures.append(what)
+
+    made = {}
+    for run in ("I", "II", "V"):
+        relax, sweep = (os.path.join(work, f"run_{run}_{k}.json") for k in ("relax", "sweep"))
+        subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "workflow/scripts/make_pipeline.py"),
+                        "--run", os.path.join(ROOT, f"examples/runs/run_{run}.json"), "--study",
+                        os.path.join(work, "study.json"), "--shear", shear, "--relax", relax, "--sweep", sweep,
+                        "--state", f"../relax_{run}/relaxed_state.json", "--name", run], check=True)
+        with open(relax) as f:
+            r = json.load(f)
+        with open(sweep) as f:
+            s = json.load(f)
+        with open(os.path.join(ROOT, f"examples/runs/run_{run}.json")) as f:
+            base = json.load(f)
+        made[run] = (r, s)
+        want = "seed" if run == "II" else "fast"
+        check(r["preset"] == want and s["preset"] == want, f"{run}: preset {r.get('preset')}, want {want}")
+        check("dt" not in r["integrator"], f"{run}: the run's dt was left beside the preset")
+        for f_ in r["forces"]:
+            if f_["type"] in ("segment_contact", "wall_contact"):  # fast sets k_e; seed leaves the run's
+                check(("k_e" in f_) == (want == "seed"), f"{run}: {f_['type']} k_e {f_.get('k_e')} with {want}")
+        check(r["materials"] == base["materials"], f"{run}: materials changed")
+        check(r["post_step"] == base["post_step"], f"{run}: post_step changed")
+        check([f_["type"] for f_ in r["forces"]] == [f_["type"] for f_ in base["forces"]], f"{run}: forces changed")
+        check(s["scene"].get("state") == f"../relax_{run}/relaxed_state.json" and "foam" not in s["scene"],
+              f"{run}: the sweep does not start from the relaxed state")
+        check("foam_relaxation" not in s, f"{run}: the sweep would relax again")
+        check(r["protocol"]["rates"] == ([11.6] if run == "V" else [116, 11.6]), f"{run}: rates {r['protocol']['rates']}")
+        check(r["protocol"]["hold_min"] == 0.2, f"{run}: protocol keys lost")
+        lay = [o for o in r["observables"] if o["type"] == "layering"]
+        check(len(lay) == 1 and lay[0]["series_every"] == 5000 and lay[0]["bins"] == 60,
+              f"{run}: layering settings not merged into the run's own: {lay}")
+        check("output" not in r, f"{run}: the run's output.dir was kept")
+        out = subprocess.run([shear, "--config", relax, "--check"], capture_output=True, text=True)
+        check(out.returncode == 0, f"{run}: shear --check refused the relaxation pipeline: {out.stderr.strip()}")
+        if out.returncode == 0:
+            resolved = json.loads(out.stdout[out.stdout.index("{"):out.stdout.rindex("}") + 1])
+            dt = resolved["integrator"]["dt"]
+            k_e = [f_["k_e"] for f_ in resolved["forces"] if f_["type"] == "segment_contact"][0]
+            check((dt, k_e) == ((1e-6, 1e5) if run == "II" else (2e-6, 1e4)), f"{run}: resolved dt {dt}, k_e {k_e}")
+    for what in failures:
+        print("FAIL:", what)
+    if failures:
+        sys.exit(1)
+    print("ok: presets in place of the runs' values, per-run preset and protocol, sweeps from the relaxed state")
+    shutil.rmtree(work)
+
+
+if __name__ == "__main__":
+    main()
