@@ -1,0 +1,154 @@
+#!/usr/bin/python3
+"""Our benchmark and LAMMPS side by side, in one run (issue 11, "peers measured side by side").
+
+Runs build/bench/dysmal-bench (the standard scene: 240 bubbles x 40 nodes sheared at 116 1/s,
+film law, semi-implicit Euler) on 1 and 2 threads, then Debian's `lmp` on the closest scene
+LAMMPS can do: the same 9600 nodes as 240 rings (the node positions of a relaxed 240-bubble foam,
+by default run III's final state of the reduced study), each ring held by harmonic bonds between
+neighbours and harmonic angles at every node, a short-range repulsive pair force (`pair soft`,
+A [1 + cos(pi r / r_c)] with r_c = 1.2 bead spacings, A = 1: finite at r = 0, since the foam's films put
+beads of neighbouring rings 0.06 spacings apart, where a Lennard-Jones core would blow the scene
+apart) between beads of different rings and of the same ring beyond its neighbours, 2D, periodic, NVE
+with a small temperature so neighbour lists are rebuilt. 1 and 2 MPI ranks. Prints node-steps/s
+(ours) and atom-steps/s (LAMMPS) and their ratios.
+
+What each side computes, so the ratio is read fairly:
+  ours:   per node, surface tension along both segments, gas pressure on the polygon, the film
+          law against the nearest segment of every other bubble within d_int (node-segment
+          pairs, with viscous and elastic parts), wall contacts, outline redistribution every
+          2 steps, the guard, the observables; double precision.
+  LAMMPS: per atom, 1 bond, 1 angle, soft pairs within 1.2 bead spacings (atom-atom pairs,
+          neighbour skin 0.3), velocity Verlet; no walls, no pressure, no redistribution, no
+          observables; double precision.
+Ours does more per node; LAMMPS's pair loop is the more tuned. Units: LAMMPS lj units, lengths
+scaled so that the mean bead spacing is 1 sigma.
+
+  /usr/bin/python3 bench/peers/lammps_rings.py [--build build] [--state FILE] [--steps 4000]
+Needs: apt-get install lammps (and mpi-default-bin, which it pulls in).
+"""
+import argparse
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def ours(build, threads, steps):
+    out = subprocess.run([os.path.join(build, "bench", "dysmal-bench"), str(steps), "--threads", str(threads)],
+                         capture_output=True, text=True, cwd=tempfile.gettempdir())
+    if out.returncode != 0:
+        sys.exit(f"lammps_rings.py: error: dysmal-bench failed: {out.stderr.strip()[-500:]}")
+    m = re.findall(r"node-steps/s: ([0-9.e+]+) \(threads=(\d+)\)", out.stdout)
+    if not m:
+        sys.exit("lammps_rings.py: error: no 'node-steps/s:' line from dysmal-bench")
+    return float(m[-1][0])
+
+
+def write_data(state_path, path):
+    with open(state_path) as f:
+        state = json.load(f)
+    rings = [(b["x"], b["y"]) for b in state["bubbles"]]
+    spacing = []
+    for xs, ys in rings:
+        n = len(xs)
+        spacing += [math.hypot(xs[(i + 1) % n] - xs[i], ys[(i + 1) % n] - ys[i]) for i in range(n)]
+    scale = 1.0 / (sum(spacing) / len(spacing))  # mean bead spacing = 1 sigma
+    xs_all = [x for xs, _ in rings for x in xs]
+    ys_all = [y for _, ys in rings for y in ys]
+    x0, y0 = min(xs_all), min(ys_all)
+    lx = (max(xs_all) - x0) * scale + 2.0
+    ly = (max(ys_all) - y0) * scale + 2.0
+    atoms, bonds, angles = [], [], []
+    k = 0
+    for mol, (xs, ys) in enumerate(rings, start=1):
+        n = len(xs)
+        first = k + 1
+        for i in range(n):
+            k += 1
+            atoms.append(f"{k} {mol} 1 {(xs[i] - x0) * scale + 1.0:.6f} {(ys[i] - y0) * scale + 1.0:.6f} 0.0")
+        for i in range(n):
+            a, b, c = first + (i - 1) % n, first + i, first + (i + 1) % n
+            bonds.append(f"{len(bonds) + 1} 1 {b} {c}")
+            angles.append(f"{len(angles) + 1} 1 {a} {b} {c}")
+    with open(path, "w") as f:
+        f.write(f"240 rings of 40 beads from {os.path.relpath(state_path, ROOT)}\n\n")
+        f.write(f"{len(atoms)} atoms\n{len(bonds)} bonds\n{len(angles)} angles\n")
+        f.write("1 atom types\n1 bond types\n1 angle types\n\n")
+        f.write(f"0 {lx:.6f} xlo xhi\n0 {ly:.6f} ylo yhi\n-0.5 0.5 zlo zhi\n\n")
+        f.write("Masses\n\n1 1.0\n\nAtoms # molecular\n\n" + "\n".join(atoms) + "\n\n")
+        f.write("Bonds\n\n" + "\n".join(bonds) + "\n\nAngles\n\n" + "\n".join(angles) + "\n")
+    return len(atoms)
+
+
+INPUT = """units lj
+dimension 2
+boundary p p p
+atom_style molecular
+read_data rings.data
+bond_style harmonic
+bond_coeff 1 100.0 1.0
+angle_style harmonic
+angle_coeff 1 20.0 171.0
+pair_style soft 1.2
+pair_coeff 1 1 1.0
+special_bonds lj 0.0 1.0 1.0
+neighbor 0.3 bin
+comm_modify cutoff 4.0
+neigh_modify every 1 delay 0 check yes
+velocity all create 0.05 12345
+fix 1 all nve
+fix 2 all enforce2d
+timestep 0.002
+thermo 1000
+run 500
+run {steps}
+"""
+
+
+def lammps(workdir, ranks, steps):
+    with open(os.path.join(workdir, "in.rings"), "w") as f:
+        f.write(INPUT.format(steps=steps))
+    cmd = ["lmp", "-in", "in.rings", "-log", f"log.{ranks}"]
+    if ranks > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + cmd
+    out = subprocess.run(cmd, capture_output=True, text=True, cwd=workdir)
+    if out.returncode != 0:
+        sys.exit(f"lammps_rings.py: error: lmp failed ({ranks} ranks): {(out.stdout + out.stderr)[-800:]}")
+    loops = re.findall(r"Loop time of ([0-9.e+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", out.stdout)
+    t, _, n, atoms = loops[-1]
+    neighs = re.findall(r"Ave neighs/atom = ([0-9.e+-]+)", out.stdout)
+    return int(n) * int(atoms) / float(t), float(neighs[-1]) if neighs else float("nan")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--state", default=os.path.join(ROOT, "workflow/results/reduced/run_III/final_state.json"))
+    ap.add_argument("--steps", type=int, default=4000, help="steps of each side's timed part")
+    a = ap.parse_args()
+    if not shutil.which("lmp"):
+        sys.exit("lammps_rings.py: error: lmp not found: apt-get install lammps")
+    work = tempfile.mkdtemp(prefix="dysmal-peers-")
+    n = write_data(a.state, os.path.join(work, "rings.data"))
+    print(f"# {n} atoms; ours first, then LAMMPS, {a.steps} steps each", flush=True)
+    o1 = ours(a.build, 1, a.steps)
+    o2 = ours(a.build, 2, a.steps)
+    l1, neighs = lammps(work, 1, a.steps)
+    l2, _ = lammps(work, 2, a.steps)
+    print(f"# LAMMPS: {neighs:.2f} pair neighbours per atom (half list, cutoff + skin = 1.5 spacings)")
+    print("| side | 1 thread / rank | 2 threads / ranks | 2 over 1 |")
+    print("|---|---|---|---|")
+    print(f"| dysmal (node-steps/s) | {o1:.3g} | {o2:.3g} | {o2 / o1:.2f} |")
+    print(f"| LAMMPS (atom-steps/s) | {l1:.3g} | {l2:.3g} | {l2 / l1:.2f} |")
+    print(f"| ours / LAMMPS | {o1 / l1:.2f} | {o2 / l2:.2f} | |")
+    shutil.rmtree(work)
+
+
+if __name__ == "__main__":
+    main()
