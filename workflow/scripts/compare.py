@@ -13,15 +13,11 @@ summary and layering files (prints Markdown tables; nothing here is fitted by ha
   compare.py --results workflow/results/reduced [--layering-run V]
 """
 import argparse
-import csv
 import math
 import os
 import statistics
 
-
-def read_csv(path):
-    with open(path) as f:
-        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+from study_csv import read_csv
 
 
 def f(r, k):

@@ -16,7 +16,6 @@ second moments of area, spec section 6), independently of the engine's deformati
 the script checks the two agree (to 1e-6) and fails if they do not.
 """
 import argparse
-import csv
 import math
 import os
 import sys
@@ -28,12 +27,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Ellipse  # noqa: E402
 
+from study_csv import read_csv  # noqa: E402
+
 MARKERS = {"I": "o", "II": "s", "III": "^", "IV": "v", "V": "D", "VI": "P"}
-
-
-def read_csv(path):
-    with open(path) as f:
-        return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
 def by_run(rows):

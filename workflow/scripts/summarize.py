@@ -12,11 +12,7 @@ import math
 import os
 import sys
 
-
-def read_summary(path):
-    with open(path) as f:
-        lines = [line for line in f if not line.startswith("#")]
-    return list(csv.DictReader(lines))
+from study_csv import read_csv
 
 
 def run_facts(run_dir):
@@ -39,7 +35,7 @@ def main():
     rows, columns = [], None
     for run in a.runs:
         run_dir = os.path.join(a.results, f"run_{run}")
-        summary = read_summary(os.path.join(run_dir, "summary.csv"))
+        summary = read_csv(os.path.join(run_dir, "summary.csv"))
         if not summary:
             sys.exit(f"summarize.py: error: {run_dir}/summary.csv has no rows")
         facts = run_facts(run_dir)
