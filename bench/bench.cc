@@ -8,7 +8,8 @@
 //   --threads: only that thread count (for profiling); --set path=value: change the measured
 //   pipeline (forces: 0 surface_tension, 1 ideal_gas_pressure, 2 segment_contact, 3 wall_contact);
 //   --contend: one CPU-bound process (a busy loop) runs beside the measurement, as on a shared
-//   machine (issue 11: two threads must never be slower than one then).
+//   machine (issue 11: two threads must never be slower than one then);
+//   --fixed-pool: the thread pool always runs in parallel (its adaptive solo choice off).
 // The relaxed pack is cached as bench_pack_<bubbles>.json in the working directory.
 #include <signal.h>
 #include <sys/prctl.h>
@@ -16,6 +17,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -97,12 +99,14 @@ struct Result {
 // --set overrides (a cost lever, for example forces.2.precision=single), applied to the
 // measured runs only, never to the cached relaxation.
 std::vector<std::string> g_overrides;
+bool g_fixed_pool = false;  // --fixed-pool: never solo (the pool's adaptive choice off)
 
 Result measure(const State& start, int threads, long long steps, bool report) {
   json config = pipeline(int(start.bubble_count()), threads, start.box.length_x);
   for (const auto& o : g_overrides) apply_override(config, o);
   auto lp = load(config);
   Simulation& sim = *lp.sim;
+  if (g_fixed_pool) sim.pool.set_adaptive(false);
   sim.state.nodes = start.nodes;
   sim.state.bubbles = start.bubbles;
   sim.state.walls[0].velocity_x = -0.5 * kRate * kGap;
@@ -113,6 +117,7 @@ Result measure(const State& start, int threads, long long steps, bool report) {
   const Timing before = sim.timing();
   const double neighbour_before = sim.state.contacts.neighbour_seconds;
   const long long rebuilds_before = sim.state.contacts.neighbour_rebuilds;
+  const ThreadPool::Stats pool_before = sim.pool.stats();
   const auto t0 = std::chrono::steady_clock::now();
   sim.run_steps(steps);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -138,6 +143,13 @@ Result measure(const State& start, int threads, long long steps, bool report) {
               threads, 100 * neighbour / total, sim.state.contacts.neighbour_rebuilds - rebuilds_before,
               100 * contact / total, 100 * other / total, 100 * bookkeeping / total,
               100 * (total - forces - obs - guard) / total, 100 * obs / total, 100 * guard / total);
+  if (threads > 1) {
+    const ThreadPool::Stats p = sim.pool.stats();
+    const long long par = p.parallel_calls - pool_before.parallel_calls,
+                    solo = p.solo_calls - pool_before.solo_calls;
+    std::printf("threads=%d: pool: %lld parallel sections, %lld run solo (%.0f%%)\n", threads, par,
+                solo, 100.0 * solo / std::max(1LL, par + solo));
+  }
   return r;
 }
 
@@ -156,6 +168,8 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--scaling") == 0) scaling = true;
     else if (std::strcmp(argv[i], "--contend") == 0)
       contend = true;
+    else if (std::strcmp(argv[i], "--fixed-pool") == 0)
+      g_fixed_pool = true;
     else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) thread_counts = {std::atoi(argv[++i])};
     else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) g_overrides.push_back(argv[++i]);
     else if (argv[i][0] != '\0' && std::strspn(argv[i], "0123456789") == std::strlen(argv[i]) &&
@@ -165,7 +179,7 @@ int main(int argc, char** argv) {
       std::fprintf(
           stderr,
           "dysmal-bench: unknown argument \"%s\"\nusage: dysmal-bench [steps (5000)] [--scaling] "
-          "[--threads n] [--contend] [--set path=value]...\n",
+          "[--threads n] [--contend] [--fixed-pool] [--set path=value]...\n",
           argv[i]);
       return 2;
     }

@@ -2,6 +2,7 @@
 // sleep on a condition variable so idle runs cost nothing; the spin adapts to a busy machine.
 #include "engine/ThreadPool.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace dysmal {
@@ -59,11 +60,7 @@ std::pair<std::size_t, std::size_t> ThreadPool::block(std::size_t n, int t, int 
   return {begin, begin + base + (ut < extra ? 1 : 0)};
 }
 
-void ThreadPool::run_task(Task task) {
-  if (threads_ == 1) {
-    task(0);
-    return;
-  }
+void ThreadPool::run_parallel(Task task) {
   task_ = task;
   remaining_.store(threads_ - 1, std::memory_order_release);
   {
@@ -72,25 +69,89 @@ void ThreadPool::run_task(Task task) {
   }
   wake_.notify_all();
   task(0);
-  const bool spun =
-      spin_until([this] { return remaining_.load(std::memory_order_acquire) == 0; },
-                 spin_limit_.load(std::memory_order_relaxed));
+  auto all_done = [this] { return remaining_.load(std::memory_order_acquire) == 0; };
+  const bool spun = spin_until(all_done, spin_limit_.load(std::memory_order_relaxed));
   adapt(spin_limit_, spun);
   if (!spun) {
     std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return remaining_.load(std::memory_order_acquire) == 0; });
+    done_.wait(lock, all_done);
   }
-  task_ = Task{nullptr, nullptr};
+}
+
+// The adaptive choice. A window is kWindowCalls calls, timed as a whole (the serial work
+// between calls is the same in both modes). A probe is kProbePairs pairs of windows, one in
+// parallel and one solo, alternating (one window on this virtual machine, beside a busy
+// process, varies by +-25 %: measured). Parallel wins only when its windows took kParallelGain
+// times less than the solo ones (on an idle machine it takes 1.5-1.8 times less; beside a busy
+// process it sometimes wins a probe narrowly and then loses for the whole run that follows).
+// The winner runs for exploit_windows_ windows, which doubles (up to kMaxExploit) while the
+// probes choose the same and falls back to kMinExploit when they change; a parallel run is cut
+// short by a window slower than the probe's solo windows were. On an idle machine the
+// probes' solo windows cost 3 in 2 * 3 + 256 windows of the parallel speed-up once settled;
+// with another process on the cores, the parallel ones.
+namespace {
+constexpr int kWindowCalls = 1024, kProbePairs = 3, kMinExploit = 16, kMaxExploit = 256;
+constexpr double kParallelGain = 1.1;
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+void ThreadPool::end_window() {
+  const double t = now_s(), elapsed = t - window_start_;
+  window_start_ = t;
+  window_calls_ = 0;
+  if (probe_window_ < 2 * kProbePairs) {  // probing: even windows parallel, odd ones solo
+    (solo_ ? solo_time_ : parallel_time_) += elapsed;
+    if (++probe_window_ < 2 * kProbePairs) {
+      solo_ = probe_window_ % 2 == 1;
+    } else {
+      const bool was_solo = last_choice_solo_;
+      solo_ = last_choice_solo_ = kParallelGain * parallel_time_ > solo_time_;
+      exploit_windows_ =
+          solo_ == was_solo ? std::min(kMaxExploit, 2 * exploit_windows_) : kMinExploit;
+      exploited_ = 0;
+    }
+  } else if (++exploited_ >= exploit_windows_ || (!solo_ && elapsed * kProbePairs > solo_time_)) {
+    probe_window_ = 0, solo_ = false, solo_time_ = parallel_time_ = 0;
+  }
+  // Solo: the workers stop spinning and sleep until the next parallel call wakes them, so that
+  // they take no time from the caller or from other processes.
+  workers_sleep_.store(solo_, std::memory_order_relaxed);
+}
+
+void ThreadPool::run_task(Task task) {
+  if (threads_ == 1) {
+    task(0);
+    return;
+  }
+  if (adaptive_) {
+    if (window_start_ < 0) window_start_ = now_s();
+    if (++window_calls_ > kWindowCalls) end_window(), window_calls_ = 1;
+  }
+  if (adaptive_ && solo_) {
+    ++stats_.solo_calls;
+    for (int t = 0; t < threads_; ++t) task(t);
+  } else {
+    ++stats_.parallel_calls;
+    run_parallel(task);
+  }
 }
 
 void ThreadPool::work(int id) {
   std::uint64_t seen = 0;
   for (;;) {
     std::uint64_t g = seen;
+    bool told_to_sleep = false;
     const bool spun = spin_until(
-        [&] { return (g = generation_.load(std::memory_order_acquire)) != seen; },
-        worker_spin_limit_.load(std::memory_order_relaxed));
-    adapt(worker_spin_limit_, spun);
+                          [&] {
+                            if ((g = generation_.load(std::memory_order_acquire)) != seen)
+                              return true;
+                            return told_to_sleep = workers_sleep_.load(std::memory_order_relaxed);
+                          },
+                          worker_spin_limit_.load(std::memory_order_relaxed)) &&
+                      g != seen;
+    if (!told_to_sleep) adapt(worker_spin_limit_, spun);
     if (!spun) {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [&] { return generation_.load(std::memory_order_acquire) != seen; });
