@@ -30,6 +30,7 @@
 #include "engine/Geometry.h"
 #include "engine/Output.h"
 #include "engine/Pipeline.h"
+#include "forces/FilmKernel.h"
 
 using namespace dysmal;
 
@@ -203,6 +204,8 @@ int main(int argc, char** argv) {
   for (const auto& o : g_overrides) std::printf("not the standard scene: --set %s\n", o.c_str());
   std::printf("standard scene: %zu bubbles, %zu nodes, wall shear rate %g 1/s, dt 1 us\n", pack.bubble_count(),
               pack.node_count(), kRate);
+  std::printf("film kernel: %s instructions (DYSMAL_SIMD=sse2, avx2 or avx512 chooses)\n",
+              film_kernel_isa());
   Result best;
   int best_threads = 1;
   for (int threads : thread_counts) {

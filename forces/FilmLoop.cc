@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "engine/ThreadPool.h"
+#include "forces/FilmKernel.h"
 #include "forces/laws/FilmLaw.h"
 
 namespace dysmal {
@@ -39,63 +40,90 @@ void FilmLoop::rebuild(const State& s, const SegmentNeighbours& list) {
     begin = end;
   }
   candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
+  const std::size_t m = candidates_.size();
+  node_.resize(m), segment_.resize(m), end_.resize(m), gap_.resize(m);
+  group_start_.clear();
+  for (std::size_t k = 0; k < m; ++k) {
+    const NodeSegmentCandidate& c = candidates_[k];
+    node_[k] = c.node, segment_[k] = c.segment, end_[k] = c.segment_end;
+    if (k == 0 || c.node != candidates_[k - 1].node ||
+        c.other_bubble != candidates_[k - 1].other_bubble)
+      group_start_.push_back(static_cast<int>(k));
+  }
+  group_start_.push_back(static_cast<int>(m));
+  if (prev_.size() != n) {
+    prev_.resize(n), next_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      prev_[i] = s.prev_node(int(i)), next_[i] = s.next_node(int(i));
+  }
+  scratch_.resize(group_start_.size() - 1);
 }
 
-FilmTally FilmLoop::evaluate_range(const State& s, const ContactParams& p, std::size_t c0,
-                                   std::size_t c1, double* fx, double* fy) const {
+void FilmLoop::Scratch::resize(std::size_t n) {
+  for (auto* v : {&node, &segment, &end, &other}) v->resize(n);
+  for (auto* v : {&node_x, &node_y, &prev_x, &prev_y, &next_x, &next_y, &s0_x, &s0_y, &s1_x, &s1_y,
+                  &energy, &dissipated, &gap, &inside})
+    v->resize(n);
+}
+
+FilmTally FilmLoop::evaluate_groups(const State& s, const ContactParams& p, std::size_t g0,
+                                    std::size_t g1, double* fx, double* fy) const {
   FilmTally tally;
   const auto& x = s.nodes.x;
   const auto& y = s.nodes.y;
   const auto& vx = s.nodes.vx;
   const auto& vy = s.nodes.vy;
   const double range = p.range();
-  std::size_t k = c0;
-  while (k < c1) {
-    // One group: a node against the candidate segments of one other bubble.
-    const int i = candidates_[k].node, other = candidates_[k].other_bubble;
-    std::size_t end = k;
+  // Pass 1, vectorised: every candidate's gap (out of range: INFINITY).
+  const std::size_t c0 = group_start_[g0], c1 = group_start_[g1];
+  const FilmGapInput in{x.data(),     y.data(),
+                        node_.data(), segment_.data(),
+                        end_.data(),  s.box.periodic_x ? s.box.length_x : 0.0,
+                        range};
+  film_candidate_gaps(in, c0, c1, gap_.data());
+  // Pass 2a: per group (a node against the segments of one other bubble), the nearest segment
+  // if it is within range: the contacts, written from position g0 on (at most one per group).
+  Scratch& w = scratch_;
+  std::size_t contacts = g0;
+  for (std::size_t g = g0; g < g1; ++g) {
+    const std::size_t k0 = group_start_[g], k1 = group_start_[g + 1];
     double best = INFINITY;
-    int seg = -1;
-    double shift = 0;
-    NodeGap gap;
-    const Vec2 xi{x[i], y[i]};
-    for (; end < c1 && candidates_[end].node == i && candidates_[end].other_bubble == other;
-         ++end) {
-      const int j = candidates_[end].segment, j1 = candidates_[end].segment_end;
-      const double sh = s.box.wrap_dx(x[j] - x[i]) - (x[j] - x[i]);
-      // Cheap rejection by the segment's bounding box (exact: the gap is at least this far).
-      const double lo_x = std::min(x[j], x[j1]) + sh - x[i],
-                   hi_x = x[i] - std::max(x[j], x[j1]) - sh, lo_y = std::min(y[j], y[j1]) - y[i],
-                   hi_y = y[i] - std::max(y[j], y[j1]);
-      if (lo_x >= range || hi_x >= range || lo_y >= range || hi_y >= range) continue;
-      const NodeGap g = node_segment_gap(xi, {x[j] + sh, y[j]}, {x[j1] + sh, y[j1]});
-      if (g.gap < best) best = g.gap, seg = j, gap = g, shift = sh;
-    }
-    k = end;
-    if (seg < 0 || best >= range) continue;
-    const int j = seg, j1 = s.next_node(j), jp = s.prev_node(j), jn = s.next_node(j1);
-    const Vec2 s0{x[j] + shift, y[j]}, s1{x[j1] + shift, y[j1]};
-    if (inside_outline(xi, gap, {x[jp] + shift, y[jp]}, s0, s1, {x[jn] + shift, y[jn]})) {
-      if (!tally.crossing) tally.crossing = std::make_pair(i, other);
+    std::size_t kb = k1;
+    for (std::size_t k = k0; k < k1; ++k)
+      if (gap_[k] < best) best = gap_[k], kb = k;
+    if (kb == k1 || best >= range) continue;
+    w.node[contacts] = node_[kb], w.segment[contacts] = segment_[kb], w.end[contacts] = end_[kb];
+    w.other[contacts] = candidates_[kb].other_bubble;
+    ++contacts;
+  }
+  // Pass 2b, vectorised: each contact's film.
+  const FilmForceInput fin{
+      x.data(),     y.data(),     vx.data(),    vy.data(),   w.node.data(), w.segment.data(),
+      w.end.data(), prev_.data(), next_.data(), in.length_x, p.depth,       p.k_e,
+      p.d_e,        p.d_int,      p.viscosity,  p.l_floor,   p.tangential};
+  const FilmForceOutput out{w.node_x.data(), w.node_y.data(), w.prev_x.data(), w.prev_y.data(),
+                            w.next_x.data(), w.next_y.data(), w.s0_x.data(),   w.s0_y.data(),
+                            w.s1_x.data(),   w.s1_y.data(),   w.energy.data(), w.dissipated.data(),
+                            w.gap.data(),    w.inside.data()};
+  film_contact_forces(fin, g0, contacts, out);
+  // Pass 2c: the tally and the sums, contact by contact in order.
+  for (std::size_t c = g0; c < contacts; ++c) {
+    const int i = w.node[c], j = w.segment[c], j1 = w.end[c];
+    if (w.inside[c] != 0) {
+      if (!tally.crossing) tally.crossing = std::make_pair(i, w.other[c]);
       continue;
     }
-    const int ip = s.prev_node(i), in = s.next_node(i);
-    const Vec2 xp{x[ip], y[ip]}, xn{x[in], y[in]};
-    const double share = node_share(xp, xi, xn);
-    const Vec2 vq{(1 - gap.t) * vx[j] + gap.t * vx[j1], (1 - gap.t) * vy[j] + gap.t * vy[j1]};
-    const FilmForce f = film_force(gap, share, 0.5, {vx[i], vy[i]}, vq, p);
     ++tally.contacts;
-    tally.min_film = std::min(tally.min_film, gap.gap);
-    tally.dissipated += f.dissipated;
-    tally.energy += f.energy;
+    tally.min_film = std::min(tally.min_film, w.gap[c]);
+    tally.dissipated += w.dissipated[c];
+    tally.energy += w.energy[c];
     if (!fx) continue;
-    Vec2 on_prev{0, 0}, on_node = f.on_node, on_next{0, 0};
-    add_share_gradient(xp, xi, xn, f.share_gradient, on_prev, on_node, on_next);
-    fx[i] += on_node.x, fy[i] += on_node.y;
-    fx[ip] += on_prev.x, fy[ip] += on_prev.y;
-    fx[in] += on_next.x, fy[in] += on_next.y;
-    fx[j] += f.on_s0.x, fy[j] += f.on_s0.y;
-    fx[j1] += f.on_s1.x, fy[j1] += f.on_s1.y;
+    const int ip = prev_[i], in_ = next_[i];
+    fx[i] += w.node_x[c], fy[i] += w.node_y[c];
+    fx[ip] += w.prev_x[c], fy[ip] += w.prev_y[c];
+    fx[in_] += w.next_x[c], fy[in_] += w.next_y[c];
+    fx[j] += w.s0_x[c], fy[j] += w.s0_y[c];
+    fx[j1] += w.s1_x[c], fy[j1] += w.s1_y[c];
   }
   return tally;
 }
@@ -105,18 +133,19 @@ FilmTally FilmLoop::evaluate(const State& s, const ContactParams& p, ThreadPool*
                              std::vector<std::vector<double>>* fy) const {
   const int threads = pool && fx ? pool->size() : 1;
   tallies_.assign(threads, FilmTally{});
-  // Thread t takes the candidates of the nodes in block t of all nodes: a fixed split by node
+  // Thread t takes the groups of the nodes in block t of all nodes: a fixed split by node
   // index, whatever the candidate list holds, so that a list rebuilt at another moment (after a
   // restart) gives every node's forces to the same thread and the sums agree bit for bit.
+  const std::size_t groups = group_start_.empty() ? 0 : group_start_.size() - 1;
   auto work = [&](int t) {
     const auto [n0, n1] = ThreadPool::block(s.node_count(), t, threads);
-    auto first_of = [&](std::size_t node) {
-      return std::size_t(std::lower_bound(candidates_.begin(), candidates_.end(), int(node),
-                                          [](const NodeSegmentCandidate& c, int n) { return c.node < n; }) -
-                         candidates_.begin());
+    auto first_of = [&](std::size_t n) {  // the first group whose node is n or after
+      const auto it = std::lower_bound(group_start_.begin(), group_start_.end() - 1, int(n),
+                                       [&](int k, int v) { return node_[k] < v; });
+      return std::size_t(it - group_start_.begin());
     };
-    tallies_[t] = evaluate_range(s, p, first_of(n0), first_of(n1), fx ? (*fx)[t].data() : nullptr,
-                                 fy ? (*fy)[t].data() : nullptr);
+    tallies_[t] = evaluate_groups(s, p, groups ? first_of(n0) : 0, groups ? first_of(n1) : 0,
+                                  fx ? (*fx)[t].data() : nullptr, fy ? (*fy)[t].data() : nullptr);
   };
   if (threads > 1)
     pool->run(work);

@@ -48,10 +48,25 @@ class FilmLoop {
   const std::vector<NodeSegmentCandidate>& candidates() const { return candidates_; }
 
  private:
-  FilmTally evaluate_range(const State& s, const ContactParams& p, std::size_t c0, std::size_t c1,
-                           double* fx, double* fy) const;
+  FilmTally evaluate_groups(const State& s, const ContactParams& p, std::size_t g0, std::size_t g1,
+                            double* fx, double* fy) const;
   std::vector<NodeSegmentCandidate> candidates_, unsorted_;  // unsorted_: rebuild's scratch
   std::vector<int> bucket_start_;                            // rebuild's scratch
+  // The candidates again as structure of arrays for the vectorised gap pass (FilmKernel.h),
+  // and the groups: group g (one node against the segments of one other bubble) is candidates
+  // [group_start_[g], group_start_[g + 1]).
+  std::vector<int> node_, segment_, end_, group_start_;
+  mutable std::vector<double> gap_;  // per candidate, this step's gap (INFINITY: out of range)
+  std::vector<int> prev_, next_;     // per node, its ring neighbours
+  // This step's contacts (at most one per group; thread t writes from its first group on) and
+  // their forces, as structure of arrays (FilmKernel.h's FilmForceOutput).
+  struct Scratch {
+    std::vector<int> node, segment, end, other;
+    std::vector<double> node_x, node_y, prev_x, prev_y, next_x, next_y, s0_x, s0_y, s1_x, s1_y,
+        energy, dissipated, gap, inside;
+    void resize(std::size_t n);
+  };
+  mutable Scratch scratch_;
   mutable std::vector<FilmTally> tallies_;
 };
 

@@ -74,20 +74,25 @@ inline FilmForce film_force(const NodeGap& g, double share, double sides, Vec2 v
   return f;
 }
 
-// -dU/dw grad(w) for w = (l_prev + l_next) / 2, the share of the node x between its ring
-// neighbours xp and xn: forces on (xp, x, xn), each added to the given accumulators.
-inline void add_share_gradient(Vec2 xp, Vec2 x, Vec2 xn, double dU_dw, Vec2& on_prev, Vec2& on_node,
-                               Vec2& on_next) {
+// -dU/dw grad(w) for w = (l_prev + l_next) / 2, the share of the node between its ring
+// neighbours: a = x - xp (length la) and b = xn - x (length lb) are its two segments; forces on
+// (xp, x, xn), each added to the given accumulators.
+inline void add_share_gradient(Vec2 a, double la, Vec2 b, double lb, double dU_dw, Vec2& on_prev,
+                               Vec2& on_node, Vec2& on_next) {
   if (dU_dw == 0) return;
-  const double ax = x.x - xp.x, ay = x.y - xp.y, la = std::sqrt(ax * ax + ay * ay);
-  const double bx = xn.x - x.x, by = xn.y - x.y, lb = std::sqrt(bx * bx + by * by);
   const double c = 0.5 * dU_dw;
   // grad of l_prev: +a/la at x, -a/la at xp; of l_next: -b/lb at x, +b/lb at xn.
-  const double tax = la > 0 ? ax / la : 0, tay = la > 0 ? ay / la : 0;
-  const double tbx = lb > 0 ? bx / lb : 0, tby = lb > 0 ? by / lb : 0;
+  const double tax = la > 0 ? a.x / la : 0, tay = la > 0 ? a.y / la : 0;
+  const double tbx = lb > 0 ? b.x / lb : 0, tby = lb > 0 ? b.y / lb : 0;
   on_prev.x += c * tax, on_prev.y += c * tay;
   on_node.x -= c * (tax - tbx), on_node.y -= c * (tay - tby);
   on_next.x -= c * tbx, on_next.y -= c * tby;
+}
+inline void add_share_gradient(Vec2 xp, Vec2 x, Vec2 xn, double dU_dw, Vec2& on_prev, Vec2& on_node,
+                               Vec2& on_next) {
+  const Vec2 a{x.x - xp.x, x.y - xp.y}, b{xn.x - x.x, xn.y - x.y};
+  add_share_gradient(a, std::sqrt(a.x * a.x + a.y * a.y), b, std::sqrt(b.x * b.x + b.y * b.y),
+                     dU_dw, on_prev, on_node, on_next);
 }
 
 // True when the node x, at its nearest point of a counter-clockwise outline, lies inside it:

@@ -1,0 +1,55 @@
+// The film law's candidate pass (spec 3a, issue 11): the gap between each listed node and
+// segment, over structure-of-arrays candidate lists, in a loop without branches that the
+// compiler vectorises. Built three times (SSE2, AVX2, AVX-512F) and chosen at run time from
+// what the processor has, or from the environment variable DYSMAL_SIMD (sse2, avx2, avx512;
+// for checking and measuring). Every variant gives the same bits: the file is compiled with
+// -ffp-contract=off, so no variant fuses a multiply and an add that the others round twice,
+// and the operations are the IEEE ones (+, -, *, /, sqrt, min, max, rounding), each correctly
+// rounded in every instruction set.
+#pragma once
+
+#include <cstddef>
+
+namespace dysmal {
+
+struct FilmGapInput {
+  const double *x, *y;              // node positions
+  const int *node, *segment, *end;  // candidate k: node, segment's first and second node
+  double length_x = 0;              // the period along x, 0 when not periodic
+  double range = 0;                 // gaps at or beyond the range are not needed
+};
+
+// gap[k] for k in [k0, k1): the distance from candidate k's node to its segment (the segment
+// moved to the node's periodic image), exactly as node_segment_gap computes it; INFINITY where
+// the segment's bounding box is already at least `range` from the node (such a gap is at least
+// `range`, so the nearest segment within range is the same).
+void film_candidate_gaps(const FilmGapInput& in, std::size_t k0, std::size_t k1, double* gap);
+
+// The film of each group's nearest segment (pass 2 of FilmLoop): for each contact w (node
+// i = node[w] facing segment segment[w]-end[w] of another bubble) the forces of film_force and
+// add_share_gradient, and the pseudo-normal test of inside_outline, exactly as FilmLaw.h computes
+// them, each branch a select, so that the loop vectorises; the caller adds them to the nodes.
+struct FilmForceInput {
+  const double *x, *y, *vx, *vy;
+  const int *node, *segment, *end;  // per contact
+  const int *prev, *next;           // per node: its ring neighbours
+  double length_x = 0;              // the period along x, 0 when not periodic
+  double depth = 0, k_e = 0, d_e = 0, d_int = 0, viscosity = 0, l_floor = 0;
+  bool tangential = false;
+};
+// Per contact w (structure of arrays): the forces on the node, its ring neighbours and the
+// segment's two nodes; the film's energy and dissipated power, its gap, and 1 where the node
+// is inside the other outline (then the forces are not to be added).
+struct FilmForceOutput {
+  double *node_x, *node_y, *prev_x, *prev_y, *next_x, *next_y, *s0_x, *s0_y, *s1_x, *s1_y;
+  double *energy, *dissipated, *gap, *inside;
+};
+void film_contact_forces(const FilmForceInput& in, std::size_t w0, std::size_t w1,
+                         const FilmForceOutput& out);
+
+// The instruction set the dispatcher chose ("avx512f", "avx2" or "sse2"); `set` forces one
+// (false if the processor lacks it), for tests and benchmarks.
+const char* film_kernel_isa();
+bool set_film_kernel_isa(const char* isa);
+
+}  // namespace dysmal
