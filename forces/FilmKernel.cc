@@ -58,6 +58,39 @@ __attribute__((always_inline)) inline void gaps_body(const FilmGapInput& in, std
   }
 }
 
+__attribute__((always_inline)) inline void near_body(const FilmGapInput& in, double reach,
+                                                     std::size_t k0, std::size_t k1,
+                                                     double* __restrict keep) {
+  const double* __restrict x = in.x;
+  const double* __restrict y = in.y;
+  const int* __restrict node = in.node;
+  const int* __restrict seg = in.segment;
+  const int* __restrict end = in.end;
+  const double length = in.length_x, half = 0.5 * length, inv = length > 0 ? 1 / length : 0.0;
+  for (std::size_t k = k0; k < k1; ++k) {
+    const int i = node[k], j = seg[k], j1 = end[k];
+    const double xi = x[i], yi = y[i], xj = x[j], yj = y[j], xe = x[j1], ye = y[j1];
+    const double sh = image_shift(xj - xi, length, half, inv);
+    const double lo_x = std::min(xj, xe) + sh - xi, hi_x = xi - std::max(xj, xe) - sh;
+    const double lo_y = std::min(yj, ye) - yi, hi_y = yi - std::max(yj, ye);
+    const bool far = (lo_x >= reach) | (hi_x >= reach) | (lo_y >= reach) | (hi_y >= reach);
+    keep[k] = far ? 0.0 : 1.0;
+  }
+}
+
+__attribute__((always_inline)) inline std::size_t moved_body(const double* __restrict x,
+                                                             const double* __restrict y,
+                                                             const double* __restrict rx,
+                                                             const double* __restrict ry,
+                                                             std::size_t n, double limit2) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = x[i] - rx[i], dy = y[i] - ry[i];
+    count += dx * dx + dy * dy > limit2;
+  }
+  return count;
+}
+
 // unit(normal(a -> b)) of inside_outline: (b.y - a.y, -(b.x - a.x)) over its length.
 __attribute__((always_inline)) inline void unit_normal(double ax, double ay, double bx, double by,
                                                        double& nx, double& ny) {
@@ -171,11 +204,21 @@ __attribute__((always_inline)) inline void contacts_body(const FilmForceInput& i
 }
 
 using Kernel = void (*)(const FilmGapInput&, std::size_t, std::size_t, double*);
+using NearKernel = void (*)(const FilmGapInput&, double, std::size_t, std::size_t, double*);
+using MovedKernel = std::size_t (*)(const double*, const double*, const double*, const double*,
+                                    std::size_t, double);
 using ContactKernel = void (*)(const FilmForceInput&, std::size_t, std::size_t,
                                const FilmForceOutput&);
 
 void gaps_sse2(const FilmGapInput& in, std::size_t k0, std::size_t k1, double* gap) {
   gaps_body(in, k0, k1, gap);
+}
+void near_sse2(const FilmGapInput& in, double reach, std::size_t k0, std::size_t k1, double* keep) {
+  near_body(in, reach, k0, k1, keep);
+}
+std::size_t moved_sse2(const double* x, const double* y, const double* rx, const double* ry,
+                       std::size_t n, double limit2) {
+  return moved_body(x, y, rx, ry, n, limit2);
 }
 void contacts_sse2(const FilmForceInput& in, std::size_t w0, std::size_t w1,
                    const FilmForceOutput& out) {
@@ -192,6 +235,24 @@ __attribute__((target("avx512f"))) void gaps_avx512(const FilmGapInput& in, std:
                                                     std::size_t k1, double* gap) {
   gaps_body(in, k0, k1, gap);
 }
+__attribute__((target("avx2"))) void near_avx2(const FilmGapInput& in, double reach, std::size_t k0,
+                                               std::size_t k1, double* keep) {
+  near_body(in, reach, k0, k1, keep);
+}
+__attribute__((target("avx512f"))) void near_avx512(const FilmGapInput& in, double reach,
+                                                    std::size_t k0, std::size_t k1, double* keep) {
+  near_body(in, reach, k0, k1, keep);
+}
+__attribute__((target("avx2"))) std::size_t moved_avx2(const double* x, const double* y,
+                                                       const double* rx, const double* ry,
+                                                       std::size_t n, double limit2) {
+  return moved_body(x, y, rx, ry, n, limit2);
+}
+__attribute__((target("avx512f"))) std::size_t moved_avx512(const double* x, const double* y,
+                                                            const double* rx, const double* ry,
+                                                            std::size_t n, double limit2) {
+  return moved_body(x, y, rx, ry, n, limit2);
+}
 __attribute__((target("avx2"))) void contacts_avx2(const FilmForceInput& in, std::size_t w0,
                                                    std::size_t w1, const FilmForceOutput& out) {
   contacts_body(in, w0, w1, out);
@@ -206,6 +267,8 @@ __attribute__((target("avx512f"))) void contacts_avx512(const FilmForceInput& in
 struct Choice {
   Kernel kernel;
   ContactKernel contacts;
+  NearKernel near;
+  MovedKernel moved;
   const char* isa;
 };
 
@@ -222,11 +285,12 @@ bool supported(const char* isa) {
 Choice make(const char* isa) {
 #ifdef DYSMAL_X86_VARIANTS
   if (std::strcmp(isa, "avx512") == 0 || std::strcmp(isa, "avx512f") == 0)
-    return {gaps_avx512, contacts_avx512, "avx512f"};
-  if (std::strcmp(isa, "avx2") == 0) return {gaps_avx2, contacts_avx2, "avx2"};
+    return {gaps_avx512, contacts_avx512, near_avx512, moved_avx512, "avx512f"};
+  if (std::strcmp(isa, "avx2") == 0)
+    return {gaps_avx2, contacts_avx2, near_avx2, moved_avx2, "avx2"};
 #endif
   (void)isa;
-  return {gaps_sse2, contacts_sse2, "sse2"};
+  return {gaps_sse2, contacts_sse2, near_sse2, moved_sse2, "sse2"};
 }
 
 Choice initial() {
@@ -253,6 +317,16 @@ void film_candidate_gaps(const FilmGapInput& in, std::size_t k0, std::size_t k1,
 void film_contact_forces(const FilmForceInput& in, std::size_t w0, std::size_t w1,
                          const FilmForceOutput& out) {
   choice().contacts(in, w0, w1, out);
+}
+
+void film_candidate_near(const FilmGapInput& in, double reach, std::size_t k0, std::size_t k1,
+                         double* keep) {
+  choice().near(in, reach, k0, k1, keep);
+}
+
+std::size_t count_moved(const double* x, const double* y, const double* ref_x, const double* ref_y,
+                        std::size_t n, double limit2) {
+  return choice().moved(x, y, ref_x, ref_y, n, limit2);
 }
 
 const char* film_kernel_isa() {

@@ -25,6 +25,16 @@ struct FilmGapInput {
 // `range`, so the nearest segment within range is the same).
 void film_candidate_gaps(const FilmGapInput& in, std::size_t k0, std::size_t k1, double* gap);
 
+// 1 where candidate k's segment's bounding box (in the node's image) is closer than `reach` to
+// the node, else 0, for k in [k0, k1): FilmLoop's filter, which keeps the candidates that can
+// come within range before any node has moved (reach - range) / 2.
+void film_candidate_near(const FilmGapInput& in, double reach, std::size_t k0, std::size_t k1,
+                         double* keep);
+
+// The number of nodes in [0, n) farther than sqrt(limit2) from their reference positions.
+std::size_t count_moved(const double* x, const double* y, const double* ref_x, const double* ref_y,
+                        std::size_t n, double limit2);
+
 // The film of each group's nearest segment (pass 2 of FilmLoop): for each contact w (node
 // i = node[w] facing segment segment[w]-end[w] of another bubble) the forces of film_force and
 // add_share_gradient, and the pseudo-normal test of inside_outline, exactly as FilmLaw.h computes

@@ -41,11 +41,12 @@ void FilmLoop::rebuild(const State& s, const SegmentNeighbours& list) {
   }
   candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
   const std::size_t m = candidates_.size();
-  node_.resize(m), segment_.resize(m), end_.resize(m), gap_.resize(m);
+  node_.resize(m), segment_.resize(m), end_.resize(m), other_.resize(m), gap_.resize(m);
+  fnode_.resize(m), fsegment_.resize(m), fend_.resize(m);
   group_start_.clear();
   for (std::size_t k = 0; k < m; ++k) {
     const NodeSegmentCandidate& c = candidates_[k];
-    node_[k] = c.node, segment_[k] = c.segment, end_[k] = c.segment_end;
+    node_[k] = c.node, segment_[k] = c.segment, end_[k] = c.segment_end, other_[k] = c.other_bubble;
     if (k == 0 || c.node != candidates_[k - 1].node ||
         c.other_bubble != candidates_[k - 1].other_bubble)
       group_start_.push_back(static_cast<int>(k));
@@ -56,7 +57,38 @@ void FilmLoop::rebuild(const State& s, const SegmentNeighbours& list) {
     for (std::size_t i = 0; i < n; ++i)
       prev_[i] = s.prev_node(int(i)), next_[i] = s.next_node(int(i));
   }
-  scratch_.resize(group_start_.size() - 1);
+  const std::size_t groups = group_start_.size() - 1;
+  scratch_.resize(groups);
+  fgroup_begin_.resize(groups), fgroup_end_.resize(groups), fgroup_other_.resize(groups);
+  filter_threads_ = -1;
+}
+
+FilmLoop::Range FilmLoop::filter_block(const State& s, double reach, std::size_t g0,
+                                       std::size_t g1) const {
+  const std::size_t c0 = group_start_[g0], c1 = group_start_[g1];
+  const FilmGapInput in{s.nodes.x.data(),
+                        s.nodes.y.data(),
+                        node_.data(),
+                        segment_.data(),
+                        end_.data(),
+                        s.box.periodic_x ? s.box.length_x : 0.0,
+                        reach};
+  double* keep = gap_.data();
+  film_candidate_near(in, reach, c0, c1, keep);
+  // Compaction without branches: every candidate is written, and the write position moves on
+  // only past those kept (it never passes the read position, so the block stays its own).
+  std::size_t fc = c0, fg = g0;
+  for (std::size_t g = g0; g < g1; ++g) {
+    const std::size_t begin = fc;
+    for (std::size_t k = group_start_[g], k1 = group_start_[g + 1]; k < k1; ++k) {
+      fnode_[fc] = node_[k], fsegment_[fc] = segment_[k], fend_[fc] = end_[k];
+      fc += keep[k] != 0;
+    }
+    fgroup_begin_[fg] = static_cast<int>(begin), fgroup_end_[fg] = static_cast<int>(fc);
+    fgroup_other_[fg] = other_[group_start_[g]];
+    fg += fc != begin;
+  }
+  return {g0, fg, c0, fc};
 }
 
 void FilmLoop::Scratch::resize(std::size_t n) {
@@ -66,34 +98,34 @@ void FilmLoop::Scratch::resize(std::size_t n) {
     v->resize(n);
 }
 
-FilmTally FilmLoop::evaluate_groups(const State& s, const ContactParams& p, std::size_t g0,
-                                    std::size_t g1, double* fx, double* fy) const {
+FilmTally FilmLoop::evaluate_groups(const State& s, const ContactParams& p, const Range& r,
+                                    double* fx, double* fy) const {
   FilmTally tally;
   const auto& x = s.nodes.x;
   const auto& y = s.nodes.y;
   const auto& vx = s.nodes.vx;
   const auto& vy = s.nodes.vy;
   const double range = p.range();
-  // Pass 1, vectorised: every candidate's gap (out of range: INFINITY).
-  const std::size_t c0 = group_start_[g0], c1 = group_start_[g1];
-  const FilmGapInput in{x.data(),     y.data(),
-                        node_.data(), segment_.data(),
-                        end_.data(),  s.box.periodic_x ? s.box.length_x : 0.0,
+  // Pass 1, vectorised: every filtered candidate's gap (out of range: INFINITY).
+  const FilmGapInput in{x.data(),      y.data(),
+                        fnode_.data(), fsegment_.data(),
+                        fend_.data(),  s.box.periodic_x ? s.box.length_x : 0.0,
                         range};
-  film_candidate_gaps(in, c0, c1, gap_.data());
+  film_candidate_gaps(in, r.c0, r.c1, gap_.data());
   // Pass 2a: per group (a node against the segments of one other bubble), the nearest segment
   // if it is within range: the contacts, written from position g0 on (at most one per group).
   Scratch& w = scratch_;
+  const std::size_t g0 = r.g0;
   std::size_t contacts = g0;
-  for (std::size_t g = g0; g < g1; ++g) {
-    const std::size_t k0 = group_start_[g], k1 = group_start_[g + 1];
+  for (std::size_t g = r.g0; g < r.g1; ++g) {
+    const std::size_t k0 = fgroup_begin_[g], k1 = fgroup_end_[g];
     double best = INFINITY;
     std::size_t kb = k1;
     for (std::size_t k = k0; k < k1; ++k)
       if (gap_[k] < best) best = gap_[k], kb = k;
     if (kb == k1 || best >= range) continue;
-    w.node[contacts] = node_[kb], w.segment[contacts] = segment_[kb], w.end[contacts] = end_[kb];
-    w.other[contacts] = candidates_[kb].other_bubble;
+    w.node[contacts] = fnode_[kb], w.segment[contacts] = fsegment_[kb], w.end[contacts] = fend_[kb];
+    w.other[contacts] = fgroup_other_[g];
     ++contacts;
   }
   // Pass 2b, vectorised: each contact's film.
@@ -133,24 +165,47 @@ FilmTally FilmLoop::evaluate(const State& s, const ContactParams& p, ThreadPool*
                              std::vector<std::vector<double>>* fy) const {
   const int threads = pool && fx ? pool->size() : 1;
   tallies_.assign(threads, FilmTally{});
-  // Thread t takes the groups of the nodes in block t of all nodes: a fixed split by node
-  // index, whatever the candidate list holds, so that a list rebuilt at another moment (after a
-  // restart) gives every node's forces to the same thread and the sums agree bit for bit.
   const std::size_t groups = group_start_.empty() ? 0 : group_start_.size() - 1;
+  // The filter is remade when the list was rebuilt, the thread count changed, or a node has
+  // moved half the filter's skin (a bubble wrapped across the seam has moved by one period,
+  // which does not count: the candidates are taken in the node's image).
+  const double skin = kFilterSkin * p.range(), reach = p.range() + skin,
+               limit2 = 0.25 * skin * skin;
+  const std::size_t n = s.node_count();
+  bool refilter = filter_threads_ != threads || ref_x_.size() != n;
+  if (!refilter && count_moved(s.nodes.x.data(), s.nodes.y.data(), ref_x_.data(), ref_y_.data(), n,
+                               limit2) > 0) {
+    for (std::size_t i = 0; i < n && !refilter; ++i) {
+      const double dx = s.box.wrap_dx(s.nodes.x[i] - ref_x_[i]), dy = s.nodes.y[i] - ref_y_[i];
+      refilter = dx * dx + dy * dy > limit2;
+    }
+  }
+  if (refilter) ranges_.resize(threads), ++filters_;
   auto work = [&](int t) {
-    const auto [n0, n1] = ThreadPool::block(s.node_count(), t, threads);
-    auto first_of = [&](std::size_t n) {  // the first group whose node is n or after
-      const auto it = std::lower_bound(group_start_.begin(), group_start_.end() - 1, int(n),
-                                       [&](int k, int v) { return node_[k] < v; });
-      return std::size_t(it - group_start_.begin());
-    };
-    tallies_[t] = evaluate_groups(s, p, groups ? first_of(n0) : 0, groups ? first_of(n1) : 0,
-                                  fx ? (*fx)[t].data() : nullptr, fy ? (*fy)[t].data() : nullptr);
+    if (refilter) {
+      // Thread t filters the groups of the nodes in block t of all nodes: a fixed split by
+      // node index, whatever the candidate list holds, so that a list rebuilt at another
+      // moment (after a restart) gives every node's forces to the same thread and the sums
+      // agree bit for bit.
+      const auto [n0, n1] = ThreadPool::block(n, t, threads);
+      auto first_of = [&](std::size_t node) {  // the first group whose node is `node` or after
+        const auto it = std::lower_bound(group_start_.begin(), group_start_.end() - 1, int(node),
+                                         [&](int k, int v) { return node_[k] < v; });
+        return std::size_t(it - group_start_.begin());
+      };
+      ranges_[t] = groups ? filter_block(s, reach, first_of(n0), first_of(n1)) : Range{};
+      std::copy(s.nodes.x.begin() + n0, s.nodes.x.begin() + n1, ref_x_.begin() + n0);
+      std::copy(s.nodes.y.begin() + n0, s.nodes.y.begin() + n1, ref_y_.begin() + n0);
+    }
+    tallies_[t] = evaluate_groups(s, p, ranges_[t], fx ? (*fx)[t].data() : nullptr,
+                                  fy ? (*fy)[t].data() : nullptr);
   };
+  if (refilter) ref_x_.resize(n), ref_y_.resize(n);
   if (threads > 1)
     pool->run(work);
   else
     work(0);
+  if (refilter) filter_threads_ = threads;
   FilmTally total;
   for (const FilmTally& t : tallies_) {  // in thread order: reproducible for a thread count
     total.contacts += t.contacts;

@@ -46,16 +46,34 @@ class FilmLoop {
                      std::vector<std::vector<double>>* fx,
                      std::vector<std::vector<double>>* fy) const;
   const std::vector<NodeSegmentCandidate>& candidates() const { return candidates_; }
+  long long filters() const { return filters_; }  // how many times the filter was made
+  static constexpr double kFilterSkin = 1.0;
 
  private:
-  FilmTally evaluate_groups(const State& s, const ContactParams& p, std::size_t g0, std::size_t g1,
-                            double* fx, double* fy) const;
+  // Thread t's share of the filtered lists: groups [g0, g1), candidates [c0, c1).
+  struct Range {
+    std::size_t g0 = 0, g1 = 0, c0 = 0, c1 = 0;
+  };
+  Range filter_block(const State& s, double reach, std::size_t g0, std::size_t g1) const;
+  FilmTally evaluate_groups(const State& s, const ContactParams& p, const Range& r, double* fx,
+                            double* fy) const;
   std::vector<NodeSegmentCandidate> candidates_, unsorted_;  // unsorted_: rebuild's scratch
   std::vector<int> bucket_start_;                            // rebuild's scratch
   // The candidates again as structure of arrays for the vectorised gap pass (FilmKernel.h),
   // and the groups: group g (one node against the segments of one other bubble) is candidates
   // [group_start_[g], group_start_[g + 1]).
-  std::vector<int> node_, segment_, end_, group_start_;
+  std::vector<int> node_, segment_, end_, other_, group_start_;
+  // The filter: of those, the candidates whose segment's bounding box was within range +
+  // kFilterSkin (in units of the range) of the node when the filter was made, and their groups
+  // (begin, end, other bubble). Exact while no node has moved half the filter's skin since:
+  // a candidate left out is then still at least `range` away, where the unfiltered pass would
+  // have rejected it by its box too, so the forces are the same bits. Made per thread block,
+  // so remade when the thread count changes.
+  mutable std::vector<int> fnode_, fsegment_, fend_, fgroup_begin_, fgroup_end_, fgroup_other_;
+  mutable std::vector<Range> ranges_;
+  mutable std::vector<double> ref_x_, ref_y_;
+  mutable int filter_threads_ = -1;  // -1: no valid filter
+  mutable long long filters_ = 0;
   mutable std::vector<double> gap_;  // per candidate, this step's gap (INFINITY: out of range)
   std::vector<int> prev_, next_;     // per node, its ring neighbours
   // This step's contacts (at most one per group; thread t writes from its first group on) and
