@@ -161,78 +161,101 @@ TEST_CASE("film kernel: every instruction set gives FilmLaw.h's gaps and forces 
       set_film_kernel_isa("avx2") || set_film_kernel_isa("sse2");
 }
 
+namespace {
+// The film forces by brute force: node by node, other bubble by other bubble (the loop's order),
+// the nearest of all that bubble's segments (first of equals), then FilmLaw.h.
+long long brute_force_films(const State& s, const ContactParams& p, std::vector<double>& rx,
+                            std::vector<double>& ry) {
+  rx.assign(s.node_count(), 0.0), ry.assign(s.node_count(), 0.0);
+  const auto& x = s.nodes.x;
+  const auto& y = s.nodes.y;
+  long long films = 0;
+  for (int i = 0; i < int(s.node_count()); ++i)
+    for (int b = 0; b < int(s.bubble_count()); ++b) {
+      if (b == s.nodes.bubble[i]) continue;
+      double best = INFINITY, shift = 0;
+      int seg = -1;
+      NodeGap gap;
+      for (int j = s.bubbles.first[b]; j < s.bubbles.first[b] + s.bubbles.count[b]; ++j) {
+        const int j1 = s.next_node(j);
+        const double sh = s.box.wrap_dx(x[j] - x[i]) - (x[j] - x[i]);
+        const NodeGap g = node_segment_gap({x[i], y[i]}, {x[j] + sh, y[j]}, {x[j1] + sh, y[j1]});
+        if (g.gap < best) best = g.gap, seg = j, gap = g, shift = sh;
+      }
+      if (seg < 0 || best >= p.range()) continue;
+      const int j = seg, j1 = s.next_node(j), jp = s.prev_node(j), jn = s.next_node(j1);
+      const Vec2 xi{x[i], y[i]}, s0{x[j] + shift, y[j]}, s1{x[j1] + shift, y[j1]};
+      REQUIRE_FALSE(
+          inside_outline(xi, gap, {x[jp] + shift, y[jp]}, s0, s1, {x[jn] + shift, y[jn]}));
+      const int ip = s.prev_node(i), in = s.next_node(i);
+      const Vec2 xp{x[ip], y[ip]}, xn{x[in], y[in]};
+      const Vec2 vq{(1 - gap.t) * s.nodes.vx[j] + gap.t * s.nodes.vx[j1],
+                    (1 - gap.t) * s.nodes.vy[j] + gap.t * s.nodes.vy[j1]};
+      const FilmForce ff =
+          film_force(gap, node_share(xp, xi, xn), 0.5, {s.nodes.vx[i], s.nodes.vy[i]}, vq, p);
+      Vec2 on_prev{0, 0}, on_node = ff.on_node, on_next{0, 0};
+      add_share_gradient(xp, xi, xn, ff.share_gradient, on_prev, on_node, on_next);
+      rx[i] += on_node.x, ry[i] += on_node.y;
+      rx[ip] += on_prev.x, ry[ip] += on_prev.y;
+      rx[in] += on_next.x, ry[in] += on_next.y;
+      rx[j] += ff.on_s0.x, ry[j] += ff.on_s0.y;
+      rx[j1] += ff.on_s1.x, ry[j1] += ff.on_s1.y;
+      ++films;
+    }
+  return films;
+}
+}  // namespace
+
 TEST_CASE(
-    "film loop: the forces of a brute-force search over every other bubble's segments, bit for "
-    "bit") {
-  // A squeezed periodic lattice (rows straddle the seam), run until films have formed.
-  auto lp = testing::load(testing::lattice_pipeline(6, 4, 32, 2e-5, 0.02, "verlet", 0.2));
-  lp.sim->start();
-  State& s = lp.sim->state;
-  for (int k = 0; k < 40 && s.contacts.bubble_pairs < 60; ++k) lp.sim->run_steps(100);
-  MESSAGE("step ", s.step, ": ", s.contacts.bubble_pairs, " films in range");
+    "film loop: the forces of a brute-force search over every other bubble's segments at every "
+    "check") {
+  // A squeezed periodic lattice (rows straddle the seam). The run's own segment_contact module
+  // is checked every 50 steps: its Verlet list and its per-step filter are whatever the run
+  // left them (reused or remade), which is what must not matter.
   for (int threads : {1, 2}) {
     CAPTURE(threads);
-    ThreadPool pool(threads);
-    const json extra{{"k_e", 1e3}, {"viscous_mode", "full"}};
-    auto f = testing::make_module("segment_contact", s, pool, extra);
-    s.clear_forces();
-    f->compute(s);
-    const std::vector<double> fx = s.nodes.fx, fy = s.nodes.fy;
-    // The reference: node by node, other bubble by other bubble (the loop's order), the
-    // nearest of all that bubble's segments (first of equals), then FilmLaw.h.
-    json pj = extra;
-    pj["type"] = "segment_contact";
+    json c = testing::lattice_pipeline(6, 4, 32, 2e-5, 0.02, "verlet", 0.2);
+    c["threads"] = threads;
+    // A wide Verlet skin (rebuilt after 150 um of motion, against the filter's 10 um), so that
+    // the filter has to be remade many times between rebuilds.
+    c["forces"][2]["skin"] = 3e-4;
+    auto lp = testing::load(c);
+    Simulation& sim = *lp.sim;
+    sim.start();
+    State& s = sim.state;
+    Force* module = nullptr;
+    for (auto& f : sim.forces)
+      if (f->type == "segment_contact") module = f.get();
+    REQUIRE(module);
+    json pj{{"type", "segment_contact"}, {"k_e", 1e3}};
     Params pp(pj, "test", nullptr);
     const ContactParams p = read_contact_params(pp, s);
-    std::vector<double> rx(s.node_count(), 0.0), ry(s.node_count(), 0.0);
-    const auto& x = s.nodes.x;
-    const auto& y = s.nodes.y;
-    long long films = 0;
-    for (int i = 0; i < int(s.node_count()); ++i)
-      for (int b = 0; b < int(s.bubble_count()); ++b) {
-        if (b == s.nodes.bubble[i]) continue;
-        double best = INFINITY, shift = 0;
-        int seg = -1;
-        NodeGap gap;
-        for (int j = s.bubbles.first[b]; j < s.bubbles.first[b] + s.bubbles.count[b]; ++j) {
-          const int j1 = s.next_node(j);
-          const double sh = s.box.wrap_dx(x[j] - x[i]) - (x[j] - x[i]);
-          const NodeGap g = node_segment_gap({x[i], y[i]}, {x[j] + sh, y[j]}, {x[j1] + sh, y[j1]});
-          if (g.gap < best) best = g.gap, seg = j, gap = g, shift = sh;
-        }
-        if (seg < 0 || best >= p.range()) continue;
-        const int j = seg, j1 = s.next_node(j), jp = s.prev_node(j), jn = s.next_node(j1);
-        const Vec2 xi{x[i], y[i]}, s0{x[j] + shift, y[j]}, s1{x[j1] + shift, y[j1]};
-        REQUIRE_FALSE(
-            inside_outline(xi, gap, {x[jp] + shift, y[jp]}, s0, s1, {x[jn] + shift, y[jn]}));
-        const int ip = s.prev_node(i), in = s.next_node(i);
-        const Vec2 xp{x[ip], y[ip]}, xn{x[in], y[in]};
-        const Vec2 vq{(1 - gap.t) * s.nodes.vx[j] + gap.t * s.nodes.vx[j1],
-                      (1 - gap.t) * s.nodes.vy[j] + gap.t * s.nodes.vy[j1]};
-        const FilmForce ff =
-            film_force(gap, node_share(xp, xi, xn), 0.5, {s.nodes.vx[i], s.nodes.vy[i]}, vq, p);
-        Vec2 on_prev{0, 0}, on_node = ff.on_node, on_next{0, 0};
-        add_share_gradient(xp, xi, xn, ff.share_gradient, on_prev, on_node, on_next);
-        rx[i] += on_node.x, ry[i] += on_node.y;
-        rx[ip] += on_prev.x, ry[ip] += on_prev.y;
-        rx[in] += on_next.x, ry[in] += on_next.y;
-        rx[j] += ff.on_s0.x, ry[j] += ff.on_s0.y;
-        rx[j1] += ff.on_s1.x, ry[j1] += ff.on_s1.y;
-        ++films;
+    long long films = 0, checks = 0;
+    for (int block = 0; block < 40; ++block) {
+      sim.run_steps(50);
+      s.clear_forces();
+      module->compute(s);
+      std::vector<double> rx, ry;
+      const long long found = brute_force_films(s, p, rx, ry);
+      films += found;
+      checks += found > 0;
+      // One thread adds in the reference's order: the same bits. Two threads add each
+      // thread's block separately, then the blocks: the same up to rounding (1e-12 of the
+      // largest force leaves 1e4 roundings of room).
+      double largest = 0, worst = 0;
+      long long differ = 0;
+      for (std::size_t i = 0; i < s.node_count(); ++i) {
+        largest = std::max({largest, std::abs(rx[i]), std::abs(ry[i])});
+        worst = std::max({worst, std::abs(s.nodes.fx[i] - rx[i]), std::abs(s.nodes.fy[i] - ry[i])});
+        differ += !same_bits(s.nodes.fx[i], rx[i]) || !same_bits(s.nodes.fy[i], ry[i]);
       }
-    MESSAGE(threads, " thread(s): ", films, " films on ", s.node_count(), " nodes");
-    REQUIRE(films > 50);
-    // One thread adds in the reference's order: the same bits. Two threads add each thread's
-    // block separately, then the blocks: the same up to rounding (1e-12 of the largest force
-    // leaves 1e4 roundings of room).
-    double largest = 0, worst = 0;
-    long long differ = 0;
-    for (std::size_t i = 0; i < s.node_count(); ++i) {
-      largest = std::max({largest, std::abs(rx[i]), std::abs(ry[i])});
-      worst = std::max({worst, std::abs(fx[i] - rx[i]), std::abs(fy[i] - ry[i])});
-      differ += !same_bits(fx[i], rx[i]) || !same_bits(fy[i], ry[i]);
+      CAPTURE(block);
+      if (threads == 1) CHECK(differ == 0);
+      CHECK(worst <= 1e-12 * largest);
     }
-    if (threads == 1) CHECK(differ == 0);
-    CHECK(worst <= 1e-12 * largest);
+    MESSAGE(threads, " thread(s): ", films, " films in ", checks, " of 40 checks, ", s.node_count(),
+            " nodes, ", s.contacts.neighbour_rebuilds, " Verlet rebuilds");
+    CHECK(checks >= 20);  // films formed early and lasted
+    CHECK(s.contacts.neighbour_rebuilds >= 2);
   }
 }
