@@ -197,6 +197,10 @@ FilmTally FilmLoop::evaluate(const State& s, const ContactParams& p, ThreadPool*
       std::copy(s.nodes.x.begin() + n0, s.nodes.x.begin() + n1, ref_x_.begin() + n0);
       std::copy(s.nodes.y.begin() + n0, s.nodes.y.begin() + n1, ref_y_.begin() + n0);
     }
+    if (fx) {
+      std::fill((*fx)[t].begin(), (*fx)[t].end(), 0.0);
+      std::fill((*fy)[t].begin(), (*fy)[t].end(), 0.0);
+    }
     tallies_[t] = evaluate_groups(s, p, ranges_[t], fx ? (*fx)[t].data() : nullptr,
                                   fy ? (*fy)[t].data() : nullptr);
   };

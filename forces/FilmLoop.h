@@ -40,8 +40,9 @@ class FilmLoop {
   // other segment. Every node-segment pair closer than the list's cutoff is among them, since
   // the segment starting at that node is then closer than the cutoff too.
   void rebuild(const State& s, const SegmentNeighbours& list);
-  // Adds the forces of every film into the per-thread buffers fx[t], fy[t] (sized to the node
-  // count by the caller) and returns the tally; with forces == false only the energy.
+  // Puts the forces of every film into the per-thread buffers fx[t], fy[t] (sized to the node
+  // count by the caller; each thread zeroes its own first) and returns the tally; with
+  // fx == nullptr only the energy.
   FilmTally evaluate(const State& s, const ContactParams& p, ThreadPool* pool,
                      std::vector<std::vector<double>>* fx,
                      std::vector<std::vector<double>>* fy) const;

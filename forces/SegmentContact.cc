@@ -154,7 +154,8 @@ class SegmentContact : public Force, public HealthCheck {
     const int threads = pool_->size();
     const std::size_t n = s.node_count();
     film_fx_.resize(threads), film_fy_.resize(threads);
-    for (int t = 0; t < threads; ++t) film_fx_[t].assign(n, 0.0), film_fy_[t].assign(n, 0.0);
+    for (int t = 0; t < threads; ++t)
+      film_fx_[t].resize(n), film_fy_[t].resize(n);  // zeroed by each thread
     const FilmTally total = film_loop_.evaluate(s, c_, pool_, &film_fx_, &film_fy_);
     pool_->for_blocks(n, [&](std::size_t i0, std::size_t i1) {
       double* fx = s.nodes.fx.data();

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/ThreadPool.h"
+#include "forces/FilmKernel.h"
 
 namespace dysmal {
 
@@ -24,17 +25,12 @@ bool SegmentNeighbours::needs_rebuild(const State& s) const {
   const double limit2 = 0.25 * skin_ * skin_;
   const double* x = s.nodes.x.data();
   const double* y = s.nodes.y.data();
-  const double* rx = ref_x_.data();
-  const double* ry = ref_y_.data();
-  bool moved = false;
-  for (std::size_t i = 0; i < s.node_count(); ++i) {
-    const double dx = x[i] - rx[i], dy = y[i] - ry[i];
-    moved |= dx * dx + dy * dy > limit2;
-  }
+  // The vectorised count (forces/FilmKernel.h); on every step, so it matters.
+  const bool moved = count_moved(x, y, ref_x_.data(), ref_y_.data(), s.node_count(), limit2) > 0;
   if (!moved) return false;
   // A bubble wrapped across the seam has moved by one period, not by its displacement.
   for (std::size_t i = 0; i < s.node_count(); ++i) {
-    const double dx = s.box.wrap_dx(x[i] - rx[i]), dy = y[i] - ry[i];
+    const double dx = s.box.wrap_dx(x[i] - ref_x_[i]), dy = y[i] - ref_y_[i];
     if (dx * dx + dy * dy > limit2) return true;
   }
   return false;

@@ -5,6 +5,31 @@
 
 namespace dysmal {
 
+namespace {
+
+// The arrays as __restrict parameters, so that GCC vectorises the loops.
+void update(bool forward, double dt, std::size_t i0, std::size_t i1, double* __restrict x,
+            double* __restrict y, double* __restrict vx, double* __restrict vy,
+            const double* __restrict fx, const double* __restrict fy, const double* __restrict m) {
+  if (forward) {
+    for (std::size_t i = i0; i < i1; ++i) {
+      x[i] += dt * vx[i];
+      y[i] += dt * vy[i];
+      vx[i] += dt * fx[i] / m[i];
+      vy[i] += dt * fy[i] / m[i];
+    }
+  } else {
+    for (std::size_t i = i0; i < i1; ++i) {
+      vx[i] += dt * fx[i] / m[i];
+      vy[i] += dt * fy[i] / m[i];
+      x[i] += dt * vx[i];
+      y[i] += dt * vy[i];
+    }
+  }
+}
+
+}  // namespace
+
 class Euler : public Integrator {
  public:
   Euler(Params& p, const BuildContext&) {
@@ -15,29 +40,11 @@ class Euler : public Integrator {
   void step(StepContext& run) override {
     run.forces.compute_forces();
     auto& n = run.state.nodes;
+    const double dt = this->dt;
+    const bool forward = forward_;
     run.pool.for_blocks(n.size(), [&](std::size_t i0, std::size_t i1) {
-      double* x = n.x.data();
-      double* y = n.y.data();
-      double* vx = n.vx.data();
-      double* vy = n.vy.data();
-      const double* fx = n.fx.data();
-      const double* fy = n.fy.data();
-      const double* m = n.mass.data();
-      if (forward_) {
-        for (std::size_t i = i0; i < i1; ++i) {
-          x[i] += dt * vx[i];
-          y[i] += dt * vy[i];
-          vx[i] += dt * fx[i] / m[i];
-          vy[i] += dt * fy[i] / m[i];
-        }
-      } else {
-        for (std::size_t i = i0; i < i1; ++i) {
-          vx[i] += dt * fx[i] / m[i];
-          vy[i] += dt * fy[i] / m[i];
-          x[i] += dt * vx[i];
-          y[i] += dt * vy[i];
-        }
-      }
+      update(forward, dt, i0, i1, n.x.data(), n.y.data(), n.vx.data(), n.vy.data(), n.fx.data(),
+             n.fy.data(), n.mass.data());
     });
   }
   // Forward Euler amplifies every undamped oscillation, whatever dt (|1 + i omega dt| > 1).
