@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "forces/laws/FilmLaw.h"  // kFilmTinyLength
+
 namespace dysmal {
 
 namespace {
@@ -91,15 +93,7 @@ __attribute__((always_inline)) inline std::size_t moved_body(const double* __res
   return count;
 }
 
-// unit(normal(a -> b)) of inside_outline: (b.y - a.y, -(b.x - a.x)) over its length.
-__attribute__((always_inline)) inline void unit_normal(double ax, double ay, double bx, double by,
-                                                       double& nx, double& ny) {
-  const double vx = by - ay, vy = -(bx - ax);
-  const double l = std::sqrt(vx * vx + vy * vy);
-  const double div = l > 0 ? l : 1.0;
-  nx = l > 0 ? vx / div : vx;
-  ny = l > 0 ? vy / div : vy;
-}
+constexpr double kTinyLength = kFilmTinyLength;
 
 // Every operation in the order FilmLaw.h does it (node_segment_gap, inside_outline,
 // node_share, film_force with sides = 1/2, add_share_gradient), so the values are the same
@@ -133,18 +127,24 @@ __attribute__((always_inline)) inline void contacts_loop(
     t = t < 0 ? 0.0 : (t > 1 ? 1.0 : t);
     const double rx = xi - (s0x + t * dx), ry = yi - (s0y + t * dy);
     const double gap = std::sqrt(rx * rx + ry * ry);
-    const double gdiv = gap > 0 ? gap : 1.0;
-    const double nx = gap > 0 ? rx / gdiv : 0.0, ny = gap > 0 ? ry / gdiv : 0.0;
-    // inside_outline
-    double ux, uy, mx, my, ex, ey;
-    unit_normal(s0x, s0y, s1x, s1y, ux, uy);
-    unit_normal(x[jp] + sh, y[jp], s0x, s0y, mx, my);
-    unit_normal(s1x, s1y, x[jn] + sh, y[jn], ex, ey);
+    const double inv_gap = 1 / (gap > 0 ? gap : 1.0);
+    const double nx = gap > 0 ? rx * inv_gap : 0.0, ny = gap > 0 ? ry * inv_gap : 0.0;
+    // inside_outline: u the segment's outward normal; m the adjacent segment's at the nearer
+    // end (sp-s0 at the start, s1-sn at the end), u itself in the interior; ref the end (s0
+    // in the interior). Both neighbours are loaded whatever t is: a load under a condition
+    // keeps GCC from vectorising.
+    const double ux = s1y - s0y, uy = -(s1x - s0x);
     const bool at_start = t <= 0, at_end = t >= 1;  // t is in [0, 1]: not both
-    const double pnx = at_start ? ux + mx : (at_end ? ux + ex : ux);
-    const double pny = at_start ? uy + my : (at_end ? uy + ey : uy);
+    const double spx = x[jp] + sh, spy = y[jp], snx = x[jn] + sh, sny = y[jn];
+    const double psx = s0y - spy, psy = -(s0x - spx), pex = sny - s1y, pey = -(snx - s1x);
+    const double mx = at_start ? psx : (at_end ? pex : ux),
+                 my = at_start ? psy : (at_end ? pey : uy);
     const double refx = at_end ? s1x : s0x, refy = at_end ? s1y : s0y;
-    o_in[w] = (xi - refx) * pnx + (yi - refy) * pny <= 0 ? 1.0 : 0.0;
+    const double ddx = xi - refx, ddy = yi - refy;
+    const double lu = std::sqrt(ux * ux + uy * uy), lm = std::sqrt(mx * mx + my * my);
+    const double du = ddx * ux + ddy * uy, dm = ddx * mx + ddy * my;
+    const double side = du * std::max(lm, kTinyLength) + dm * std::max(lu, kTinyLength);
+    o_in[w] = side <= 0 ? 1.0 : 0.0;
     // node_share
     const double ax = xi - x[ip], ay = yi - y[ip], la = std::sqrt(ax * ax + ay * ay);
     const double bx = x[in_] - xi, by = y[in_] - yi, lb = std::sqrt(bx * bx + by * by);
@@ -172,10 +172,9 @@ __attribute__((always_inline)) inline void contacts_loop(
     // add_share_gradient(a, la, b, lb, dU_dw) onto (0, on_node = f, 0)
     const bool shares = dU_dw != 0;
     const double cg = 0.5 * dU_dw;
-    const double tax = la > 0 ? ax / (la > 0 ? la : 1.0) : 0,
-                 tay = la > 0 ? ay / (la > 0 ? la : 1.0) : 0;
-    const double tbx = lb > 0 ? bx / (lb > 0 ? lb : 1.0) : 0,
-                 tby = lb > 0 ? by / (lb > 0 ? lb : 1.0) : 0;
+    const double ia = la > 0 ? 1 / (la > 0 ? la : 1.0) : 0.0,
+                 ib = lb > 0 ? 1 / (lb > 0 ? lb : 1.0) : 0.0;
+    const double tax = ax * ia, tay = ay * ia, tbx = bx * ib, tby = by * ib;
     double px = 0, py = 0, qx = 0, qy = 0;
     px += shares ? cg * tax : 0.0;
     py += shares ? cg * tay : 0.0;

@@ -4,6 +4,7 @@
 // force is minus the gradient of the film energy and the viscous power is never positive.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "forces/ContactParams.h"
@@ -26,7 +27,12 @@ inline NodeGap node_segment_gap(Vec2 x, Vec2 s0, Vec2 s1) {
   NodeGap g;
   g.gap = std::sqrt(rx * rx + ry * ry);
   g.t = t;
-  if (g.gap > 0) g.nx = rx / g.gap, g.ny = ry / g.gap;
+  // One division for both components (the vectorised kernel, FilmKernel.cc, is bound by its
+  // divisions and does the same, so the two agree bit for bit).
+  if (g.gap > 0) {
+    const double inv = 1 / g.gap;
+    g.nx = rx * inv, g.ny = ry * inv;
+  }
   return g;
 }
 
@@ -81,9 +87,10 @@ inline void add_share_gradient(Vec2 a, double la, Vec2 b, double lb, double dU_d
                                Vec2& on_node, Vec2& on_next) {
   if (dU_dw == 0) return;
   const double c = 0.5 * dU_dw;
-  // grad of l_prev: +a/la at x, -a/la at xp; of l_next: -b/lb at x, +b/lb at xn.
-  const double tax = la > 0 ? a.x / la : 0, tay = la > 0 ? a.y / la : 0;
-  const double tbx = lb > 0 ? b.x / lb : 0, tby = lb > 0 ? b.y / lb : 0;
+  // grad of l_prev: +a/la at x, -a/la at xp; of l_next: -b/lb at x, +b/lb at xn (one division
+  // per segment, as in FilmKernel.cc).
+  const double ia = la > 0 ? 1 / la : 0, ib = lb > 0 ? 1 / lb : 0;
+  const double tax = a.x * ia, tay = a.y * ia, tbx = b.x * ib, tby = b.y * ib;
   on_prev.x += c * tax, on_prev.y += c * tay;
   on_node.x -= c * (tax - tbx), on_node.y -= c * (tay - tby);
   on_next.x -= c * tbx, on_next.y -= c * tby;
@@ -95,27 +102,26 @@ inline void add_share_gradient(Vec2 xp, Vec2 x, Vec2 xn, double dU_dw, Vec2& on_
                      dU_dw, on_prev, on_node, on_next);
 }
 
+constexpr double kFilmTinyLength = 1e-300;  // m^2: stands for a zero-length normal's length
+
 // True when the node x, at its nearest point of a counter-clockwise outline, lies inside it:
 // the pseudo-normal test (the segment's outward normal, or at a vertex the sum of the two
-// segments' normals). s0-s1 is the nearest segment; sp precedes s0 and sn follows s1.
+// segments' unit normals). s0-s1 is the nearest segment; sp precedes s0 and sn follows s1.
+// With u, m the two (unnormalised) normals of lengths l_u, l_m, the sign of
+// d.(u/l_u + m/l_m) is that of (d.u) l_m + (d.m) l_u: no division. In the interior m = u
+// (the sign of d.u). The vectorised kernel (FilmKernel.cc) computes it the same way.
 inline bool inside_outline(Vec2 x, const NodeGap& g, Vec2 sp, Vec2 s0, Vec2 s1, Vec2 sn) {
   auto normal = [](Vec2 a, Vec2 b) {  // outward normal of a CCW edge a->b (not normalised)
     return Vec2{b.y - a.y, -(b.x - a.x)};
   };
-  auto unit = [](Vec2 v) {
-    const double l = std::sqrt(v.x * v.x + v.y * v.y);
-    return l > 0 ? Vec2{v.x / l, v.y / l} : v;
-  };
-  Vec2 n = unit(normal(s0, s1)), ref = s0;
-  if (g.t <= 0) {
-    const Vec2 m = unit(normal(sp, s0));
-    n = {n.x + m.x, n.y + m.y};
-  } else if (g.t >= 1) {
-    const Vec2 m = unit(normal(s1, sn));
-    n = {n.x + m.x, n.y + m.y};
-    ref = s1;
-  }
-  return (x.x - ref.x) * n.x + (x.y - ref.y) * n.y <= 0;
+  auto dot = [](Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; };
+  const Vec2 u = normal(s0, s1);
+  const Vec2 m = g.t <= 0 ? normal(sp, s0) : (g.t >= 1 ? normal(s1, sn) : u);
+  const Vec2 ref = g.t >= 1 ? s1 : s0, d{x.x - ref.x, x.y - ref.y};
+  const double lu = std::sqrt(dot(u, u)), lm = std::sqrt(dot(m, m));
+  // A zero-length segment has no normal: with its length taken as kFilmTinyLength the other
+  // segment's normal decides (and with both zero, d.u = d.m = 0: inside).
+  return dot(d, u) * std::max(lm, kFilmTinyLength) + dot(d, m) * std::max(lu, kFilmTinyLength) <= 0;
 }
 
 }  // namespace dysmal
