@@ -1,11 +1,24 @@
 // Gas pressure (spec Eq. 2): (p_in - p_out) l_k dz n_k on segment k, half to each node, with
 // the isothermal ideal gas p_in = w / (A dz).
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "engine/Registry.h"
 #include "engine/ThreadPool.h"
+#include "forces/RingSums.h"
 
 namespace dysmal {
+
+namespace {
+// The shoelace terms (x_k - x0)(y_k+1 - y0) - (x_k+1 - x0)(y_k - y0), ring closed.
+void area_terms(int n, const double* __restrict x, const double* __restrict y, double x0, double y0,
+                double* __restrict term) {
+  for (int k = 0; k + 1 < n; ++k)
+    term[k] = (x[k] - x0) * (y[k + 1] - y0) - (x[k + 1] - x0) * (y[k] - y0);
+  term[n - 1] = (x[n - 1] - x0) * (y[0] - y0) - (x[0] - x0) * (y[n - 1] - y0);
+}
+}  // namespace
 
 class IdealGasPressure : public Force {
  public:
@@ -15,31 +28,35 @@ class IdealGasPressure : public Force {
 
   void compute(State& s) override {
     const double dz = s.box.depth;
-    pool_->for_blocks(s.bubble_count(), [&](std::size_t b0, std::size_t b1) {
-      double* fx = s.nodes.fx.data();
-      double* fy = s.nodes.fy.data();
-      const double* x = s.nodes.x.data();
-      const double* y = s.nodes.y.data();
+    std::size_t longest = 0;
+    for (std::size_t b = 0; b < s.bubble_count(); ++b)
+      longest = std::max(longest, std::size_t(s.bubbles.count[b]));
+    const int threads = pool_->size();
+    scratch_.resize(threads);
+    for (auto& v : scratch_) v.resize(5 * longest);
+    pool_->run([&](int t) {
+      const auto [b0, b1] = ThreadPool::block(s.bubble_count(), t, threads);
+      double* dx = scratch_[t].data();
+      double* dy = dx + longest;
+      double* term = dy + longest;
+      double* gx = term + longest;
+      double* gy = gx + longest;
       for (std::size_t b = b0; b < b1; ++b) {
         const int first = s.bubbles.first[b], n = s.bubbles.count[b];
-        const double x0 = x[first], y0 = y[first];
+        const double* x = s.nodes.x.data() + first;
+        const double* y = s.nodes.y.data() + first;
+        const double x0 = x[0], y0 = y[0];
+        area_terms(n, x, y, x0, y0, term);
         double a2 = 0;
-        for (int k = 0; k < n; ++k) {
-          const int i = first + k, j = (k + 1 == n) ? first : i + 1;
-          a2 += (x[i] - x0) * (y[j] - y0) - (x[j] - x0) * (y[i] - y0);
-        }
+        for (int k = 0; k < n; ++k) a2 += term[k];  // in order: the same sum as ever
         const double area = 0.5 * a2;
         const double dp = s.bubbles.gas_constant[b] / (area * dz) - p_out_;
         // l_k n_k = (dy, -dx); half of dp*dz*l_k*n_k to each end node.
         const double half = 0.5 * dp * dz;
-        for (int k = 0; k < n; ++k) {
-          const int i = first + k, j = (k + 1 == n) ? first : i + 1;
-          const double gx = half * (y[j] - y[i]), gy = -half * (x[j] - x[i]);
-          fx[i] += gx;
-          fy[i] += gy;
-          fx[j] += gx;
-          fy[j] += gy;
-        }
+        ring_differences(n, x, y, dx, dy);
+        for (int k = 0; k < n; ++k) gx[k] = half * dy[k], gy[k] = -half * dx[k];
+        add_ring_pairs<false>(n, s.nodes.fx.data() + first, gx);
+        add_ring_pairs<false>(n, s.nodes.fy.data() + first, gy);
       }
     });
   }
@@ -80,6 +97,7 @@ class IdealGasPressure : public Force {
   }
   ThreadPool* pool_;
   double p_out_;
+  std::vector<std::vector<double>> scratch_;  // per thread: d_x, d_y, shoelace terms, g_x, g_y
 };
 
 DYSMAL_REGISTER_FORCE("ideal_gas_pressure", IdealGasPressure,

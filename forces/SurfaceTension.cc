@@ -1,8 +1,11 @@
 // Surface tension (spec Eq. 1): segment k pulls its nodes together with sigma*dz*l_k/l_av.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "engine/Registry.h"
 #include "engine/ThreadPool.h"
+#include "forces/RingSums.h"
 
 namespace dysmal {
 
@@ -16,32 +19,43 @@ class SurfaceTension : public Force {
 
   void compute(State& s) override {
     const double tension = sigma_ * s.box.depth;
-    pool_->for_blocks(s.bubble_count(), [&](std::size_t b0, std::size_t b1) {
-      double* fx = s.nodes.fx.data();
-      double* fy = s.nodes.fy.data();
-      const double* x = s.nodes.x.data();
-      const double* y = s.nodes.y.data();
+    std::size_t longest = 0;
+    for (std::size_t b = 0; b < s.bubble_count(); ++b)
+      longest = std::max(longest, std::size_t(s.bubbles.count[b]));
+    const int threads = pool_->size();
+    scratch_.resize(threads);
+    for (auto& v : scratch_) v.resize(5 * longest);
+    pool_->run([&](int t) {
+      const auto [b0, b1] = ThreadPool::block(s.bubble_count(), t, threads);
+      double* dx = scratch_[t].data();
+      double* dy = dx + longest;
+      double* l = dy + longest;
+      double* gx = l + longest;
+      double* gy = gx + longest;
+      const double* weight_all = s.nodes.segment_weight.data();
       for (std::size_t b = b0; b < b1; ++b) {
         const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+        ring_differences(n, s.nodes.x.data() + first, s.nodes.y.data() + first, dx, dy);
+        for (int k = 0; k < n; ++k) l[k] = std::sqrt(dx[k] * dx[k] + dy[k] * dy[k]);
         double perimeter = 0;
-        for (int k = 0; k < n; ++k) {
-          const int i = first + k, j = (k + 1 == n) ? first : i + 1;
-          perimeter += length(x[j] - x[i], y[j] - y[i]);
-        }
+        for (int k = 0; k < n; ++k) perimeter += l[k];  // in order: the same sum as ever
         // |F_k| = tension * l_k / l_av, along t_k = d_k / l_k, so F_k = tension * d_k / l_av.
         // In material terms (spec 4b) l_k / l_av is the stretch (l_k / P) / dm_k with dm_k the
         // segment's material fraction, w_k / N: F_k = tension * d_k * N / (P w_k).
         const double scale = tension * n / perimeter;
-        const double* weight = s.nodes.segment_weight.data();
-        for (int k = 0; k < n; ++k) {
-          const int i = first + k, j = (k + 1 == n) ? first : i + 1;
-          const double s_k = equalize_ ? scale / weight[i] : tension / length(x[j] - x[i], y[j] - y[i]);
-          const double gx = s_k * (x[j] - x[i]), gy = s_k * (y[j] - y[i]);
-          fx[i] += gx;
-          fy[i] += gy;
-          fx[j] -= gx;
-          fy[j] -= gy;
-        }
+        const double* weight = weight_all + first;
+        if (equalize_)
+          for (int k = 0; k < n; ++k) {
+            const double s_k = scale / weight[k];
+            gx[k] = s_k * dx[k], gy[k] = s_k * dy[k];
+          }
+        else
+          for (int k = 0; k < n; ++k) {
+            const double s_k = tension / l[k];
+            gx[k] = s_k * dx[k], gy[k] = s_k * dy[k];
+          }
+        add_ring_pairs<true>(n, s.nodes.fx.data() + first, gx);
+        add_ring_pairs<true>(n, s.nodes.fy.data() + first, gy);
       }
     });
   }
@@ -80,6 +94,7 @@ class SurfaceTension : public Force {
   ThreadPool* pool_;
   double sigma_;
   bool equalize_;
+  std::vector<std::vector<double>> scratch_;  // per thread: d_x, d_y, l, g_x, g_y of one ring
 };
 
 DYSMAL_REGISTER_FORCE("surface_tension", SurfaceTension,

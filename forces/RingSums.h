@@ -1,0 +1,27 @@
+// Loops over one bubble's ring (nodes first .. first + n - 1, segment k from node k to node
+// k + 1, the last back to the first) written so that GCC vectorises them while every value
+// keeps the bits of the plain loop "for k: f[k] += g[k]; f[k + 1] +=/-= g[k]" (issue 11).
+#pragma once
+
+#include <cmath>
+
+namespace dysmal {
+
+// d[k] = x[k + 1] - x[k] and the same for y, k in [0, n), x[n] read as x[0].
+inline void ring_differences(int n, const double* __restrict x, const double* __restrict y,
+                             double* __restrict dx, double* __restrict dy) {
+  for (int k = 0; k + 1 < n; ++k) dx[k] = x[k + 1] - x[k], dy[k] = y[k + 1] - y[k];
+  dx[n - 1] = x[0] - x[n - 1], dy[n - 1] = y[0] - y[n - 1];
+}
+
+// For k = 0 .. n-1 in order: f[k] += g[k], then f[k + 1] += g[k] (kSubtract: -= g[k]), with
+// f[n] meaning f[0]. Node k >= 1 gets (f + g[k-1]) + g[k] and node 0 (f + g[0]) + g[n-1]:
+// the same operations in the same order, but no dependence from one k to the next.
+template <bool kSubtract>
+inline void add_ring_pairs(int n, double* __restrict f, const double* __restrict g) {
+  const double first = f[0] + g[0];
+  for (int k = 1; k < n; ++k) f[k] = (kSubtract ? f[k] - g[k - 1] : f[k] + g[k - 1]) + g[k];
+  f[0] = kSubtract ? first - g[n - 1] : first + g[n - 1];
+}
+
+}  // namespace dysmal
