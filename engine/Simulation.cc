@@ -37,9 +37,16 @@ std::string bunching_note(const State& s, int b) {
 
 void Simulation::compute_forces() {
   const auto t0 = Clock::now();
-  state.clear_forces();
-  if (state.materials.mass_current)
-    pool.for_blocks(state.bubble_count(), [this](std::size_t b0, std::size_t b1) { state.update_masses(b0, b1); });
+  // Forces zeroed (and masses updated) by bubble blocks in one parallel section.
+  for (auto& w : state.walls) w.clear_forces();
+  pool.for_blocks(state.bubble_count(), [this](std::size_t b0, std::size_t b1) {
+    if (b0 == b1) return;
+    const std::size_t i0 = state.bubbles.first[b0],
+                      i1 = state.bubbles.first[b1 - 1] + state.bubbles.count[b1 - 1];
+    std::fill(state.nodes.fx.begin() + i0, state.nodes.fx.begin() + i1, 0.0);
+    std::fill(state.nodes.fy.begin() + i0, state.nodes.fy.begin() + i1, 0.0);
+    if (state.materials.mass_current) state.update_masses(b0, b1);
+  });
   if (timing_.per_force.size() != forces.size()) timing_.per_force.assign(forces.size(), 0.0);
   for (std::size_t i = 0; i < forces.size(); ++i) {
     const auto ti = Clock::now();

@@ -11,53 +11,84 @@
 
 namespace dysmal {
 
-void FilmLoop::rebuild(const State& s, const SegmentNeighbours& list) {
-  unsorted_.clear();
-  const auto& bubble = s.nodes.bubble;
-  for (const SegmentPair& pr : list.pairs()) {
-    const int ba = bubble[pr.a], bb = bubble[pr.b];
-    if (ba == bb) continue;  // the film law acts between bubbles only
-    const int na = list.next(pr.a), nb = list.next(pr.b);
-    unsorted_.push_back({pr.a, bb, pr.b, nb});
-    unsorted_.push_back({na, bb, pr.b, nb});
-    unsorted_.push_back({pr.b, ba, pr.a, na});
-    unsorted_.push_back({nb, ba, pr.a, na});
-  }
-  // Sorted by (node, other bubble, segment): a counting sort by node, then each node's few
-  // candidates in place (a whole-list std::sort cost 6 % of a film-law step, measured with perf
-  // on the standard scene). The order is the same total order, so the list is as before.
+void FilmLoop::rebuild(const State& s, const SegmentNeighbours& list, ThreadPool* pool) {
+  const int threads = pool ? pool->size() : 1;
   const std::size_t n = s.node_count();
-  bucket_start_.assign(n + 1, 0);
-  for (const NodeSegmentCandidate& c : unsorted_) ++bucket_start_[c.node + 1];
-  for (std::size_t i = 0; i < n; ++i) bucket_start_[i + 1] += bucket_start_[i];
-  candidates_.resize(unsorted_.size());
-  for (const NodeSegmentCandidate& c : unsorted_) candidates_[bucket_start_[c.node]++] = c;
-  // bucket_start_[i] is now the end of node i's bucket, the start of node i + 1's.
-  std::size_t begin = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t end = bucket_start_[i];
-    std::sort(candidates_.begin() + begin, candidates_.begin() + end);
-    begin = end;
-  }
-  candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
-  const std::size_t m = candidates_.size();
+  blocks_.resize(threads);
+  // Phase 1, thread t for the nodes of its block: the candidates of every segment pair whose
+  // node is in the block, sorted by (node, other bubble, segment) with a counting sort by node
+  // and a small sort per node (a whole-list std::sort cost 6 % of a film-law step), repeats
+  // dropped, and the block's groups. Blocks in order give the one canonical order, whatever
+  // the thread count.
+  auto sort_block = [&](int t) {
+    Block& blk = blocks_[t];
+    const auto [n0, n1] = ThreadPool::block(n, t, threads);
+    const int lo = int(n0), hi = int(n1);
+    blk.unsorted.clear();
+    const auto& bubble = s.nodes.bubble;
+    auto emit = [&](int node, int other, int seg, int end) {
+      if (node >= lo && node < hi) blk.unsorted.push_back({node, other, seg, end});
+    };
+    for (const SegmentPair& pr : list.pairs()) {
+      const int ba = bubble[pr.a], bb = bubble[pr.b];
+      if (ba == bb) continue;  // the film law acts between bubbles only
+      const int na = list.next(pr.a), nb = list.next(pr.b);
+      emit(pr.a, bb, pr.b, nb);
+      emit(na, bb, pr.b, nb);
+      emit(pr.b, ba, pr.a, na);
+      emit(nb, ba, pr.a, na);
+    }
+    blk.bucket.assign(n1 - n0 + 1, 0);
+    for (const NodeSegmentCandidate& c : blk.unsorted) ++blk.bucket[c.node - lo + 1];
+    for (std::size_t i = 0; i < n1 - n0; ++i) blk.bucket[i + 1] += blk.bucket[i];
+    blk.sorted.resize(blk.unsorted.size());
+    for (const NodeSegmentCandidate& c : blk.unsorted) blk.sorted[blk.bucket[c.node - lo]++] = c;
+    std::size_t begin = 0;  // bucket[i] is now the end of node i's bucket
+    for (std::size_t i = 0; i < n1 - n0; ++i) {
+      std::sort(blk.sorted.begin() + begin, blk.sorted.begin() + blk.bucket[i]);
+      begin = blk.bucket[i];
+    }
+    blk.sorted.erase(std::unique(blk.sorted.begin(), blk.sorted.end()), blk.sorted.end());
+    blk.groups.clear();
+    for (std::size_t k = 0; k < blk.sorted.size(); ++k)
+      if (k == 0 || blk.sorted[k].node != blk.sorted[k - 1].node ||
+          blk.sorted[k].other_bubble != blk.sorted[k - 1].other_bubble)
+        blk.groups.push_back(static_cast<int>(k));
+  };
+  if (pool && threads > 1)
+    pool->run(sort_block);
+  else
+    for (int t = 0; t < threads; ++t) sort_block(t);
+  std::size_t m = 0, groups = 0;
+  for (Block& blk : blocks_)
+    blk.offset = m, blk.group_offset = groups, m += blk.sorted.size(), groups += blk.groups.size();
+  candidates_.resize(m);
   node_.resize(m), segment_.resize(m), end_.resize(m), other_.resize(m), gap_.resize(m);
   fnode_.resize(m), fsegment_.resize(m), fend_.resize(m);
-  group_start_.clear();
-  for (std::size_t k = 0; k < m; ++k) {
-    const NodeSegmentCandidate& c = candidates_[k];
-    node_[k] = c.node, segment_[k] = c.segment, end_[k] = c.segment_end, other_[k] = c.other_bubble;
-    if (k == 0 || c.node != candidates_[k - 1].node ||
-        c.other_bubble != candidates_[k - 1].other_bubble)
-      group_start_.push_back(static_cast<int>(k));
-  }
-  group_start_.push_back(static_cast<int>(m));
+  group_start_.resize(groups + 1);
+  group_start_[groups] = static_cast<int>(m);
+  // Phase 2: each block copied to its place, as structure of arrays too.
+  auto place_block = [&](int t) {
+    const Block& blk = blocks_[t];
+    for (std::size_t k = 0; k < blk.sorted.size(); ++k) {
+      const NodeSegmentCandidate& c = blk.sorted[k];
+      const std::size_t at = blk.offset + k;
+      candidates_[at] = c;
+      node_[at] = c.node, segment_[at] = c.segment, end_[at] = c.segment_end,
+      other_[at] = c.other_bubble;
+    }
+    for (std::size_t g = 0; g < blk.groups.size(); ++g)
+      group_start_[blk.group_offset + g] = static_cast<int>(blk.offset + blk.groups[g]);
+  };
+  if (pool && threads > 1)
+    pool->run(place_block);
+  else
+    for (int t = 0; t < threads; ++t) place_block(t);
   if (prev_.size() != n) {
     prev_.resize(n), next_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
       prev_[i] = s.prev_node(int(i)), next_[i] = s.next_node(int(i));
   }
-  const std::size_t groups = group_start_.size() - 1;
   scratch_.resize(groups);
   fgroup_begin_.resize(groups), fgroup_end_.resize(groups), fgroup_other_.resize(groups);
   filter_threads_ = -1;

@@ -39,7 +39,8 @@ class FilmLoop {
   // Makes the candidates from the segment pairs: each end node of either segment against the
   // other segment. Every node-segment pair closer than the list's cutoff is among them, since
   // the segment starting at that node is then closer than the cutoff too.
-  void rebuild(const State& s, const SegmentNeighbours& list);
+  // The pool, if given, shares the work; the list is the same for any thread count.
+  void rebuild(const State& s, const SegmentNeighbours& list, ThreadPool* pool = nullptr);
   // Puts the forces of every film into the per-thread buffers fx[t], fy[t] (sized to the node
   // count by the caller; each thread zeroes its own first) and returns the tally; with
   // fx == nullptr only the energy.
@@ -58,8 +59,14 @@ class FilmLoop {
   Range filter_block(const State& s, double reach, std::size_t g0, std::size_t g1) const;
   FilmTally evaluate_groups(const State& s, const ContactParams& p, const Range& r, double* fx,
                             double* fy) const;
-  std::vector<NodeSegmentCandidate> candidates_, unsorted_;  // unsorted_: rebuild's scratch
-  std::vector<int> bucket_start_;                            // rebuild's scratch
+  std::vector<NodeSegmentCandidate> candidates_;
+  // Rebuild's scratch, one per thread block of nodes.
+  struct Block {
+    std::vector<NodeSegmentCandidate> unsorted, sorted;
+    std::vector<int> bucket, groups;
+    std::size_t offset = 0, group_offset = 0;
+  };
+  std::vector<Block> blocks_;
   // The candidates again as structure of arrays for the vectorised gap pass (FilmKernel.h),
   // and the groups: group g (one node against the segments of one other bubble) is candidates
   // [group_start_[g], group_start_[g + 1]).

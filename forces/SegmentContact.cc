@@ -148,7 +148,7 @@ class SegmentContact : public Force, public HealthCheck {
   // The film law: node-segment candidates refreshed with the Verlet list, per-thread buffers.
   void compute_film(State& s) {
     if (film_built_at_ != neighbours_.rebuilds()) {
-      film_loop_.rebuild(s, neighbours_);
+      film_loop_.rebuild(s, neighbours_, pool_);
       film_built_at_ = neighbours_.rebuilds();
     }
     const int threads = pool_->size();
