@@ -4,7 +4,7 @@
 // Prints steps/s, node-steps/s and where the time goes for 1 and 2 threads, peak memory, and
 // last `node-steps/s: <number> (threads=<n>)` for the best thread count.
 //   dysmal-bench [steps (5000)] [--scaling] [--threads n] [--set path=value]...   --scaling: 60,
-//   240, 960, 3840 bubbles;
+//   240, 960, 3840, 15360 bubbles, the same node-steps each;
 //   --threads: only that thread count (for profiling); --set path=value: change the measured
 //   pipeline (forces: 0 surface_tension, 1 ideal_gas_pressure, 2 segment_contact, 3 wall_contact);
 //   --contend: one CPU-bound process (a busy loop) runs beside the measurement, as on a shared
@@ -102,7 +102,8 @@ struct Result {
 std::vector<std::string> g_overrides;
 bool g_fixed_pool = false;  // --fixed-pool: never solo (the pool's adaptive choice off)
 
-Result measure(const State& start, int threads, long long steps, bool report) {
+Result measure(const State& start, int threads, long long steps, bool report,
+               long long warmup = 1000) {
   json config = pipeline(int(start.bubble_count()), threads, start.box.length_x);
   for (const auto& o : g_overrides) apply_override(config, o);
   auto lp = load(config);
@@ -114,11 +115,12 @@ Result measure(const State& start, int threads, long long steps, bool report) {
   sim.state.walls[1].velocity_x = 0.5 * kRate * kGap;
   sim.start();
   sim.averaging = true;
-  sim.run_steps(1000);  // warm-up: lists built, films sheared, caches warm
+  sim.run_steps(warmup);  // warm-up: lists built, films sheared, caches warm
   const Timing before = sim.timing();
   const double neighbour_before = sim.state.contacts.neighbour_seconds;
   const long long rebuilds_before = sim.state.contacts.neighbour_rebuilds;
   const ThreadPool::Stats pool_before = sim.pool.stats();
+  const long long filters_before = sim.state.contacts.film_filters;
   const auto t0 = std::chrono::steady_clock::now();
   sim.run_steps(steps);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -144,6 +146,13 @@ Result measure(const State& start, int threads, long long steps, bool report) {
               threads, 100 * neighbour / total, sim.state.contacts.neighbour_rebuilds - rebuilds_before,
               100 * contact / total, 100 * other / total, 100 * bookkeeping / total,
               100 * (total - forces - obs - guard) / total, 100 * obs / total, 100 * guard / total);
+  if (sim.state.contacts.film_candidates > 0)
+    std::printf(
+        "threads=%d: film law: %lld node-segment candidates listed, %lld kept by the filter at the "
+        "last "
+        "step, filter made %lld times\n",
+        threads, sim.state.contacts.film_candidates, sim.state.contacts.film_candidates_near,
+        sim.state.contacts.film_filters - filters_before);
   if (threads > 1) {
     const ThreadPool::Stats p = sim.pool.stats();
     const long long par = p.parallel_calls - pool_before.parallel_calls,
@@ -214,17 +223,23 @@ int main(int argc, char** argv) {
   }
   std::printf("peak memory: %.1f MiB (whole process)\n", peak_memory_mib());
   if (scaling) {
-    std::printf("scaling (threads=%d, %lld steps): bubbles, nodes, node-steps/s, ns per node-step\n", best_threads, steps);
-    const State small = relaxed(60, kLength240 / 4);
-    for (const State* s : {&small}) {
-      const Result r = measure(*s, best_threads, steps, false);
-      std::printf("  %zu, %zu, %.4g, %.1f\n", s->bubble_count(), s->node_count(), r.node_steps_per_s, 1e9 / r.node_steps_per_s);
-    }
-    for (int copies : {1, 4, 16}) {
-      const State s = tiled(pack, copies);
-      const Result r = measure(s, best_threads, steps, false);
-      std::printf("  %zu, %zu, %.4g, %.1f\n", s.bubble_count(), s.node_count(), r.node_steps_per_s, 1e9 / r.node_steps_per_s);
-    }
+    // The same node-step budget for every scene (at least 200 steps, 100 of warm-up), so the
+    // largest (614,400 nodes) takes about as long as the standard scene.
+    std::printf(
+        "scaling (threads=%d, %lld node-steps each): bubbles, nodes, node-steps/s, ns per "
+        "node-step, "
+        "peak memory so far (MiB)\n",
+        best_threads, steps * 9600);
+    auto run = [&](const State& s) {
+      const long long n = static_cast<long long>(s.node_count());
+      const Result r = measure(s, best_threads, std::max(200LL, steps * 9600 / n), false,
+                               std::max(100LL, 1000LL * 9600 / n));
+      std::printf("  %zu, %zu, %.4g, %.1f, %.1f\n", s.bubble_count(), s.node_count(),
+                  r.node_steps_per_s, 1e9 / r.node_steps_per_s, peak_memory_mib());
+      std::fflush(stdout);
+    };
+    run(relaxed(60, kLength240 / 4));
+    for (int copies : {1, 4, 16, 64}) run(tiled(pack, copies));
     std::printf("peak memory: %.1f MiB (whole process, largest scene included)\n", peak_memory_mib());
   }
   if (busy > 0) {

@@ -83,6 +83,9 @@ struct ContactLedger {
   double neighbour_seconds = 0;  // wall time spent in the neighbour search, cumulative
   long long neighbour_rebuilds = 0;
   long long listed_pairs = 0;  // candidate pairs in the neighbour list
+  // The film law's node-segment candidates (forces/FilmLoop.h): listed with the Verlet list,
+  // kept by the per-step filter at the last evaluation, and how often the filter was made.
+  long long film_candidates = 0, film_candidates_near = 0, film_filters = 0;
 };
 
 class State {

@@ -49,6 +49,11 @@ class FilmLoop {
                      std::vector<std::vector<double>>* fy) const;
   const std::vector<NodeSegmentCandidate>& candidates() const { return candidates_; }
   long long filters() const { return filters_; }  // how many times the filter was made
+  std::size_t near_candidates() const {           // kept by the filter (all thread blocks)
+    std::size_t k = 0;
+    for (const Range& r : ranges_) k += r.c1 - r.c0;
+    return k;
+  }
   static constexpr double kFilterSkin = 1.0;
 
  private:

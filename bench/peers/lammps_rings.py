@@ -17,9 +17,10 @@ What each side computes, so the ratio is read fairly:
           law against the nearest segment of every other bubble within d_int (node-segment
           pairs, with viscous and elastic parts), wall contacts, outline redistribution every
           2 steps, the guard, the observables; double precision.
-  LAMMPS: per atom, 1 bond, 1 angle, soft pairs within 1.2 bead spacings (atom-atom pairs,
-          neighbour skin 0.3), velocity Verlet; no walls, no pressure, no redistribution, no
-          observables; double precision.
+  LAMMPS: per bead, 2 bonds (ring and spoke to the ring's centre atom, the spokes standing in
+          for the gas pressure so that the rings stay pressed together), 1 angle, soft pairs
+          within 1.2 bead spacings (atom-atom pairs, neighbour skin 0.3), velocity Verlet; no
+          walls, no redistribution, no observables; double precision. Rates are per bead.
 Ours does more per node; LAMMPS's pair loop is the more tuned. Units: LAMMPS lj units, lengths
 scaled so that the mean bead spacing is 1 sigma.
 
@@ -64,25 +65,45 @@ def write_data(state_path, path):
     x0, y0 = min(xs_all), min(ys_all)
     lx = (max(xs_all) - x0) * scale + 2.0
     ly = (max(ys_all) - y0) * scale + 2.0
-    atoms, bonds, angles = [], [], []
+    # The rings' beads, then one centre atom per ring (type 2) tied to each bead by a harmonic
+    # spoke at the bead's initial distance: the spokes stand in for our gas pressure and keep
+    # the rings inflated and pressed together across their films, as in our foam (without them
+    # the rings drift apart: the previous version of this script ended with 0.43 pair
+    # neighbours per atom; the script prints the counts at the start, after the warm-up and at
+    # the end).
+    atoms, bonds, angles, bond_types = [], [], [], []
     k = 0
+    beads = sum(len(xs) for xs, _ in rings)
     for mol, (xs, ys) in enumerate(rings, start=1):
         n = len(xs)
         first = k + 1
+        px = [(x - x0) * scale + 1.0 for x in xs]
+        py = [(y - y0) * scale + 1.0 for y in ys]
         for i in range(n):
             k += 1
-            atoms.append(f"{k} {mol} 1 {(xs[i] - x0) * scale + 1.0:.6f} {(ys[i] - y0) * scale + 1.0:.6f} 0.0")
+            atoms.append(f"{k} {mol} 1 {px[i]:.6f} {py[i]:.6f} 0.0")
+        cx, cy = sum(px) / n, sum(py) / n
+        centre = beads + mol
+        atoms.append(f"{centre} {mol} 2 {cx:.6f} {cy:.6f} 0.0")
+        ring_type, spoke_type = 2 * mol - 1, 2 * mol
+        side = sum(math.hypot(px[(i + 1) % n] - px[i], py[(i + 1) % n] - py[i]) for i in range(n)) / n
+        radius = sum(math.hypot(px[i] - cx, py[i] - cy) for i in range(n)) / n
+        bond_types += [(ring_type, side), (spoke_type, radius)]
         for i in range(n):
             a, b, c = first + (i - 1) % n, first + i, first + (i + 1) % n
-            bonds.append(f"{len(bonds) + 1} 1 {b} {c}")
+            bonds.append(f"{len(bonds) + 1} {ring_type} {b} {c}")
+            bonds.append(f"{len(bonds) + 1} {spoke_type} {centre} {b}")
             angles.append(f"{len(angles) + 1} 1 {a} {b} {c}")
+    atoms.sort(key=lambda line: int(line.split()[0]))
     with open(path, "w") as f:
-        f.write(f"240 rings of 40 beads from {os.path.relpath(state_path, ROOT)}\n\n")
+        f.write(f"{len(rings)} rings of beads with centre atoms, from {os.path.relpath(state_path, ROOT)}\n\n")
         f.write(f"{len(atoms)} atoms\n{len(bonds)} bonds\n{len(angles)} angles\n")
-        f.write("1 atom types\n1 bond types\n1 angle types\n\n")
+        f.write(f"2 atom types\n{len(bond_types)} bond types\n1 angle types\n\n")
         f.write(f"0 {lx:.6f} xlo xhi\n0 {ly:.6f} ylo yhi\n-0.5 0.5 zlo zhi\n\n")
-        f.write("Masses\n\n1 1.0\n\nAtoms # molecular\n\n" + "\n".join(atoms) + "\n\n")
+        f.write("Masses\n\n1 1.0\n2 1.0\n\nAtoms # molecular\n\n" + "\n".join(atoms) + "\n\n")
+        f.write("Bond Coeffs # harmonic\n\n" + "\n".join(f"{t} 100.0 {r0:.6f}" for t, r0 in bond_types) + "\n\n")
         f.write("Bonds\n\n" + "\n".join(bonds) + "\n\nAngles\n\n" + "\n".join(angles) + "\n")
+    return beads
     return len(atoms)
 
 
@@ -90,28 +111,31 @@ INPUT = """units lj
 dimension 2
 boundary p p p
 atom_style molecular
-read_data rings.data
 bond_style harmonic
-bond_coeff 1 100.0 1.0
 angle_style harmonic
+read_data rings.data
 angle_coeff 1 20.0 171.0
 pair_style soft 1.2
 pair_coeff 1 1 1.0
+pair_coeff 1 2 0.0
+pair_coeff 2 2 0.0
 special_bonds lj 0.0 1.0 1.0
 neighbor 0.3 bin
-comm_modify cutoff 4.0
+neigh_modify exclude type 1 2 exclude type 2 2
+comm_modify cutoff 12.0
 neigh_modify every 1 delay 0 check yes
 velocity all create 0.05 12345
 fix 1 all nve
 fix 2 all enforce2d
 timestep 0.002
 thermo 1000
+run 0
 run 500
 run {steps}
 """
 
 
-def lammps(workdir, ranks, steps):
+def lammps(workdir, ranks, steps, beads):
     with open(os.path.join(workdir, "in.rings"), "w") as f:
         f.write(INPUT.format(steps=steps))
     cmd = ["lmp", "-in", "in.rings", "-log", f"log.{ranks}"]
@@ -121,9 +145,10 @@ def lammps(workdir, ranks, steps):
     if out.returncode != 0:
         sys.exit(f"lammps_rings.py: error: lmp failed ({ranks} ranks): {(out.stdout + out.stderr)[-800:]}")
     loops = re.findall(r"Loop time of ([0-9.e+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", out.stdout)
-    t, _, n, atoms = loops[-1]
-    neighs = re.findall(r"Ave neighs/atom = ([0-9.e+-]+)", out.stdout)
-    return int(n) * int(atoms) / float(t), float(neighs[-1]) if neighs else float("nan")
+    t, _, n, _ = loops[-1]
+    neighs = [float(v) for v in re.findall(r"Ave neighs/atom = ([0-9.e+-]+)", out.stdout)]
+    # Rates per bead (the centre atoms are bookkeeping for the spokes, like our bubbles).
+    return int(n) * beads / float(t), neighs
 
 
 def main():
@@ -139,9 +164,11 @@ def main():
     print(f"# {n} atoms; ours first, then LAMMPS, {a.steps} steps each", flush=True)
     o1 = ours(a.build, 1, a.steps)
     o2 = ours(a.build, 2, a.steps)
-    l1, neighs = lammps(work, 1, a.steps)
-    l2, _ = lammps(work, 2, a.steps)
-    print(f"# LAMMPS: {neighs:.2f} pair neighbours per atom (half list, cutoff + skin = 1.5 spacings)")
+    l1, neighs = lammps(work, 1, a.steps, n)
+    l2, _ = lammps(work, 2, a.steps, n)
+    print("# LAMMPS: " + ", then ".join(f"{v:.2f}" for v in neighs) +
+          " pair neighbours per atom at the start, after the warm-up and at the end (half list,"
+          " cutoff + skin = 1.5 spacings; the centre atoms, 2.4 % of the atoms, have none)")
     print("| side | 1 thread / rank | 2 threads / ranks | 2 over 1 |")
     print("|---|---|---|---|")
     print(f"| dysmal (node-steps/s) | {o1:.3g} | {o2:.3g} | {o2 / o1:.2f} |")
