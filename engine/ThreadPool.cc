@@ -86,11 +86,13 @@ void ThreadPool::run_parallel(Task task) {
 // process it sometimes wins a probe narrowly and then loses for the whole run that follows).
 // The winner runs for exploit_windows_ windows, which doubles (up to kMaxExploit) while the
 // probes choose the same and falls back to kMinExploit when they change; a parallel run is cut
-// short by a window slower than the probe's solo windows were. On an idle machine the
-// probes' solo windows cost 3 in 2 * 3 + 256 windows of the parallel speed-up once settled;
-// with another process on the cores, the parallel ones.
+// short by a window slower than the probe's solo windows were (so a busy process that
+// arrives is noticed within a window). The probes' losing windows cost 2 in 2 * 2 + 64 windows
+// at first and 2 in 2 * 2 + 256 once settled (beside a busy process, with 3 pairs and 16
+// windows at first, the probes' parallel windows made 9 % of a 10,000-step run's sections and
+// cost it 5 %: measured on the standard scene).
 namespace {
-constexpr int kWindowCalls = 1024, kProbePairs = 3, kMinExploit = 16, kMaxExploit = 256;
+constexpr int kWindowCalls = 1024, kProbePairs = 2, kMinExploit = 64, kMaxExploit = 256;
 constexpr double kParallelGain = 1.1;
 double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();

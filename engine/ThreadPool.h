@@ -73,7 +73,7 @@ class ThreadPool {
   std::condition_variable wake_, done_;
   // Adaptive choice between parallel and solo (caller only; ThreadPool.cc).
   bool adaptive_ = true, solo_ = false, last_choice_solo_ = false;
-  int window_calls_ = 0, probe_window_ = 0, exploit_windows_ = 16, exploited_ = 0;
+  int window_calls_ = 0, probe_window_ = 0, exploit_windows_ = 64, exploited_ = 0;
   double window_start_ = -1, parallel_time_ = 0, solo_time_ = 0;
   Stats stats_;
 };
