@@ -223,8 +223,8 @@ int main(int argc, char** argv) {
   }
   std::printf("peak memory: %.1f MiB (whole process)\n", peak_memory_mib());
   if (scaling) {
-    // The same node-step budget for every scene (at least 200 steps, 100 of warm-up), so the
-    // largest (614,400 nodes) takes about as long as the standard scene.
+    // The same node-step budget for every scene, but at least 1000 steps after at least 200 of
+    // warm-up (so that Verlet rebuilds and filter remakes come at their steady rate).
     std::printf(
         "scaling (threads=%d, %lld node-steps each): bubbles, nodes, node-steps/s, ns per "
         "node-step, "
@@ -232,8 +232,8 @@ int main(int argc, char** argv) {
         best_threads, steps * 9600);
     auto run = [&](const State& s) {
       const long long n = static_cast<long long>(s.node_count());
-      const Result r = measure(s, best_threads, std::max(200LL, steps * 9600 / n), false,
-                               std::max(100LL, 1000LL * 9600 / n));
+      const Result r = measure(s, best_threads, std::max(1000LL, steps * 9600 / n), false,
+                               std::max(200LL, 1000LL * 9600 / n));
       std::printf("  %zu, %zu, %.4g, %.1f, %.1f\n", s.bubble_count(), s.node_count(),
                   r.node_steps_per_s, 1e9 / r.node_steps_per_s, peak_memory_mib());
       std::fflush(stdout);
