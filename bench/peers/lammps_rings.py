@@ -51,7 +51,7 @@ def ours(build, threads, steps):
     return float(m[-1][0])
 
 
-def write_data(state_path, path):
+def write_data(state_path, path, length_x):
     with open(state_path) as f:
         state = json.load(f)
     rings = [(b["x"], b["y"]) for b in state["bubbles"]]
@@ -60,11 +60,12 @@ def write_data(state_path, path):
         n = len(xs)
         spacing += [math.hypot(xs[(i + 1) % n] - xs[i], ys[(i + 1) % n] - ys[i]) for i in range(n)]
     scale = 1.0 / (sum(spacing) / len(spacing))  # mean bead spacing = 1 sigma
-    xs_all = [x for xs, _ in rings for x in xs]
-    ys_all = [y for _, ys in rings for y in ys]
-    x0, y0 = min(xs_all), min(ys_all)
-    lx = (max(xs_all) - x0) * scale + 2.0
-    ly = (max(ys_all) - y0) * scale + 2.0
+    # The foam's own box: periodic in x with the seed's period, walls at the state's walls in y
+    # (a box with room to spare lets the packing spread out and the films open).
+    y0 = min(w["y"] for w in state["walls"])
+    x0 = 0.0
+    lx = length_x * scale
+    ly = (max(w["y"] for w in state["walls"]) - y0) * scale
     # The rings' beads, then one centre atom per ring (type 2) tied to each bead by a harmonic
     # spoke at the bead's initial distance: the spokes stand in for our gas pressure and keep
     # the rings inflated and pressed together across their films, as in our foam (without them
@@ -77,8 +78,8 @@ def write_data(state_path, path):
     for mol, (xs, ys) in enumerate(rings, start=1):
         n = len(xs)
         first = k + 1
-        px = [(x - x0) * scale + 1.0 for x in xs]
-        py = [(y - y0) * scale + 1.0 for y in ys]
+        px = [(x - x0) * scale for x in xs]  # LAMMPS maps x back into the period
+        py = [(y - y0) * scale for y in ys]
         for i in range(n):
             k += 1
             atoms.append(f"{k} {mol} 1 {px[i]:.6f} {py[i]:.6f} 0.0")
@@ -109,7 +110,7 @@ def write_data(state_path, path):
 
 INPUT = """units lj
 dimension 2
-boundary p p p
+boundary p f p
 atom_style molecular
 bond_style harmonic
 angle_style harmonic
@@ -127,6 +128,7 @@ neigh_modify every 1 delay 0 check yes
 velocity all create 0.05 12345
 fix 1 all nve
 fix 2 all enforce2d
+fix 3 all wall/reflect ylo EDGE yhi EDGE
 timestep 0.002
 thermo 1000
 run 0
@@ -156,11 +158,12 @@ def main():
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--state", default=os.path.join(ROOT, "workflow/results/reduced/run_III/final_state.json"))
     ap.add_argument("--steps", type=int, default=4000, help="steps of each side's timed part")
+    ap.add_argument("--length", type=float, default=47e-3, help="the state's period along x (m)")
     a = ap.parse_args()
     if not shutil.which("lmp"):
         sys.exit("lammps_rings.py: error: lmp not found: apt-get install lammps")
     work = tempfile.mkdtemp(prefix="dysmal-peers-")
-    n = write_data(a.state, os.path.join(work, "rings.data"))
+    n = write_data(a.state, os.path.join(work, "rings.data"), a.length)
     print(f"# {n} atoms; ours first, then LAMMPS, {a.steps} steps each", flush=True)
     o1 = ours(a.build, 1, a.steps)
     o2 = ours(a.build, 2, a.steps)
