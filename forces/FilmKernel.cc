@@ -31,6 +31,16 @@ __attribute__((always_inline)) inline double image_shift(double d, double length
   return (d - length * r) - d;
 }
 
+// True when the bounding box of the segment (xj, yj)-(xe, ye), moved by sh along x, is at least
+// `reach` from the node (xi, yi) along x or y: then so is the segment.
+__attribute__((always_inline)) inline bool box_beyond(double xi, double yi, double xj, double yj,
+                                                      double xe, double ye, double sh,
+                                                      double reach) {
+  const double lo_x = std::min(xj, xe) + sh - xi, hi_x = xi - std::max(xj, xe) - sh;
+  const double lo_y = std::min(yj, ye) - yi, hi_y = yi - std::max(yj, ye);
+  return (lo_x >= reach) | (hi_x >= reach) | (lo_y >= reach) | (hi_y >= reach);
+}
+
 // The loop, inlined into each instruction-set variant below.
 __attribute__((always_inline)) inline void gaps_body(const FilmGapInput& in, std::size_t k0,
                                                      std::size_t k1, double* __restrict gap) {
@@ -45,9 +55,7 @@ __attribute__((always_inline)) inline void gaps_body(const FilmGapInput& in, std
     const int i = node[k], j = seg[k], j1 = end[k];
     const double xi = x[i], yi = y[i], xj = x[j], yj = y[j], xe = x[j1], ye = y[j1];
     const double sh = image_shift(xj - xi, length, half, inv);
-    const double lo_x = std::min(xj, xe) + sh - xi, hi_x = xi - std::max(xj, xe) - sh;
-    const double lo_y = std::min(yj, ye) - yi, hi_y = yi - std::max(yj, ye);
-    const bool far = (lo_x >= range) | (hi_x >= range) | (lo_y >= range) | (hi_y >= range);
+    const bool far = box_beyond(xi, yi, xj, yj, xe, ye, sh, range);
     // node_segment_gap(xi, s0, s1) with s0 = (xj + sh, yj), s1 = (xe + sh, ye).
     const double s0x = xj + sh, s1x = xe + sh;
     const double dx = s1x - s0x, dy = ye - yj, dd = dx * dx + dy * dy;
@@ -73,9 +81,7 @@ __attribute__((always_inline)) inline void near_body(const FilmGapInput& in, dou
     const int i = node[k], j = seg[k], j1 = end[k];
     const double xi = x[i], yi = y[i], xj = x[j], yj = y[j], xe = x[j1], ye = y[j1];
     const double sh = image_shift(xj - xi, length, half, inv);
-    const double lo_x = std::min(xj, xe) + sh - xi, hi_x = xi - std::max(xj, xe) - sh;
-    const double lo_y = std::min(yj, ye) - yi, hi_y = yi - std::max(yj, ye);
-    const bool far = (lo_x >= reach) | (hi_x >= reach) | (lo_y >= reach) | (hi_y >= reach);
+    const bool far = box_beyond(xi, yi, xj, yj, xe, ye, sh, reach);
     keep[k] = far ? 0.0 : 1.0;
   }
 }

@@ -28,19 +28,15 @@ class IdealGasPressure : public Force {
 
   void compute(State& s) override {
     const double dz = s.box.depth;
-    std::size_t longest = 0;
-    for (std::size_t b = 0; b < s.bubble_count(); ++b)
-      longest = std::max(longest, std::size_t(s.bubbles.count[b]));
     const int threads = pool_->size();
-    scratch_.resize(threads);
-    for (auto& v : scratch_) v.resize(5 * longest);
+    scratch_.prepare(s, threads, 5);
     pool_->run([&](int t) {
       const auto [b0, b1] = ThreadPool::block(s.bubble_count(), t, threads);
-      double* dx = scratch_[t].data();
-      double* dy = dx + longest;
-      double* term = dy + longest;
-      double* gx = term + longest;
-      double* gy = gx + longest;
+      double* dx = scratch_.array(t, 0);
+      double* dy = scratch_.array(t, 1);
+      double* term = scratch_.array(t, 2);
+      double* gx = scratch_.array(t, 3);
+      double* gy = scratch_.array(t, 4);
       for (std::size_t b = b0; b < b1; ++b) {
         const int first = s.bubbles.first[b], n = s.bubbles.count[b];
         const double* x = s.nodes.x.data() + first;
@@ -97,7 +93,7 @@ class IdealGasPressure : public Force {
   }
   ThreadPool* pool_;
   double p_out_;
-  std::vector<std::vector<double>> scratch_;  // per thread: d_x, d_y, shoelace terms, g_x, g_y
+  RingScratch scratch_;  // per thread: dx, dy, term, gx, gy of one ring
 };
 
 DYSMAL_REGISTER_FORCE("ideal_gas_pressure", IdealGasPressure,

@@ -3,7 +3,11 @@
 // keeps the bits of the plain loop "for k: f[k] += g[k]; f[k + 1] +=/-= g[k]" (issue 11).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include "engine/State.h"
 
 namespace dysmal {
 
@@ -23,5 +27,22 @@ inline void add_ring_pairs(int n, double* __restrict f, const double* __restrict
   for (int k = 1; k < n; ++k) f[k] = (kSubtract ? f[k] - g[k - 1] : f[k] + g[k - 1]) + g[k];
   f[0] = kSubtract ? first - g[n - 1] : first + g[n - 1];
 }
+
+// Per-thread scratch: `arrays` arrays as long as the state's longest ring, for each thread.
+class RingScratch {
+ public:
+  void prepare(const State& s, int threads, int arrays) {
+    longest_ = 0;
+    for (std::size_t b = 0; b < s.bubble_count(); ++b)
+      longest_ = std::max(longest_, static_cast<std::size_t>(s.bubbles.count[b]));
+    data_.resize(threads);
+    for (auto& v : data_) v.resize(arrays * longest_);
+  }
+  double* array(int thread, int k) { return data_[thread].data() + k * longest_; }
+
+ private:
+  std::size_t longest_ = 0;
+  std::vector<std::vector<double>> data_;
+};
 
 }  // namespace dysmal

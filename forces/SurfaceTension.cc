@@ -19,19 +19,15 @@ class SurfaceTension : public Force {
 
   void compute(State& s) override {
     const double tension = sigma_ * s.box.depth;
-    std::size_t longest = 0;
-    for (std::size_t b = 0; b < s.bubble_count(); ++b)
-      longest = std::max(longest, std::size_t(s.bubbles.count[b]));
     const int threads = pool_->size();
-    scratch_.resize(threads);
-    for (auto& v : scratch_) v.resize(5 * longest);
+    scratch_.prepare(s, threads, 5);
     pool_->run([&](int t) {
       const auto [b0, b1] = ThreadPool::block(s.bubble_count(), t, threads);
-      double* dx = scratch_[t].data();
-      double* dy = dx + longest;
-      double* l = dy + longest;
-      double* gx = l + longest;
-      double* gy = gx + longest;
+      double* dx = scratch_.array(t, 0);
+      double* dy = scratch_.array(t, 1);
+      double* l = scratch_.array(t, 2);
+      double* gx = scratch_.array(t, 3);
+      double* gy = scratch_.array(t, 4);
       const double* weight_all = s.nodes.segment_weight.data();
       for (std::size_t b = b0; b < b1; ++b) {
         const int first = s.bubbles.first[b], n = s.bubbles.count[b];
@@ -94,7 +90,7 @@ class SurfaceTension : public Force {
   ThreadPool* pool_;
   double sigma_;
   bool equalize_;
-  std::vector<std::vector<double>> scratch_;  // per thread: d_x, d_y, l, g_x, g_y of one ring
+  RingScratch scratch_;  // per thread: dx, dy, l, gx, gy of one ring
 };
 
 DYSMAL_REGISTER_FORCE("surface_tension", SurfaceTension,
