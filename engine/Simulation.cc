@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "engine/Geometry.h"
 #include "engine/Output.h"
@@ -135,10 +136,23 @@ void Simulation::check_health(bool full) {
   for (auto* c : health_checks)
     if (auto problem = c->check(state)) blow_up(*problem);
   if (full) {
-    for (std::size_t b = 0; b < state.bubble_count(); ++b)
-      if (auto hit = bubble_self_intersection(state, static_cast<int>(b)))
-        blow_up(fmt::format("bubble {} intersects itself (segments {} and {}){}", b, hit->first,
-                            hit->second, bunching_note(state, static_cast<int>(b))));
+    // The scan by bubble blocks on the pool; the first bubble (by index) that intersects itself
+    // is reported, whichever thread found it.
+    const int threads = pool.size();
+    auto& found = self_hits_;  // kept: no allocation once warm
+    found.assign(threads, {-1, {0, 0}});
+    pool.run([&](int t) {
+      const auto [b0, b1] = ThreadPool::block(state.bubble_count(), t, threads);
+      for (std::size_t b = b0; b < b1; ++b)
+        if (auto hit = bubble_self_intersection(state, static_cast<int>(b))) {
+          found[t] = {static_cast<int>(b), *hit};
+          return;
+        }
+    });
+    for (const auto& [b, hit] : found)
+      if (b >= 0)
+        blow_up(fmt::format("bubble {} intersects itself (segments {} and {}){}", b, hit.first,
+                            hit.second, bunching_note(state, b)));
     last_valid_ = state;
   }
   timing_.guard += seconds_since(t0);

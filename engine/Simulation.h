@@ -96,6 +96,7 @@ class Simulation : public ForceEvaluation {
   Clock::time_point progress_clock_{};
   long long progress_steps_ = -1;
   State last_valid_;
+  std::vector<std::pair<int, std::pair<int, int>>> self_hits_;  // the guard scan, per thread
   Timing timing_;
   bool started_ = false;
   bool observables_started_ = false;
