@@ -43,8 +43,7 @@ class IdealGasPressure : public Force {
         const double* y = s.nodes.y.data() + first;
         const double x0 = x[0], y0 = y[0];
         area_terms(n, x, y, x0, y0, term);
-        double a2 = 0;
-        for (int k = 0; k < n; ++k) a2 += term[k];  // in order: the same sum as ever
+        const double a2 = lane_sum(n, term);
         const double area = 0.5 * a2;
         const double dp = s.bubbles.gas_constant[b] / (area * dz) - p_out_;
         // l_k n_k = (dy, -dx); half of dp*dz*l_k*n_k to each end node.

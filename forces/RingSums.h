@@ -28,6 +28,20 @@ inline void add_ring_pairs(int n, double* __restrict f, const double* __restrict
   f[0] = kSubtract ? first - g[n - 1] : first + g[n - 1];
 }
 
+// The sum of v[0 .. n): eight running sums (lane j takes v[j], v[j + 8], ...), then added as
+// ((s0 + s4) + (s1 + s5)) + ((s2 + s6) + (s3 + s7)). A fixed order, so the same bits on every
+// run and thread count, with a dependence chain of n / 8 additions instead of n: the plain
+// "for k: sum += v[k]" was a third of the tension's time (issue 11). It differs from the
+// plain sum in the last bits only (relative 1e-16 per term).
+inline double lane_sum(int n, const double* __restrict v) {
+  double s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  int k = 0;
+  for (; k + 8 <= n; k += 8)
+    for (int j = 0; j < 8; ++j) s[j] += v[k + j];
+  for (int j = 0; k + j < n; ++j) s[j] += v[k + j];
+  return ((s[0] + s[4]) + (s[1] + s[5])) + ((s[2] + s[6]) + (s[3] + s[7]));
+}
+
 // Per-thread scratch: `arrays` arrays as long as the state's longest ring, for each thread.
 class RingScratch {
  public:

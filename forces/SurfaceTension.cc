@@ -33,8 +33,7 @@ class SurfaceTension : public Force {
         const int first = s.bubbles.first[b], n = s.bubbles.count[b];
         ring_differences(n, s.nodes.x.data() + first, s.nodes.y.data() + first, dx, dy);
         for (int k = 0; k < n; ++k) l[k] = std::sqrt(dx[k] * dx[k] + dy[k] * dy[k]);
-        double perimeter = 0;
-        for (int k = 0; k < n; ++k) perimeter += l[k];  // in order: the same sum as ever
+        const double perimeter = lane_sum(n, l);
         // |F_k| = tension * l_k / l_av, along t_k = d_k / l_k, so F_k = tension * d_k / l_av.
         // In material terms (spec 4b) l_k / l_av is the stretch (l_k / P) / dm_k with dm_k the
         // segment's material fraction, w_k / N: F_k = tension * d_k * N / (P w_k).

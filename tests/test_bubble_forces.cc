@@ -3,9 +3,13 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
 
 #include "engine/Geometry.h"
 #include "engine/Registry.h"
+#include "forces/RingSums.h"
 #include "tests/Helpers.h"
 
 using namespace dysmal;
@@ -186,5 +190,29 @@ TEST_CASE("pressure force is minus the gradient of its potential (finite differe
     const double gy = (pressure->potential_energy(sp) - pressure->potential_energy(sm)) / (2 * h);
     CHECK(-gx == doctest::Approx(s.nodes.fx[k]).epsilon(1e-5));
     CHECK(-gy == doctest::Approx(s.nodes.fy[k]).epsilon(1e-5));
+  }
+}
+
+TEST_CASE("lane_sum: within the rounding bound of the exact sum, for every ring length") {
+  // A sum of n terms in any order errs by at most (n - 1) eps sum|v| (Higham, Accuracy and
+  // Stability of Numerical Algorithms, 2nd ed., eq. 4.4). The reference sum is taken in long
+  // double, whose own error (2^-64 relative per addition) is 2^-11 of that bound.
+  std::uint64_t seed = 12345;
+  auto next = [&] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(static_cast<std::int64_t>(seed >> 24) % (1 << 30)) / (1 << 30);
+  };
+  for (int n = 1; n <= 70; ++n) {
+    std::vector<double> v(n);
+    long double exact = 0, abs_sum = 0;
+    for (double& x : v) x = 1e-3 * (next() - 0.5), exact += x, abs_sum += std::fabs(x);
+    const double got = lane_sum(n, v.data());
+    const double bound = (n - 1) * std::numeric_limits<double>::epsilon() * double(abs_sum);
+    CHECK(std::fabs(got - double(exact)) <= bound + 1e-300);
+  }
+  // Every term counted once: ones sum to n exactly.
+  for (int n = 1; n <= 70; ++n) {
+    std::vector<double> ones(n, 1.0);
+    CHECK(lane_sum(n, ones.data()) == n);
   }
 }

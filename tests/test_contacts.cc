@@ -70,17 +70,25 @@ TEST_CASE("two bubbles pressed by a known force settle at the film thickness of 
   auto lp = testing::load(testing::pressed_pair_pipeline(k_e, a));
   Simulation& sim = *lp.sim;
   sim.start();
-  sim.run_steps(39000);
+  // Measured at 24 ms, not later: the facing facets (node against node) are an unstable
+  // equilibrium of the discrete film law. Rounding noise slides the bubbles along each other,
+  // growing 20 to 90 times per 4 ms from 1e-14..1e-10 m, then drifting at about 0.15 um/ms;
+  // near 40 ms (a relative slide of about 7 um, a tenth of a segment) the film jumps by 4 % of
+  // the compression (measured; docs/contacts.md, "Facing facets"). At 24 ms the film has
+  // settled (it changes by under 1e-11 m per ms) and the slide is under 2 um.
+  sim.run_steps(23000);
   const double film_before = sim.state.contacts.min_film_bubble;
   sim.run_steps(1000);
   const State& s = sim.state;
+  const double slide = bubble_centroid(s, 1).y - bubble_centroid(s, 0).y;
   const double dp = s.bubbles.gas_constant[0] / (bubble_area(s, 0) * s.box.depth) - s.materials.p_out;
   const double predicted = d_e * (1 - (dp + rho_dm * a) / k_e);
-  MESSAGE("film " << s.contacts.min_film_bubble << " m, predicted " << predicted << " m, dp " << dp);
+  MESSAGE("film " << s.contacts.min_film_bubble << " m, predicted " << predicted << " m, dp " << dp
+                  << ", bubbles slid " << slide << " m along each other");
   // Settled: the film changed by less than 1e-3 of the compression over the last millisecond.
   CHECK(std::abs(s.contacts.min_film_bubble - film_before) < 1e-3 * (d_e - predicted));
   // The nodes of the two facets face each other (mirror-image bubbles), so the facet is flat and
-  // uniform; measured agreement is 0.1 % of the compression d_e - h, the tolerance is 1 %. (With
+  // uniform; measured agreement is 0.01 % of the compression d_e - h, the tolerance is 1 %. (With
   // the facets' nodes staggered, the film is corrugated: docs/contacts.md.)
   // An absolute bound: doctest's Approx adds 1 to its scale, which made the earlier relative form
   // pass for any film of micrometres.
