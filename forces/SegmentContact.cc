@@ -18,11 +18,22 @@
 
 namespace dysmal {
 
+// The Verlet skin's default: 160 um for the film law, whose per-step filter keeps only the
+// candidates near enough, so that a wider list costs little and halves the rebuilds (+7 % on
+// the standard scene, 1 thread, alternating runs; docs/performance.md); 80 um for eq4 and
+// gradient, which evaluate every listed pair on every step.
+namespace {
+double read_skin(Params& p) {
+  const bool film = p.choice("elastic_law", "film", {"film", "eq4", "gradient"}) == "film";
+  return p.real("skin", film ? 1.6e-4 : 8e-5, Bound::non_negative());
+}
+}  // namespace
+
 class SegmentContact : public Force, public HealthCheck {
  public:
   SegmentContact(Params& p, const BuildContext& ctx)
       : c_(read_contact_params(p, ctx.state)),
-        neighbours_(c_.range(), p.real("skin", 8e-5, Bound::non_negative()),
+        neighbours_(c_.range(), read_skin(p),
                     p.choice("neighbours", "verlet", {"verlet", "all_pairs"}) == "all_pairs",
                     p.flag("self_contact", false)),
         single_(p.choice("precision", "double", {"double", "single"}) == "single"),
