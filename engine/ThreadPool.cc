@@ -78,12 +78,14 @@ void ThreadPool::run_parallel(Task task) {
   }
 }
 
-// The adaptive choice. A window is kWindowCalls calls, timed as a whole (the serial work
-// between calls is the same in both modes). A probe is kProbePairs pairs of windows, one in
-// parallel and one solo, alternating (one window on this virtual machine, beside a busy
-// process, varies by +-25 %: measured). Parallel wins only when its windows took kParallelGain
+// The adaptive choice. A window is kWindowCalls calls, timed from its kSettleCalls-th call on
+// (the serial work between calls is the same in both modes). A probe is kProbePairs pairs of
+// windows, one in parallel and one solo, alternating (one window on this virtual machine, beside a
+// busy process, varies by +-25 %: measured). Parallel wins only when its windows took kParallelGain
 // times less than the solo ones (on an idle machine it takes 1.5-1.8 times less; beside a busy
-// process it sometimes wins a probe narrowly and then loses for the whole run that follows).
+// process it sometimes wins a probe narrowly and then loses for the whole run that follows;
+// with the second core partly taken by the host, 2026-12-15, parallel ran 1.13 times faster
+// while a 1.1 threshold and windows timed from their first call chose solo throughout).
 // The winner runs for exploit_windows_ windows, which doubles (up to kMaxExploit) while the
 // probes choose the same and falls back to kMinExploit when they change; a parallel run is cut
 // short by a window slower than the probe's solo windows were (so a busy process that
@@ -92,16 +94,16 @@ void ThreadPool::run_parallel(Task task) {
 // windows at first, the probes' parallel windows made 9 % of a 10,000-step run's sections and
 // cost it 5 %: measured on the standard scene).
 namespace {
-constexpr int kWindowCalls = 1024, kProbePairs = 2, kMinExploit = 64, kMaxExploit = 256;
-constexpr double kParallelGain = 1.1;
+constexpr int kWindowCalls = 1024, kSettleCalls = 64, kProbePairs = 2, kMinExploit = 64,
+              kMaxExploit = 256;
+constexpr double kParallelGain = 1.05;
 double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 }  // namespace
 
 void ThreadPool::end_window() {
-  const double t = now_s(), elapsed = t - window_start_;
-  window_start_ = t;
+  const double elapsed = now_s() - window_start_;
   window_calls_ = 0;
   if (probe_window_ < 2 * kProbePairs) {  // probing: even windows parallel, odd ones solo
     (solo_ ? solo_time_ : parallel_time_) += elapsed;
@@ -128,8 +130,10 @@ void ThreadPool::run_task(Task task) {
     return;
   }
   if (adaptive_) {
-    if (window_start_ < 0) window_start_ = now_s();
+    // The clock starts kSettleCalls calls into each window: the first calls after a switch
+    // wake the workers or warm the other core's caches, which is no measure of either mode.
     if (++window_calls_ > kWindowCalls) end_window(), window_calls_ = 1;
+    if (window_calls_ == kSettleCalls + 1) window_start_ = now_s();
   }
   if (adaptive_ && solo_) {
     ++stats_.solo_calls;
