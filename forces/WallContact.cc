@@ -37,6 +37,8 @@ class WallContact : public Force, public HealthCheck {
     const int threads = pool_ ? pool_->size() : 1;
     tallies_.resize(threads);
     const std::size_t walls = s.walls.size();
+    const bool refresh = c_.film && near_walls_stale(s, threads);
+    if (refresh) prepare_near_walls(s, threads);
     auto work = [&](int t) {
       Tally& tally = tallies_[t];
       tally.contacts = 0, tally.min_film = INFINITY, tally.dissipated = 0;
@@ -45,12 +47,13 @@ class WallContact : public Force, public HealthCheck {
       auto& n = s.nodes;
       const double reach = c_.range();
       const auto [b0, b1] = ThreadPool::block(s.bubble_count(), t, threads);
+      if (c_.film && refresh) list_near_walls(s, t, b0, b1);
       for (std::size_t w = 0; w < walls; ++w) {
         const Wall& wall = s.walls[w];
         WallSum& sum = tally.wall[w];
         const Vec2 v_wall{wall.velocity_x, wall.velocity_y};
         if (c_.film) {
-          film_wall(s, wall, b0, b1, tally, sum);
+          film_wall(s, wall, near_[t][w], tally, sum);
           continue;
         }
         for (std::size_t b = b0; b < b1; ++b) {
@@ -145,49 +148,97 @@ class WallContact : public Force, public HealthCheck {
     std::vector<WallSum> wall;
   };
 
-  // The film law against one wall for bubbles [b0, b1): the wall is the facing body, with no
+  // The nodes near the walls, listed so that the film law does not visit every node on every
+  // step (it cost 6.5 % of the standard scene's step, issue 11): per thread and wall, in node
+  // order, the nodes of the thread's bubbles within range + kWallSkin of the wall. Exact: a node
+  // left out was range + skin away, and the list is remade before any node or wall has moved
+  // skin / 2 in y since it was made, so it is still beyond range. The same nodes in the same
+  // order as the full scan: the same bits.
+  static constexpr double kWallSkin = 1e-4;  // m: 5 ranges of the seed's films
+  bool near_walls_stale(const State& s, int threads) {
+    const std::size_t n = s.node_count();
+    if (near_threads_ != threads || ref_y_.size() != n || ref_wall_y_.size() != s.walls.size())
+      return true;
+    const double half = 0.5 * kWallSkin;
+    for (std::size_t w = 0; w < s.walls.size(); ++w)
+      if (std::abs(s.walls[w].y - ref_wall_y_[w]) > half) return true;
+    const double* y = s.nodes.y.data();
+    const double* r = ref_y_.data();
+    std::size_t moved = 0;  // a count, so that GCC vectorises it
+    for (std::size_t i = 0; i < n; ++i) moved += std::abs(y[i] - r[i]) > half;
+    return moved > 0;
+  }
+  void list_near_walls(const State& s, int t, std::size_t b0, std::size_t b1) {
+    const double reach = c_.range() + kWallSkin;
+    for (std::size_t w = 0; w < s.walls.size(); ++w) {
+      std::vector<int>& list = near_[t][w];
+      list.clear();
+      const Wall& wall = s.walls[w];
+      for (std::size_t b = b0; b < b1; ++b)
+        for (int i = s.bubbles.first[b], end = i + s.bubbles.count[b]; i < end; ++i)
+          if ((s.nodes.y[i] - wall.y) * wall.normal_y < reach) list.push_back(i);
+    }
+    if (b1 > b0) {
+      const std::size_t i0 = s.bubbles.first[b0],
+                        i1 = s.bubbles.first[b1 - 1] + s.bubbles.count[b1 - 1];
+      std::copy(s.nodes.y.begin() + i0, s.nodes.y.begin() + i1, ref_y_.begin() + i0);
+    }
+  }
+  void prepare_near_walls(const State& s, int threads) {
+    near_.resize(threads);
+    for (auto& per_wall : near_) per_wall.resize(s.walls.size());
+    ref_y_.resize(s.node_count());
+    ref_wall_y_.resize(s.walls.size());
+    for (std::size_t w = 0; w < s.walls.size(); ++w) ref_wall_y_[w] = s.walls[w].y;
+    near_threads_ = threads;
+  }
+
+  // The film law against one wall for the listed nodes: the wall is the facing body, with no
   // second side (a wall has no nodes), so U_i = w_i dz k_e d_e (1 - h_i/d_e)^2 / 2.
-  void film_wall(State& s, const Wall& wall, std::size_t b0, std::size_t b1, Tally& tally, WallSum& sum) const {
+  void film_wall(State& s, const Wall& wall, const std::vector<int>& nodes, Tally& tally,
+                 WallSum& sum) const {
     auto& n = s.nodes;
     const double reach = c_.range();
     const Vec2 v_wall{wall.velocity_x, wall.velocity_y};
-    for (std::size_t b = b0; b < b1; ++b) {
-      const int first = s.bubbles.first[b], count = s.bubbles.count[b];
-      for (int k = 0; k < count; ++k) {
-        const int i = first + k;
-        const double h = (n.y[i] - wall.y) * wall.normal_y;
-        if (h >= reach) continue;
-        if (h <= 0) {
-          if (!tally.crossing)
-            tally.crossing = fmt::format("node {} of bubble {} is through the {} wall (y = {:.6g} m)", k, b,
-                                         wall.name, wall.y);
-          continue;
-        }
-        const int ip = k == 0 ? first + count - 1 : i - 1, in = k + 1 == count ? first : i + 1;
-        const Vec2 xp{n.x[ip], n.y[ip]}, xi{n.x[i], n.y[i]}, xn{n.x[in], n.y[in]};
-        const double share = node_share(xp, xi, xn);
-        NodeGap g;
-        g.gap = h, g.nx = 0, g.ny = wall.normal_y;
-        const FilmForce f = film_force(g, share, 1.0, {n.vx[i], n.vy[i]}, v_wall, c_);
-        ++tally.contacts;
-        tally.min_film = std::min(tally.min_film, h);
-        tally.dissipated += f.dissipated;
-        // The wall's share of the force: elastic along the normal, viscous the rest.
-        const double elastic_y = h < c_.d_e ? share * c_.depth * c_.k_e * (1 - h / c_.d_e) * wall.normal_y : 0.0;
-        Vec2 on_prev{0, 0}, on_node = f.on_node, on_next{0, 0};
-        add_share_gradient(xp, xi, xn, f.share_gradient, on_prev, on_node, on_next);
-        n.fx[i] += on_node.x, n.fy[i] += on_node.y;
-        n.fx[ip] += on_prev.x, n.fy[ip] += on_prev.y;
-        n.fx[in] += on_next.x, n.fy[in] += on_next.y;
-        sum.elastic_y -= elastic_y;
-        sum.viscous_x -= f.on_node.x;
-        sum.viscous_y -= f.on_node.y - elastic_y;
+    for (const int i : nodes) {
+      const int b = n.bubble[i], first = s.bubbles.first[b], count = s.bubbles.count[b],
+                k = i - first;
+      const double h = (n.y[i] - wall.y) * wall.normal_y;
+      if (h >= reach) continue;
+      if (h <= 0) {
+        if (!tally.crossing)
+          tally.crossing = fmt::format("node {} of bubble {} is through the {} wall (y = {:.6g} m)",
+                                       k, b, wall.name, wall.y);
+        continue;
       }
+      const int ip = k == 0 ? first + count - 1 : i - 1, in = k + 1 == count ? first : i + 1;
+      const Vec2 xp{n.x[ip], n.y[ip]}, xi{n.x[i], n.y[i]}, xn{n.x[in], n.y[in]};
+      const double share = node_share(xp, xi, xn);
+      NodeGap g;
+      g.gap = h, g.nx = 0, g.ny = wall.normal_y;
+      const FilmForce f = film_force(g, share, 1.0, {n.vx[i], n.vy[i]}, v_wall, c_);
+      ++tally.contacts;
+      tally.min_film = std::min(tally.min_film, h);
+      tally.dissipated += f.dissipated;
+      // The wall's share of the force: elastic along the normal, viscous the rest.
+      const double elastic_y =
+          h < c_.d_e ? share * c_.depth * c_.k_e * (1 - h / c_.d_e) * wall.normal_y : 0.0;
+      Vec2 on_prev{0, 0}, on_node = f.on_node, on_next{0, 0};
+      add_share_gradient(xp, xi, xn, f.share_gradient, on_prev, on_node, on_next);
+      n.fx[i] += on_node.x, n.fy[i] += on_node.y;
+      n.fx[ip] += on_prev.x, n.fy[ip] += on_prev.y;
+      n.fx[in] += on_next.x, n.fy[in] += on_next.y;
+      sum.elastic_y -= elastic_y;
+      sum.viscous_x -= f.on_node.x;
+      sum.viscous_y -= f.on_node.y - elastic_y;
     }
   }
   ContactParams c_;
   ThreadPool* pool_;
   std::vector<Tally> tallies_;
+  std::vector<std::vector<std::vector<int>>> near_;  // [thread][wall]: nodes near the wall
+  std::vector<double> ref_y_, ref_wall_y_;           // y of the nodes and walls at the listing
+  int near_threads_ = -1;
   bool per_node_ = false;
   std::optional<std::string> crossing_;
   double dissipated_ = 0;
