@@ -9,6 +9,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra)
+# sqrt as the instruction, not a call kept for errno (no code here reads errno from the maths
+# library): the surface tension's per-segment lengths vectorise (issue 11: the scalar sqrt loop
+# was half of the tension's time). Values are unchanged: sqrt is correctly rounded either way.
+add_compile_options(-fno-math-errno)
 
 # Checks that CI runs beside the plain build (scripts/ci-checks.sh): the whole suite under
 # AddressSanitizer and UndefinedBehaviorSanitizer, and libFuzzer targets (clang only).
