@@ -259,3 +259,82 @@ TEST_CASE(
     CHECK(s.contacts.neighbour_rebuilds >= 2);
   }
 }
+
+TEST_CASE("wall films: the run's listed nodes give the forces of a fresh scan at every check") {
+  // Bubbles near both walls, one leaving the bottom one, pressed by a body force and dragged by
+  // the moving bottom wall: the run's own
+  // wall_contact module keeps its list of nodes near the walls (reused or remade), a fresh
+  // module lists every node at its first call. They must agree bit for bit (the same nodes in
+  // the same order) at every thread count. (Checked: with the list never remade after the
+  // first step, 32 of its 86 assertions fail.)
+  for (int threads : {1, 2}) {
+    CAPTURE(threads);
+    json c = {{"scene",
+               {{"box",
+                 {{"periodic_x", true},
+                  {"length_x", 8e-3},
+                  {"walls", true},
+                  {"height_y", 6e-3},
+                  {"wall_velocity", {0.3, 0.0}}}},
+                {"bubbles",
+                 {{{"center", {1e-3, 0.82e-3}},
+                   {"radius", 8e-4},
+                   {"nodes", 32},
+                   {"velocity", {0.0, -0.02}}},
+                  {{"center", {3e-3, 0.83e-3}},
+                   {"radius", 8e-4},
+                   {"nodes", 32},
+                   {"velocity", {0.0, 0.15}}},
+                  {{"center", {5e-3, 0.82e-3}}, {"radius", 8e-4}, {"nodes", 32}, {"angle", 0.1}},
+                  {{"center", {7e-3, 5.18e-3}},
+                   {"radius", 8e-4},
+                   {"nodes", 32},
+                   {"velocity", {0.0, 0.02}}}}}}},
+              {"forces",
+               {{{"type", "surface_tension"}},
+                {{"type", "ideal_gas_pressure"}},
+                {{"type", "segment_contact"}},
+                {{"type", "wall_contact"}},
+                {{"type", "body_force"}, {"acceleration", {0.0, -300.0}}}}},
+              {"integrator", {{"type", "euler"}, {"dt", 1e-6}}},
+              {"run", {{"steps", 1}}},
+              {"output", {{"dir", ""}}},
+              {"threads", threads}};
+    auto lp = testing::load(c);
+    Simulation& sim = *lp.sim;
+    sim.start();
+    State& s = sim.state;
+    Force* module = nullptr;
+    for (auto& f : sim.forces)
+      if (f->type == "wall_contact") module = f.get();
+    REQUIRE(module);
+    const std::vector<double> y0 = s.nodes.y;
+    long long contacts = 0, checks = 0;
+    for (int block = 0; block < 40; ++block) {
+      sim.run_steps(50);
+      s.clear_forces();
+      module->compute(s);
+      const std::vector<double> fx = s.nodes.fx, fy = s.nodes.fy;
+      const auto walls = s.walls;
+      ThreadPool pool(threads);
+      auto fresh = testing::make_module("wall_contact", s, pool);
+      s.clear_forces();
+      for (auto& w : s.walls) w.elastic_fx = w.elastic_fy = w.viscous_fx = w.viscous_fy = 0;
+      fresh->compute(s);
+      long long differ = 0;
+      for (std::size_t i = 0; i < s.node_count(); ++i)
+        differ += !same_bits(s.nodes.fx[i], fx[i]) || !same_bits(s.nodes.fy[i], fy[i]);
+      CAPTURE(block);
+      CHECK(differ == 0);
+      contacts += s.contacts.wall_pairs;
+      checks += s.contacts.wall_pairs > 0;
+    }
+    double moved = 0;  // the largest motion in y: more than the list's skin, so it was remade
+    for (std::size_t i = 0; i < s.node_count(); ++i)
+      moved = std::max(moved, std::abs(s.nodes.y[i] - y0[i]));
+    MESSAGE(threads, " thread(s): ", contacts, " wall films in ", checks,
+            " of 40 checks; nodes moved up to ", moved, " m in y");
+    CHECK(checks >= 20);
+    CHECK(moved > 2e-4);
+  }
+}
