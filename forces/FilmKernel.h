@@ -57,6 +57,18 @@ struct FilmForceOutput {
 void film_contact_forces(const FilmForceInput& in, std::size_t w0, std::size_t w1,
                          const FilmForceOutput& out);
 
+// One bubble's ring forces, built with the same instruction sets and chosen with the kernels
+// above (issue 11: compiled for SSE2 alone they were a sixth of a step): nodes 0 .. n-1 of the
+// ring at x, y; the forces are added to fx, fy; scratch holds 5 n doubles.
+// Surface tension (spec Eq. 1): segment k pulls its nodes together with tension * l_k / l_av
+// (equalize; scaled by the segment's material weight, spec 4b) or with plain `tension`.
+void ring_tension(int n, const double* x, const double* y, const double* weight, double tension,
+                  bool equalize, double* fx, double* fy, double* scratch);
+// Gas pressure (spec Eq. 2): (gas_constant / (A dz) - p_out) l_k dz n_k on segment k, half to
+// each end node; A is the ring's area (shoelace, from node 0).
+void ring_pressure(int n, const double* x, const double* y, double gas_constant, double dz,
+                   double p_out, double* fx, double* fy, double* scratch);
+
 // The instruction set the dispatcher chose ("avx512f", "avx2" or "sse2"); `set` forces one
 // (false if the processor lacks it), for tests and benchmarks.
 const char* film_kernel_isa();

@@ -6,19 +6,10 @@
 
 #include "engine/Registry.h"
 #include "engine/ThreadPool.h"
+#include "forces/FilmKernel.h"
 #include "forces/RingSums.h"
 
 namespace dysmal {
-
-namespace {
-// The shoelace terms (x_k - x0)(y_k+1 - y0) - (x_k+1 - x0)(y_k - y0), ring closed.
-void area_terms(int n, const double* __restrict x, const double* __restrict y, double x0, double y0,
-                double* __restrict term) {
-  for (int k = 0; k + 1 < n; ++k)
-    term[k] = (x[k] - x0) * (y[k + 1] - y0) - (x[k + 1] - x0) * (y[k] - y0);
-  term[n - 1] = (x[n - 1] - x0) * (y[0] - y0) - (x[0] - x0) * (y[n - 1] - y0);
-}
-}  // namespace
 
 class IdealGasPressure : public Force {
  public:
@@ -32,26 +23,14 @@ class IdealGasPressure : public Force {
     scratch_.prepare(s, threads, 5);
     pool_->run([&](int t) {
       const auto [b0, b1] = ThreadPool::block(s.bubble_count(), t, threads);
-      double* dx = scratch_.array(t, 0);
-      double* dy = scratch_.array(t, 1);
-      double* term = scratch_.array(t, 2);
-      double* gx = scratch_.array(t, 3);
-      double* gy = scratch_.array(t, 4);
+      double* scratch = scratch_.array(t, 0);
       for (std::size_t b = b0; b < b1; ++b) {
         const int first = s.bubbles.first[b], n = s.bubbles.count[b];
-        const double* x = s.nodes.x.data() + first;
-        const double* y = s.nodes.y.data() + first;
-        const double x0 = x[0], y0 = y[0];
-        area_terms(n, x, y, x0, y0, term);
-        const double a2 = lane_sum(n, term);
-        const double area = 0.5 * a2;
-        const double dp = s.bubbles.gas_constant[b] / (area * dz) - p_out_;
-        // l_k n_k = (dy, -dx); half of dp*dz*l_k*n_k to each end node.
-        const double half = 0.5 * dp * dz;
-        ring_differences(n, x, y, dx, dy);
-        for (int k = 0; k < n; ++k) gx[k] = half * dy[k], gy[k] = -half * dx[k];
-        add_ring_pairs<false>(n, s.nodes.fx.data() + first, gx);
-        add_ring_pairs<false>(n, s.nodes.fy.data() + first, gy);
+        // The vectorised ring (forces/FilmKernel.cc): the area by the shoelace from node 0 in
+        // eight lanes, dp = w / (A dz) - p_out, half of dp dz l_k n_k to each end node.
+        ring_pressure(n, s.nodes.x.data() + first, s.nodes.y.data() + first,
+                      s.bubbles.gas_constant[b], dz, p_out_, s.nodes.fx.data() + first,
+                      s.nodes.fy.data() + first, scratch);
       }
     });
   }

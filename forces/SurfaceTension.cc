@@ -5,6 +5,7 @@
 
 #include "engine/Registry.h"
 #include "engine/ThreadPool.h"
+#include "forces/FilmKernel.h"
 #include "forces/RingSums.h"
 
 namespace dysmal {
@@ -23,34 +24,14 @@ class SurfaceTension : public Force {
     scratch_.prepare(s, threads, 5);
     pool_->run([&](int t) {
       const auto [b0, b1] = ThreadPool::block(s.bubble_count(), t, threads);
-      double* dx = scratch_.array(t, 0);
-      double* dy = scratch_.array(t, 1);
-      double* l = scratch_.array(t, 2);
-      double* gx = scratch_.array(t, 3);
-      double* gy = scratch_.array(t, 4);
-      const double* weight_all = s.nodes.segment_weight.data();
+      double* scratch = scratch_.array(t, 0);
       for (std::size_t b = b0; b < b1; ++b) {
         const int first = s.bubbles.first[b], n = s.bubbles.count[b];
-        ring_differences(n, s.nodes.x.data() + first, s.nodes.y.data() + first, dx, dy);
-        for (int k = 0; k < n; ++k) l[k] = std::sqrt(dx[k] * dx[k] + dy[k] * dy[k]);
-        const double perimeter = lane_sum(n, l);
-        // |F_k| = tension * l_k / l_av, along t_k = d_k / l_k, so F_k = tension * d_k / l_av.
-        // In material terms (spec 4b) l_k / l_av is the stretch (l_k / P) / dm_k with dm_k the
-        // segment's material fraction, w_k / N: F_k = tension * d_k * N / (P w_k).
-        const double scale = tension * n / perimeter;
-        const double* weight = weight_all + first;
-        if (equalize_)
-          for (int k = 0; k < n; ++k) {
-            const double s_k = scale / weight[k];
-            gx[k] = s_k * dx[k], gy[k] = s_k * dy[k];
-          }
-        else
-          for (int k = 0; k < n; ++k) {
-            const double s_k = tension / l[k];
-            gx[k] = s_k * dx[k], gy[k] = s_k * dy[k];
-          }
-        add_ring_pairs<true>(n, s.nodes.fx.data() + first, gx);
-        add_ring_pairs<true>(n, s.nodes.fy.data() + first, gy);
+        // The vectorised ring (forces/FilmKernel.cc): d_k, l_k, the perimeter P in eight
+        // lanes, F_k = tension * d_k * N / (P w_k) (equalize) or tension * d_k / l_k.
+        ring_tension(n, s.nodes.x.data() + first, s.nodes.y.data() + first,
+                     s.nodes.segment_weight.data() + first, tension, equalize_,
+                     s.nodes.fx.data() + first, s.nodes.fy.data() + first, scratch);
       }
     });
   }

@@ -161,6 +161,76 @@ TEST_CASE("film kernel: every instruction set gives FilmLaw.h's gaps and forces 
       set_film_kernel_isa("avx2") || set_film_kernel_isa("sse2");
 }
 
+TEST_CASE("ring kernels: every instruction set gives the same bits, and the plain loops' forces") {
+  // Random rings of 3 to 70 nodes (every remainder of the vector loops), random weights. The
+  // reference is the textbook loop (in-order sums, node by node): it differs from the kernels'
+  // eight-lane sums in rounding only. Each sum errs by at most (n - 1) eps = 7.8e-15 of itself
+  // (positive terms, n <= 70), and dp = p_in - p_out magnifies the area's error by
+  // p_in / dp = 51 here: 4e-13 of the pressure force; the bound is 1e-12 of the largest force
+  // (measured: 8.6e-14).
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double tension = 0.03 * 2e-3, dz = 2e-3, p_out = 1e5;
+  int variants = 0;
+  std::vector<std::vector<double>> first_bits;
+  for (const char* isa : {"sse2", "avx2", "avx512"}) {
+    if (!set_film_kernel_isa(isa)) continue;
+    ++variants;
+    CAPTURE(std::string(isa));
+    std::mt19937_64 ring_rng(9);  // the same rings for every instruction set
+    std::vector<std::vector<double>> bits;
+    double worst = 0;
+    for (int n = 3; n <= 70; ++n) {
+      std::vector<double> x(n), y(n), w(n), fx(n, 0.0), fy(n, 0.0), scratch(5 * n);
+      std::uniform_real_distribution<double> v(-1, 1);
+      for (int k = 0; k < n; ++k) {
+        const double a = 2 * M_PI * (k + 0.3 * v(ring_rng)) / n, r = 1e-3 * (1 + 0.1 * v(ring_rng));
+        x[k] = 0.01 + r * std::cos(a), y[k] = 0.002 + r * std::sin(a), w[k] = 1 + 0.2 * v(ring_rng);
+      }
+      const double gas = 1.02 * p_out * M_PI * 1e-6 * dz;
+      for (bool equalize : {true, false}) {
+        std::fill(fx.begin(), fx.end(), 0.0), std::fill(fy.begin(), fy.end(), 0.0);
+        ring_tension(n, x.data(), y.data(), w.data(), tension, equalize, fx.data(), fy.data(),
+                     scratch.data());
+        ring_pressure(n, x.data(), y.data(), gas, dz, p_out, fx.data(), fy.data(), scratch.data());
+        // The textbook loops.
+        std::vector<double> rx(n, 0.0), ry(n, 0.0);
+        double perimeter = 0, a2 = 0;
+        for (int k = 0; k < n; ++k) {
+          const int j = (k + 1) % n;
+          perimeter += std::hypot(x[j] - x[k], y[j] - y[k]);
+          a2 += (x[k] - x[0]) * (y[j] - y[0]) - (x[j] - x[0]) * (y[k] - y[0]);
+        }
+        const double dp = gas / (0.5 * a2 * dz) - p_out;
+        double largest = 0;
+        for (int k = 0; k < n; ++k) {
+          const int j = (k + 1) % n;
+          const double dx = x[j] - x[k], dy = y[j] - y[k], l = std::hypot(dx, dy);
+          const double s_k = equalize ? tension * n / (perimeter * w[k]) : tension / l;
+          rx[k] += s_k * dx, ry[k] += s_k * dy, rx[j] -= s_k * dx, ry[j] -= s_k * dy;
+          rx[k] += 0.5 * dp * dz * dy, ry[k] -= 0.5 * dp * dz * dx;
+          rx[j] += 0.5 * dp * dz * dy, ry[j] -= 0.5 * dp * dz * dx;
+        }
+        for (int k = 0; k < n; ++k) largest = std::max({largest, std::abs(rx[k]), std::abs(ry[k])});
+        for (int k = 0; k < n; ++k)
+          worst = std::max(
+              {worst, std::abs(fx[k] - rx[k]) / largest, std::abs(fy[k] - ry[k]) / largest});
+        bits.push_back(fx), bits.push_back(fy);
+      }
+    }
+    CHECK(worst <= 1e-12);
+    if (first_bits.empty()) first_bits = bits;
+    long long differ = 0;
+    for (std::size_t r = 0; r < bits.size(); ++r)
+      for (std::size_t k = 0; k < bits[r].size(); ++k)
+        differ += !same_bits(bits[r][k], first_bits[r][k]);
+    CHECK(differ == 0);
+  }
+  CHECK(variants >= 1);
+  set_film_kernel_isa(std::getenv("DYSMAL_SIMD") ? std::getenv("DYSMAL_SIMD") : "avx512") ||
+      set_film_kernel_isa("avx2") || set_film_kernel_isa("sse2");
+}
+
 namespace {
 // The film forces by brute force: node by node, other bubble by other bubble (the loop's order),
 // the nearest of all that bubble's segments (first of equals), then FilmLaw.h.
