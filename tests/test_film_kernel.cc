@@ -232,6 +232,13 @@ TEST_CASE("ring kernels: every instruction set gives the same bits, and the plai
 }
 
 namespace {
+// The run's own module of `type`, or nullptr.
+Force* module_of(Simulation& sim, const std::string& type) {
+  for (auto& f : sim.forces)
+    if (f->type == type) return f.get();
+  return nullptr;
+}
+
 // The film forces by brute force: node by node, other bubble by other bubble (the loop's order),
 // the nearest of all that bubble's segments (first of equals), then FilmLaw.h.
 long long brute_force_films(const State& s, const ContactParams& p, std::vector<double>& rx,
@@ -293,9 +300,7 @@ TEST_CASE(
     Simulation& sim = *lp.sim;
     sim.start();
     State& s = sim.state;
-    Force* module = nullptr;
-    for (auto& f : sim.forces)
-      if (f->type == "segment_contact") module = f.get();
+    Force* module = module_of(sim, "segment_contact");
     REQUIRE(module);
     json pj{{"type", "segment_contact"}, {"k_e", 1e3}};
     Params pp(pj, "test", nullptr);
@@ -374,9 +379,7 @@ TEST_CASE("wall films: the run's listed nodes give the forces of a fresh scan at
     Simulation& sim = *lp.sim;
     sim.start();
     State& s = sim.state;
-    Force* module = nullptr;
-    for (auto& f : sim.forces)
-      if (f->type == "wall_contact") module = f.get();
+    Force* module = module_of(sim, "wall_contact");
     REQUIRE(module);
     const std::vector<double> y0 = s.nodes.y;
     long long contacts = 0, checks = 0;
