@@ -42,9 +42,10 @@ file(GLOB DYSMAL_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/poststep/*.cc
   ${CMAKE_SOURCE_DIR}/observables/*.cc)
 add_library(dysmal_core OBJECT ${DYSMAL_SOURCES})
-# The film law's candidate pass, vectorised per instruction set (forces/FilmKernel.cc says why
-# each flag).
-set_source_files_properties(${CMAKE_SOURCE_DIR}/forces/FilmKernel.cc PROPERTIES
+# The film law's candidate pass and the ring loops, vectorised per instruction set
+# (forces/FilmKernel.cc says why each flag).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/forces/FilmKernel.cc
+  ${CMAKE_SOURCE_DIR}/forces/RingKernels.cc PROPERTIES
   COMPILE_OPTIONS "-O3;-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
 target_include_directories(dysmal_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(dysmal_core PRIVATE DYSMAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")

@@ -1,4 +1,4 @@
-// The film law's vectorised candidate pass, and the ring kernels of tension and pressure: see
+// The film law's vectorised candidate pass and the dispatch of every vectorised kernel: see
 // FilmKernel.h. Compiled with -O3 -ffp-contract=off -fno-math-errno -fno-trapping-math
 // (CMakeLists.txt): -O3 for GCC's full vectoriser (at -O2 it only vectorises loops that need no
 // runtime checks or gathers); -fno-math-errno so that sqrt is the instruction, not a call kept for
@@ -11,7 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "forces/RingSums.h"
+#include "forces/RingKernels.h"
 #include "forces/laws/FilmLaw.h"  // kFilmTinyLength
 
 namespace dysmal {
@@ -219,77 +219,6 @@ using ContactKernel = void (*)(const FilmForceInput&, std::size_t, std::size_t,
 void gaps_sse2(const FilmGapInput& in, std::size_t k0, std::size_t k1, double* gap) {
   gaps_body(in, k0, k1, gap);
 }
-// One ring's surface tension and gas pressure (the loops of forces/RingSums.h, in the order
-// SurfaceTension.cc and IdealGasPressure.cc had them).
-__attribute__((always_inline)) inline void tension_body(int n, const double* __restrict x,
-                                                        const double* __restrict y,
-                                                        const double* __restrict weight,
-                                                        double tension, bool equalize, double* fx,
-                                                        double* fy, double* scratch) {
-  double* dx = scratch;
-  double* dy = scratch + n;
-  double* l = scratch + 2 * n;
-  double* gx = scratch + 3 * n;
-  double* gy = scratch + 4 * n;
-  ring_differences(n, x, y, dx, dy);
-  for (int k = 0; k < n; ++k) l[k] = std::sqrt(dx[k] * dx[k] + dy[k] * dy[k]);
-  const double perimeter = lane_sum(n, l);
-  // |F_k| = tension * l_k / l_av, along t_k = d_k / l_k, so F_k = tension * d_k / l_av. In
-  // material terms (spec 4b) l_k / l_av is the stretch (l_k / P) / dm_k with dm_k the segment's
-  // material fraction, w_k / N: F_k = tension * d_k * N / (P w_k).
-  const double scale = tension * n / perimeter;
-  if (equalize)
-    for (int k = 0; k < n; ++k) {
-      const double s_k = scale / weight[k];
-      gx[k] = s_k * dx[k], gy[k] = s_k * dy[k];
-    }
-  else
-    for (int k = 0; k < n; ++k) {
-      const double s_k = tension / l[k];
-      gx[k] = s_k * dx[k], gy[k] = s_k * dy[k];
-    }
-  add_ring_pairs<true>(n, fx, gx);
-  add_ring_pairs<true>(n, fy, gy);
-}
-
-// The shoelace terms (x_k - x0)(y_k+1 - y0) - (x_k+1 - x0)(y_k - y0), ring closed.
-__attribute__((always_inline)) inline void area_terms(int n, const double* __restrict x,
-                                                      const double* __restrict y, double x0,
-                                                      double y0, double* __restrict term) {
-  for (int k = 0; k + 1 < n; ++k)
-    term[k] = (x[k] - x0) * (y[k + 1] - y0) - (x[k + 1] - x0) * (y[k] - y0);
-  term[n - 1] = (x[n - 1] - x0) * (y[0] - y0) - (x[0] - x0) * (y[n - 1] - y0);
-}
-
-__attribute__((always_inline)) inline void pressure_body(int n, const double* __restrict x,
-                                                         const double* __restrict y,
-                                                         double gas_constant, double dz,
-                                                         double p_out, double* fx, double* fy,
-                                                         double* scratch) {
-  double* dx = scratch;
-  double* dy = scratch + n;
-  double* term = scratch + 2 * n;
-  double* gx = scratch + 3 * n;
-  double* gy = scratch + 4 * n;
-  area_terms(n, x, y, x[0], y[0], term);
-  const double area = 0.5 * lane_sum(n, term);
-  const double dp = gas_constant / (area * dz) - p_out;
-  // l_k n_k = (dy, -dx); half of dp*dz*l_k*n_k to each end node.
-  const double half = 0.5 * dp * dz;
-  ring_differences(n, x, y, dx, dy);
-  for (int k = 0; k < n; ++k) gx[k] = half * dy[k], gy[k] = -half * dx[k];
-  add_ring_pairs<false>(n, fx, gx);
-  add_ring_pairs<false>(n, fy, gy);
-}
-
-void tension_sse2(int n, const double* x, const double* y, const double* w, double t, bool eq,
-                  double* fx, double* fy, double* scratch) {
-  tension_body(n, x, y, w, t, eq, fx, fy, scratch);
-}
-void pressure_sse2(int n, const double* x, const double* y, double g, double dz, double p,
-                   double* fx, double* fy, double* scratch) {
-  pressure_body(n, x, y, g, dz, p, fx, fy, scratch);
-}
 void near_sse2(const FilmGapInput& in, double reach, std::size_t k0, std::size_t k1, double* keep) {
   near_body(in, reach, k0, k1, keep);
 }
@@ -330,26 +259,6 @@ __attribute__((target("avx512f"))) std::size_t moved_avx512(const double* x, con
                                                             std::size_t n, double limit2) {
   return moved_body(x, y, rx, ry, n, limit2);
 }
-__attribute__((target("avx2"))) void tension_avx2(int n, const double* x, const double* y,
-                                                  const double* w, double t, bool eq, double* fx,
-                                                  double* fy, double* scratch) {
-  tension_body(n, x, y, w, t, eq, fx, fy, scratch);
-}
-__attribute__((target("avx512f"))) void tension_avx512(int n, const double* x, const double* y,
-                                                       const double* w, double t, bool eq,
-                                                       double* fx, double* fy, double* scratch) {
-  tension_body(n, x, y, w, t, eq, fx, fy, scratch);
-}
-__attribute__((target("avx2"))) void pressure_avx2(int n, const double* x, const double* y,
-                                                   double g, double dz, double p, double* fx,
-                                                   double* fy, double* scratch) {
-  pressure_body(n, x, y, g, dz, p, fx, fy, scratch);
-}
-__attribute__((target("avx512f"))) void pressure_avx512(int n, const double* x, const double* y,
-                                                        double g, double dz, double p, double* fx,
-                                                        double* fy, double* scratch) {
-  pressure_body(n, x, y, g, dz, p, fx, fy, scratch);
-}
 __attribute__((target("avx2"))) void contacts_avx2(const FilmForceInput& in, std::size_t w0,
                                                    std::size_t w1, const FilmForceOutput& out) {
   contacts_body(in, w0, w1, out);
@@ -361,17 +270,12 @@ __attribute__((target("avx512f"))) void contacts_avx512(const FilmForceInput& in
 }
 #endif
 
-using TensionKernel = void (*)(int, const double*, const double*, const double*, double, bool,
-                               double*, double*, double*);
-using PressureKernel = void (*)(int, const double*, const double*, double, double, double, double*,
-                                double*, double*);
 struct Choice {
   Kernel kernel;
   ContactKernel contacts;
   NearKernel near;
   MovedKernel moved;
-  TensionKernel tension;
-  PressureKernel pressure;
+  RingKernels rings;  // forces/RingKernels.cc
   const char* isa;
 };
 
@@ -388,13 +292,13 @@ bool supported(const char* isa) {
 Choice make(const char* isa) {
 #ifdef DYSMAL_X86_VARIANTS
   if (std::strcmp(isa, "avx512") == 0 || std::strcmp(isa, "avx512f") == 0)
-    return {gaps_avx512,    contacts_avx512, near_avx512, moved_avx512,
-            tension_avx512, pressure_avx512, "avx512f"};
+    return {gaps_avx512, contacts_avx512, near_avx512, moved_avx512, ring_kernels_for("avx512f"),
+            "avx512f"};
   if (std::strcmp(isa, "avx2") == 0)
-    return {gaps_avx2, contacts_avx2, near_avx2, moved_avx2, tension_avx2, pressure_avx2, "avx2"};
+    return {gaps_avx2, contacts_avx2, near_avx2, moved_avx2, ring_kernels_for("avx2"), "avx2"};
 #endif
   (void)isa;
-  return {gaps_sse2, contacts_sse2, near_sse2, moved_sse2, tension_sse2, pressure_sse2, "sse2"};
+  return {gaps_sse2, contacts_sse2, near_sse2, moved_sse2, ring_kernels_for("sse2"), "sse2"};
 }
 
 Choice initial() {
@@ -435,12 +339,12 @@ std::size_t count_moved(const double* x, const double* y, const double* ref_x, c
 
 void ring_tension(int n, const double* x, const double* y, const double* weight, double tension,
                   bool equalize, double* fx, double* fy, double* scratch) {
-  choice().tension(n, x, y, weight, tension, equalize, fx, fy, scratch);
+  choice().rings.tension(n, x, y, weight, tension, equalize, fx, fy, scratch);
 }
 
 void ring_pressure(int n, const double* x, const double* y, double gas_constant, double dz,
                    double p_out, double* fx, double* fy, double* scratch) {
-  choice().pressure(n, x, y, gas_constant, dz, p_out, fx, fy, scratch);
+  choice().rings.pressure(n, x, y, gas_constant, dz, p_out, fx, fy, scratch);
 }
 
 const char* film_kernel_isa() {

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <string>
 
@@ -48,6 +49,18 @@ inline json single_bubble(int nodes, double radius = 1e-3, double aspect = 1.0) 
               {"integrator", {{"type", "euler"}, {"dt", 1e-6}}},
               {"run", {{"steps", 1}}},
               {"output", {{"dir", ""}}}};
+}
+
+// a and b are the same bits (0.0 and -0.0 differ, a NaN equals the same NaN).
+inline bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// The simulation's own force module of `type`, or nullptr.
+inline Force* module_of(Simulation& sim, const std::string& type) {
+  for (auto& f : sim.forces)
+    if (f->type == type) return f.get();
+  return nullptr;
 }
 
 inline int run_command(const std::string& cmd) {

@@ -1,0 +1,121 @@
+// The ring loops of tension and pressure per instruction set: see RingKernels.h. Flags as for
+// forces/FilmKernel.cc (CMakeLists.txt), which says why each.
+#include "forces/RingKernels.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "forces/RingSums.h"
+
+namespace dysmal {
+
+namespace {
+
+// One ring's surface tension and gas pressure (the loops of forces/RingSums.h, in the order
+// SurfaceTension.cc and IdealGasPressure.cc had them).
+__attribute__((always_inline)) inline void tension_body(int n, const double* __restrict x,
+                                                        const double* __restrict y,
+                                                        const double* __restrict weight,
+                                                        double tension, bool equalize, double* fx,
+                                                        double* fy, double* scratch) {
+  double* dx = scratch;
+  double* dy = scratch + n;
+  double* l = scratch + 2 * n;
+  double* gx = scratch + 3 * n;
+  double* gy = scratch + 4 * n;
+  ring_differences(n, x, y, dx, dy);
+  for (int k = 0; k < n; ++k) l[k] = std::sqrt(dx[k] * dx[k] + dy[k] * dy[k]);
+  const double perimeter = lane_sum(n, l);
+  // |F_k| = tension * l_k / l_av, along t_k = d_k / l_k, so F_k = tension * d_k / l_av. In
+  // material terms (spec 4b) l_k / l_av is the stretch (l_k / P) / dm_k with dm_k the segment's
+  // material fraction, w_k / N: F_k = tension * d_k * N / (P w_k).
+  const double scale = tension * n / perimeter;
+  if (equalize)
+    for (int k = 0; k < n; ++k) {
+      const double s_k = scale / weight[k];
+      gx[k] = s_k * dx[k], gy[k] = s_k * dy[k];
+    }
+  else
+    for (int k = 0; k < n; ++k) {
+      const double s_k = tension / l[k];
+      gx[k] = s_k * dx[k], gy[k] = s_k * dy[k];
+    }
+  add_ring_pairs<true>(n, fx, gx);
+  add_ring_pairs<true>(n, fy, gy);
+}
+
+// The shoelace terms (x_k - x0)(y_k+1 - y0) - (x_k+1 - x0)(y_k - y0), ring closed.
+__attribute__((always_inline)) inline void area_terms(int n, const double* __restrict x,
+                                                      const double* __restrict y, double x0,
+                                                      double y0, double* __restrict term) {
+  for (int k = 0; k + 1 < n; ++k)
+    term[k] = (x[k] - x0) * (y[k + 1] - y0) - (x[k + 1] - x0) * (y[k] - y0);
+  term[n - 1] = (x[n - 1] - x0) * (y[0] - y0) - (x[0] - x0) * (y[n - 1] - y0);
+}
+
+__attribute__((always_inline)) inline void pressure_body(int n, const double* __restrict x,
+                                                         const double* __restrict y,
+                                                         double gas_constant, double dz,
+                                                         double p_out, double* fx, double* fy,
+                                                         double* scratch) {
+  double* dx = scratch;
+  double* dy = scratch + n;
+  double* term = scratch + 2 * n;
+  double* gx = scratch + 3 * n;
+  double* gy = scratch + 4 * n;
+  area_terms(n, x, y, x[0], y[0], term);
+  const double area = 0.5 * lane_sum(n, term);
+  const double dp = gas_constant / (area * dz) - p_out;
+  // l_k n_k = (dy, -dx); half of dp*dz*l_k*n_k to each end node.
+  const double half = 0.5 * dp * dz;
+  ring_differences(n, x, y, dx, dy);
+  for (int k = 0; k < n; ++k) gx[k] = half * dy[k], gy[k] = -half * dx[k];
+  add_ring_pairs<false>(n, fx, gx);
+  add_ring_pairs<false>(n, fy, gy);
+}
+
+void tension_sse2(int n, const double* x, const double* y, const double* w, double t, bool eq,
+                  double* fx, double* fy, double* scratch) {
+  tension_body(n, x, y, w, t, eq, fx, fy, scratch);
+}
+void pressure_sse2(int n, const double* x, const double* y, double g, double dz, double p,
+                   double* fx, double* fy, double* scratch) {
+  pressure_body(n, x, y, g, dz, p, fx, fy, scratch);
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define DYSMAL_X86_VARIANTS 1
+__attribute__((target("avx2"))) void tension_avx2(int n, const double* x, const double* y,
+                                                  const double* w, double t, bool eq, double* fx,
+                                                  double* fy, double* scratch) {
+  tension_body(n, x, y, w, t, eq, fx, fy, scratch);
+}
+__attribute__((target("avx512f"))) void tension_avx512(int n, const double* x, const double* y,
+                                                       const double* w, double t, bool eq,
+                                                       double* fx, double* fy, double* scratch) {
+  tension_body(n, x, y, w, t, eq, fx, fy, scratch);
+}
+__attribute__((target("avx2"))) void pressure_avx2(int n, const double* x, const double* y,
+                                                   double g, double dz, double p, double* fx,
+                                                   double* fy, double* scratch) {
+  pressure_body(n, x, y, g, dz, p, fx, fy, scratch);
+}
+__attribute__((target("avx512f"))) void pressure_avx512(int n, const double* x, const double* y,
+                                                        double g, double dz, double p, double* fx,
+                                                        double* fy, double* scratch) {
+  pressure_body(n, x, y, g, dz, p, fx, fy, scratch);
+}
+#endif
+
+}  // namespace
+
+RingKernels ring_kernels_for(const char* isa) {
+#ifdef DYSMAL_X86_VARIANTS
+  if (std::strcmp(isa, "avx512f") == 0) return {tension_avx512, pressure_avx512};
+  if (std::strcmp(isa, "avx2") == 0) return {tension_avx2, pressure_avx2};
+#endif
+  (void)isa;
+  return {tension_sse2, pressure_sse2};
+}
+
+}  // namespace dysmal
