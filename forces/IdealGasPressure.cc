@@ -26,7 +26,7 @@ class IdealGasPressure : public Force {
       double* scratch = scratch_.array(t, 0);
       for (std::size_t b = b0; b < b1; ++b) {
         const int first = s.bubbles.first[b], n = s.bubbles.count[b];
-        // The vectorised ring (forces/FilmKernel.cc): the area by the shoelace from node 0 in
+        // The vectorised ring (forces/RingKernels.cc): the area by the shoelace from node 0 in
         // eight lanes, dp = w / (A dz) - p_out, half of dp dz l_k n_k to each end node.
         ring_pressure(n, s.nodes.x.data() + first, s.nodes.y.data() + first,
                       s.bubbles.gas_constant[b], dz, p_out_, s.nodes.fx.data() + first,

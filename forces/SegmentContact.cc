@@ -1,10 +1,13 @@
 // Bubble-bubble contacts (spec section 3): elastic and viscous film forces between segments of
 // different bubbles, over a Verlet list, in parallel with per-thread force buffers.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fmt/format.h>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "engine/Registry.h"
 #include "engine/Simulation.h"
@@ -12,9 +15,9 @@
 #include "forces/ContactParams.h"
 #include "forces/FilmLoop.h"
 #include "forces/PairKernel.h"
+#include "forces/SegmentNeighbours.h"
 #include "forces/laws/Eq4Law.h"
 #include "forces/laws/GradientLaw.h"
-#include "forces/SegmentNeighbours.h"
 
 namespace dysmal {
 
@@ -23,8 +26,10 @@ namespace dysmal {
 // the standard scene, 1 thread, alternating runs; docs/performance.md); 80 um for eq4 and
 // gradient, which evaluate every listed pair on every step.
 namespace {
+const std::vector<std::string> kElasticLaws = {"film", "eq4", "gradient"};
+
 double read_skin(Params& p) {
-  const bool film = p.choice("elastic_law", "film", {"film", "eq4", "gradient"}) == "film";
+  const bool film = p.choice("elastic_law", "film", kElasticLaws) == "film";
   return p.real("skin", film ? 1.6e-4 : 8e-5, Bound::non_negative());
 }
 }  // namespace
@@ -43,7 +48,7 @@ class SegmentContact : public Force, public HealthCheck {
     // points plus the force of the overlap's own gradient (docs/model.md, "Energy growth").
     // "film" (spec 3a, the default): each node against the nearest segment of each other
     // bubble, Eq. 3 and 4 as stress densities over the node's share of its outline.
-    const std::string law = p.choice("elastic_law", "film", {"film", "eq4", "gradient"});
+    const std::string law = p.choice("elastic_law", "film", kElasticLaws);
     film_ = law == "film";
     if (film_ && p.flag("self_contact", false))
       p.fail("self_contact", "the film law acts between bubbles only; use elastic_law \"eq4\" for self contact");

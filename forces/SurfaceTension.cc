@@ -27,7 +27,7 @@ class SurfaceTension : public Force {
       double* scratch = scratch_.array(t, 0);
       for (std::size_t b = b0; b < b1; ++b) {
         const int first = s.bubbles.first[b], n = s.bubbles.count[b];
-        // The vectorised ring (forces/FilmKernel.cc): d_k, l_k, the perimeter P in eight
+        // The vectorised ring (forces/RingKernels.cc): d_k, l_k, the perimeter P in eight
         // lanes, F_k = tension * d_k * N / (P w_k) (equalize) or tension * d_k / l_k.
         ring_tension(n, s.nodes.x.data() + first, s.nodes.y.data() + first,
                      s.nodes.segment_weight.data() + first, tension, equalize_,
