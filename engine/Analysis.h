@@ -27,6 +27,10 @@ struct State;
 // of the dimensionless stress and capillary number).
 double mean_nominal_diameter(const State& s);
 
+// The power the walls put into the foam (W) at the last force evaluation: minus the force each
+// wall received dotted with its velocity.
+double wall_power_in(const State& s);
+
 // Mean and standard deviation of a stream of samples (Welford), saveable.
 class RunningStats {
  public:

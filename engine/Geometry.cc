@@ -1,6 +1,8 @@
 // Polygon geometry: shoelace area, second moments, segment crossing tests.
 #include "engine/Geometry.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -146,6 +148,51 @@ std::optional<std::pair<int, int>> bubble_self_intersection(const State& s, int 
     }
   }
   return std::nullopt;
+}
+
+double turning_angle(const State& s, int b, int k) {
+  const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+  const int i = first + k, ip = first + (k + n - 1) % n, in = first + (k + 1) % n;
+  const double ax = s.nodes.x[i] - s.nodes.x[ip], ay = s.nodes.y[i] - s.nodes.y[ip];
+  const double bx = s.nodes.x[in] - s.nodes.x[i], by = s.nodes.y[in] - s.nodes.y[i];
+  return std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+}
+
+double largest_turning_angle(const State& s) {
+  double worst = 0;
+  for (std::size_t b = 0; b < s.bubble_count(); ++b)
+    for (int k = 0; k < s.bubbles.count[b]; ++k)
+      worst = std::max(worst, std::abs(turning_angle(s, int(b), k)));
+  return worst;
+}
+
+std::optional<Fold> fold_at(const State& s, int b) {
+  const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+  Fold worst;
+  for (int k = 0; k < n; ++k) {
+    const double a = std::abs(turning_angle(s, b, k));
+    const double w0 = s.nodes.segment_weight[first + (k + n - 1) % n], w1 = s.nodes.segment_weight[first + k];
+    const double w = std::max({w0, w1, 1 / w0, 1 / w1});
+    const bool angle = a > kFoldAngle, weight = w > kFoldWeight;
+    if (!angle && !weight) continue;
+    // Prefer a fold by angle, then the sharper one, then the heavier one.
+    const bool better = worst.node < 0 || (angle && !worst.by_angle) ||
+                        (angle == worst.by_angle && (angle ? a > worst.angle : w > worst.weight));
+    if (better) worst = Fold{b, k, a, std::max(w0, w1), angle};
+  }
+  if (worst.node < 0) return std::nullopt;
+  return worst;
+}
+
+std::string describe_fold(const State& s, int b) {
+  const auto f = fold_at(s, b);
+  if (!f) return "";
+  const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+  const double w0 = s.nodes.segment_weight[first + (f->node + n - 1) % n],
+               w1 = s.nodes.segment_weight[first + f->node];
+  return fmt::format("bubble {} folded at its node {} (turning angle {:.2f} rad; its segments there "
+                     "hold {:.2f} and {:.2f} times their share of the surface material)",
+                     b, f->node, f->angle, w0, w1);
 }
 
 }  // namespace dysmal

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "engine/State.h"
 
@@ -29,5 +30,27 @@ ShapeEllipse polygon_ellipse(const std::vector<Vec2>& ring);
 bool segments_intersect(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2);
 // First pair (i, j) of non-adjacent segments of bubble b that cross, if any.
 std::optional<std::pair<int, int>> bubble_self_intersection(const State& s, int b);
+
+// The turning angle at node k of bubble b (rad, in (-pi, pi]): the angle from segment k - 1 to
+// segment k; 2 pi / N at every node of a regular polygon, near +-pi at a hairpin.
+double turning_angle(const State& s, int b, int k);
+// The node with the largest |turning angle| over all bubbles (for health.csv).
+double largest_turning_angle(const State& s);
+
+// A folded outline (docs/model.md, "Model version 2.1"): a node whose |turning angle| passes
+// kFoldAngle, or a segment whose material weight N dm_k passes kFoldWeight (or falls below its
+// inverse). fold_at reports the first such place of bubble b, worst angle first.
+constexpr double kFoldAngle = 2.5;   // rad (143 degrees); a regular 40-gon turns 0.157 rad
+constexpr double kFoldWeight = 4.0;  // times the segment's share of the surface material
+struct Fold {
+  int bubble = -1, node = -1;
+  double angle = 0;                // |turning angle| at the node (rad)
+  double weight = 0;               // the largest weight of the node's two segments
+  bool by_angle = false;
+};
+std::optional<Fold> fold_at(const State& s, int b);
+// "bubble 103 folded at its node 1 (turning angle 2.98 rad; its segments there hold 5.5 and 0.9
+// times their share of the surface material)", or "" when the bubble has no fold.
+std::string describe_fold(const State& s, int b);
 
 }  // namespace dysmal

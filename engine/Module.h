@@ -33,6 +33,13 @@ class Force {
   virtual double max_frequency(const State&) const { return 0; }
   // Power dissipated (W, >= 0) in the last compute(), NaN when not tracked.
   virtual double dissipated_power() const { return std::nan(""); }
+  // The energy this force stores in the power budget (spec 6), J: its potential energy by
+  // default (NaN counts as none); surface_tension stores sigma*dz*P.
+  virtual double stored_energy(const State& s) const { return potential_energy(s); }
+  // Power (W) the last compute()'s forces put into the foam beyond minus the rate of change of
+  // stored_energy(): sum F.v + d/dt stored_energy, at the velocities the forces were computed
+  // with. 0 for a conservative force; dissipative forces report dissipated_power() instead.
+  virtual double nonconservative_power() const { return 0; }
   std::string type;  // the registered name, set by the registry
 };
 
@@ -89,8 +96,10 @@ class PostStep {
   virtual ~PostStep();
   // Called after the integrator's step at every `every`-th step; dt is the time step.
   virtual void apply(State& state, double dt) = 0;
-  // Power (W) this module put into the foam at its last application, averaged over `every`
-  // steps: kinetic energy change plus minus the work of the current forces along its moves.
+  // Power (W) this module put into the foam as kinetic energy at its last application,
+  // averaged over `every` steps (the kinetic energy after minus before, over dt * every). The
+  // change of the stored energies it causes is measured by the run loop (Simulation,
+  // "budget_every"), which knows every force.
   virtual double power() const { return 0; }
   long long every = 1;
   std::string type;

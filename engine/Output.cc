@@ -112,6 +112,9 @@ json state_to_json(const State& s, bool with_dynamics) {
   j["format"] = "dysmal-state-1";
   j["time"] = s.time;
   j["step"] = s.step;
+  if (with_dynamics && s.ledger.any())
+    j["energy_ledger"] = {s.ledger.walls, s.ledger.films, s.ledger.nonconservative,
+                          s.ledger.post_kinetic, s.ledger.post_stored};
   j["bubbles"] = json::array();
   for (std::size_t b = 0; b < s.bubble_count(); ++b) {
     const int first = s.bubbles.first[b], n = s.bubbles.count[b];
@@ -170,6 +173,18 @@ void state_from_json(const json& j, State& s, const std::string& path, bool wall
     s.step = static_cast<long long>(step);
   } else {
     s.step = 0;
+  }
+  s.ledger = EnergyLedger{};
+  if (j.contains("energy_ledger")) {
+    const json& e = j["energy_ledger"];
+    if (!e.is_array() || e.size() != 5)
+      fail("state energy_ledger: expected a list of 5 numbers (walls, films, nonconservative, "
+           "post_kinetic, post_stored)");
+    s.ledger.walls = number(e[0], "energy_ledger[0]");
+    s.ledger.films = number(e[1], "energy_ledger[1]");
+    s.ledger.nonconservative = number(e[2], "energy_ledger[2]");
+    s.ledger.post_kinetic = number(e[3], "energy_ledger[3]");
+    s.ledger.post_stored = number(e[4], "energy_ledger[4]");
   }
   for (std::size_t b = 0; b < j["bubbles"].size(); ++b) {
     const json& jb = j["bubbles"][b];

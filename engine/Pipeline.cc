@@ -255,6 +255,20 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   sim.guard.intersection_every = guard.integer("intersection_every", 100, Bound::at_least(1));
   const bool allow_unstable = guard.flag("allow_unstable_dt", false);
   guard.finish();
+  Params budget = root.object("budget");
+  sim.budget.every = budget.integer("every", 50, Bound::at_least(0));
+  budget.finish();
+  // A measurement stands for budget.every steps: it must fall on a step where every post-step
+  // module runs, and each must run as often.
+  for (std::size_t i = 0; i < sim.post_steps.size() && sim.budget.every > 0; ++i) {
+    const long long e = sim.post_steps[i]->every, e0 = sim.post_steps[0]->every;
+    if (sim.budget.every % e != 0 || e != e0)
+      throw ConfigError(root.path_of("budget") + ".every",
+                        fmt::format("{} is not a multiple of post_step[{}].every ({}), or the "
+                                    "post-step modules run at different intervals; the budget "
+                                    "measures them together: choose a common multiple, or 0",
+                                    sim.budget.every, i, e));
+  }
   // A time step above the scheme's limit for the stiffest force: loud, and refused well above it.
   const double omega = sim.stiffest_frequency(), bound = sim.integrator->stability_bound();
   if (bound > 0 && omega > 0 && omega * sim.dt() > bound) {

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "engine/Analysis.h"
 #include "engine/Geometry.h"
 #include "engine/Output.h"
 
@@ -150,9 +151,11 @@ void Simulation::check_health(bool full) {
         }
     });
     for (const auto& [b, hit] : found)
-      if (b >= 0)
-        blow_up(fmt::format("bubble {} intersects itself (segments {} and {}){}", b, hit.first,
-                            hit.second, bunching_note(state, b)));
+      if (b >= 0) {
+        const std::string fold = describe_fold(state, b);
+        blow_up(fmt::format("bubble {} intersects itself (segments {} and {}){}{}", b, hit.first,
+                            hit.second, fold.empty() ? "" : ": " + fold, bunching_note(state, b)));
+      }
     last_valid_ = state;
   }
   timing_.guard += seconds_since(t0);
@@ -164,12 +167,17 @@ void Simulation::run_steps(long long steps, const std::string& label) {
   StepContext run = context();
   for (long long i = 0; i < steps; ++i) {
     integrator->step(run);
-    if (!post_steps.empty()) {
+    bool applied = false;
+    for (auto& m : post_steps) applied |= (state.step + 1) % m->every == 0;
+    const bool measure = applied && budget.every > 0 && (state.step + 1) % budget.every == 0;
+    const double before = measure ? stored_energy() : 0.0;
+    if (applied) {
       const auto tp = Clock::now();
       for (auto& m : post_steps)
         if ((state.step + 1) % m->every == 0) m->apply(state, integrator->dt);
       timing_.post_step += seconds_since(tp);
     }
+    account_step(measure, before);
     state.step += 1;
     state.time += integrator->dt;
     for (auto& w : state.walls) w.y += integrator->dt * w.velocity_y;
@@ -184,6 +192,41 @@ void Simulation::run_steps(long long steps, const std::string& label) {
     if (progress && (state.step & 255) == 0) print_progress(label, steps - i - 1);
   }
   timing_.total += seconds_since(t0);
+}
+
+double Simulation::stored_energy() const {
+  double e = kinetic_energy(state);
+  for (const auto& f : forces) {
+    const double u = f->stored_energy(state);
+    if (std::isfinite(u)) e += u;
+  }
+  return e;
+}
+
+// The step's channels (spec 6) into state.ledger: the forces' powers at the evaluation this
+// step used, times dt; the post-step modules' kinetic energy as they report it; the stored
+// energies they changed where measured (stored_before: the energy before they ran), counted for
+// budget.every steps.
+void Simulation::account_step(bool measure, double stored_before) {
+  const double dt = integrator->dt;
+  EnergyLedger& e = state.ledger;
+  e.walls += dt * wall_power_in(state);
+  e.films += dt * (state.contacts.dissipated_bubble + state.contacts.dissipated_wall);
+  double nc = 0;
+  for (const auto& f : forces) nc += f->nonconservative_power();
+  e.nonconservative += dt * nc;
+  double kinetic = 0;
+  for (const auto& m : post_steps)
+    if ((state.step + 1) % m->every == 0) kinetic += m->power() * dt * double(m->every);
+  // (power() is the kinetic energy of one application over dt * every.)
+  e.post_kinetic += kinetic;
+  if (measure) {
+    const auto tp = Clock::now();
+    // Every post-step module runs every post_steps[0]->every steps (checked by the loader).
+    const double stands_for = double(budget.every) / double(post_steps[0]->every);
+    e.post_stored += (stored_energy() - stored_before - kinetic) * stands_for;
+    timing_.post_step += seconds_since(tp);
+  }
 }
 
 void Simulation::print_progress(const std::string& label, long long left_in_call) {

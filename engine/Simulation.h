@@ -35,6 +35,15 @@ class HealthCheck {
   virtual std::optional<std::string> check(const State& state) = 0;
 };
 
+// The power budget (spec 6): how often the run loop measures what the post-step modules do to
+// the stored energies (every force's stored_energy before and after their application; two
+// evaluations of the film energy), counting each measurement for the `every` steps it stands
+// for. 1 measures every step (exact); 0 never (the post-step channel then has only the kinetic
+// part the modules report themselves).
+struct BudgetSettings {
+  long long every = 50;
+};
+
 struct Timing {
   double total = 0, forces = 0, observables = 0, guard = 0, post_step = 0;
   std::vector<double> per_force;
@@ -55,6 +64,7 @@ class Simulation : public ForceEvaluation {
   std::vector<std::unique_ptr<Observable>> observables;
   std::vector<HealthCheck*> health_checks;  // owned by the forces that registered them
   GuardSettings guard;
+  BudgetSettings budget;
   ThreadPool pool;
   std::string output_dir;  // empty: no files
   std::string pipeline_hash = "0000000000000000";
@@ -79,6 +89,8 @@ class Simulation : public ForceEvaluation {
   void finish();
 
   double dt() const { return integrator->dt; }
+  // The energy the budget stores (J): kinetic energy plus every force's stored_energy().
+  double stored_energy() const;
   // Largest force-module frequency estimate times dt, against the integrator's bound.
   double stiffest_frequency() const;
   std::string stability_hint() const;
@@ -92,6 +104,7 @@ class Simulation : public ForceEvaluation {
   void check_health(bool full);
   [[noreturn]] void blow_up(const std::string& what);
   void sample_observables();
+  void account_step(bool measure, double stored_before);
   void print_progress(const std::string& label, long long left_in_call);
   Clock::time_point progress_clock_{};
   long long progress_steps_ = -1;

@@ -88,6 +88,20 @@ struct ContactLedger {
   long long film_candidates = 0, film_candidates_near = 0, film_filters = 0;
 };
 
+// The power budget's channels (spec 6), as energies (J) summed step by step since the run
+// began: the health observable reports their rates over its sampling interval. Each is energy
+// put into the foam, except `films` (energy the films dissipate, >= 0).
+struct EnergyLedger {
+  double walls = 0;            // the walls' work on the foam
+  double films = 0;            // dissipated in the films between bubbles and against the walls
+  double nonconservative = 0;  // the forces' work beyond the change of their stored energies
+                               // (the surface tension's, spec 6)
+  double post_kinetic = 0;     // post-step modules: the kinetic energy they changed
+  double post_stored = 0;      // post-step modules: the stored energies they changed, measured
+                               // every `budget_every` steps and counted for the steps between
+  bool any() const { return walls != 0 || films != 0 || nonconservative != 0 || post_kinetic != 0 || post_stored != 0; }
+};
+
 class State {
  public:
   NodeArrays nodes;
@@ -96,6 +110,7 @@ class State {
   Box box;
   Materials materials;
   ContactLedger contacts;
+  EnergyLedger ledger;
   double time = 0;
   std::int64_t step = 0;
   // Bumped by any module that moves nodes or changes their count outside the integrator (a

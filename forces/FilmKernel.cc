@@ -337,9 +337,10 @@ std::size_t count_moved(const double* x, const double* y, const double* ref_x, c
   return choice().moved(x, y, ref_x, ref_y, n, limit2);
 }
 
-void ring_tension(int n, const double* x, const double* y, const double* weight, double tension,
-                  bool equalize, double* fx, double* fy, double* scratch) {
-  choice().rings.tension(n, x, y, weight, tension, equalize, fx, fy, scratch);
+void ring_tension(int n, const double* x, const double* y, const double* vx, const double* vy,
+                  const double* weight, double tension, const TensionLaw& law, double* fx,
+                  double* fy, double* scratch, double* power) {
+  choice().rings.tension(n, x, y, vx, vy, weight, tension, law, fx, fy, scratch, power);
 }
 
 void ring_pressure(int n, const double* x, const double* y, double gas_constant, double dz,

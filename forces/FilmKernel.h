@@ -10,6 +10,8 @@
 
 #include <cstddef>
 
+#include "forces/RingKernels.h"  // TensionLaw
+
 namespace dysmal {
 
 struct FilmGapInput {
@@ -61,9 +63,13 @@ void film_contact_forces(const FilmForceInput& in, std::size_t w0, std::size_t w
 // above (issue 11: compiled for SSE2 alone they were a sixth of a step): nodes 0 .. n-1 of the
 // ring at x, y; the forces are added to fx, fy; scratch holds 5 n doubles.
 // Surface tension (spec Eq. 1): segment k pulls its nodes together with tension * l_k / l_av
-// (equalize; scaled by the segment's material weight, spec 4b) or with plain `tension`.
-void ring_tension(int n, const double* x, const double* y, const double* weight, double tension,
-                  bool equalize, double* fx, double* fy, double* scratch);
+// (kStretch; scaled by the segment's material weight, spec 4b), with plain `tension`
+// (kConstant), or with the bounded stretch of spec 4c (kBounded). Where power is not null it
+// receives the ring's non-conservative power sum F.v + tension dP/dt (W; vx, vy are read only
+// then).
+void ring_tension(int n, const double* x, const double* y, const double* vx, const double* vy,
+                  const double* weight, double tension, const TensionLaw& law, double* fx,
+                  double* fy, double* scratch, double* power);
 // Gas pressure (spec Eq. 2): (gas_constant / (A dz) - p_out) l_k dz n_k on segment k, half to
 // each end node; A is the ring's area (shoelace, from node 0).
 void ring_pressure(int n, const double* x, const double* y, double gas_constant, double dz,

@@ -101,6 +101,9 @@ class FilmLoop {
   mutable std::vector<FilmTally> tallies_;
 };
 
-std::string describe_film_crossing(const State& s, std::pair<int, int> node_in_bubble);
+// The guard's message for a node found inside another bubble: the cause it sees, a fold of
+// either outline (engine/Geometry.h) or else a squeezed film (min_film: the thinnest film).
+std::string describe_film_crossing(const State& s, std::pair<int, int> node_in_bubble,
+                                   double min_film);
 
 }  // namespace dysmal

@@ -15,9 +15,12 @@ namespace {
 // SurfaceTension.cc and IdealGasPressure.cc had them).
 __attribute__((always_inline)) inline void tension_body(int n, const double* __restrict x,
                                                         const double* __restrict y,
+                                                        const double* __restrict vx,
+                                                        const double* __restrict vy,
                                                         const double* __restrict weight,
-                                                        double tension, bool equalize, double* fx,
-                                                        double* fy, double* scratch) {
+                                                        double tension, const TensionLaw& law,
+                                                        double* fx, double* fy, double* scratch,
+                                                        double* power) {
   double* dx = scratch;
   double* dy = scratch + n;
   double* l = scratch + 2 * n;
@@ -30,16 +33,43 @@ __attribute__((always_inline)) inline void tension_body(int n, const double* __r
   // material terms (spec 4b) l_k / l_av is the stretch (l_k / P) / dm_k with dm_k the segment's
   // material fraction, w_k / N: F_k = tension * d_k * N / (P w_k).
   const double scale = tension * n / perimeter;
-  if (equalize)
+  if (law.kind == TensionLaw::kStretch) {
     for (int k = 0; k < n; ++k) {
       const double s_k = scale / weight[k];
       gx[k] = s_k * dx[k], gy[k] = s_k * dy[k];
     }
-  else
+  } else if (law.kind == TensionLaw::kConstant) {
     for (int k = 0; k < n; ++k) {
       const double s_k = tension / l[k];
       gx[k] = s_k * dx[k], gy[k] = s_k * dy[k];
     }
+  } else {
+    // Spec 4c, the bounded stretch: T_k = tension * g(s_k), s_k = l_k N / (P w_k), with
+    // g(s) = 1 + u / sqrt(1 + (u / a)^2), u = s - 1, a = below (u < 0) or above (u >= 0):
+    // g rises through 1 with slope 1 and stays within (1 - below, 1 + above).
+    const double below = law.below, above = law.above;
+    const double inv_below2 = 1 / (below * below), inv_above2 = 1 / (above * above);
+    for (int k = 0; k < n; ++k) {
+      const double u = scale / weight[k] * l[k] / tension - 1;
+      const double c = u < 0 ? inv_below2 : inv_above2;
+      const double g = 1 + u / std::sqrt(1 + u * u * c);
+      const double s_k = l[k] > 0 ? tension * g / (l[k] > 0 ? l[k] : 1.0) : 0.0;
+      gx[k] = s_k * dx[k], gy[k] = s_k * dy[k];
+    }
+  }
+  if (power) {
+    // The tension's non-conservative power (spec 6): sum F.v + tension dP/dt
+    // = sum_k (tension - T_k) dl_k/dt, dl_k/dt = d_k . (v_k+1 - v_k) / l_k; T_k d_k / l_k = g_k.
+    double p = 0;
+    if (law.kind != TensionLaw::kConstant)
+      for (int k = 0; k < n; ++k) {
+        const int j = k + 1 < n ? k + 1 : 0;
+        const double dvx = vx[j] - vx[k], dvy = vy[j] - vy[k];
+        const double inv_l = l[k] > 0 ? 1 / (l[k] > 0 ? l[k] : 1.0) : 0.0;
+        p += tension * inv_l * (dx[k] * dvx + dy[k] * dvy) - (gx[k] * dvx + gy[k] * dvy);
+      }
+    *power = p;
+  }
   add_ring_pairs<true>(n, fx, gx);
   add_ring_pairs<true>(n, fy, gy);
 }
@@ -74,9 +104,10 @@ __attribute__((always_inline)) inline void pressure_body(int n, const double* __
   add_ring_pairs<false>(n, fy, gy);
 }
 
-void tension_sse2(int n, const double* x, const double* y, const double* w, double t, bool eq,
-                  double* fx, double* fy, double* scratch) {
-  tension_body(n, x, y, w, t, eq, fx, fy, scratch);
+void tension_sse2(int n, const double* x, const double* y, const double* vx, const double* vy,
+                  const double* w, double t, const TensionLaw& law, double* fx, double* fy,
+                  double* scratch, double* power) {
+  tension_body(n, x, y, vx, vy, w, t, law, fx, fy, scratch, power);
 }
 void pressure_sse2(int n, const double* x, const double* y, double g, double dz, double p,
                    double* fx, double* fy, double* scratch) {
@@ -86,14 +117,18 @@ void pressure_sse2(int n, const double* x, const double* y, double g, double dz,
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define DYSMAL_X86_VARIANTS 1
 __attribute__((target("avx2"))) void tension_avx2(int n, const double* x, const double* y,
-                                                  const double* w, double t, bool eq, double* fx,
-                                                  double* fy, double* scratch) {
-  tension_body(n, x, y, w, t, eq, fx, fy, scratch);
+                                                  const double* vx, const double* vy,
+                                                  const double* w, double t, const TensionLaw& law,
+                                                  double* fx, double* fy, double* scratch,
+                                                  double* power) {
+  tension_body(n, x, y, vx, vy, w, t, law, fx, fy, scratch, power);
 }
 __attribute__((target("avx512f"))) void tension_avx512(int n, const double* x, const double* y,
-                                                       const double* w, double t, bool eq,
-                                                       double* fx, double* fy, double* scratch) {
-  tension_body(n, x, y, w, t, eq, fx, fy, scratch);
+                                                  const double* vx, const double* vy,
+                                                  const double* w, double t, const TensionLaw& law,
+                                                  double* fx, double* fy, double* scratch,
+                                                  double* power) {
+  tension_body(n, x, y, vx, vy, w, t, law, fx, fy, scratch, power);
 }
 __attribute__((target("avx2"))) void pressure_avx2(int n, const double* x, const double* y,
                                                    double g, double dz, double p, double* fx,

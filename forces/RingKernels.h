@@ -6,9 +6,18 @@
 
 namespace dysmal {
 
+// Which form of Eq. 1 the tension ring computes (forces/SurfaceTension.cc, spec 4b and 4c).
+struct TensionLaw {
+  enum Kind { kStretch, kConstant, kBounded };
+  Kind kind = kStretch;
+  // kBounded: T / (sigma dz) stays within (1 - below, 1 + above).
+  double below = 0.2, above = 2.0;
+};
+
 struct RingKernels {
-  void (*tension)(int n, const double* x, const double* y, const double* weight, double tension,
-                  bool equalize, double* fx, double* fy, double* scratch);
+  void (*tension)(int n, const double* x, const double* y, const double* vx, const double* vy,
+                  const double* weight, double tension, const TensionLaw& law, double* fx,
+                  double* fy, double* scratch, double* power);
   void (*pressure)(int n, const double* x, const double* y, double gas_constant, double dz,
                    double p_out, double* fx, double* fy, double* scratch);
 };

@@ -1,4 +1,5 @@
-// Surface tension (spec Eq. 1): segment k pulls its nodes together with sigma*dz*l_k/l_av.
+// Surface tension (spec Eq. 1 with 4b's material and 4c's bound): segment k pulls its nodes
+// together with sigma*dz*g(s_k), s_k = (l_k / P) / dm_k the material stretch.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -13,33 +14,79 @@ namespace dysmal {
 class SurfaceTension : public Force {
  public:
   // sigma comes from materials.surface_tension, which also sets the gas constants.
-  // "equalize": false drops the spec's l_k/l_av factor (plain tension sigma*dz along every
-  // segment, the gradient of sigma*dz*P): a diagnostic, not the model.
+  // "law" (docs/model.md, "Model version 2.1"):
+  //  "bounded" (the default, spec 4c): g(s) = 1 + u / sqrt(1 + (u / a)^2), u = s - 1, a = 1 -
+  //    floor below 1 and cap - 1 above: slope 1 at s = 1 (g - s = O((s - 1)^3)), and the
+  //    tension stays within (floor, cap) times sigma*dz whatever material a segment holds;
+  //  "stretch": g(s) = s, version 2's form (Eq. 1's l_k/l_av in material terms), which goes
+  //    slack where material piles up;
+  //  "constant": sigma*dz on every segment (the gradient of sigma*dz*P), no tangential
+  //    stiffness: a diagnostic, not the model. "equalize": false is the older name for it.
   SurfaceTension(Params& p, const BuildContext& ctx)
-      : pool_(ctx.pool), sigma_(ctx.state.materials.surface_tension), equalize_(p.flag("equalize", true)) {}
+      : pool_(ctx.pool), sigma_(ctx.state.materials.surface_tension) {
+    const bool equalize = p.flag("equalize", true);
+    const std::string law =
+        p.choice("law", equalize ? "bounded" : "constant", {"bounded", "stretch", "constant"});
+    if (!equalize && law != "constant")
+      p.fail("equalize", "\"equalize\": false is the constant tension; it contradicts \"law\": \"" +
+                             law + "\" (drop one of them)");
+    law_.kind = law == "bounded"    ? TensionLaw::kBounded
+                : law == "stretch" ? TensionLaw::kStretch
+                                   : TensionLaw::kConstant;
+    if (law_.kind == TensionLaw::kBounded) {
+      const double floor = p.real("floor", 0.8, Bound::above_below(0, 1));
+      const double cap = p.real("cap", 3.0, Bound::at_least(1.0 + 1e-6));
+      law_.below = 1 - floor, law_.above = cap - 1;
+    }
+  }
 
   void compute(State& s) override {
     const double tension = sigma_ * s.box.depth;
     const int threads = pool_->size();
     scratch_.prepare(s, threads, 5);
+    power_.assign(threads, 0.0);
     pool_->run([&](int t) {
       const auto [b0, b1] = ThreadPool::block(s.bubble_count(), t, threads);
       double* scratch = scratch_.array(t, 0);
+      double sum = 0;
       for (std::size_t b = b0; b < b1; ++b) {
         const int first = s.bubbles.first[b], n = s.bubbles.count[b];
         // The vectorised ring (forces/RingKernels.cc): d_k, l_k, the perimeter P in eight
-        // lanes, F_k = tension * d_k * N / (P w_k) (equalize) or tension * d_k / l_k.
+        // lanes, F_k = tension * g(s_k) d_k / l_k, and the ring's non-conservative power.
+        double p = 0;
         ring_tension(n, s.nodes.x.data() + first, s.nodes.y.data() + first,
-                     s.nodes.segment_weight.data() + first, tension, equalize_,
-                     s.nodes.fx.data() + first, s.nodes.fy.data() + first, scratch);
+                     s.nodes.vx.data() + first, s.nodes.vy.data() + first,
+                     s.nodes.segment_weight.data() + first, tension, law_,
+                     s.nodes.fx.data() + first, s.nodes.fy.data() + first, scratch, &p);
+        sum += p;
       }
+      power_[t] = sum;
     });
+    double total = 0;
+    for (double p : power_) total += p;  // in thread order
+    nonconservative_ = total;
   }
 
-  // sigma*dz*(P + sum l_k^2 / (l_av w_k)) / 2: equals sigma*dz*P for equal segments, and its rate of
-  // change matches the force's power up to terms of second order in the segment-length spread
-  // times the rate of change of l_av (docs/model.md).
+  // The surface energy sigma*dz*P of every bubble: what the budget stores (spec 6); the
+  // tension's work beyond its change is nonconservative_power().
+  double stored_energy(const State& s) const override {
+    double e = 0;
+    for (std::size_t b = 0; b < s.bubble_count(); ++b) {
+      const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+      for (int k = 0; k < n; ++k) {
+        const int i = first + k, j = first + (k + 1) % n;
+        e += length(s.nodes.x[j] - s.nodes.x[i], s.nodes.y[j] - s.nodes.y[i]);
+      }
+    }
+    return sigma_ * s.box.depth * e;
+  }
+
+  // The "stretch" form's pseudo-energy sigma*dz*(P + sum l_k^2 / (l_av w_k)) / 2: equals
+  // sigma*dz*P for equal segments, and its rate of change matches the force's power up to terms
+  // of second order in the segment-length spread times the rate of change of l_av
+  // (docs/model.md). The other forms report sigma*dz*P.
   double potential_energy(const State& s) const override {
+    if (law_.kind != TensionLaw::kStretch) return stored_energy(s);
     double e = 0;
     for (std::size_t b = 0; b < s.bubble_count(); ++b) {
       const int first = s.bubbles.first[b], n = s.bubbles.count[b];
@@ -50,13 +97,18 @@ class SurfaceTension : public Force {
         p += l;
         sq += l * l / s.nodes.segment_weight[i];
       }
-      e += equalize_ ? 0.5 * (p + sq * n / p) : p;
+      e += 0.5 * (p + sq * n / p);
     }
     return sigma_ * s.box.depth * e;
   }
 
+  // Sum F.v + sigma dz dP/dt over every bubble at the last compute() (spec 6): the power the
+  // tension puts into the foam beyond the change of the surface energy; 0 for "constant".
+  double nonconservative_power() const override { return nonconservative_; }
+
   // Chain of springs of stiffness sigma*dz/l_av on node masses rho*d_e*l_av*dz: highest mode
-  // omega = 2 sqrt(sigma / (rho d_e)) / l_av.
+  // omega = 2 sqrt(sigma / (rho d_e)) / l_av (the bounded form's slope is at most 1, and its
+  // cap multiplies the stiffness of the stretched segments by at most cap).
   double max_frequency(const State& s) const override {
     double l_min = INFINITY;
     for (std::size_t b = 0; b < s.bubble_count(); ++b) {
@@ -69,11 +121,13 @@ class SurfaceTension : public Force {
  private:
   ThreadPool* pool_;
   double sigma_;
-  bool equalize_;
+  TensionLaw law_;
   RingScratch scratch_;  // per thread: dx, dy, l, gx, gy of one ring
+  std::vector<double> power_;
+  double nonconservative_ = 0;
 };
 
 DYSMAL_REGISTER_FORCE("surface_tension", SurfaceTension,
-                      "Eq. 1: tension sigma*dz*l_k/l_av along every segment")
+                      "Eq. 1: tension sigma*dz*g(stretch) along every segment (spec 4c: bounded)")
 
 }  // namespace dysmal

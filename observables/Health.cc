@@ -13,12 +13,13 @@
 
 namespace dysmal {
 
-double wall_power_in(const State& s) {
-  double p = 0;  // the walls push the foam with minus what they receive
-  for (const auto& w : s.walls)
-    p -= (w.elastic_fx + w.viscous_fx) * w.velocity_x + (w.elastic_fy + w.viscous_fy) * w.velocity_y;
-  return p;
-}
+// The budget's channels over one sampling interval (W), from the run's energy ledger.
+struct Budget {
+  double in = NAN, dissipated = NAN, post_kinetic = NAN, post_stored = NAN, tension = NAN,
+         stored = NAN;
+  // What the named channels leave of the walls' power: in + post + tension - dissipated - stored.
+  double residual() const { return in + post_kinetic + post_stored + tension - dissipated - stored; }
+};
 
 class Health : public Observable {
  public:
@@ -31,71 +32,145 @@ class Health : public Observable {
     total_area0_ = 0;
     for (std::size_t b = 0; b < sim.state.bubble_count(); ++b) total_area0_ += bubble_area(sim.state, int(b));
     if (dir.empty()) return;
+    // power_* (W) are means over the interval since the previous row, from the run's energy
+    // ledger (spec 6): the walls' power, the films' dissipation, what the post-step modules put
+    // in (kinetic and stored parts), the tension's non-conservative power, the rate of change of
+    // the stored energy (kinetic + surface + gas + film), and the residual in + post + tension -
+    // dissipated - stored (0 for a closed budget, up to the time-step error).
     csv_.open(dir + "/" + file_, "health", hash,
               {"step", "time", "area_drift", "min_film_bubble", "min_film_wall", "bubble_pairs",
-               "wall_pairs", "max_speed", "power_in", "power_dissipated", "power_post_step"});
+               "wall_pairs", "max_speed", "power_in", "power_dissipated", "power_post_step",
+               "power_post_kinetic", "power_tension", "power_stored", "power_residual",
+               "stored_energy", "max_weight", "max_turning"});
   }
   void sample(const Simulation& sim) override {
     const State& s = sim.state;
     double area = 0, vmax = 0;
     for (std::size_t b = 0; b < s.bubble_count(); ++b) area += bubble_area(s, int(b));
     for (std::size_t i = 0; i < s.node_count(); ++i) vmax = std::max(vmax, length(s.nodes.vx[i], s.nodes.vy[i]));
+    double wmax = 0;
+    for (double w : s.nodes.segment_weight) wmax = std::max(wmax, w);
+    const double turn = largest_turning_angle(s);
     const double drift = area / total_area0_ - 1;
-    const double in = wall_power_in(s), out = s.contacts.dissipated_bubble + s.contacts.dissipated_wall;
-    double post = 0;  // what post-step modules (redistribution) put in
-    for (const auto& m : sim.post_steps) post += m->power();
+    const double stored = sim.stored_energy();
+    Budget b;
+    const double span = s.time - last_time_;
+    if (have_last_ && span > 0) {
+      const EnergyLedger& e = s.ledger;
+      b.in = (e.walls - last_.walls) / span;
+      b.dissipated = (e.films - last_.films) / span;
+      b.post_kinetic = (e.post_kinetic - last_.post_kinetic) / span;
+      b.post_stored = (e.post_stored - last_.post_stored) / span;
+      b.tension = (e.nonconservative - last_.nonconservative) / span;
+      b.stored = (stored - last_stored_) / span;
+    }
+    last_ = s.ledger, last_stored_ = stored, last_time_ = s.time, have_last_ = true;
     const double film = std::min(s.contacts.min_film_bubble, s.contacts.min_film_wall);
     if (csv_.is_open())
       csv_.row({double(s.step), s.time, drift, s.contacts.min_film_bubble, s.contacts.min_film_wall,
-                double(s.contacts.bubble_pairs), double(s.contacts.wall_pairs), vmax, in, out, post});
+                double(s.contacts.bubble_pairs), double(s.contacts.wall_pairs), vmax, b.in,
+                b.dissipated, b.post_kinetic + b.post_stored, b.post_kinetic, b.tension, b.stored,
+                b.residual(), stored, wmax, turn});
     if (!sim.averaging) return;
-    power_in_.add(in), power_out_.add(out), contacts_.add(double(s.contacts.bubble_pairs));
-    power_post_.add(post);
+    if (std::isfinite(b.in)) {
+      power_in_.add(b.in), power_out_.add(b.dissipated), power_post_.add(b.post_kinetic + b.post_stored);
+      power_kinetic_.add(b.post_kinetic), power_tension_.add(b.tension), power_stored_.add(b.stored);
+    }
+    contacts_.add(double(s.contacts.bubble_pairs));
     worst_drift_ = std::max(worst_drift_, std::abs(drift));
     min_film_ = std::min(min_film_, film);
     max_speed_ = std::max(max_speed_, vmax);
+    max_weight_ = std::max(max_weight_, wmax);
+    max_turning_ = std::max(max_turning_, turn);
   }
   void begin_window() override {
     power_in_.reset(), power_out_.reset(), contacts_.reset(), power_post_.reset();
-    worst_drift_ = 0, min_film_ = INFINITY, max_speed_ = 0;
+    power_kinetic_.reset(), power_tension_.reset(), power_stored_.reset();
+    worst_drift_ = 0, min_film_ = INFINITY, max_speed_ = 0, max_weight_ = 0, max_turning_ = 0;
   }
+  // The budget over the window (spec 6): budget_closure is (films - post-step - tension + stored)
+  // / walls, 1 for a closed budget.
   std::vector<std::pair<std::string, double>> window_results() const override {
-    return {{"power_in", power_in_.mean()},      {"power_dissipated", power_out_.mean()},
+    const double in = power_in_.mean();
+    const double named = power_out_.mean() - power_post_.mean() - power_tension_.mean() + power_stored_.mean();
+    return {{"power_in", in},
+            {"power_dissipated", power_out_.mean()},
             {"power_post_step", power_post_.mean()},
-            {"area_drift_max", worst_drift_},    {"min_film", min_film_},
-            {"bubble_contacts", contacts_.mean()}, {"max_speed", max_speed_}};
+            {"power_post_kinetic", power_kinetic_.mean()},
+            {"power_tension", power_tension_.mean()},
+            {"power_stored", power_stored_.mean()},
+            {"budget_closure", named / in},
+            {"area_drift_max", worst_drift_},
+            {"min_film", min_film_},
+            {"bubble_contacts", contacts_.mean()},
+            {"max_speed", max_speed_},
+            {"max_weight", max_weight_},
+            {"max_turning", max_turning_}};
   }
   // Spec 6: films that dissipate more than the walls put in, over a steady window, are making
-  // energy; the window's label is the shear driver's wall shear rate.
+  // energy; a budget whose named channels miss the walls' power by more than 5 % is reported.
+  // The window's label is the shear driver's wall shear rate.
   void end_window(const Simulation&, double label) override {
     const double in = power_in_.mean(), out = power_out_.mean();
     if (in > 0 && out > 1.05 * in)
       spdlog::warn(
           "rate {:.4g} 1/s: the films dissipate {:.3g} W, {:.1f} times the {:.3g} W the walls put "
-          "in: the "
-          "contact law is making energy (docs/model.md, 'Energy growth'; elastic_law \"film\" "
-          "conserves it)",
+          "in: the contact law is making energy (docs/model.md, 'Energy growth'; elastic_law "
+          "\"film\" conserves it)",
           label, out, out / in, in);
+    const double named = out - power_post_.mean() - power_tension_.mean() + power_stored_.mean();
+    if (in > 0 && std::abs(named / in - 1) > 0.05)
+      spdlog::warn(
+          "rate {:.4g} 1/s: the power budget does not close: films {:.3g}, post-step {:.3g}, "
+          "tension {:.3g}, stored {:.3g} W account for {:.3f} of the walls' {:.3g} W (spec 6 "
+          "asks for 5 %; docs/model.md, 'Model version 2.1')",
+          label, out, -power_post_.mean(), -power_tension_.mean(), power_stored_.mean(),
+          named / in, in);
   }
   json save() const override {
-    return {power_in_.save(), power_out_.save(), contacts_.save(), worst_drift_,
-            std::isfinite(min_film_) ? min_film_ : 1.0, max_speed_, total_area0_, power_post_.save()};
+    return {power_in_.save(),
+            power_out_.save(),
+            contacts_.save(),
+            worst_drift_,
+            std::isfinite(min_film_) ? min_film_ : 1.0,
+            max_speed_,
+            total_area0_,
+            power_post_.save(),
+            power_kinetic_.save(),
+            power_tension_.save(),
+            power_stored_.save(),
+            {last_.walls, last_.films, last_.nonconservative, last_.post_kinetic, last_.post_stored,
+             last_stored_, last_time_, have_last_ ? 1.0 : 0.0},
+            max_weight_,
+            max_turning_};
   }
   void restore(const json& j) override {
     power_in_.restore(j[0]), power_out_.restore(j[1]), contacts_.restore(j[2]);
     worst_drift_ = j[3], min_film_ = j[4], max_speed_ = j[5], total_area0_ = j[6];
     if (j.size() > 7) power_post_.restore(j[7]);
+    if (j.size() > 13) {
+      power_kinetic_.restore(j[8]), power_tension_.restore(j[9]), power_stored_.restore(j[10]);
+      const json& l = j[11];
+      last_.walls = l[0], last_.films = l[1], last_.nonconservative = l[2], last_.post_kinetic = l[3];
+      last_.post_stored = l[4], last_stored_ = l[5], last_time_ = l[6];
+      have_last_ = l[7].get<double>() != 0;
+      max_weight_ = j[12], max_turning_ = j[13];
+    }
   }
 
  private:
   std::string file_;
   CsvWriter csv_;
   double total_area0_ = 1;
-  RunningStats power_in_, power_out_, contacts_, power_post_;
-  double worst_drift_ = 0, min_film_ = INFINITY, max_speed_ = 0;
+  RunningStats power_in_, power_out_, contacts_, power_post_, power_kinetic_, power_tension_,
+      power_stored_;
+  double worst_drift_ = 0, min_film_ = INFINITY, max_speed_ = 0, max_weight_ = 0, max_turning_ = 0;
+  EnergyLedger last_;
+  double last_stored_ = 0, last_time_ = 0;
+  bool have_last_ = false;
 };
 
 DYSMAL_REGISTER_OBSERVABLE("health", Health,
-                           "area drift, minimum film, contacts, max speed, wall power in vs dissipated")
+                           "area drift, minimum film, contacts, max speed, the power budget's channels")
 
 }  // namespace dysmal

@@ -55,8 +55,9 @@ class Redistribute : public PostStep {
     double added = 0;
   };
 
-  // Redistributes one bubble; returns the energy it put in (kinetic change minus the work of
-  // the current forces along the moves).
+  // Redistributes one bubble; returns the kinetic energy it put in (the velocity interpolation).
+  // What the moves do to the stored energies (surface, gas, films) the run loop measures
+  // (Simulation::account_step), since only it knows every force.
   double bubble(State& s, int b, double fraction, Scratch& w) const {
     auto& n = s.nodes;
     const int first = s.bubbles.first[b], count = s.bubbles.count[b];
@@ -115,7 +116,6 @@ class Redistribute : public PostStep {
       w.nvy[k] = n.vy[i] + f * (n.vy[toward] - n.vy[i]);
       added += 0.5 * n.mass[i] *
                (w.nvx[k] * w.nvx[k] + w.nvy[k] * w.nvy[k] - n.vx[i] * n.vx[i] - n.vy[i] * n.vy[i]);
-      added -= n.fx[i] * (w.nx[k] - n.x[i]) + n.fy[i] * (w.ny[k] - n.y[i]);
     }
     // Material hand-over (from the old weights): a node moving forward by d passes over d / l_k
     // of segment k, which now lies behind it in segment k - 1; backward, the reverse.

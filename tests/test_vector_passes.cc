@@ -44,10 +44,15 @@ TEST_CASE("ring kernels: every instruction set gives the same bits, and the plai
         x[k] = 0.01 + r * std::cos(a), y[k] = 0.002 + r * std::sin(a), w[k] = 1 + 0.2 * v(ring_rng);
       }
       const double gas = 1.02 * p_out * M_PI * 1e-6 * dz;
-      for (bool equalize : {true, false}) {
+      std::vector<double> vx(n), vy(n);
+      for (int k = 0; k < n; ++k) vx[k] = 0.3 * v(ring_rng), vy[k] = 0.3 * v(ring_rng);
+      for (TensionLaw::Kind kind : {TensionLaw::kStretch, TensionLaw::kConstant, TensionLaw::kBounded}) {
+        TensionLaw law;
+        law.kind = kind, law.below = 0.2, law.above = 2.0;
         std::fill(fx.begin(), fx.end(), 0.0), std::fill(fy.begin(), fy.end(), 0.0);
-        ring_tension(n, x.data(), y.data(), w.data(), tension, equalize, fx.data(), fy.data(),
-                     scratch.data());
+        double power = NAN;
+        ring_tension(n, x.data(), y.data(), vx.data(), vy.data(), w.data(), tension, law,
+                     fx.data(), fy.data(), scratch.data(), &power);
         ring_pressure(n, x.data(), y.data(), gas, dz, p_out, fx.data(), fy.data(), scratch.data());
         // The textbook loops.
         std::vector<double> rx(n, 0.0), ry(n, 0.0);
@@ -58,16 +63,29 @@ TEST_CASE("ring kernels: every instruction set gives the same bits, and the plai
           a2 += (x[k] - x[0]) * (y[j] - y[0]) - (x[j] - x[0]) * (y[k] - y[0]);
         }
         const double dp = gas / (0.5 * a2 * dz) - p_out;
-        double largest = 0;
+        double largest = 0, ref_power = 0, power_scale = 0;
         for (int k = 0; k < n; ++k) {
           const int j = (k + 1) % n;
           const double dx = x[j] - x[k], dy = y[j] - y[k], l = std::hypot(dx, dy);
-          const double s_k = equalize ? tension * n / (perimeter * w[k]) : tension / l;
+          const double stretch = l * n / (perimeter * w[k]), u = stretch - 1,
+                       a = u < 0 ? law.below : law.above;
+          const double g = kind == TensionLaw::kStretch    ? stretch
+                           : kind == TensionLaw::kConstant ? 1.0
+                                                           : 1 + u / std::sqrt(1 + u * u / (a * a));
+          const double s_k = tension * g / l;
+          // The non-conservative power: (tension - T_k) dl_k/dt.
+          ref_power += (tension - tension * g) * (dx * (vx[j] - vx[k]) + dy * (vy[j] - vy[k])) / l;
+          power_scale += tension * std::abs(dx * (vx[j] - vx[k]) + dy * (vy[j] - vy[k])) / l;
           rx[k] += s_k * dx, ry[k] += s_k * dy, rx[j] -= s_k * dx, ry[j] -= s_k * dy;
           rx[k] += 0.5 * dp * dz * dy, ry[k] -= 0.5 * dp * dz * dx;
           rx[j] += 0.5 * dp * dz * dy, ry[j] -= 0.5 * dp * dz * dx;
         }
         for (int k = 0; k < n; ++k) largest = std::max({largest, std::abs(rx[k]), std::abs(ry[k])});
+        // The power: a sum of n terms, each within a few eps of the reference's, so within
+        // 1e-13 of the sum of the terms' magnitudes; the constant tension's is 0 exactly.
+        if (kind == TensionLaw::kConstant) CHECK(power == 0.0);
+        CHECK(std::abs(power - ref_power) <= 1e-13 * power_scale);
+        bits.push_back({power});
         for (int k = 0; k < n; ++k)
           worst = std::max(
               {worst, std::abs(fx[k] - rx[k]) / largest, std::abs(fy[k] - ry[k]) / largest});
