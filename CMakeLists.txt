@@ -45,7 +45,7 @@ add_library(dysmal_core OBJECT ${DYSMAL_SOURCES})
 # The film law's candidate pass and the ring loops, vectorised per instruction set
 # (forces/FilmKernel.cc says why each flag).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/forces/FilmKernel.cc
-  ${CMAKE_SOURCE_DIR}/forces/RingKernels.cc PROPERTIES
+  ${CMAKE_SOURCE_DIR}/forces/RingKernels.cc ${CMAKE_SOURCE_DIR}/poststep/RedistributeKernel.cc PROPERTIES
   COMPILE_OPTIONS "-O3;-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
 target_include_directories(dysmal_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(dysmal_core PRIVATE DYSMAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")

@@ -8,9 +8,10 @@ namespace dysmal {
 
 // Which form of Eq. 1 the tension ring computes (forces/SurfaceTension.cc, spec 4b and 4c).
 struct TensionLaw {
-  enum Kind { kStretch, kConstant, kBounded };
+  enum Kind { kStretch, kConstant, kBounded, kBoundedMaterial };
   Kind kind = kStretch;
-  // kBounded: T / (sigma dz) stays within (1 - below, 1 + above).
+  // kBounded: T / (sigma dz) stays within (1 - below, 1 + above); kBoundedMaterial: the
+  // material factor of T does.
   double below = 0.2, above = 2.0;
 };
 

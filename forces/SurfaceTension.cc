@@ -18,6 +18,9 @@ class SurfaceTension : public Force {
   //  "bounded" (the default, spec 4c): g(s) = 1 + u / sqrt(1 + (u / a)^2), u = s - 1, a = 1 -
   //    floor below 1 and cap - 1 above: slope 1 at s = 1 (g - s = O((s - 1)^3)), and the
   //    tension stays within (floor, cap) times sigma*dz whatever material a segment holds;
+  //  "bounded_material": g = (l_k / l_av) m(1 / (N dm_k)) with m the same bounded function:
+  //    Eq. 1's geometric stretch kept whole (its stiffness against bunched nodes), the material
+  //    factor bounded, so piled-up material lowers a segment's tension by at most the floor;
   //  "stretch": g(s) = s, version 2's form (Eq. 1's l_k/l_av in material terms), which goes
   //    slack where material piles up;
   //  "constant": sigma*dz on every segment (the gradient of sigma*dz*P), no tangential
@@ -26,14 +29,16 @@ class SurfaceTension : public Force {
       : pool_(ctx.pool), sigma_(ctx.state.materials.surface_tension) {
     const bool equalize = p.flag("equalize", true);
     const std::string law =
-        p.choice("law", equalize ? "bounded" : "constant", {"bounded", "stretch", "constant"});
+        p.choice("law", equalize ? "bounded" : "constant",
+                 {"bounded", "bounded_material", "stretch", "constant"});
     if (!equalize && law != "constant")
       p.fail("equalize", "\"equalize\": false is the constant tension; it contradicts \"law\": \"" +
                              law + "\" (drop one of them)");
-    law_.kind = law == "bounded"    ? TensionLaw::kBounded
-                : law == "stretch" ? TensionLaw::kStretch
-                                   : TensionLaw::kConstant;
-    if (law_.kind == TensionLaw::kBounded) {
+    law_.kind = law == "bounded"            ? TensionLaw::kBounded
+                : law == "bounded_material" ? TensionLaw::kBoundedMaterial
+                : law == "stretch"          ? TensionLaw::kStretch
+                                            : TensionLaw::kConstant;
+    if (law_.kind == TensionLaw::kBounded || law_.kind == TensionLaw::kBoundedMaterial) {
       const double floor = p.real("floor", 0.8, Bound::above_below(0, 1));
       const double cap = p.real("cap", 3.0, Bound::at_least(1.0 + 1e-6));
       law_.below = 1 - floor, law_.above = cap - 1;

@@ -7,7 +7,10 @@
 
 #include "engine/Geometry.h"
 #include "engine/Registry.h"
+#include "forces/FilmKernel.h"
+#include "poststep/RedistributeKernel.h"
 #include "tests/Helpers.h"
+#include "tests/ReferenceRedistribute.h"
 
 using namespace dysmal;
 
@@ -204,4 +207,63 @@ TEST_CASE("redistribution: material_relaxation brings segment weights back to 1 
   CHECK(sum == doctest::Approx(kN).epsilon(1e-13));
   // (1 - 1e-4)^10000 against e^-1: 2e-5 relative in the decay; bound 1e-4 on the weights.
   CHECK(worst < 1e-4);
+}
+
+TEST_CASE("redistribution kernel: every instruction set gives the bits of the scalar loop") {
+  // Uneven rings of 3 to 70 nodes (every remainder of the vector loops) with random weights and
+  // velocities, moved by large and small fractions, some nodes held by the move limit: the
+  // positions, velocities and weights must be the reference loop's bits
+  // (tests/ReferenceRedistribute.h); the kinetic energy is summed in another order, so it
+  // agrees to rounding (n eps of the sum of the terms' magnitudes).
+  int variants = 0;
+  for (const char* isa : {"sse2", "avx2", "avx512"}) {
+    if (!set_film_kernel_isa(isa)) continue;
+    ++variants;
+    CAPTURE(std::string(isa));
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    long long differ = 0, compared = 0;
+    for (int n = 3; n <= 70; ++n)
+      for (double fraction : {0.02, 0.5}) {
+        State s;
+        std::vector<Vec2> ring, v;
+        for (int k = 0; k < n; ++k) {
+          const double a = 2 * M_PI * (k + 0.4 * u(rng)) / n, r = 1e-3 * (1 + 0.05 * u(rng));
+          ring.push_back({0.01 + r * std::cos(a), 0.005 + r * std::sin(a)});
+          v.push_back({u(rng), u(rng)});
+        }
+        s.add_bubble(ring, v, 1e-3, 1);
+        s.materials.mass_current = false;
+        s.update_masses();
+        double sum = 0;
+        for (int k = 0; k < n; ++k) s.nodes.segment_weight[k] = 1 + 0.3 * u(rng), sum += s.nodes.segment_weight[k];
+        for (int k = 0; k < n; ++k) s.nodes.segment_weight[k] *= n / sum;
+        State ref = s;
+        testing::ReferenceRedistribute reference;
+        reference.max_step_ = 2e-5;
+        testing::ReferenceRedistribute::Scratch rs;
+        const double ref_added = reference.bubble(ref, 0, fraction, rs);
+        std::vector<double> scratch(17 * n + 10);
+        const RedistributeRing r{n, s.nodes.x.data(), s.nodes.y.data(), s.nodes.vx.data(),
+                                 s.nodes.vy.data(), s.nodes.segment_weight.data(),
+                                 s.nodes.mass.data(), fraction, 2e-5};
+        const double added = redistribute_ring(r, scratch.data());
+        double scale = 0;
+        for (int k = 0; k < n; ++k) {
+          for (auto [a, b] : {std::pair{s.nodes.x[k], ref.nodes.x[k]}, {s.nodes.y[k], ref.nodes.y[k]},
+                              {s.nodes.vx[k], ref.nodes.vx[k]}, {s.nodes.vy[k], ref.nodes.vy[k]},
+                              {s.nodes.segment_weight[k], ref.nodes.segment_weight[k]}}) {
+            differ += !testing::same_bits(a, b);
+            ++compared;
+          }
+          scale += 0.5 * s.nodes.mass[k] * 4;  // |v|^2 <= 2 before and after
+        }
+        CHECK(std::abs(added - ref_added) <= 100 * 2.3e-16 * scale);
+      }
+    CHECK(compared > 0);
+    CHECK(differ == 0);
+  }
+  CHECK(variants >= 1);
+  set_film_kernel_isa(std::getenv("DYSMAL_SIMD") ? std::getenv("DYSMAL_SIMD") : "avx512") ||
+      set_film_kernel_isa("avx2") || set_film_kernel_isa("sse2");
 }

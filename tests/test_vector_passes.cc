@@ -46,7 +46,8 @@ TEST_CASE("ring kernels: every instruction set gives the same bits, and the plai
       const double gas = 1.02 * p_out * M_PI * 1e-6 * dz;
       std::vector<double> vx(n), vy(n);
       for (int k = 0; k < n; ++k) vx[k] = 0.3 * v(ring_rng), vy[k] = 0.3 * v(ring_rng);
-      for (TensionLaw::Kind kind : {TensionLaw::kStretch, TensionLaw::kConstant, TensionLaw::kBounded}) {
+      for (TensionLaw::Kind kind : {TensionLaw::kStretch, TensionLaw::kConstant, TensionLaw::kBounded,
+                                     TensionLaw::kBoundedMaterial}) {
         TensionLaw law;
         law.kind = kind, law.below = 0.2, law.above = 2.0;
         std::fill(fx.begin(), fx.end(), 0.0), std::fill(fy.begin(), fy.end(), 0.0);
@@ -69,9 +70,12 @@ TEST_CASE("ring kernels: every instruction set gives the same bits, and the plai
           const double dx = x[j] - x[k], dy = y[j] - y[k], l = std::hypot(dx, dy);
           const double stretch = l * n / (perimeter * w[k]), u = stretch - 1,
                        a = u < 0 ? law.below : law.above;
+          const double um = 1 / w[k] - 1, am = um < 0 ? law.below : law.above;
           const double g = kind == TensionLaw::kStretch    ? stretch
                            : kind == TensionLaw::kConstant ? 1.0
-                                                           : 1 + u / std::sqrt(1 + u * u / (a * a));
+                           : kind == TensionLaw::kBounded
+                               ? 1 + u / std::sqrt(1 + u * u / (a * a))
+                               : l * n / perimeter * (1 + um / std::sqrt(1 + um * um / (am * am)));
           const double s_k = tension * g / l;
           // The non-conservative power: (tension - T_k) dl_k/dt.
           ref_power += (tension - tension * g) * (dx * (vx[j] - vx[k]) + dy * (vy[j] - vy[k])) / l;

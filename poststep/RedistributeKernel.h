@@ -1,0 +1,21 @@
+// One bubble's outline redistribution (spec 4b; poststep/Redistribute.cc says what it does) as
+// passes over the ring that the compiler vectorises, built for SSE2, AVX2 and AVX-512F and
+// chosen with the film kernels (forces/FilmKernel.h: film_kernel_isa, DYSMAL_SIMD). Compiled
+// with -ffp-contract=off like them, so every variant gives the bits of the scalar loop it
+// replaced (tests/test_redistribute.cc checks them against it).
+#pragma once
+
+namespace dysmal {
+
+struct RedistributeRing {
+  int n = 0;
+  double *x, *y, *vx, *vy, *weight;  // the ring's nodes and segment weights, updated in place
+  const double* mass;
+  double fraction = 0;  // of each node's offset from its target, this application
+  double max_step = 0;  // m, the largest move of one application
+};
+
+// Scratch of 17 n + 10 doubles. Returns the kinetic energy the velocity interpolation put in (J).
+double redistribute_ring(const RedistributeRing& r, double* scratch);
+
+}  // namespace dysmal
