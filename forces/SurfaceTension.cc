@@ -15,10 +15,13 @@ class SurfaceTension : public Force {
  public:
   // sigma comes from materials.surface_tension, which also sets the gas constants.
   // "law" (docs/model.md, "Model version 2.1"):
-  //  "bounded" (the default, spec 4c): g(s) = 1 + u / sqrt(1 + (u / a)^2), u = s - 1, a = 1 -
+  //  "bounded" (spec 4c's candidate 1): g(s) = 1 + u / sqrt(1 + (u / a)^2), u = s - 1, a = 1 -
   //    floor below 1 and cap - 1 above: slope 1 at s = 1 (g - s = O((s - 1)^3)), and the
   //    tension stays within (floor, cap) times sigma*dz whatever material a segment holds;
-  //  "bounded_material": g = (l_k / l_av) m(1 / (N dm_k)) with m the same bounded function:
+  //    (without redistribution it lets bunched nodes fold: a short segment keeps 0.8 of its
+  //    tension, so its neighbours cannot pull its nodes apart);
+  //  "bounded_material" (the default): g = (l_k / l_av) m(1 / (N dm_k)), m the same bounded
+  //    function of the material factor alone:
   //    Eq. 1's geometric stretch kept whole (its stiffness against bunched nodes), the material
   //    factor bounded, so piled-up material lowers a segment's tension by at most the floor;
   //  "stretch": g(s) = s, version 2's form (Eq. 1's l_k/l_av in material terms), which goes
@@ -29,7 +32,7 @@ class SurfaceTension : public Force {
       : pool_(ctx.pool), sigma_(ctx.state.materials.surface_tension) {
     const bool equalize = p.flag("equalize", true);
     const std::string law =
-        p.choice("law", equalize ? "bounded" : "constant",
+        p.choice("law", equalize ? "bounded_material" : "constant",
                  {"bounded", "bounded_material", "stretch", "constant"});
     if (!equalize && law != "constant")
       p.fail("equalize", "\"equalize\": false is the constant tension; it contradicts \"law\": \"" +

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <cmath>
 
 #include "engine/Geometry.h"
 #include "engine/Output.h"
@@ -59,9 +60,21 @@ std::string vtp_text(const State& s) {
 
 class Snapshots : public Observable {
  public:
+  // "every": steps between snapshots (0: none); "at_hold_ends": wall shear rates (1/s) whose
+  // holds end with a snapshot (the shear driver's windows), so that a long sweep keeps a few.
   Snapshots(Params& p, const BuildContext&) {
-    every = p.integer("every", 10000, Bound::at_least(1));
+    at_ends_ = p.reals("at_hold_ends", std::vector<double>{}, 0, Bound::positive());
+    every = p.integer("every", at_ends_.empty() ? 10000 : 0, Bound::at_least(0));
+    if (every == 0 && at_ends_.empty())
+      p.fail("every", "0 takes no snapshot: give a number of steps, or at_hold_ends");
     files = {"snapshots.pvd", "snapshots"};
+  }
+  void end_window(const Simulation& sim, double label) override {
+    for (double r : at_ends_)
+      if (std::abs(label - r) <= 1e-3 * r) {
+        if (entries_.empty() || entries_.back().step != sim.state.step) sample(sim);
+        return;
+      }
   }
   void start(const Simulation& sim, const std::string& dir, const std::string&) override {
     dir_ = dir;
@@ -101,6 +114,7 @@ class Snapshots : public Observable {
   };
   std::string dir_;
   std::vector<Entry> entries_;
+  std::vector<double> at_ends_;
 };
 
 DYSMAL_REGISTER_OBSERVABLE("snapshots", Snapshots, "VTK .vtp snapshots of bubbles and walls with a .pvd index")

@@ -7,20 +7,22 @@ import json
 import os
 
 MU0, SIGMA0 = 1.8e-3, 0.014
-# Outline redistribution as measured in docs/model.md ("Model version 2: measured"), with the
-# surface material relaxed at 20 1/s: without it run II folded a slack segment at 92 1/s, with
-# it run II ran its first four rates without a guard stop (docs/model.md, "Slack segments").
-REDISTRIBUTE = {"type": "redistribute", "rate": 2e4, "max_step": 1e-6, "every": 2, "material_relaxation": 20}
+# Model version 2.1 (docs/model.md, "Model version 2.1"): outline redistribution that keeps up
+# with the surface at the top rates (1e5 1/s, at most 5 um every step: 5 m/s along the outline)
+# and surface_tension's default law "bounded_material" (a segment's tension never below 0.8 of
+# Eq. 1's, whatever material it holds), so the surface material is no longer relaxed.
+REDISTRIBUTE = {"type": "redistribute", "rate": 1e5, "max_step": 5e-6, "every": 1}
 RUNS = {"I": (1, 2, 1), "II": (1, 1, 1), "III": (2, 2, 1), "IV": (2, 2, 2), "V": (2, 1, 1), "VI": (4, 2, 1)}
 
 
 def pipeline(name, mu_factor, sigma_factor, seed):
     return {
         "description": f"Run {name} of the seed study: mu = {mu_factor} mu0, sigma = {sigma_factor} sigma0, foam seed {seed}; "
-                       "the seed's protocol (21 rates from 116 to 1.16 1/s, 2 s each) with model version 2: the film law "
-                       "and outline redistribution with the surface material relaxed at 20 1/s (docs/model.md, 'Model version 2' "
-                       "and 'Slack segments'). \"preset\": \"seed_v1\" (after "
-                       "removing post_step) runs version 1's letter instead.",
+                       "the seed's protocol (21 rates from 116 to 1.16 1/s, 2 s each) with model version 2.1: the film law, "
+                       "outline redistribution that keeps up with the surface, and a tension that cannot go slack "
+                       "(surface_tension's default law, bounded_material; docs/model.md, 'Model version 2.1'). "
+                       "\"forces.0.law\": \"stretch\" with the redistribution of version 2 runs version 2; "
+                       "\"preset\": \"seed_v1\" (after removing post_step) runs version 1's letter.",
         "materials": {"surface_tension": SIGMA0 * sigma_factor, "viscosity": MU0 * mu_factor, "density": 1000, "p_out": 1e5,
                       "mass": "initial"},
         "scene": {

@@ -36,7 +36,16 @@ ShearProtocol read_protocol(Params p) {
   }
   if (p.has("hold") && p.has("hold_strain"))
     p.fail("hold_strain", "give either hold (s) or hold_strain (wall strain per rate), not both");
-  if (p.has("hold_strain")) {
+  if (p.has("holds") && (p.has("hold") || p.has("hold_strain")))
+    p.fail("holds", "give one of holds (a list, s per rate), hold (s) or hold_strain, not two");
+  if (p.has("holds")) {
+    pr.holds = p.reals("holds", std::nullopt, 0, Bound::positive());
+    if (pr.holds.size() != pr.rates.size())
+      p.fail("holds", fmt::format("{} holds for {} rates: give one hold per rate", pr.holds.size(),
+                                  pr.rates.size()));
+    for (const char* k : {"hold_min", "hold_max"})
+      if (p.has(k)) p.fail(k, "a floor or cap on the hold goes with hold_strain (a hold set by strain)");
+  } else if (p.has("hold_strain")) {
     pr.hold_strain = p.real("hold_strain", std::nullopt, Bound::positive());
     pr.hold_min = p.real("hold_min", 0.0, Bound::non_negative());
     pr.hold_max = p.real("hold_max", 0.0, Bound::non_negative());

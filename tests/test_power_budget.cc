@@ -1,0 +1,129 @@
+// Spec 6's power budget (version 2.1) step by step: on a short sheared run with outline
+// redistribution, the energy the walls put in, less what the films dissipate, plus what the
+// tension's non-conservative forces and the post-step module put in, equals the change of the
+// stored energy (kinetic + surface + gas + film) at every step of a window, to the time-step
+// error, which halves with dt.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/FoamRelaxation.h"
+#include "engine/Geometry.h"
+#include "tests/Helpers.h"
+
+using namespace dysmal;
+
+namespace {
+
+json sheared_foam(double dt) {
+  return {{"scene",
+           {{"box", {{"periodic_x", true}, {"length_x", 8e-3}, {"walls", true}, {"height_y", 6e-3}}},
+            {"foam", {{"count", 12}, {"packing_fraction", 0.85}, {"nodes", 24}, {"seed", 3}}}}},
+          {"forces",
+           {{{"type", "surface_tension"}},
+            {{"type", "ideal_gas_pressure"}},
+            {{"type", "segment_contact"}},
+            {{"type", "wall_contact"}}}},
+          {"post_step", {{{"type", "redistribute"}, {"rate", 1e5}, {"max_step", 5e-6 * dt / 1e-6}, {"every", 1}}}},
+          {"integrator", {{"type", "euler"}, {"dt", dt}}},
+          {"budget", {{"every", 1}}},
+          {"run", {{"steps", 1}}},
+          {"output", {{"dir", ""}}}};
+}
+
+struct Window {
+  double worst = 0;   // largest |residual| over the window's steps (J)
+  double without_nc = 0, without_post = 0, without_films = 0;  // the same, one channel left out
+  double scale = 0;   // the channels' energies over the window, in magnitude (J)
+  double walls = 0;   // the walls' work over the window (J)
+};
+
+// Shears the relaxed foam at 150 1/s for 2 ms, then records the budget's residual at every step
+// of the next 2 ms.
+Window residuals(double dt) {
+  LoadedPipeline lp = testing::load(sheared_foam(dt));
+  Simulation& sim = *lp.sim;
+  FoamRelaxation relax;
+  relax.ramp = 0.01, relax.settle = 0.05;
+  relax_foam(sim, relax);
+  const double u = 150 * 6e-3;
+  sim.state.walls[0].velocity_x = -u / 2, sim.state.walls[1].velocity_x = u / 2;
+  const long long warm = std::llround(2e-3 / dt), steps = std::llround(2e-3 / dt);
+  sim.run_steps(warm);
+  const EnergyLedger l0 = sim.state.ledger;
+  const double e0 = sim.stored_energy();
+  Window w;
+  for (long long i = 0; i < steps; ++i) {
+    sim.run_steps(1);
+    const EnergyLedger& l = sim.state.ledger;
+    const double walls = l.walls - l0.walls, films = l.films - l0.films,
+                 nc = l.nonconservative - l0.nonconservative,
+                 post = (l.post_kinetic - l0.post_kinetic) + (l.post_stored - l0.post_stored);
+    const double residual = walls - films + nc + post - (sim.stored_energy() - e0);
+    w.worst = std::max(w.worst, std::abs(residual));
+    w.without_nc = std::max(w.without_nc, std::abs(residual - nc));
+    w.without_post = std::max(w.without_post, std::abs(residual - post));
+    w.without_films = std::max(w.without_films, std::abs(residual + films));
+    w.scale = std::abs(walls) + std::abs(films) + std::abs(nc) + std::abs(post);
+    w.walls = walls;
+  }
+  return w;
+}
+
+}  // namespace
+
+TEST_CASE("power budget: the named channels match the stored energy's change at every step") {
+  const Window coarse = residuals(1e-6), fine = residuals(5e-7);
+  MESSAGE("walls' work over the window " << coarse.walls << " J; largest residual at any step "
+          << coarse.worst << " J (dt = 1 us), " << fine.worst << " J (0.5 us)");
+  MESSAGE("leaving out the tension's channel: " << coarse.without_nc << " J; the post-step's: "
+          << coarse.without_post << " J; the films': " << coarse.without_films << " J");
+  REQUIRE(coarse.walls > 0);
+  // Measured (2026-12-16): 1.6 % of the walls' work at dt = 1 us, 1.0 % at 0.5 us. The bound
+  // 3 % is twice the measurement; the residual is the integrator's (semi-implicit Euler, first
+  // order, near its stability limit in the films): it must fall with dt, by 0.65 measured.
+  CHECK(coarse.worst < 0.03 * coarse.walls);
+  CHECK(fine.worst < 0.8 * coarse.worst);
+  // The tension's and the films' channels count: without either the residual is past the
+  // bound (so this test can fail). The post-step's is small here (0.8 % of the walls' work);
+  // leaving it out gives 0.8 % instead of 1.6 %: the stored energy its moves add is what the
+  // integrator's error takes back (docs/model.md, "Model version 2.1": the budget's residual).
+  CHECK(coarse.without_nc > 0.03 * coarse.walls);
+  CHECK(coarse.without_films > 0.03 * coarse.walls);
+}
+
+TEST_CASE("power budget: the post-step channel is the kinetic and stored energy its application changes") {
+  // One application of redistribution on a sheared foam, measured here from the state before
+  // and after (kinetic energy from the nodes, stored energy from every force module): the
+  // ledger's two post-step entries for that step must be those changes (budget.every = 1).
+  LoadedPipeline lp = testing::load(sheared_foam(1e-6));
+  Simulation& sim = *lp.sim;
+  FoamRelaxation relax;
+  relax.ramp = 0.01, relax.settle = 0.05;
+  relax_foam(sim, relax);
+  sim.state.walls[0].velocity_x = -0.45, sim.state.walls[1].velocity_x = 0.45;
+  sim.run_steps(1000);
+  // Replay the next step by hand: the integrator, then the module on a copy.
+  Simulation& s2 = sim;
+  const EnergyLedger before = s2.state.ledger;
+  State probe = s2.state;
+  s2.run_steps(1);
+  const double kinetic = s2.state.ledger.post_kinetic - before.post_kinetic;
+  const double stored = s2.state.ledger.post_stored - before.post_stored;
+  // The same step on the probe: integrate with the run's own modules, then apply the post-step.
+  std::swap(s2.state, probe);
+  s2.compute_forces();
+  auto& n = s2.state.nodes;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    n.vx[i] += 1e-6 * n.fx[i] / n.mass[i], n.vy[i] += 1e-6 * n.fy[i] / n.mass[i];
+    n.x[i] += 1e-6 * n.vx[i], n.y[i] += 1e-6 * n.vy[i];
+  }
+  const double k0 = kinetic_energy(s2.state), e0 = s2.stored_energy();
+  s2.post_steps[0]->apply(s2.state, 1e-6);
+  const double k1 = kinetic_energy(s2.state), e1 = s2.stored_energy();
+  std::swap(s2.state, probe);
+  CHECK(kinetic != 0);
+  CHECK(kinetic == doctest::Approx(k1 - k0).epsilon(1e-9));
+  CHECK(stored == doctest::Approx((e1 - e0) - (k1 - k0)).epsilon(1e-6));
+}
