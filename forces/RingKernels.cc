@@ -45,7 +45,7 @@ __attribute__((always_inline)) inline void tension_body(int n, const double* __r
     }
   } else if (law.kind == TensionLaw::kBoundedMaterial) {
     // The geometric stretch l_k N / P as in Eq. 1, times a bounded material factor m(1 / w_k),
-    // m(x) = 1 + u / sqrt(1 + (u / a)^2), u = x - 1: equals the stretch law where w_k = 1, and
+    // m(x) = 1 + u / (1 + (u / a)^4)^(1/4), u = x - 1: equals the stretch law where w_k = 1, and
     // keeps its stiffness against bunched nodes, while material piled on a segment lowers its
     // tension by at most the floor.
     const double below = law.below, above = law.above;
@@ -53,20 +53,22 @@ __attribute__((always_inline)) inline void tension_body(int n, const double* __r
     for (int k = 0; k < n; ++k) {
       const double u = 1 / weight[k] - 1;
       const double c = u < 0 ? inv_below2 : inv_above2;
-      const double m = 1 + u / std::sqrt(1 + u * u * c);
+      const double z = u * u * c;
+      const double m = 1 + u / std::sqrt(std::sqrt(1 + z * z));
       const double s_k = scale * m;
       gx[k] = s_k * dx[k], gy[k] = s_k * dy[k];
     }
   } else {
     // Spec 4c, the bounded stretch: T_k = tension * g(s_k), s_k = l_k N / (P w_k), with
-    // g(s) = 1 + u / sqrt(1 + (u / a)^2), u = s - 1, a = below (u < 0) or above (u >= 0):
-    // g rises through 1 with slope 1 and stays within (1 - below, 1 + above).
+    // g(s) = 1 + u / (1 + (u / a)^4)^(1/4), u = s - 1, a = below (u < 0) or above (u >= 0):
+    // g rises through 1 with slope 1, equals s to O(u^5), and stays within (1 - below, 1 + above).
     const double below = law.below, above = law.above;
     const double inv_below2 = 1 / (below * below), inv_above2 = 1 / (above * above);
     for (int k = 0; k < n; ++k) {
       const double u = scale / weight[k] * l[k] / tension - 1;
       const double c = u < 0 ? inv_below2 : inv_above2;
-      const double g = 1 + u / std::sqrt(1 + u * u * c);
+      const double z = u * u * c;
+      const double g = 1 + u / std::sqrt(std::sqrt(1 + z * z));
       const double s_k = l[k] > 0 ? tension * g / (l[k] > 0 ? l[k] : 1.0) : 0.0;
       gx[k] = s_k * dx[k], gy[k] = s_k * dy[k];
     }

@@ -15,10 +15,10 @@ class SurfaceTension : public Force {
  public:
   // sigma comes from materials.surface_tension, which also sets the gas constants.
   // "law" (docs/model.md, "Model version 2.1"):
-  //  "bounded" (spec 4c's candidate 1): g(s) = 1 + u / sqrt(1 + (u / a)^2), u = s - 1, a = 1 -
-  //    floor below 1 and cap - 1 above: slope 1 at s = 1 (g - s = O((s - 1)^3)), and the
+  //  "bounded" (spec 4c's candidate 1): g(s) = 1 + u / (1 + (u / a)^4)^(1/4), u = s - 1, a =
+  //    1 - floor below 1 and cap - 1 above: slope 1 at s = 1 (g - s = O((s - 1)^5)), and the
   //    tension stays within (floor, cap) times sigma*dz whatever material a segment holds;
-  //    (without redistribution it lets bunched nodes fold: a short segment keeps 0.8 of its
+  //    (without redistribution it lets bunched nodes fold: a short segment keeps the floor of its
   //    tension, so its neighbours cannot pull its nodes apart);
   //  "bounded_material" (the default): g = (l_k / l_av) m(1 / (N dm_k)), m the same bounded
   //    function of the material factor alone:
@@ -42,7 +42,9 @@ class SurfaceTension : public Force {
                 : law == "stretch"          ? TensionLaw::kStretch
                                             : TensionLaw::kConstant;
     if (law_.kind == TensionLaw::kBounded || law_.kind == TensionLaw::kBoundedMaterial) {
-      const double floor = p.real("floor", 0.8, Bound::above_below(0, 1));
+      // 0.5 (docs/model.md, "Model version 2.1"): 0.8 held run V at 116 1/s too, but softened
+      // the foam by 5 % at 36.7 1/s; 0.5 and 0.3 left it as version 2 had it.
+      const double floor = p.real("floor", 0.5, Bound::above_below(0, 1));
       const double cap = p.real("cap", 3.0, Bound::at_least(1.0 + 1e-6));
       law_.below = 1 - floor, law_.above = cap - 1;
     }

@@ -1,5 +1,5 @@
 // Spec 4c: the bounded tension law on hand-made outlines (bounds at N dm = 0.1 and 10, agreement
-// with version 2's stretch law to third order for small unevenness), and the tension's
+// with version 2's stretch law to fifth order for small unevenness), and the tension's
 // non-conservative power against a finite difference of the surface energy.
 #include <doctest/doctest.h>
 
@@ -60,32 +60,41 @@ TEST_CASE("bounded tension: a segment holding 10 or 0.1 times its material stays
     // (the independent check that the read-off works).
     Ring stretch = make_ring({{"law", "stretch"}}, 40, weight);
     CHECK(tension_of_segment0(stretch, sigma_dz) == doctest::Approx(1 / weight).epsilon(1e-9));
-    Ring bounded = make_ring({{"law", "bounded"}, {"floor", 0.8}, {"cap", 3.0}}, 40, weight);
-    const double t = tension_of_segment0(bounded, sigma_dz);
-    // g(s) = 1 + u / sqrt(1 + (u / a)^2): at s = 0.1, a = 0.2: 0.8011; at s = 10, a = 2: 2.9610.
-    const double u = 1 / weight - 1, a = u < 0 ? 0.2 : 2.0;
-    CHECK(t == doctest::Approx(1 + u / std::sqrt(1 + u * u / (a * a))).epsilon(1e-9));
-    CHECK(t > 0.8);
-    CHECK(t < 3.0);
+    // On a regular ring l_k N / P = 1, so both bounded forms give g(1 / (N dm)):
+    // g = 1 + u / (1 + (u / a)^4)^(1/4), u = 1 / (N dm) - 1; floor 0.5, cap 3: at N dm = 10,
+    // a = 0.5: 0.5011; at N dm = 0.1, a = 2: 2.9987.
+    for (const char* law : {"bounded", "bounded_material"}) {
+      CAPTURE(std::string(law));
+      Ring bounded = make_ring({{"law", law}, {"floor", 0.5}, {"cap", 3.0}}, 40, weight);
+      const double t = tension_of_segment0(bounded, sigma_dz);
+      const double u = 1 / weight - 1, a = u < 0 ? 0.5 : 2.0;
+      CHECK(t == doctest::Approx(1 + u / std::pow(1 + std::pow(u / a, 4), 0.25)).epsilon(1e-9));
+      CHECK(t > 0.5);
+      CHECK(t < 3.0);
+    }
   }
 }
 
-TEST_CASE("bounded tension: equals the stretch law to third order in the unevenness") {
-  // Weights 1 + e on segment 0: g(s) - s = -(u^3) / (2 a^2) + O(u^5) with u = s - 1 (here
-  // u = 1 / (1 + e) - 1), so the difference of the two laws' tensions is that leading term to
-  // 3/4 (u / a)^2 <= 0.8 % of itself here, and falls as u^3 (8-fold when u halves).
+TEST_CASE("bounded tension: equals the stretch law to fifth order in the unevenness") {
+  // Weights 1 + e on segment 0: g(s) - s = -u^5 / (4 a^4) + O(u^9) with u = s - 1 (here
+  // u = 1 / (1 + e) - 1, a = 1 - floor = 0.5), so the difference of the two laws' tensions is
+  // that leading term to 5/8 (u / a)^4 <= 0.2 % of itself here, and falls as u^5 (32-fold
+  // when u halves).
   const double sigma_dz = 0.014 * 2e-3;
-  double last = 0, last_u = 0;
-  for (double e : {0.02, 0.01, 0.005}) {
-    CAPTURE(e);
-    Ring stretch = make_ring({{"law", "stretch"}}, 40, 1 + e);
-    Ring bounded = make_ring({{"law", "bounded"}}, 40, 1 + e);
-    const double ts = tension_of_segment0(stretch, sigma_dz), tb = tension_of_segment0(bounded, sigma_dz);
-    const double u = ts - 1;
-    const double diff = tb - ts;
-    CHECK(diff == doctest::Approx(-u * u * u / (2 * 0.2 * 0.2)).epsilon(0.01));
-    if (last != 0) CHECK(last / diff == doctest::Approx(std::pow(last_u / u, 3)).epsilon(0.02));
-    last = diff, last_u = u;
+  for (const char* law : {"bounded", "bounded_material"}) {
+    CAPTURE(std::string(law));
+    double last = 0, last_u = 0;
+    for (double e : {0.16, 0.08, 0.04}) {
+      CAPTURE(e);
+      Ring stretch = make_ring({{"law", "stretch"}}, 40, 1 + e);
+      Ring bounded = make_ring({{"law", law}, {"floor", 0.5}}, 40, 1 + e);
+      const double ts = tension_of_segment0(stretch, sigma_dz), tb = tension_of_segment0(bounded, sigma_dz);
+      const double u = ts - 1;
+      const double diff = tb - ts;
+      CHECK(diff == doctest::Approx(-std::pow(u, 5) / (4 * std::pow(0.5, 4))).epsilon(0.005));
+      if (last != 0) CHECK(last / diff == doctest::Approx(std::pow(last_u / u, 5)).epsilon(0.01));
+      last = diff, last_u = u;
+    }
   }
 }
 

@@ -74,8 +74,8 @@ TEST_CASE("ring kernels: every instruction set gives the same bits, and the plai
           const double g = kind == TensionLaw::kStretch    ? stretch
                            : kind == TensionLaw::kConstant ? 1.0
                            : kind == TensionLaw::kBounded
-                               ? 1 + u / std::sqrt(1 + u * u / (a * a))
-                               : l * n / perimeter * (1 + um / std::sqrt(1 + um * um / (am * am)));
+                               ? 1 + u / std::pow(1 + std::pow(u / a, 4), 0.25)
+                               : l * n / perimeter * (1 + um / std::pow(1 + std::pow(um / am, 4), 0.25));
           const double s_k = tension * g / l;
           // The non-conservative power: (tension - T_k) dl_k/dt.
           ref_power += (tension - tension * g) * (dx * (vx[j] - vx[k]) + dy * (vy[j] - vy[k])) / l;

@@ -4,7 +4,7 @@
 #  - 116 -> 11.6 1/s at 10 per decade (11 rates), each held 2 s as in the seed;
 #  - below, the reduced study's rates (5.38, 2.50, 1.16 1/s) and holds (a wall strain of 2,
 #    0.2 s at least, 1 s at most: 0.37145, 0.80027 and 1.0 s).
-# About 24 s of simulated time per run, 1.4e6 steps per wall hour per 1-thread job here
+# About 24 s of simulated time per run, some 3 h per run on one quiet thread here
 # (docs/study.md): far longer than one session, so each sweep checkpoints every 0.1 s and the
 # results folder (checkpoints included) is committed between sessions; a sweep resumes from its
 # checkpoint. Snapshots only at the end of the 116 and 11.6 1/s holds (Fig. 4).
@@ -27,7 +27,8 @@ observables:
   health: {every: 1000}
   snapshots: {every: 0, at_hold_ends: [116.0, 11.6]}
 resources:
-  # minutes of wall time for one sweep job: 24 s simulated at the measured 1.4e6 steps per hour
-  # on one thread is about 17 h; a job stopped at its limit resumes from its checkpoint.
-  sweep: {mem_mb: 2000, runtime: 1440}
+  # minutes of wall time for one sweep job: 24 s simulated at the measured 2300 steps/s on one
+  # thread (docs/performance.md: run V's pipeline) is about 3 h; twice that to spare. A job stopped
+  # at its limit resumes from its checkpoint.
+  sweep: {mem_mb: 2000, runtime: 360}
   relax: {mem_mb: 2000, runtime: 10}
