@@ -203,3 +203,51 @@ TEST_CASE("bad inputs are named: a top-level list, a misspelled section, a devic
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("the guard names a fold as a fold and a crossing without one as a squeezed film") {
+  // A regular 20-gon with nodes 3 and 4 swapped: the path 2 -> 4 -> 3 -> 5 turns back on itself
+  // (|turning angle| near pi at nodes 3 and 4), and segments 2 and 4 cross. The guard must say
+  // that the bubble folded, at which node, with the angle and the material there.
+  {
+    std::vector<Vec2> ring;
+    for (int k = 0; k < 20; ++k) ring.push_back({1e-3 * std::cos(2 * M_PI * k / 20), 1e-3 * std::sin(2 * M_PI * k / 20)});
+    std::swap(ring[3], ring[4]);
+    State s;
+    s.add_bubble(ring, {}, 1e-3, 1);
+    const auto fold = fold_at(s, 0);
+    REQUIRE(fold.has_value());
+    CHECK(fold->by_angle);
+    CHECK((fold->node == 3 || fold->node == 4));
+    CHECK(fold->angle > kFoldAngle);
+    CHECK(describe_fold(s, 0).find("bubble 0 folded at its node") != std::string::npos);
+    // Through the run's guard: the self-intersection message carries the fold.
+    json c = testing::single_bubble(20);
+    c["guard"] = {{"every", 1}, {"intersection_every", 1}};
+    auto lp = testing::load(c);
+    for (int k = 0; k < 20; ++k) lp.sim->state.nodes.x[k] = ring[k].x, lp.sim->state.nodes.y[k] = ring[k].y;
+    std::string message;
+    try {
+      lp.sim->start();
+    } catch (const BlowUp& e) {
+      message = e.what();
+    }
+    MESSAGE(message);
+    CHECK(message.find("intersects itself") != std::string::npos);
+    CHECK(message.find("folded at its node") != std::string::npos);
+  }
+  // A regular outline with one segment holding 5 times its material is a fold by weight; an
+  // even one is none.
+  {
+    State s;
+    std::vector<Vec2> ring;
+    for (int k = 0; k < 20; ++k) ring.push_back({1e-3 * std::cos(2 * M_PI * k / 20), 1e-3 * std::sin(2 * M_PI * k / 20)});
+    s.add_bubble(ring, {}, 1e-3, 1);
+    CHECK_FALSE(fold_at(s, 0).has_value());
+    CHECK(describe_fold(s, 0) == "");
+    s.nodes.segment_weight[7] = 5;
+    const auto fold = fold_at(s, 0);
+    REQUIRE(fold.has_value());
+    CHECK_FALSE(fold->by_angle);
+    CHECK(fold->weight == 5);
+  }
+}
