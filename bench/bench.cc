@@ -9,7 +9,11 @@
 //   pipeline (forces: 0 surface_tension, 1 ideal_gas_pressure, 2 segment_contact, 3 wall_contact);
 //   --contend: one CPU-bound process (a busy loop) runs beside the measurement, as on a shared
 //   machine (issue 11: two threads must never be slower than one then);
-//   --fixed-pool: the thread pool always runs in parallel (its adaptive solo choice off).
+//   --fixed-pool: the thread pool always runs in parallel (its adaptive solo choice off);
+//   --study FILE: the study's own pipeline instead (issue 19), e.g. examples/runs/run_V.json with
+//   workflow/config/top_decade.yaml's observables: its materials, forces, post-step modules,
+//   integrator and observables on the standard relaxed pack (the file's box must be the standard
+//   one), sheared at 116 1/s; the post-step and observables shares are printed.
 // The relaxed pack is cached as bench_pack_<bubbles>.json in the working directory.
 #include <signal.h>
 #include <sys/prctl.h>
@@ -37,7 +41,35 @@ using namespace dysmal;
 namespace {
 const double kGap = 17.25e-3, kLength240 = 47e-3, kRate = 116;
 
+std::string g_study;  // --study FILE
+
+// The study's cadence of the observables (workflow/config/top_decade.yaml).
+json study_observables() {
+  return {{{"type", "wall_stress"}, {"every", 250}},
+          {{"type", "velocity_profile"}, {"every", 1000}, {"bins", 20}, {"exclude_bins", 1}},
+          {{"type", "deformation"}, {"every", 1000}},
+          {{"type", "layering"}, {"every", 1000}, {"bins", 60}, {"series_every", 10000}},
+          {{"type", "health"}, {"every", 1000}}};
+}
+
+json study_pipeline(int bubbles, int threads) {
+  std::ifstream in(g_study);
+  if (!in) {
+    std::fprintf(stderr, "dysmal-bench: cannot read --study %s\n", g_study.c_str());
+    std::exit(2);
+  }
+  json c = json::parse(in);
+  for (const char* k : {"description", "protocol", "foam_relaxation", "output", "preset"}) c.erase(k);
+  c["threads"] = threads;
+  c["scene"]["foam"]["count"] = bubbles;
+  c["observables"] = study_observables();
+  c["run"] = {{"steps", 1}};
+  c["output"] = {{"dir", ""}};
+  return c;
+}
+
 json pipeline(int bubbles, int threads, double length) {
+  if (!g_study.empty() && bubbles == 240) return study_pipeline(bubbles, threads);
   return {{"threads", threads},
           {"scene", {{"box", {{"periodic_x", true}, {"length_x", length}, {"walls", true}, {"height_y", kGap}}},
                      {"foam", {{"count", bubbles}, {"packing_fraction", 0.93}, {"seed", 1}}}}},
@@ -63,7 +95,10 @@ LoadedPipeline load(const json& c) {
 
 State relaxed(int bubbles, double length) {
   const std::string cache = "bench_pack_" + std::to_string(bubbles) + ".json";
+  const std::string study = g_study;
+  g_study.clear();  // the cached pack is the standard scene's, whatever is measured
   auto lp = load(pipeline(bubbles, 2, length));
+  g_study = study;
   if (std::filesystem::exists(cache)) {
     std::ifstream in(cache);
     state_from_json(json::parse(in), lp.sim->state, cache);
@@ -136,16 +171,18 @@ Result measure(const State& start, int threads, long long steps, bool report,
   }
   contact -= neighbour;
   const double forces = t.forces - before.forces, obs = t.observables - before.observables,
-               guard = t.guard - before.guard;
+               guard = t.guard - before.guard, post = t.post_step - before.post_step;
   const double bookkeeping = forces - contact - neighbour - other;  // clear, masses
   std::printf("threads=%d: %lld steps in %.3f s: %.1f steps/s, %.4g node-steps/s; %lld bubble pairs in range, "
               "%lld candidate pairs listed\n", threads, steps, wall, r.steps_per_s, r.node_steps_per_s,
               sim.state.contacts.bubble_pairs, sim.state.contacts.listed_pairs);
   std::printf("threads=%d: time: neighbour search %.1f%% (%lld rebuilds), contacts %.1f%%, other forces %.1f%%, "
-              "force bookkeeping %.1f%%, integration %.1f%%, observables %.1f%%, guard %.1f%%\n",
+              "force bookkeeping %.1f%%, integration %.1f%%, post-step %.1f%%, observables %.1f%%, "
+              "guard %.1f%%\n",
               threads, 100 * neighbour / total, sim.state.contacts.neighbour_rebuilds - rebuilds_before,
               100 * contact / total, 100 * other / total, 100 * bookkeeping / total,
-              100 * (total - forces - obs - guard) / total, 100 * obs / total, 100 * guard / total);
+              100 * (total - forces - obs - guard - post) / total, 100 * post / total,
+              100 * obs / total, 100 * guard / total);
   if (sim.state.contacts.film_candidates > 0)
     std::printf(
         "threads=%d: film law: %lld node-segment candidates listed, %lld kept by the filter at the "
@@ -182,6 +219,7 @@ int main(int argc, char** argv) {
       g_fixed_pool = true;
     else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) thread_counts = {std::atoi(argv[++i])};
     else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) g_overrides.push_back(argv[++i]);
+    else if (std::strcmp(argv[i], "--study") == 0 && i + 1 < argc) g_study = argv[++i];
     else if (argv[i][0] != '\0' && std::strspn(argv[i], "0123456789") == std::strlen(argv[i]) &&
              std::atoll(argv[i]) > 0)
       steps = std::atoll(argv[i]);
@@ -189,7 +227,7 @@ int main(int argc, char** argv) {
       std::fprintf(
           stderr,
           "dysmal-bench: unknown argument \"%s\"\nusage: dysmal-bench [steps (5000)] [--scaling] "
-          "[--threads n] [--contend] [--fixed-pool] [--set path=value]...\n",
+          "[--threads n] [--contend] [--fixed-pool] [--study pipeline.json] [--set path=value]...\n",
           argv[i]);
       return 2;
     }
@@ -211,6 +249,10 @@ int main(int argc, char** argv) {
     std::printf("contended: a busy-loop process (pid %d) runs beside the benchmark\n", int(busy));
   }
   for (const auto& o : g_overrides) std::printf("not the standard scene: --set %s\n", o.c_str());
+  if (!g_study.empty())
+    std::printf("the study's pipeline: %s (its forces, post-step modules and integrator; the study's "
+                "observables) on the standard pack\n",
+                g_study.c_str());
   std::printf("standard scene: %zu bubbles, %zu nodes, wall shear rate %g 1/s, dt 1 us\n", pack.bubble_count(),
               pack.node_count(), kRate);
   std::printf("film kernel: %s instructions (DYSMAL_SIMD=sse2, avx2 or avx512 chooses)\n",

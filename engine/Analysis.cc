@@ -41,7 +41,8 @@ double mean_nominal_diameter(const State& s) {
 double wall_power_in(const State& s) {
   double p = 0;  // the walls push the foam with minus what they receive
   for (const auto& w : s.walls)
-    p -= (w.elastic_fx + w.viscous_fx) * w.velocity_x + (w.elastic_fy + w.viscous_fy) * w.velocity_y;
+    p -=
+        (w.elastic_fx + w.viscous_fx) * w.velocity_x + (w.elastic_fy + w.viscous_fy) * w.velocity_y;
   return p;
 }
 

@@ -171,7 +171,8 @@ std::optional<Fold> fold_at(const State& s, int b) {
   Fold worst;
   for (int k = 0; k < n; ++k) {
     const double a = std::abs(turning_angle(s, b, k));
-    const double w0 = s.nodes.segment_weight[first + (k + n - 1) % n], w1 = s.nodes.segment_weight[first + k];
+    const double w0 = s.nodes.segment_weight[first + (k + n - 1) % n],
+                 w1 = s.nodes.segment_weight[first + k];
     const double w = std::max({w0, w1, 1 / w0, 1 / w1});
     const bool angle = a > kFoldAngle, weight = w > kFoldWeight;
     if (!angle && !weight) continue;
@@ -190,9 +191,10 @@ std::string describe_fold(const State& s, int b) {
   const int first = s.bubbles.first[b], n = s.bubbles.count[b];
   const double w0 = s.nodes.segment_weight[first + (f->node + n - 1) % n],
                w1 = s.nodes.segment_weight[first + f->node];
-  return fmt::format("bubble {} folded at its node {} (turning angle {:.2f} rad; its segments there "
-                     "hold {:.2f} and {:.2f} times their share of the surface material)",
-                     b, f->node, f->angle, w0, w1);
+  return fmt::format(
+      "bubble {} folded at its node {} (turning angle {:.2f} rad; its segments there "
+      "hold {:.2f} and {:.2f} times their share of the surface material)",
+      b, f->node, f->angle, w0, w1);
 }
 
 }  // namespace dysmal

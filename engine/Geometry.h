@@ -44,8 +44,8 @@ constexpr double kFoldAngle = 2.5;   // rad (143 degrees); a regular 40-gon turn
 constexpr double kFoldWeight = 4.0;  // times the segment's share of the surface material
 struct Fold {
   int bubble = -1, node = -1;
-  double angle = 0;                // |turning angle| at the node (rad)
-  double weight = 0;               // the largest weight of the node's two segments
+  double angle = 0;   // |turning angle| at the node (rad)
+  double weight = 0;  // the largest weight of the node's two segments
   bool by_angle = false;
 };
 std::optional<Fold> fold_at(const State& s, int b);

@@ -178,8 +178,9 @@ void state_from_json(const json& j, State& s, const std::string& path, bool wall
   if (j.contains("energy_ledger")) {
     const json& e = j["energy_ledger"];
     if (!e.is_array() || e.size() != 5)
-      fail("state energy_ledger: expected a list of 5 numbers (walls, films, nonconservative, "
-           "post_kinetic, post_stored)");
+      fail(
+          "state energy_ledger: expected a list of 5 numbers (walls, films, nonconservative, "
+          "post_kinetic, post_stored)");
     s.ledger.walls = number(e[0], "energy_ledger[0]");
     s.ledger.films = number(e[1], "energy_ledger[1]");
     s.ledger.nonconservative = number(e[2], "energy_ledger[2]");

@@ -99,7 +99,10 @@ struct EnergyLedger {
   double post_kinetic = 0;     // post-step modules: the kinetic energy they changed
   double post_stored = 0;      // post-step modules: the stored energies they changed, measured
                                // every `budget_every` steps and counted for the steps between
-  bool any() const { return walls != 0 || films != 0 || nonconservative != 0 || post_kinetic != 0 || post_stored != 0; }
+  bool any() const {
+    return walls != 0 || films != 0 || nonconservative != 0 || post_kinetic != 0 ||
+           post_stored != 0;
+  }
 };
 
 class State {

@@ -1,12 +1,11 @@
 // The film-law loop between bubbles: see FilmLoop.h.
 #include "forces/FilmLoop.h"
 
-#include "engine/Geometry.h"
-
 #include <fmt/format.h>
 
 #include <algorithm>
 
+#include "engine/Geometry.h"
 #include "engine/ThreadPool.h"
 #include "forces/FilmKernel.h"
 #include "forces/laws/FilmLaw.h"
@@ -256,17 +255,19 @@ FilmTally FilmLoop::evaluate(const State& s, const ContactParams& p, ThreadPool*
 
 std::string describe_film_crossing(const State& s, std::pair<int, int> p, double min_film) {
   const int ba = s.nodes.bubble[p.first];
-  const std::string where =
-      fmt::format("node {} of bubble {} is inside bubble {}", p.first - s.bubbles.first[ba], ba, p.second);
+  const std::string where = fmt::format("node {} of bubble {} is inside bubble {}",
+                                        p.first - s.bubbles.first[ba], ba, p.second);
   // Name the cause seen (issue 18): a folded outline on either side, else a squeezed film.
   for (int b : {ba, p.second})
     if (const std::string fold = describe_fold(s, b); !fold.empty())
-      return fmt::format("{}: {}, a slack or overloaded outline, not a squeezed film "
-                         "(docs/model.md, 'Model version 2.1')",
-                         where, fold);
-  return fmt::format("{} (a film was squeezed through; the thinnest film at the last evaluation "
-                     "was {:.3g} m, and neither outline is folded)",
-                     where, min_film);
+      return fmt::format(
+          "{}: {}, a slack or overloaded outline, not a squeezed film "
+          "(docs/model.md, 'Model version 2.1')",
+          where, fold);
+  return fmt::format(
+      "{} (a film was squeezed through; the thinnest film at the last evaluation "
+      "was {:.3g} m, and neither outline is folded)",
+      where, min_film);
 }
 
 }  // namespace dysmal

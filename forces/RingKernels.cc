@@ -13,14 +13,10 @@ namespace {
 
 // One ring's surface tension and gas pressure (the loops of forces/RingSums.h, in the order
 // SurfaceTension.cc and IdealGasPressure.cc had them).
-__attribute__((always_inline)) inline void tension_body(int n, const double* __restrict x,
-                                                        const double* __restrict y,
-                                                        const double* __restrict vx,
-                                                        const double* __restrict vy,
-                                                        const double* __restrict weight,
-                                                        double tension, const TensionLaw& law,
-                                                        double* fx, double* fy, double* scratch,
-                                                        double* power) {
+__attribute__((always_inline)) inline void tension_body(
+    int n, const double* __restrict x, const double* __restrict y, const double* __restrict vx,
+    const double* __restrict vy, const double* __restrict weight, double tension,
+    const TensionLaw& law, double* fx, double* fy, double* scratch, double* power) {
   double* dx = scratch;
   double* dy = scratch + n;
   double* l = scratch + 2 * n;
@@ -140,10 +136,10 @@ __attribute__((target("avx2"))) void tension_avx2(int n, const double* x, const 
   tension_body(n, x, y, vx, vy, w, t, law, fx, fy, scratch, power);
 }
 __attribute__((target("avx512f"))) void tension_avx512(int n, const double* x, const double* y,
-                                                  const double* vx, const double* vy,
-                                                  const double* w, double t, const TensionLaw& law,
-                                                  double* fx, double* fy, double* scratch,
-                                                  double* power) {
+                                                       const double* vx, const double* vy,
+                                                       const double* w, double t,
+                                                       const TensionLaw& law, double* fx,
+                                                       double* fy, double* scratch, double* power) {
   tension_body(n, x, y, vx, vy, w, t, law, fx, fy, scratch, power);
 }
 __attribute__((target("avx2"))) void pressure_avx2(int n, const double* x, const double* y,

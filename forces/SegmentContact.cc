@@ -189,7 +189,8 @@ class SegmentContact : public Force, public HealthCheck {
     s.contacts.film_candidates = static_cast<long long>(film_loop_.candidates().size());
     s.contacts.film_candidates_near = static_cast<long long>(film_loop_.near_candidates());
     s.contacts.film_filters = film_loop_.filters();
-    if (total.crossing && !crossing_) crossing_ = describe_film_crossing(s, *total.crossing, total.min_film);
+    if (total.crossing && !crossing_)
+      crossing_ = describe_film_crossing(s, *total.crossing, total.min_film);
     dissipated_ = total.dissipated;
   }
 
@@ -233,9 +234,9 @@ class SegmentContact : public Force, public HealthCheck {
   };
   static std::string describe_crossing(const State& s, std::pair<int, int> p) {
     const int ba = s.nodes.bubble[p.first], bb = s.nodes.bubble[p.second];
-    const std::string where = fmt::format("segment {} of bubble {} crosses segment {} of bubble {}",
-                                          p.first - s.bubbles.first[ba], ba,
-                                          p.second - s.bubbles.first[bb], bb);
+    const std::string where =
+        fmt::format("segment {} of bubble {} crosses segment {} of bubble {}",
+                    p.first - s.bubbles.first[ba], ba, p.second - s.bubbles.first[bb], bb);
     for (int b : {ba, bb})
       if (const std::string fold = describe_fold(s, b); !fold.empty())
         return where + ": " + fold + ", a slack or overloaded outline, not a squeezed film";

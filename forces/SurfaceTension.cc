@@ -31,9 +31,8 @@ class SurfaceTension : public Force {
   SurfaceTension(Params& p, const BuildContext& ctx)
       : pool_(ctx.pool), sigma_(ctx.state.materials.surface_tension) {
     const bool equalize = p.flag("equalize", true);
-    const std::string law =
-        p.choice("law", equalize ? "bounded_material" : "constant",
-                 {"bounded", "bounded_material", "stretch", "constant"});
+    const std::string law = p.choice("law", equalize ? "bounded_material" : "constant",
+                                     {"bounded", "bounded_material", "stretch", "constant"});
     if (!equalize && law != "constant")
       p.fail("equalize", "\"equalize\": false is the constant tension; it contradicts \"law\": \"" +
                              law + "\" (drop one of them)");

@@ -18,7 +18,9 @@ struct Budget {
   double in = NAN, dissipated = NAN, post_kinetic = NAN, post_stored = NAN, tension = NAN,
          stored = NAN;
   // What the named channels leave of the walls' power: in + post + tension - dissipated - stored.
-  double residual() const { return in + post_kinetic + post_stored + tension - dissipated - stored; }
+  double residual() const {
+    return in + post_kinetic + post_stored + tension - dissipated - stored;
+  }
 };
 
 class Health : public Observable {
@@ -73,8 +75,10 @@ class Health : public Observable {
                 b.residual(), stored, wmax, turn});
     if (!sim.averaging) return;
     if (std::isfinite(b.in)) {
-      power_in_.add(b.in), power_out_.add(b.dissipated), power_post_.add(b.post_kinetic + b.post_stored);
-      power_kinetic_.add(b.post_kinetic), power_tension_.add(b.tension), power_stored_.add(b.stored);
+      power_in_.add(b.in), power_out_.add(b.dissipated),
+          power_post_.add(b.post_kinetic + b.post_stored);
+      power_kinetic_.add(b.post_kinetic), power_tension_.add(b.tension),
+          power_stored_.add(b.stored);
     }
     contacts_.add(double(s.contacts.bubble_pairs));
     worst_drift_ = std::max(worst_drift_, std::abs(drift));
@@ -92,7 +96,8 @@ class Health : public Observable {
   // / walls, 1 for a closed budget.
   std::vector<std::pair<std::string, double>> window_results() const override {
     const double in = power_in_.mean();
-    const double named = power_out_.mean() - power_post_.mean() - power_tension_.mean() + power_stored_.mean();
+    const double named =
+        power_out_.mean() - power_post_.mean() - power_tension_.mean() + power_stored_.mean();
     return {{"power_in", in},
             {"power_dissipated", power_out_.mean()},
             {"power_post_step", power_post_.mean()},
@@ -124,8 +129,8 @@ class Health : public Observable {
           "rate {:.4g} 1/s: the power budget does not close: films {:.3g}, post-step {:.3g}, "
           "tension {:.3g}, stored {:.3g} W account for {:.3f} of the walls' {:.3g} W (spec 6 "
           "asks for 5 %; docs/model.md, 'Model version 2.1')",
-          label, out, -power_post_.mean(), -power_tension_.mean(), power_stored_.mean(),
-          named / in, in);
+          label, out, -power_post_.mean(), -power_tension_.mean(), power_stored_.mean(), named / in,
+          in);
   }
   json save() const override {
     return {power_in_.save(),
@@ -151,7 +156,8 @@ class Health : public Observable {
     if (j.size() > 13) {
       power_kinetic_.restore(j[8]), power_tension_.restore(j[9]), power_stored_.restore(j[10]);
       const json& l = j[11];
-      last_.walls = l[0], last_.films = l[1], last_.nonconservative = l[2], last_.post_kinetic = l[3];
+      last_.walls = l[0], last_.films = l[1], last_.nonconservative = l[2],
+      last_.post_kinetic = l[3];
       last_.post_stored = l[4], last_stored_ = l[5], last_time_ = l[6];
       have_last_ = l[7].get<double>() != 0;
       max_weight_ = j[12], max_turning_ = j[13];
@@ -170,7 +176,7 @@ class Health : public Observable {
   bool have_last_ = false;
 };
 
-DYSMAL_REGISTER_OBSERVABLE("health", Health,
-                           "area drift, minimum film, contacts, max speed, the power budget's channels")
+DYSMAL_REGISTER_OBSERVABLE(
+    "health", Health, "area drift, minimum film, contacts, max speed, the power budget's channels")
 
 }  // namespace dysmal

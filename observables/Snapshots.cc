@@ -1,9 +1,10 @@
 // VTK PolyData snapshots (.vtp, ASCII, written here with no VTK dependency): bubbles as
 // polygons with per-bubble data, walls as lines, and a .pvd index so ParaView plays them in time.
-#include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "engine/Geometry.h"
 #include "engine/Output.h"

@@ -28,17 +28,17 @@ __attribute__((always_inline)) inline double ring_body(const RedistributeRing& r
   double* __restrict weight = r.weight;
   const double* __restrict mass = r.mass;
   // Arrays over the ring, index k; "p" is the value at k - 1 (ring), "n" at k + 1.
-  double* __restrict ax = scratch;           // x_k - x_{k-1}
+  double* __restrict ax = scratch;  // x_k - x_{k-1}
   double* __restrict ay = scratch + n;
-  double* __restrict la = scratch + 2 * n;   // |x_k - x_{k-1}|: segment k - 1's length
-  double* __restrict lb = scratch + 3 * n;   // segment k's length
+  double* __restrict la = scratch + 2 * n;  // |x_k - x_{k-1}|: segment k - 1's length
+  double* __restrict lb = scratch + 3 * n;  // segment k's length
   double* __restrict move = scratch + 4 * n;
   double* __restrict nx = scratch + 5 * n;
   double* __restrict ny = scratch + 6 * n;
   double* __restrict nvx = scratch + 7 * n;
   double* __restrict nvy = scratch + 8 * n;
-  double* __restrict give = scratch + 9 * n;  // node k's change to segment k's weight
-  double* __restrict take = scratch + 10 * n; // node k's change to segment k - 1's weight
+  double* __restrict give = scratch + 9 * n;   // node k's change to segment k's weight
+  double* __restrict take = scratch + 10 * n;  // node k's change to segment k - 1's weight
   double* __restrict ke = scratch + 11 * n;
   // Segment k - 1 ends at node k: a_k = x_k - x_{k-1}; lb_k = la_{k+1}.
   ax[0] = x[0] - x[n - 1], ay[0] = y[0] - y[n - 1];
@@ -73,7 +73,8 @@ __attribute__((always_inline)) inline double ring_body(const RedistributeRing& r
   double* __restrict pw = pvy + (n + 2);
   px[0] = x[n - 1], py[0] = y[n - 1], pvx[0] = vx[n - 1], pvy[0] = vy[n - 1], pw[0] = weight[n - 1];
   for (int k = 0; k < n; ++k)
-    px[k + 1] = x[k], py[k + 1] = y[k], pvx[k + 1] = vx[k], pvy[k + 1] = vy[k], pw[k + 1] = weight[k];
+    px[k + 1] = x[k], py[k + 1] = y[k], pvx[k + 1] = vx[k], pvy[k + 1] = vy[k],
+           pw[k + 1] = weight[k];
   px[n + 1] = x[0], py[n + 1] = y[0], pvx[n + 1] = vx[0], pvy[n + 1] = vy[0], pw[n + 1] = weight[0];
   // New place on the circle through the neighbours (tangent ~ a/|a| |b| + b/|b| |a|, curvature
   // 2 (a x b) / (|a| |b| |a + b|), moved by arc length d to second order), velocity interpolated
@@ -126,7 +127,9 @@ __attribute__((always_inline)) inline double ring_body(const RedistributeRing& r
   return added;
 }
 
-double ring_sse2(const RedistributeRing& r, double* scratch) { return ring_body(r, scratch); }
+double ring_sse2(const RedistributeRing& r, double* scratch) {
+  return ring_body(r, scratch);
+}
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define DYSMAL_X86_VARIANTS 1
 __attribute__((target("avx2"))) double ring_avx2(const RedistributeRing& r, double* scratch) {

@@ -97,7 +97,6 @@ struct ReferenceRedistribute {
     }
     return added;
   }
-
 };
 
 }  // namespace dysmal::testing

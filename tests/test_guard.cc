@@ -210,7 +210,8 @@ TEST_CASE("the guard names a fold as a fold and a crossing without one as a sque
   // that the bubble folded, at which node, with the angle and the material there.
   {
     std::vector<Vec2> ring;
-    for (int k = 0; k < 20; ++k) ring.push_back({1e-3 * std::cos(2 * M_PI * k / 20), 1e-3 * std::sin(2 * M_PI * k / 20)});
+    for (int k = 0; k < 20; ++k)
+      ring.push_back({1e-3 * std::cos(2 * M_PI * k / 20), 1e-3 * std::sin(2 * M_PI * k / 20)});
     std::swap(ring[3], ring[4]);
     State s;
     s.add_bubble(ring, {}, 1e-3, 1);
@@ -224,7 +225,8 @@ TEST_CASE("the guard names a fold as a fold and a crossing without one as a sque
     json c = testing::single_bubble(20);
     c["guard"] = {{"every", 1}, {"intersection_every", 1}};
     auto lp = testing::load(c);
-    for (int k = 0; k < 20; ++k) lp.sim->state.nodes.x[k] = ring[k].x, lp.sim->state.nodes.y[k] = ring[k].y;
+    for (int k = 0; k < 20; ++k)
+      lp.sim->state.nodes.x[k] = ring[k].x, lp.sim->state.nodes.y[k] = ring[k].y;
     std::string message;
     try {
       lp.sim->start();
@@ -240,7 +242,8 @@ TEST_CASE("the guard names a fold as a fold and a crossing without one as a sque
   {
     State s;
     std::vector<Vec2> ring;
-    for (int k = 0; k < 20; ++k) ring.push_back({1e-3 * std::cos(2 * M_PI * k / 20), 1e-3 * std::sin(2 * M_PI * k / 20)});
+    for (int k = 0; k < 20; ++k)
+      ring.push_back({1e-3 * std::cos(2 * M_PI * k / 20), 1e-3 * std::sin(2 * M_PI * k / 20)});
     s.add_bubble(ring, {}, 1e-3, 1);
     CHECK_FALSE(fold_at(s, 0).has_value());
     CHECK(describe_fold(s, 0) == "");

@@ -17,26 +17,28 @@ using namespace dysmal;
 namespace {
 
 json sheared_foam(double dt) {
-  return {{"scene",
-           {{"box", {{"periodic_x", true}, {"length_x", 8e-3}, {"walls", true}, {"height_y", 6e-3}}},
-            {"foam", {{"count", 12}, {"packing_fraction", 0.85}, {"nodes", 24}, {"seed", 3}}}}},
-          {"forces",
-           {{{"type", "surface_tension"}},
-            {{"type", "ideal_gas_pressure"}},
-            {{"type", "segment_contact"}},
-            {{"type", "wall_contact"}}}},
-          {"post_step", {{{"type", "redistribute"}, {"rate", 1e5}, {"max_step", 5e-6 * dt / 1e-6}, {"every", 1}}}},
-          {"integrator", {{"type", "euler"}, {"dt", dt}}},
-          {"budget", {{"every", 1}}},
-          {"run", {{"steps", 1}}},
-          {"output", {{"dir", ""}}}};
+  return {
+      {"scene",
+       {{"box", {{"periodic_x", true}, {"length_x", 8e-3}, {"walls", true}, {"height_y", 6e-3}}},
+        {"foam", {{"count", 12}, {"packing_fraction", 0.85}, {"nodes", 24}, {"seed", 3}}}}},
+      {"forces",
+       {{{"type", "surface_tension"}},
+        {{"type", "ideal_gas_pressure"}},
+        {{"type", "segment_contact"}},
+        {{"type", "wall_contact"}}}},
+      {"post_step",
+       {{{"type", "redistribute"}, {"rate", 1e5}, {"max_step", 5e-6 * dt / 1e-6}, {"every", 1}}}},
+      {"integrator", {{"type", "euler"}, {"dt", dt}}},
+      {"budget", {{"every", 1}}},
+      {"run", {{"steps", 1}}},
+      {"output", {{"dir", ""}}}};
 }
 
 struct Window {
-  double worst = 0;   // largest |residual| over the window's steps (J)
+  double worst = 0;  // largest |residual| over the window's steps (J)
   double without_nc = 0, without_post = 0, without_films = 0;  // the same, one channel left out
-  double scale = 0;   // the channels' energies over the window, in magnitude (J)
-  double walls = 0;   // the walls' work over the window (J)
+  double scale = 0;  // the channels' energies over the window, in magnitude (J)
+  double walls = 0;  // the walls' work over the window (J)
 };
 
 // Shears the relaxed foam at 150 1/s for 2 ms, then records the budget's residual at every step
@@ -76,9 +78,11 @@ Window residuals(double dt) {
 TEST_CASE("power budget: the named channels match the stored energy's change at every step") {
   const Window coarse = residuals(1e-6), fine = residuals(5e-7);
   MESSAGE("walls' work over the window " << coarse.walls << " J; largest residual at any step "
-          << coarse.worst << " J (dt = 1 us), " << fine.worst << " J (0.5 us)");
-  MESSAGE("leaving out the tension's channel: " << coarse.without_nc << " J; the post-step's: "
-          << coarse.without_post << " J; the films': " << coarse.without_films << " J");
+                                         << coarse.worst << " J (dt = 1 us), " << fine.worst
+                                         << " J (0.5 us)");
+  MESSAGE("leaving out the tension's channel: "
+          << coarse.without_nc << " J; the post-step's: " << coarse.without_post
+          << " J; the films': " << coarse.without_films << " J");
   REQUIRE(coarse.walls > 0);
   // Measured (2026-12-16): 1.6 % of the walls' work at dt = 1 us, 1.0 % at 0.5 us. The bound
   // 3 % is twice the measurement; the residual is the integrator's (semi-implicit Euler, first
@@ -93,7 +97,9 @@ TEST_CASE("power budget: the named channels match the stored energy's change at 
   CHECK(coarse.without_films > 0.03 * coarse.walls);
 }
 
-TEST_CASE("power budget: the post-step channel is the kinetic and stored energy its application changes") {
+TEST_CASE(
+    "power budget: the post-step channel is the kinetic and stored energy its application "
+    "changes") {
   // One application of redistribution on a sheared foam, measured here from the state before
   // and after (kinetic energy from the nodes, stored energy from every force module): the
   // ledger's two post-step entries for that step must be those changes (budget.every = 1).

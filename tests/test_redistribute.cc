@@ -236,7 +236,8 @@ TEST_CASE("redistribution kernel: every instruction set gives the bits of the sc
         s.materials.mass_current = false;
         s.update_masses();
         double sum = 0;
-        for (int k = 0; k < n; ++k) s.nodes.segment_weight[k] = 1 + 0.3 * u(rng), sum += s.nodes.segment_weight[k];
+        for (int k = 0; k < n; ++k)
+          s.nodes.segment_weight[k] = 1 + 0.3 * u(rng), sum += s.nodes.segment_weight[k];
         for (int k = 0; k < n; ++k) s.nodes.segment_weight[k] *= n / sum;
         State ref = s;
         testing::ReferenceRedistribute reference;
@@ -244,14 +245,22 @@ TEST_CASE("redistribution kernel: every instruction set gives the bits of the sc
         testing::ReferenceRedistribute::Scratch rs;
         const double ref_added = reference.bubble(ref, 0, fraction, rs);
         std::vector<double> scratch(17 * n + 10);
-        const RedistributeRing r{n, s.nodes.x.data(), s.nodes.y.data(), s.nodes.vx.data(),
-                                 s.nodes.vy.data(), s.nodes.segment_weight.data(),
-                                 s.nodes.mass.data(), fraction, 2e-5};
+        const RedistributeRing r{n,
+                                 s.nodes.x.data(),
+                                 s.nodes.y.data(),
+                                 s.nodes.vx.data(),
+                                 s.nodes.vy.data(),
+                                 s.nodes.segment_weight.data(),
+                                 s.nodes.mass.data(),
+                                 fraction,
+                                 2e-5};
         const double added = redistribute_ring(r, scratch.data());
         double scale = 0;
         for (int k = 0; k < n; ++k) {
-          for (auto [a, b] : {std::pair{s.nodes.x[k], ref.nodes.x[k]}, {s.nodes.y[k], ref.nodes.y[k]},
-                              {s.nodes.vx[k], ref.nodes.vx[k]}, {s.nodes.vy[k], ref.nodes.vy[k]},
+          for (auto [a, b] : {std::pair{s.nodes.x[k], ref.nodes.x[k]},
+                              {s.nodes.y[k], ref.nodes.y[k]},
+                              {s.nodes.vx[k], ref.nodes.vx[k]},
+                              {s.nodes.vy[k], ref.nodes.vy[k]},
                               {s.nodes.segment_weight[k], ref.nodes.segment_weight[k]}}) {
             differ += !testing::same_bits(a, b);
             ++compared;

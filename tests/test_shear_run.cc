@@ -152,15 +152,19 @@ TEST_CASE("hold_strain holds each rate for the same wall strain and excludes hol
   fs::remove_all(dir);
 }
 
-TEST_CASE("holds gives each rate its own hold - snapshots at_hold_ends takes one at the end of each listed hold") {
+TEST_CASE(
+    "holds gives each rate its own hold - snapshots at_hold_ends takes one at the end of each "
+    "listed hold") {
   // Three rates held 0.003, 0.001 and 0.002 s: the holds end at t = 0.003, 0.004 and 0.006 s;
   // snapshots only at the ends of the 20 and 5 1/s holds: two, at steps 3000 and 6000.
   json c = tiny_sweep();
-  c["protocol"] = {{"rates", {20.0, 10.0, 5.0}}, {"holds", {0.003, 0.001, 0.002}}, {"checkpoint_every", 0}};
+  c["protocol"] = {
+      {"rates", {20.0, 10.0, 5.0}}, {"holds", {0.003, 0.001, 0.002}}, {"checkpoint_every", 0}};
   c["observables"][3] = {{"type", "snapshots"}, {"every", 0}, {"at_hold_ends", {20.0, 5.0}}};
   const std::string dir = testing::fresh_dir("shear_holds");
   const std::string config = write_config(dir, c);
-  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir + "/run") == 0);
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir + "/run") ==
+          0);
   std::ifstream in(dir + "/run/summary.csv");
   std::string line;
   std::getline(in, line);
@@ -174,17 +178,20 @@ TEST_CASE("holds gives each rate its own hold - snapshots at_hold_ends takes one
   CHECK(ends[1] == doctest::Approx(0.004).epsilon(1e-9));
   CHECK(ends[2] == doctest::Approx(0.006).epsilon(1e-9));
   std::vector<std::string> snaps;
-  for (const auto& e : fs::directory_iterator(dir + "/run/snapshots")) snaps.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(dir + "/run/snapshots"))
+    snaps.push_back(e.path().filename().string());
   std::sort(snaps.begin(), snaps.end());
   REQUIRE(snaps.size() == 2);
   CHECK(snaps[0] == "snap_0000003000.vtp");
   CHECK(snaps[1] == "snap_0000006000.vtp");
   // A list of the wrong length, or beside hold, is refused before any work (exit 2).
   c["protocol"]["holds"] = {0.003, 0.001};
-  CHECK(testing::run_command(shear_exe() + " --config " + write_config(dir + "/short", c) + " --out " + dir + "/short/run") == 2);
+  CHECK(testing::run_command(shear_exe() + " --config " + write_config(dir + "/short", c) +
+                             " --out " + dir + "/short/run") == 2);
   c["protocol"]["holds"] = {0.003, 0.001, 0.002};
   c["protocol"]["hold"] = 0.01;
-  CHECK(testing::run_command(shear_exe() + " --config " + write_config(dir + "/both", c) + " --out " + dir + "/both/run") == 2);
+  CHECK(testing::run_command(shear_exe() + " --config " + write_config(dir + "/both", c) +
+                             " --out " + dir + "/both/run") == 2);
   fs::remove_all(dir);
 }
 

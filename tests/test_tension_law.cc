@@ -52,7 +52,8 @@ double tension_of_segment0(Ring& r, double sigma_dz) {
 
 }  // namespace
 
-TEST_CASE("bounded tension: a segment holding 10 or 0.1 times its material stays within the bounds") {
+TEST_CASE(
+    "bounded tension: a segment holding 10 or 0.1 times its material stays within the bounds") {
   const double sigma_dz = 0.014 * 2e-3;
   for (double weight : {10.0, 0.1}) {
     CAPTURE(weight);
@@ -88,7 +89,8 @@ TEST_CASE("bounded tension: equals the stretch law to fifth order in the unevenn
       CAPTURE(e);
       Ring stretch = make_ring({{"law", "stretch"}}, 40, 1 + e);
       Ring bounded = make_ring({{"law", law}, {"floor", 0.5}}, 40, 1 + e);
-      const double ts = tension_of_segment0(stretch, sigma_dz), tb = tension_of_segment0(bounded, sigma_dz);
+      const double ts = tension_of_segment0(stretch, sigma_dz),
+                   tb = tension_of_segment0(bounded, sigma_dz);
       const double u = ts - 1;
       const double diff = tb - ts;
       CHECK(diff == doctest::Approx(-std::pow(u, 5) / (4 * std::pow(0.5, 4))).epsilon(0.005));
@@ -98,7 +100,9 @@ TEST_CASE("bounded tension: equals the stretch law to fifth order in the unevenn
   }
 }
 
-TEST_CASE("tension's non-conservative power: sum F.v + sigma dz dP/dt, the latter by finite differences") {
+TEST_CASE(
+    "tension's non-conservative power: sum F.v + sigma dz dP/dt, the latter by finite "
+    "differences") {
   // An uneven outline (random node jitter, random weights) with random velocities. The module's
   // power against sum F.v (its own forces) plus sigma dz times a central difference of the
   // perimeter along the velocities (step h = 2e-9 s: truncation O(h^2 v^3 / l^2) ~ 1e-17 W,
@@ -121,7 +125,8 @@ TEST_CASE("tension's non-conservative power: sum F.v + sigma dz dP/dt, the latte
     s.clear_forces();
     r.tension->compute(s);
     double fv = 0;
-    for (std::size_t i = 0; i < s.node_count(); ++i) fv += s.nodes.fx[i] * s.nodes.vx[i] + s.nodes.fy[i] * s.nodes.vy[i];
+    for (std::size_t i = 0; i < s.node_count(); ++i)
+      fv += s.nodes.fx[i] * s.nodes.vx[i] + s.nodes.fy[i] * s.nodes.vy[i];
     const double h = 2e-9;
     State plus = s, minus = s;
     for (std::size_t i = 0; i < s.node_count(); ++i) {
@@ -132,10 +137,13 @@ TEST_CASE("tension's non-conservative power: sum F.v + sigma dz dP/dt, the latte
     const double expected = fv + sigma_dz * dpdt;
     const double scale = sigma_dz * 0.5 * 40;  // tension times a typical rate of length change
     CHECK(std::abs(r.tension->nonconservative_power() - expected) < 1e-9 * scale);
-    if (std::string(law) == "constant") CHECK(r.tension->nonconservative_power() == 0.0);
-    else CHECK(std::abs(expected) > 1e-3 * scale);
+    if (std::string(law) == "constant")
+      CHECK(r.tension->nonconservative_power() == 0.0);
+    else
+      CHECK(std::abs(expected) > 1e-3 * scale);
     // stored_energy is sigma dz P whatever the law.
-    CHECK(r.tension->stored_energy(s) == doctest::Approx(sigma_dz * bubble_perimeter(s, 0)).epsilon(1e-12));
+    CHECK(r.tension->stored_energy(s) ==
+          doctest::Approx(sigma_dz * bubble_perimeter(s, 0)).epsilon(1e-12));
   }
 }
 

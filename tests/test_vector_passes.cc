@@ -46,14 +46,14 @@ TEST_CASE("ring kernels: every instruction set gives the same bits, and the plai
       const double gas = 1.02 * p_out * M_PI * 1e-6 * dz;
       std::vector<double> vx(n), vy(n);
       for (int k = 0; k < n; ++k) vx[k] = 0.3 * v(ring_rng), vy[k] = 0.3 * v(ring_rng);
-      for (TensionLaw::Kind kind : {TensionLaw::kStretch, TensionLaw::kConstant, TensionLaw::kBounded,
-                                     TensionLaw::kBoundedMaterial}) {
+      for (TensionLaw::Kind kind : {TensionLaw::kStretch, TensionLaw::kConstant,
+                                    TensionLaw::kBounded, TensionLaw::kBoundedMaterial}) {
         TensionLaw law;
         law.kind = kind, law.below = 0.2, law.above = 2.0;
         std::fill(fx.begin(), fx.end(), 0.0), std::fill(fy.begin(), fy.end(), 0.0);
         double power = NAN;
-        ring_tension(n, x.data(), y.data(), vx.data(), vy.data(), w.data(), tension, law,
-                     fx.data(), fy.data(), scratch.data(), &power);
+        ring_tension(n, x.data(), y.data(), vx.data(), vy.data(), w.data(), tension, law, fx.data(),
+                     fy.data(), scratch.data(), &power);
         ring_pressure(n, x.data(), y.data(), gas, dz, p_out, fx.data(), fy.data(), scratch.data());
         // The textbook loops.
         std::vector<double> rx(n, 0.0), ry(n, 0.0);
@@ -71,11 +71,12 @@ TEST_CASE("ring kernels: every instruction set gives the same bits, and the plai
           const double stretch = l * n / (perimeter * w[k]), u = stretch - 1,
                        a = u < 0 ? law.below : law.above;
           const double um = 1 / w[k] - 1, am = um < 0 ? law.below : law.above;
-          const double g = kind == TensionLaw::kStretch    ? stretch
-                           : kind == TensionLaw::kConstant ? 1.0
-                           : kind == TensionLaw::kBounded
-                               ? 1 + u / std::pow(1 + std::pow(u / a, 4), 0.25)
-                               : l * n / perimeter * (1 + um / std::pow(1 + std::pow(um / am, 4), 0.25));
+          const double g =
+              kind == TensionLaw::kStretch    ? stretch
+              : kind == TensionLaw::kConstant ? 1.0
+              : kind == TensionLaw::kBounded
+                  ? 1 + u / std::pow(1 + std::pow(u / a, 4), 0.25)
+                  : l * n / perimeter * (1 + um / std::pow(1 + std::pow(um / am, 4), 0.25));
           const double s_k = tension * g / l;
           // The non-conservative power: (tension - T_k) dl_k/dt.
           ref_power += (tension - tension * g) * (dx * (vx[j] - vx[k]) + dy * (vy[j] - vy[k])) / l;

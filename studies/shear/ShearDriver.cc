@@ -44,7 +44,8 @@ ShearProtocol read_protocol(Params p) {
       p.fail("holds", fmt::format("{} holds for {} rates: give one hold per rate", pr.holds.size(),
                                   pr.rates.size()));
     for (const char* k : {"hold_min", "hold_max"})
-      if (p.has(k)) p.fail(k, "a floor or cap on the hold goes with hold_strain (a hold set by strain)");
+      if (p.has(k))
+        p.fail(k, "a floor or cap on the hold goes with hold_strain (a hold set by strain)");
   } else if (p.has("hold_strain")) {
     pr.hold_strain = p.real("hold_strain", std::nullopt, Bound::positive());
     pr.hold_min = p.real("hold_min", 0.0, Bound::non_negative());

@@ -17,7 +17,7 @@ struct ShearProtocol {
   double hold = 2.0;          // s per rate
   double hold_strain = 0;  // > 0: hold each rate for this wall strain instead (s = strain / rate)
   double hold_min = 0, hold_max = 0;  // with hold_strain: the hold's floor and cap in s (0: none)
-  std::vector<double> holds;  // non-empty: the hold of each rate (s), one per rate
+  std::vector<double> holds;          // non-empty: the hold of each rate (s), one per rate
   double hold_for(std::size_t i) const {
     if (!holds.empty()) return holds[i];
     if (hold_strain <= 0) return hold;

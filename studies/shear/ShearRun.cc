@@ -72,9 +72,10 @@ int run_shear_study(const ShearOptions& o) {
       if (!protocol.holds.empty()) {
         double total = 0;
         for (double h : protocol.holds) total += h;
-        std::printf("# %zu rates from %g to %g 1/s, holds from %g to %g s (%g s in all), transient %g\n",
-                    protocol.rates.size(), protocol.rates.front(), protocol.rates.back(),
-                    protocol.holds.front(), protocol.holds.back(), total, protocol.transient);
+        std::printf(
+            "# %zu rates from %g to %g 1/s, holds from %g to %g s (%g s in all), transient %g\n",
+            protocol.rates.size(), protocol.rates.front(), protocol.rates.back(),
+            protocol.holds.front(), protocol.holds.back(), total, protocol.transient);
       } else if (protocol.hold_strain > 0) {
         double total = 0;
         for (std::size_t i = 0; i < protocol.rates.size(); ++i) total += protocol.hold_for(i);
