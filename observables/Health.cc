@@ -14,9 +14,11 @@
 namespace dysmal {
 
 // The budget's channels over one sampling interval (W), from the run's energy ledger.
+// The first row, which has no interval before it, has 0 in every channel (not NaN: a missing
+// value in a CSV means a bug to the readers, tests/readback.py).
 struct Budget {
-  double in = NAN, dissipated = NAN, post_kinetic = NAN, post_stored = NAN, tension = NAN,
-         stored = NAN;
+  bool valid = false;
+  double in = 0, dissipated = 0, post_kinetic = 0, post_stored = 0, tension = 0, stored = 0;
   // What the named channels leave of the walls' power: in + post + tension - dissipated - stored.
   double residual() const {
     return in + post_kinetic + post_stored + tension - dissipated - stored;
@@ -38,7 +40,7 @@ class Health : public Observable {
     // ledger (spec 6): the walls' power, the films' dissipation, what the post-step modules put
     // in (kinetic and stored parts), the tension's non-conservative power, the rate of change of
     // the stored energy (kinetic + surface + gas + film), and the residual in + post + tension -
-    // dissipated - stored (0 for a closed budget, up to the time-step error).
+    // dissipated - stored (0 for a closed budget, up to the time-step error); 0 in the first row.
     csv_.open(dir + "/" + file_, "health", hash,
               {"step", "time", "area_drift", "min_film_bubble", "min_film_wall", "bubble_pairs",
                "wall_pairs", "max_speed", "power_in", "power_dissipated", "power_post_step",
@@ -58,6 +60,7 @@ class Health : public Observable {
     Budget b;
     const double span = s.time - last_time_;
     if (have_last_ && span > 0) {
+      b.valid = true;
       const EnergyLedger& e = s.ledger;
       b.in = (e.walls - last_.walls) / span;
       b.dissipated = (e.films - last_.films) / span;
@@ -74,7 +77,7 @@ class Health : public Observable {
                 b.dissipated, b.post_kinetic + b.post_stored, b.post_kinetic, b.tension, b.stored,
                 b.residual(), stored, wmax, turn});
     if (!sim.averaging) return;
-    if (std::isfinite(b.in)) {
+    if (b.valid) {
       power_in_.add(b.in), power_out_.add(b.dissipated),
           power_post_.add(b.post_kinetic + b.post_stored);
       power_kinetic_.add(b.post_kinetic), power_tension_.add(b.tension),
