@@ -41,9 +41,10 @@ class SurfaceTension : public Force {
                 : law == "stretch"          ? TensionLaw::kStretch
                                             : TensionLaw::kConstant;
     if (law_.kind == TensionLaw::kBounded || law_.kind == TensionLaw::kBoundedMaterial) {
-      // 0.5 (docs/model.md, "Model version 2.1"): 0.8 held run V at 116 1/s too, but softened
-      // the foam by 5 % at 36.7 1/s; 0.5 and 0.3 left it as version 2 had it.
-      const double floor = p.real("floor", 0.5, Bound::above_below(0, 1));
+      // 0.8 (docs/model.md, "Model version 2.1"): it held runs V and VI through the seed's 2-s
+      // hold at 116 1/s, where 0.5 let run V grow a finger and stop at 0.877 s; it softens the
+      // foam by 5 % at 36.7 1/s against version 2, where 0.5 left it as it was.
+      const double floor = p.real("floor", 0.8, Bound::above_below(0, 1));
       const double cap = p.real("cap", 3.0, Bound::at_least(1.0 + 1e-6));
       law_.below = 1 - floor, law_.above = cap - 1;
     }

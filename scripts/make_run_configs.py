@@ -9,7 +9,7 @@ import os
 MU0, SIGMA0 = 1.8e-3, 0.014
 # Model version 2.1 (docs/model.md, "Model version 2.1"): outline redistribution that keeps up
 # with the surface at the top rates (1e5 1/s, at most 5 um every step: 5 m/s along the outline)
-# and surface_tension's default law "bounded_material" (a segment's tension never below 0.5 of
+# and surface_tension's default law "bounded_material" (a segment's tension never below 0.8 of
 # Eq. 1's, whatever material it holds), so the surface material is no longer relaxed.
 REDISTRIBUTE = {"type": "redistribute", "rate": 1e5, "max_step": 5e-6, "every": 1}
 RUNS = {"I": (1, 2, 1), "II": (1, 1, 1), "III": (2, 2, 1), "IV": (2, 2, 2), "V": (2, 1, 1), "VI": (4, 2, 1)}

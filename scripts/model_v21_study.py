@@ -5,7 +5,8 @@ form. Each case is a shear run of examples/validation/reference.json (60 bubbles
 gap, seed parameters) with one change; results go to out/model_v21/<case>/ and one line per
 case and rate to docs/figures/model_v21.csv. Resumable: a case whose summary.csv exists is not
 run again. Usage: /usr/bin/python3 scripts/model_v21_study.py [group ...] [--jobs 2]
-Groups: physics (36.7 and 11.6 1/s, strain 5, seeds 1-3, version 2 against 2.1), top (116 1/s,
+Groups: physics (36.7 and 11.6 1/s, strain 5, seeds 1-3, version 2 against 2.1), physics08 (the
+same for floor 0.8), floors (36.7 1/s, seed 1, floors 0.8, 0.5, 0.3), top (116 1/s,
 0.06 s, the forms side by side; budget measured every step), dt (the budget's residual at
 dt = 1, 0.5 and 0.25 us)."""
 import argparse
@@ -65,6 +66,9 @@ def cases(groups):
     if "floors" in groups:
         for form in ("floor08", "floor05", "floor03"):
             out[f"floors_{form}"] = case(form, (36.7,), seed=1, strain=5)
+    if "physics08" in groups:  # the floor that holds run V, against version 2
+        for seed in (1, 2, 3):
+            out[f"physics_floor08_seed{seed}"] = case("floor08", (36.7, 11.6), seed=seed, strain=5)
     if "physics" in groups:
         for form in ("v2", "v21"):
             for seed in (1, 2, 3):
