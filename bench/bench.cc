@@ -59,7 +59,8 @@ json study_pipeline(int bubbles, int threads) {
     std::exit(2);
   }
   json c = json::parse(in);
-  for (const char* k : {"description", "protocol", "foam_relaxation", "output", "preset"}) c.erase(k);
+  for (const char* k : {"description", "protocol", "foam_relaxation", "output", "preset"})
+    c.erase(k);
   c["threads"] = threads;
   c["scene"]["foam"]["count"] = bubbles;
   c["observables"] = study_observables();
@@ -176,13 +177,15 @@ Result measure(const State& start, int threads, long long steps, bool report,
   std::printf("threads=%d: %lld steps in %.3f s: %.1f steps/s, %.4g node-steps/s; %lld bubble pairs in range, "
               "%lld candidate pairs listed\n", threads, steps, wall, r.steps_per_s, r.node_steps_per_s,
               sim.state.contacts.bubble_pairs, sim.state.contacts.listed_pairs);
-  std::printf("threads=%d: time: neighbour search %.1f%% (%lld rebuilds), contacts %.1f%%, other forces %.1f%%, "
-              "force bookkeeping %.1f%%, integration %.1f%%, post-step %.1f%%, observables %.1f%%, "
-              "guard %.1f%%\n",
-              threads, 100 * neighbour / total, sim.state.contacts.neighbour_rebuilds - rebuilds_before,
-              100 * contact / total, 100 * other / total, 100 * bookkeeping / total,
-              100 * (total - forces - obs - guard - post) / total, 100 * post / total,
-              100 * obs / total, 100 * guard / total);
+  std::printf(
+      "threads=%d: time: neighbour search %.1f%% (%lld rebuilds), contacts %.1f%%, other forces "
+      "%.1f%%, "
+      "force bookkeeping %.1f%%, integration %.1f%%, post-step %.1f%%, observables %.1f%%, "
+      "guard %.1f%%\n",
+      threads, 100 * neighbour / total, sim.state.contacts.neighbour_rebuilds - rebuilds_before,
+      100 * contact / total, 100 * other / total, 100 * bookkeeping / total,
+      100 * (total - forces - obs - guard - post) / total, 100 * post / total, 100 * obs / total,
+      100 * guard / total);
   if (sim.state.contacts.film_candidates > 0)
     std::printf(
         "threads=%d: film law: %lld node-segment candidates listed, %lld kept by the filter at the "
@@ -219,7 +222,8 @@ int main(int argc, char** argv) {
       g_fixed_pool = true;
     else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) thread_counts = {std::atoi(argv[++i])};
     else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) g_overrides.push_back(argv[++i]);
-    else if (std::strcmp(argv[i], "--study") == 0 && i + 1 < argc) g_study = argv[++i];
+    else if (std::strcmp(argv[i], "--study") == 0 && i + 1 < argc)
+      g_study = argv[++i];
     else if (argv[i][0] != '\0' && std::strspn(argv[i], "0123456789") == std::strlen(argv[i]) &&
              std::atoll(argv[i]) > 0)
       steps = std::atoll(argv[i]);
@@ -227,7 +231,8 @@ int main(int argc, char** argv) {
       std::fprintf(
           stderr,
           "dysmal-bench: unknown argument \"%s\"\nusage: dysmal-bench [steps (5000)] [--scaling] "
-          "[--threads n] [--contend] [--fixed-pool] [--study pipeline.json] [--set path=value]...\n",
+          "[--threads n] [--contend] [--fixed-pool] [--study pipeline.json] [--set "
+          "path=value]...\n",
           argv[i]);
       return 2;
     }
@@ -250,9 +255,10 @@ int main(int argc, char** argv) {
   }
   for (const auto& o : g_overrides) std::printf("not the standard scene: --set %s\n", o.c_str());
   if (!g_study.empty())
-    std::printf("the study's pipeline: %s (its forces, post-step modules and integrator; the study's "
-                "observables) on the standard pack\n",
-                g_study.c_str());
+    std::printf(
+        "the study's pipeline: %s (its forces, post-step modules and integrator; the study's "
+        "observables) on the standard pack\n",
+        g_study.c_str());
   std::printf("standard scene: %zu bubbles, %zu nodes, wall shear rate %g 1/s, dt 1 us\n", pack.bubble_count(),
               pack.node_count(), kRate);
   std::printf("film kernel: %s instructions (DYSMAL_SIMD=sse2, avx2 or avx512 chooses)\n",

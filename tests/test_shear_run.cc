@@ -55,6 +55,19 @@ std::vector<std::string> split_csv(const std::string& line) {
   return out;
 }
 
+// The hold_end_time column of a summary.csv, one value per rate.
+std::vector<double> hold_ends(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);
+  const auto columns = split_csv(line);
+  const auto end = std::find(columns.begin(), columns.end(), "hold_end_time") - columns.begin();
+  std::vector<double> ends;
+  while (std::getline(in, line)) ends.push_back(std::stod(split_csv(line).at(end)));
+  return ends;
+}
+
 std::string header_of(const std::string& path) {  // the column line after the provenance line
   std::ifstream in(path);
   std::string line;
@@ -135,14 +148,7 @@ TEST_CASE("hold_strain holds each rate for the same wall strain and excludes hol
   const std::string dir = testing::fresh_dir("shear_hold_strain");
   const std::string config = write_config(dir, c);
   REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir + "/run") == 0);
-  std::ifstream in(dir + "/run/summary.csv");
-  std::string line;
-  std::getline(in, line);
-  std::getline(in, line);
-  const auto columns = split_csv(line);
-  const auto end = std::find(columns.begin(), columns.end(), "hold_end_time") - columns.begin();
-  std::vector<double> ends;
-  while (std::getline(in, line)) ends.push_back(std::stod(split_csv(line).at(end)));
+  const std::vector<double> ends = hold_ends(dir + "/run/summary.csv");
   REQUIRE(ends.size() == 2);
   CHECK(ends[0] == doctest::Approx(0.004).epsilon(1e-9));
   CHECK(ends[1] == doctest::Approx(0.020).epsilon(1e-9));
@@ -165,14 +171,7 @@ TEST_CASE(
   const std::string config = write_config(dir, c);
   REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir + "/run") ==
           0);
-  std::ifstream in(dir + "/run/summary.csv");
-  std::string line;
-  std::getline(in, line);
-  std::getline(in, line);
-  const auto columns = split_csv(line);
-  const auto end = std::find(columns.begin(), columns.end(), "hold_end_time") - columns.begin();
-  std::vector<double> ends;
-  while (std::getline(in, line)) ends.push_back(std::stod(split_csv(line).at(end)));
+  const std::vector<double> ends = hold_ends(dir + "/run/summary.csv");
   REQUIRE(ends.size() == 3);
   CHECK(ends[0] == doctest::Approx(0.003).epsilon(1e-9));
   CHECK(ends[1] == doctest::Approx(0.004).epsilon(1e-9));
