@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "engine/Geometry.h"
 #include "engine/Registry.h"
 #include "engine/ThreadPool.h"
 #include "forces/FilmKernel.h"
@@ -81,13 +82,7 @@ class SurfaceTension : public Force {
   // tension's work beyond its change is nonconservative_power().
   double stored_energy(const State& s) const override {
     double e = 0;
-    for (std::size_t b = 0; b < s.bubble_count(); ++b) {
-      const int first = s.bubbles.first[b], n = s.bubbles.count[b];
-      for (int k = 0; k < n; ++k) {
-        const int i = first + k, j = first + (k + 1) % n;
-        e += length(s.nodes.x[j] - s.nodes.x[i], s.nodes.y[j] - s.nodes.y[i]);
-      }
-    }
+    for (std::size_t b = 0; b < s.bubble_count(); ++b) e += bubble_perimeter(s, int(b));
     return sigma_ * s.box.depth * e;
   }
 
