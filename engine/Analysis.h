@@ -22,7 +22,7 @@ struct Nematic {
 };
 Nematic nematic_order(const std::vector<double>& angles);
 
-struct State;
+class State;
 // The mean nominal diameter <d> = 2 <R_b> of the scene's bubbles (spec section 6: the length
 // of the dimensionless stress and capillary number).
 double mean_nominal_diameter(const State& s);

@@ -72,9 +72,16 @@ void generate_foam(const FoamSpec& f, State& s, const std::string& path) {
     throw ConfigError(path, fmt::format("the largest bubble (radius {:.4g} m) is wider than the "
                                         "gap {:.4g} m; use more bubbles or a wider gap",
                                         r_max, ly));
+  if (2 * r_max >= lx)
+    throw ConfigError(path, fmt::format("the largest bubble (radius {:.4g} m) is wider than the "
+                                        "period {:.4g} m; use more bubbles or a longer box",
+                                        r_max, lx));
   // Triangular lattice with about count sites; rows fill the gap, columns the period.
   const double spacing = std::sqrt(lx * ly / (f.count * std::sqrt(3.0) / 2));
-  int rows = std::max(1, static_cast<int>(std::floor(ly / (spacing * std::sqrt(3.0) / 2))));
+  // Rows as a double first: a gap far taller than the period would overflow an int; more rows
+  // than bubbles is never useful.
+  const double rows_fit = std::floor(ly / (spacing * std::sqrt(3.0) / 2));
+  int rows = rows_fit >= 1 ? static_cast<int>(std::min<double>(rows_fit, f.count)) : 1;
   int cols = (f.count + rows - 1) / rows;
   while (rows > 1 && static_cast<double>(cols) / rows < 0.5 * lx / ly) {
     --rows;

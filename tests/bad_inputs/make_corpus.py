@@ -243,6 +243,8 @@ shear_case("hold_max_below_hold_min",
 case("relax_only_with_resume", "shear", {}, ["--resume", "nothere", "--relax-only"], ["--relax-only"])
 shear_case("transient_one", with_(SHEAR, (["protocol", "transient"], 1.0)), ["protocol.transient"])
 shear_case("foam_count_huge", with_(SHEAR, (["scene", "foam", "count"], 1e9)), ["scene.foam.count"])
+shear_case("foam_period_narrow", with_(SHEAR, (["scene", "box", "length_x"], 1e-5),
+                                       (["scene", "box", "height_y"], 1e20)), ["scene.foam", "period"])
 shear_case("packing_fraction_above_one", with_(SHEAR, (["scene", "foam", "packing_fraction"], 1.5)),
            ["scene.foam.packing_fraction"])
 shear_case("foam_without_walls", with_(SHEAR, (["scene", "box", "walls"], False),
