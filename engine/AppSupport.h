@@ -10,7 +10,9 @@
 
 namespace dysmal {
 
-enum ExitCode { kOk = 0, kFailure = 1, kBadConfig = 2, kBlowUp = 3 };
+// kStoppedBySignal: a SIGTERM or SIGINT stopped a sweep after it wrote its checkpoint (75 is
+// sysexits.h's EX_TEMPFAIL, "the user is invited to retry"): continue it with --resume.
+enum ExitCode { kOk = 0, kFailure = 1, kBadConfig = 2, kBlowUp = 3, kStoppedBySignal = 75 };
 
 // Reads the pipeline file and applies --set style overrides in order.
 json load_config(const std::string& path, const std::vector<std::string>& overrides);

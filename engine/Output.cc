@@ -1,13 +1,17 @@
 // Output directory handling, CSV and state files.
 #include "engine/Output.h"
 
-#include <algorithm>
+#include <fcntl.h>
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fmt/format.h>
 #include <stdexcept>
 
 namespace dysmal {
@@ -251,14 +255,31 @@ void state_from_json(const json& j, State& s, const std::string& path, bool wall
 }
 
 void write_file_atomic(const std::string& path, const std::string& text) {
+  // POSIX calls rather than a stream, so that a failure names the system's reason (errno: "No
+  // space left on device", "Permission denied"); the previous file at `path` is kept.
   const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp));
+  auto fail = [&](const char* what, int err) {
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(
+        fmt::format("cannot {} {}: {}; {} is left as it was", what, tmp, std::strerror(err), path));
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail("create", errno);
+  for (std::size_t done = 0; done < text.size();) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : EIO;
+      ::close(fd);
+      fail("write", err);
+    }
+    done += static_cast<std::size_t>(n);
   }
-  fs::rename(tmp, path);
+  if (::close(fd) != 0) fail("write", errno);
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec)
+    throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", tmp, path, ec.message()));
 }
 
 void write_state_file(const State& s, const std::string& path) {

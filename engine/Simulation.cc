@@ -161,11 +161,13 @@ void Simulation::check_health(bool full) {
   timing_.guard += seconds_since(t0);
 }
 
-void Simulation::run_steps(long long steps, const std::string& label) {
+long long Simulation::run_steps(long long steps, const std::string& label) {
   if (!started_) start();
   const auto t0 = Clock::now();
   StepContext run = context();
-  for (long long i = 0; i < steps; ++i) {
+  long long i = 0;
+  for (; i < steps; ++i) {
+    if (stop_requested()) break;
     integrator->step(run);
     bool applied = false;
     for (auto& m : post_steps) applied |= (state.step + 1) % m->every == 0;
@@ -192,6 +194,7 @@ void Simulation::run_steps(long long steps, const std::string& label) {
     if (progress && (state.step & 255) == 0) print_progress(label, steps - i - 1);
   }
   timing_.total += seconds_since(t0);
+  return i;
 }
 
 double Simulation::stored_energy() const {

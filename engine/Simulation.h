@@ -2,6 +2,7 @@
 #pragma once
 
 #include <chrono>
+#include <csignal>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -74,6 +75,8 @@ class Simulation : public ForceEvaluation {
   std::function<long long()> progress_remaining;  // steps left in the whole job, for "time left"
   bool averaging = false;  // observables accumulate into their window (shear driver)
   bool forces_restored = false;  // state.nodes.fx/fy hold the forces of the current state (resume)
+  // When set and non-zero (engine/StopSignal.h), run_steps returns at the next step boundary.
+  const volatile std::sig_atomic_t* stop_flag = nullptr;
 
   // Clears forces, updates masses (mass "current") and runs every force module in order.
   void compute_forces() override;
@@ -84,8 +87,10 @@ class Simulation : public ForceEvaluation {
   void start(bool resumed = false, bool with_observables = true);
   // Opens and samples the observables (start() does it; relaxation stages call it later).
   void start_observables(bool resumed = false);
-  // Runs n steps (sampling observables and checking health); throws BlowUp.
-  void run_steps(long long n, const std::string& label = "");
+  // Runs n steps (sampling observables and checking health); throws BlowUp. Returns the steps
+  // run: fewer than n only when stop_flag was raised (the state is then at a step boundary).
+  long long run_steps(long long n, const std::string& label = "");
+  bool stop_requested() const { return stop_flag && *stop_flag != 0; }
   void finish();
 
   double dt() const { return integrator->dt; }

@@ -25,6 +25,11 @@ if(DYSMAL_PYTHON3)
              COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.py $<TARGET_FILE:shear>
                      ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_${threads} --threads ${threads})
   endforeach()
+  # The polite stop (issue 21): SIGTERM, as SLURM sends at a time limit, makes the sweep write a
+  # checkpoint at the step it reached and exit 75; resuming still gives the same bytes.
+  add_test(NAME "SIGTERM writes a checkpoint at the step reached, exits 75, and resume gives the same files"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.py $<TARGET_FILE:shear>
+                   ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_term --threads 1 --signal TERM)
   # The bad-input corpus (tests/bad_inputs/cases, written by make_corpus.py): each malformed
   # pipeline, override, state file or checkpoint exits with its code and names its place.
   add_test(NAME "bad-input corpus: every case refused with its exit code and the place named"

@@ -6,7 +6,12 @@ random moments and resumed from its checkpoint until it finishes; then every fil
 A kill before the first checkpoint (during the foam's relaxation) must make --resume refuse
 with a message that says to start over; the script then starts over with --overwrite.
 
-  tests/kill_resume.py SHEAR_EXE WORK_DIR [--threads N] [--kills K] [--seed S]
+With --signal TERM (or INT) the run is stopped politely instead, as SLURM does at a time limit:
+once the sweep has begun, the run must exit within a few seconds with status 75, after writing a
+checkpoint at the step it reached (the log names the step, which must lie past the last periodic
+checkpoint: no work lost), and the resumed runs must still give the uninterrupted run's bytes.
+
+  tests/kill_resume.py SHEAR_EXE WORK_DIR [--threads N] [--kills K] [--seed S] [--signal KILL]
 
 Exit 0 when every file agrees; 1 with the differing files named otherwise. The kill times
 are drawn from a seeded generator (printed), but where a kill lands also depends on the
@@ -17,6 +22,7 @@ import filecmp
 import json
 import os
 import random
+import re
 import shutil
 import signal
 import subprocess
@@ -41,16 +47,28 @@ def run_to_end(cmd):
     return r.returncode, r.stderr
 
 
-def start_and_kill(cmd, after):
-    """Starts cmd, kills it with SIGKILL after `after` seconds; True if it was still running."""
+STOPPED_BY_SIGNAL = 75  # engine/AppSupport.h kStoppedBySignal
+
+
+def start_and_kill(cmd, after, sig=signal.SIGKILL):
+    """Starts cmd, sends it sig after `after` seconds; True if it was still running."""
     p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     try:
         p.wait(timeout=after)
         return False, p.returncode, p.stderr.read()
     except subprocess.TimeoutExpired:
-        p.send_signal(signal.SIGKILL)
-        p.wait()
-        return True, -9, p.stderr.read()
+        p.send_signal(sig)
+        # A polite stop finishes the step and writes one checkpoint: well under SLURM's
+        # default 30 s between SIGTERM and SIGKILL even on a loaded machine.
+        p.wait(timeout=30)
+        return True, p.returncode, p.stderr.read()
+
+
+def checkpoint_step(run):
+    """The step of run/checkpoint.dat, from its JSON payload."""
+    with open(os.path.join(run, "checkpoint.dat"), "rb") as f:
+        f.readline()
+        return json.loads(f.read())["state"]["step"]
 
 
 def all_files(root):
@@ -68,7 +86,11 @@ def main():
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--kills", type=int, default=4)
     ap.add_argument("--seed", type=int, default=int(time.time()) % 100000)
+    ap.add_argument("--signal", choices=["KILL", "TERM", "INT"], default="KILL")
     a = ap.parse_args()
+    sig = getattr(signal, "SIG" + a.signal)
+    ckpt_steps = round(CONFIG["protocol"]["checkpoint_every"] / CONFIG["integrator"]["dt"])
+    polite_stops = 0
     rng = random.Random(a.seed)
     shutil.rmtree(a.work, ignore_errors=True)
     os.makedirs(a.work)
@@ -94,7 +116,7 @@ def main():
     retries = 0
     while len(kills) < a.kills:
         after = rng.uniform(0.05, 0.8) * length
-        killed, rc, err = start_and_kill(cmd, after)
+        killed, rc, err = start_and_kill(cmd, after, sig)
         if not killed:
             if rc != 0:
                 print(f"run failed before its kill (exit {rc}):\n{err}", file=sys.stderr)
@@ -109,6 +131,22 @@ def main():
             cmd = fresh
             continue
         kills.append(round(after, 3))
+        if sig != signal.SIGKILL and rc == STOPPED_BY_SIGNAL:
+            # Stopped during the sweep: its checkpoint is at the step the log names.
+            m = re.search(r"stopped by SIG\w+ at step (\d+)", err)
+            if not m or checkpoint_step(run) != int(m.group(1)):
+                print(f"exit {rc} without a checkpoint at the step it names:\n{err}",
+                      file=sys.stderr)
+                return 1
+            polite_stops += 1
+            print(f"stopped at step {m.group(1)} ({int(m.group(1)) % ckpt_steps} steps past the "
+                  f"last periodic checkpoint)")
+        elif sig != signal.SIGKILL and (rc != -sig or cmd is resume):
+            # Before the sweep (the relaxation of a fresh run) the signal's default action ends
+            # the process; a resumed run is always in its sweep.
+            print(f"{a.signal} gave exit {rc}, neither {STOPPED_BY_SIGNAL} nor the signal's "
+                  f"default:\n{err}", file=sys.stderr)
+            return 1
         if os.path.exists(os.path.join(run, "checkpoint.dat")):
             cmd = resume
         else:
@@ -125,6 +163,10 @@ def main():
     print(f"killed at {kills} s after each start")
     if not kills:
         print("no kill landed while the run was going: nothing was tested", file=sys.stderr)
+        return 1
+    if sig != signal.SIGKILL and not polite_stops:
+        print(f"no {a.signal} landed during the sweep: the polite stop was not tested",
+              file=sys.stderr)
         return 1
 
     a_files, b_files = all_files(ref), all_files(run)

@@ -5,6 +5,8 @@
 # Snakemake's cluster mode with sbatch, cancels one sweep job after its first checkpoint, and
 # checks that
 #   - the retry resumed that sweep from its checkpoint (its log says so);
+#   - scancel's SIGTERM made the run write that checkpoint at the step it had reached, and the
+#     retry resumed at that step;
 #   - the study's summary equals, number for number, that of the same study run straight through
 #     without SLURM and without a kill (the sweep is deterministic on one thread);
 #   - the six figures exist;
@@ -125,6 +127,13 @@ wait $smk || { echo "snakemake through SLURM failed" >&2; exit 1; }
 
 echo "== checks"
 grep -q "resuming .*run_V from its checkpoint" "$T/res/logs/sweep_V.log" || { echo "run V's retry did not resume" >&2; exit 1; }
+# scancel sends SIGTERM before SIGKILL (KillWait): the run writes a checkpoint at the step it
+# reached and exits 75, and the retry resumes at that step, not at the last periodic checkpoint.
+stopped=$(grep -o "stopped by SIGTERM at step [0-9]*" "$T/res/run_V/sweep.log" | grep -o "[0-9]*$" || true)
+[ -n "$stopped" ] || { echo "run V's sweep did not stop politely on SIGTERM (run_V/sweep.log)" >&2; exit 1; }
+grep -q "resuming .*run_V at step $stopped " "$T/res/run_V/sweep.log" ||
+  { echo "run V's retry did not resume at step $stopped, where SIGTERM stopped it" >&2; exit 1; }
+echo "run V stopped by SIGTERM at step $stopped and resumed there"
 state=$(scontrol show job -o "$victim" | grep -o "JobState=[A-Z]*")
 [ "$state" = "JobState=CANCELLED" ] || { echo "job $victim ended $state, not CANCELLED" >&2; exit 1; }
 jobs_run=$(grep -c "Submitted job" "$T/snakemake.log" || true)

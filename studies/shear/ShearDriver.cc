@@ -163,9 +163,16 @@ void ShearDriver::run_from(std::size_t rate_index, long long done, bool averagin
         stopped_early_ = true;
         return;
       }
-      sim_.run_steps(chunk,
-                     fmt::format("rate {}/{} ({:.3g} 1/s)", i + 1, protocol_.rates.size(), rate));
-      done += chunk;
+      const long long ran = sim_.run_steps(
+          chunk, fmt::format("rate {}/{} ({:.3g} 1/s)", i + 1, protocol_.rates.size(), rate));
+      done += ran;
+      if (ran < chunk) {  // a stop signal: checkpoint here, at this step boundary
+        if (done >= transient) sim_.averaging = true;
+        save(i, done);
+        stop_signal_ = *sim_.stop_flag;
+        stopped_early_ = true;
+        return;
+      }
       if (done >= transient) sim_.averaging = true;
       if (ckpt && sim_.state.step % ckpt == 0 && done < hold) save(i, done);
     }

@@ -41,6 +41,8 @@ class ShearDriver {
   // Stops (after writing a checkpoint) once state.step reaches this; for tests and split runs.
   void stop_at_step(long long step) { stop_step_ = step; }
   bool stopped_early() const { return stopped_early_; }
+  // The signal that stopped the run (engine/StopSignal.h), 0 when none did.
+  int stop_signal() const { return stop_signal_; }
   std::string checkpoint_path() const { return sim_.output_dir + "/checkpoint.dat"; }
   long long steps_per_hold(std::size_t rate_index) const;
 
@@ -55,6 +57,7 @@ class ShearDriver {
   std::vector<std::vector<std::pair<std::string, double>>> summary_;
   long long stop_step_ = -1;
   bool stopped_early_ = false;
+  int stop_signal_ = 0;
 };
 
 // Prepares the observables' CSV files in dir for resuming at checkpoint step `step` after

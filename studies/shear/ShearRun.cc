@@ -10,6 +10,7 @@
 #include "engine/AppSupport.h"
 #include "engine/Checkpoint.h"
 #include "engine/Output.h"
+#include "engine/StopSignal.h"
 #include "studies/shear/ShearDriver.h"
 
 #ifndef DYSMAL_EXAMPLES_DIR
@@ -143,6 +144,8 @@ int run_shear_study(const ShearOptions& o) {
       spdlog::info("resuming {} at step {} (t = {:.6g} s), rate {}/{}", o.resume, sim.state.step,
                    sim.state.time, index + 1, protocol.rates.size());
     sim.start(true);
+    install_stop_handlers();  // from here a SIGTERM or SIGINT ends the run with a checkpoint
+    sim.stop_flag = stop_flag();
     driver.resume(c);
   } else {
     if (o.relax_only && !relax.enabled)
@@ -157,9 +160,20 @@ int run_shear_study(const ShearOptions& o) {
         return kOk;
       }
     }
+    // The relaxation has no checkpoint: a signal before this point ends the process as usual.
+    install_stop_handlers();
+    sim.stop_flag = stop_flag();
     driver.run();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (driver.stop_signal()) {
+    spdlog::warn(
+        "stopped by {} at step {} (t = {:.6g} s) after writing its checkpoint; continue "
+        "with --resume {} (exit status {})",
+        signal_name(driver.stop_signal()), sim.state.step, sim.state.time, sim.output_dir,
+        kStoppedBySignal);
+    return kStoppedBySignal;
+  }
   if (driver.stopped_early()) {
     spdlog::info("stopped at step {} as asked; continue with --resume {}", sim.state.step,
                  sim.output_dir);
