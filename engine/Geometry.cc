@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace dysmal {
 
@@ -109,6 +110,65 @@ double kinetic_energy(const State& s) {
   for (std::size_t i = 0; i < s.node_count(); ++i)
     e += 0.5 * s.nodes.mass[i] * (s.nodes.vx[i] * s.nodes.vx[i] + s.nodes.vy[i] * s.nodes.vy[i]);
   return e;
+}
+
+bool point_in_bubble(const State& s, int b, Vec2 p) {
+  const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+  const Vec2 c = bubble_centroid(s, b);
+  const double px = c.x + s.box.wrap_dx(p.x - c.x), py = p.y;
+  bool inside = false;
+  for (int k = 0, j = n - 1; k < n; j = k++) {
+    const double xk = s.nodes.x[first + k], yk = s.nodes.y[first + k];
+    const double xj = s.nodes.x[first + j], yj = s.nodes.y[first + j];
+    if ((yk > py) != (yj > py) && px < xk + (py - yk) * (xj - xk) / (yj - yk)) inside = !inside;
+  }
+  return inside;
+}
+
+std::optional<std::pair<int, int>> first_overlapping_bubbles(const State& s) {
+  const int nb = static_cast<int>(s.bubble_count());
+  struct Extent {
+    double cx, cy, half_w, half_h;
+  };
+  std::vector<Extent> box(nb);
+  std::vector<Vec2> centre(nb);
+  for (int b = 0; b < nb; ++b) {
+    const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+    centre[b] = bubble_centroid(s, b);
+    double w = 0, h = 0;
+    for (int k = 0; k < n; ++k) {
+      w = std::max(w, std::abs(s.box.wrap_dx(s.nodes.x[first + k] - centre[b].x)));
+      h = std::max(h, std::abs(s.nodes.y[first + k] - centre[b].y));
+    }
+    box[b] = {centre[b].x, centre[b].y, w, h};
+  }
+  // Sorted by height, pairs need only be tried while their vertical extents can meet.
+  std::vector<int> order(nb);
+  for (int b = 0; b < nb; ++b) order[b] = b;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return box[a].cy < box[b].cy; });
+  double tallest = 0;
+  for (const auto& e : box) tallest = std::max(tallest, e.half_h);
+  auto inside = [&](int a, int b) {  // a node or the centroid of a inside b
+    if (point_in_bubble(s, b, centre[a])) return true;
+    const int first = s.bubbles.first[a], n = s.bubbles.count[a];
+    for (int k = 0; k < n; ++k)
+      if (point_in_bubble(s, b, {s.nodes.x[first + k], s.nodes.y[first + k]})) return true;
+    return false;
+  };
+  std::optional<std::pair<int, int>> found;
+  for (int i = 0; i < nb; ++i) {
+    const Extent& e = box[order[i]];
+    for (int j = i + 1; j < nb; ++j) {
+      const Extent& f = box[order[j]];
+      if (f.cy - e.cy > e.half_h + tallest) break;
+      if (std::abs(f.cy - e.cy) > e.half_h + f.half_h) continue;
+      if (std::abs(s.box.wrap_dx(f.cx - e.cx)) > e.half_w + f.half_w) continue;
+      const int a = std::min(order[i], order[j]), b = std::max(order[i], order[j]);
+      if ((inside(a, b) || inside(b, a)) && (!found || std::make_pair(a, b) < *found))
+        found = std::make_pair(a, b);
+    }
+  }
+  return found;
 }
 
 ShapeEllipse bubble_ellipse(const State& s, int b) {

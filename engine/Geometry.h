@@ -31,6 +31,14 @@ bool segments_intersect(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2);
 // First pair (i, j) of non-adjacent segments of bubble b that cross, if any.
 std::optional<std::pair<int, int>> bubble_self_intersection(const State& s, int b);
 
+// True when point p lies inside bubble b's outline (even-odd rule; p is taken at its minimum
+// image relative to the bubble's centroid in a periodic box).
+bool point_in_bubble(const State& s, int b, Vec2 p);
+// The first pair (a, b), a < b, of bubbles that overlap: a node or the centroid of one lies
+// inside the other (bounding boxes first, so the cost is near linear for a foam). For refusing
+// initial scenes; the running guard uses the contact modules' own checks.
+std::optional<std::pair<int, int>> first_overlapping_bubbles(const State& s);
+
 // The turning angle at node k of bubble b (rad, in (-pi, pi]): the angle from segment k - 1 to
 // segment k; 2 pi / N at every node of a regular polygon, near +-pi at a hairpin.
 double turning_angle(const State& s, int b, int k);

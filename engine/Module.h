@@ -40,6 +40,14 @@ class Force {
   // stored_energy(): sum F.v + d/dt stored_energy, at the velocities the forces were computed
   // with. 0 for a conservative force; dissipative forces report dissipated_power() instead.
   virtual double nonconservative_power() const { return 0; }
+  // An accuracy advice on dt beyond the stability limit (which max_frequency sets): the largest
+  // dt the module's documentation measured as adequate, and why; 0 when there is none. The
+  // loader warns above it and runs (the limit is measured, not a stability bound).
+  struct DtAdvice {
+    double dt = 0;
+    std::string why;
+  };
+  virtual DtAdvice dt_advice() const { return {}; }
   std::string type;  // the registered name, set by the registry
 };
 

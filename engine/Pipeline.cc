@@ -280,6 +280,14 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
                         what + "; reduce dt (or \"dt\": \"auto\"), or set guard.allow_unstable_dt to run it anyway");
     spdlog::warn("{}: expect the run to blow up", what);
   }
+  for (std::size_t i = 0; i < sim.forces.size(); ++i) {
+    const auto advice = sim.forces[i]->dt_advice();
+    if (advice.dt > 0 && sim.dt() > advice.dt * (1 + 1e-9))
+      spdlog::warn(
+          "forces[{}] ({}): dt = {:g} s is above the {:g} s that {}; run as asked (a "
+          "measured accuracy limit, not a stability bound)",
+          i, sim.forces[i]->type, sim.dt(), advice.dt, advice.why);
+  }
   return out;
 }
 

@@ -1,13 +1,15 @@
 // Scene construction: box and walls, explicit bubbles, or a saved state; fit checks.
 #include "engine/Scene.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fmt/format.h>
 #include <fstream>
 
 #include "engine/FoamGenerator.h"
+#include "engine/Geometry.h"
 #include "engine/JsonDuplicates.h"
 #include "engine/Output.h"
 #include "engine/Pipeline.h"
@@ -122,6 +124,18 @@ void build_scene(Params p, State& s, const std::string& config_dir) {
       check_fits(s, static_cast<int>(b), fmt::format("{} bubble {}", where, b));
   }
   if (s.bubble_count() == 0) p.fail("", "the scene has no bubbles");
+  // Overlapping bubbles have no film between them: the contact laws would push a partly
+  // overlapping pair apart violently, and two at one centre blow up at the first step.
+  if (auto pair = first_overlapping_bubbles(s)) {
+    const auto [a, b] = *pair;
+    const std::string what = fmt::format(
+        "bubbles {} and {} overlap (one's outline reaches inside the other); bubbles "
+        "must start apart, with a film between them",
+        a, b);
+    if (has_bubbles) p.fail(fmt::format("bubbles[{}]", b), what);
+    if (has_state) p.fail("state", what);
+    throw std::logic_error("the foam generator placed overlapping bubbles: " + what);
+  }
   p.finish();
 }
 

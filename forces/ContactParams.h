@@ -1,6 +1,8 @@
 // The contact parameters shared by segment_contact and wall_contact, and reading them from JSON.
 #pragma once
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "engine/Module.h"
@@ -26,6 +28,13 @@ inline ContactParams read_contact_params(Params& p, const State& s) {
   c.k_e = p.real("k_e", 1e5, Bound::positive());
   c.d_e = p.real("d_e", 1e-5, Bound::positive());
   c.d_int = p.real("d_int", 2e-5, Bound::positive());
+  // The viscous range covers the elastic one (spec 3: d_int = 2 d_e in the seed): a film that
+  // pushes (l < d_e) without viscous friction would store and return energy undamped.
+  if (c.d_int < c.d_e)
+    p.fail("d_int", fmt::format("the viscous range d_int = {:g} m is shorter than the elastic "
+                                "range d_e = {:g} m: a pressed film would have no viscous "
+                                "friction; use d_int >= d_e (the seed: 2e-5 and 1e-5 m)",
+                                c.d_int, c.d_e));
   c.viscosity = p.real("viscosity", s.materials.viscosity, Bound::non_negative());
   c.l_floor = p.real("l_floor", c.d_e / 10, Bound::positive());
   c.tangential = p.choice("viscous_mode", "full", {"full", "tangential"}) == "tangential";

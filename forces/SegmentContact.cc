@@ -196,6 +196,14 @@ class SegmentContact : public Force, public HealthCheck {
 
   std::optional<std::string> check(const State&) override { return crossing_; }
   double max_frequency(const State& s) const override { return contact_frequency(c_, s, concentration_); }
+  DtAdvice dt_advice() const override {
+    if (compute_law_ != &SegmentContact::compute_pairs<GradientLaw, double> &&
+        compute_law_ != &SegmentContact::compute_pairs<GradientLaw, float>)
+      return {};
+    return {5e-7,
+            "docs/model.md (\"Energy growth\") advises for elastic_law \"gradient\" (its "
+            "energy drift and node bunching were measured at 1 us)"};
+  }
   double dissipated_power() const override { return dissipated_; }
   // The film energy sum of U = k_e dz d_e l_con (1 - l/d_e)^2 / 2 over the pairs in the
   // current state: the exact potential of elastic_law "gradient"; with Eq. 4 the energy the

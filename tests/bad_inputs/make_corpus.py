@@ -94,6 +94,19 @@ def shear_case(name, config, names, extra=(), check=True, exit=2):
 
 
 # --- values out of range or of the wrong type -------------------------------------------
+# Overlapping initial bubbles (issue 21): refused at the later bubble of the first pair.
+run_case("bubbles_same_centre", with_(RUN, (["scene", "bubbles", 1, "center"], [0.0035, 0.002])),
+         ["scene.bubbles[1]", "overlap"])
+run_case("bubbles_overlap_partly", with_(RUN, (["scene", "bubbles", 1, "center"], [0.0050, 0.002])),
+         ["scene.bubbles[1]", "overlap"])
+run_case("bubbles_overlap_across_period",
+         with_(RUN, (["scene", "bubbles", 0, "center"], [0.0005, 0.002]),
+               (["scene", "bubbles", 1, "center"], [0.0095, 0.002])), ["scene.bubbles[1]", "overlap"])
+run_case("d_int_below_d_e", with_(RUN, (["forces", 2, "d_int"], 5e-6)), ["forces[2].d_int", "d_e"])
+# Accepted with a warning (a measured accuracy limit, not a stability bound): the gradient law
+# above docs/model.md's 0.5 us.
+run_case("gradient_law_dt_above_advice",
+         with_(RUN, (["forces", 2, "elastic_law"], "gradient")), ["forces[2]", "5e-07 s"], exit=0)
 run_case("dt_negative", with_(RUN, (["integrator", "dt"], -1e-6)), ["integrator.dt"])
 run_case("dt_zero", with_(RUN, (["integrator", "dt"], 0)), ["integrator.dt"])
 run_case("dt_string", with_(RUN, (["integrator", "dt"], "fast")), ["integrator.dt"])
@@ -217,6 +230,9 @@ state_case("state_two_nodes", with_(good, (["bubbles", 0, "x"], [0.003, 0.004]),
                                     (["bubbles", 0, "y"], [0.002, 0.002]),
                                     (["bubbles", 0, "vx"], [0.0, 0.0]),
                                     (["bubbles", 0, "vy"], [0.0, 0.0])), ["s.json", "bubbles[0]"])
+state_case("state_bubbles_overlap", with_(good, (["bubbles", 1, "x"], good["bubbles"][0]["x"]),
+                                         (["bubbles", 1, "y"], good["bubbles"][0]["y"])),
+           ["scene.state", "bubbles 0 and 1 overlap"])
 state_case("state_time_string", with_(good, (["time"], "soon")), ["s.json", "time"])
 state_case("state_top_array", [good], ["s.json"])
 state_case("state_not_json", "{\"format\": ", ["s.json"])
