@@ -48,7 +48,16 @@ def curves(runs, x, y, xlabel, ylabel, title, path, xlog=True, ylog=True):
     """One curve per run of column y against column x of the study summary."""
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for run, rows in runs.items():
-        ax.plot([float(r[x]) for r in rows], [float(r[y]) for r in rows], marker=MARKERS.get(run, "o"), ms=5, lw=1,
+        pts = [(float(r[x]), float(r[y])) for r in rows]
+        # A log axis cannot show a non-positive value (run V's foam rate at 1.16 1/s is one: the
+        # foam slips at the walls): leave the point out, say so, and do not draw a line to it.
+        keep = [(px, py) for px, py in pts if (px > 0 or not xlog) and (py > 0 or not ylog)]
+        if len(keep) < len(pts):
+            print(f"figures.py: {os.path.basename(path)}: run {run}: {len(pts) - len(keep)} point(s) with "
+                  f"non-positive {x} or {y} left off the log axes", file=sys.stderr)
+        if not keep:
+            continue
+        ax.plot([p[0] for p in keep], [p[1] for p in keep], marker=MARKERS.get(run, "o"), ms=5, lw=1,
                 label=label(run, rows))
     if xlog:
         ax.set_xscale("log")
