@@ -52,10 +52,15 @@ target_compile_definitions(dysmal_core PRIVATE DYSMAL_EXAMPLES_DIR="${CMAKE_SOUR
 target_link_libraries(dysmal_core PUBLIC fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json
   Threads::Threads ${CMAKE_DL_LIBS})
 
+# What the command-line programs share and the engine does not need (application policy):
+# config loading with --set, logging, exit codes, the named presets (apps/common/).
+add_library(dysmal_app_support OBJECT apps/common/AppSupport.cc apps/common/Presets.cc)
+target_link_libraries(dysmal_app_support PUBLIC dysmal_core)
+
 # Executables export their symbols so that plugins (dlopen'ed) find the registries.
 function(dysmal_app name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE dysmal_core Boost::program_options)
+  target_link_libraries(${name} PRIVATE dysmal_app_support dysmal_core Boost::program_options)
   set_target_properties(${name} PROPERTIES ENABLE_EXPORTS ON)
 endfunction()
 
@@ -63,7 +68,7 @@ dysmal_app(dysmal-run apps/run/main.cc)
 # The shear study (spec section 5): its protocol, driver and outputs live with the study, not in
 # the engine (issue 10's layout); the app links them in.
 add_library(dysmal_shear OBJECT studies/shear/ShearDriver.cc studies/shear/ShearRun.cc)
-target_link_libraries(dysmal_shear PUBLIC dysmal_core)
+target_link_libraries(dysmal_shear PUBLIC dysmal_app_support dysmal_core)
 target_compile_definitions(dysmal_shear PRIVATE DYSMAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
 dysmal_app(shear apps/shear/main.cc)
 target_link_libraries(shear PRIVATE dysmal_shear)

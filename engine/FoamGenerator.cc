@@ -2,14 +2,14 @@
 // and scaled to the packing fraction, placed as rings small enough not to touch.
 #include "engine/FoamGenerator.h"
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <numeric>
 
-#include "engine/Scene.h"
+#include "engine/Geometry.h"
 
 namespace dysmal {
 

@@ -3,10 +3,16 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/State.h"
 
 namespace dysmal {
+
+// The seed's gas constant choice: w_b = (p_out + sigma/R_b) * pi R_b^2 * dz.
+double nominal_gas_constant(const State& s, double nominal_radius);
+// A CCW ellipse ring of n nodes with semi-axes radius*sqrt(aspect), radius/sqrt(aspect).
+std::vector<Vec2> ellipse_ring(Vec2 center, double radius, int n, double aspect, double angle);
 
 // Signed (shoelace) area, perimeter and centroid of bubble b; positive area for a CCW ring.
 double bubble_area(const State& s, int b);

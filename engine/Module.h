@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,6 +16,15 @@ namespace dysmal {
 
 class Simulation;
 class ThreadPool;
+
+// A check a force module adds to the guard (e.g. crossing segments of different bubbles): the
+// run loop finds it by dynamic_cast on the force and calls it at each guard check.
+// Returns a description of the problem, or nullopt when all is well.
+class HealthCheck {
+ public:
+  virtual ~HealthCheck() = default;
+  virtual std::optional<std::string> check(const State& state) = 0;
+};
 
 // What a module may know when it is built: the initial state (materials, box) and the run set-up.
 struct BuildContext {
@@ -64,6 +74,7 @@ struct StepContext {
   State& state;
   ThreadPool& pool;
   ForceEvaluation& forces;
+  double dt;  // the run's time step (Simulation::dt()), s
 };
 
 class Integrator {
@@ -76,10 +87,15 @@ class Integrator {
   // The scheme's stability bound on omega*dt (2 for the symplectic schemes, 0 if unconditional
   // instability on undamped oscillators, as for forward Euler).
   virtual double stability_bound() const { return 2.0; }
-  double dt = 1e-6;
-  // "dt": "auto": the loader sets dt = dt_safety * stability_bound() / (largest force frequency).
-  bool auto_dt = false;
-  double dt_safety = 0.7;
+  // The time step belongs to the run (Simulation::dt(), handed to step() in its StepContext).
+  // The integrator's JSON object only asks for one: "dt" in seconds, or "auto", which the loader
+  // resolves to safety * stability_bound() / (largest force frequency).
+  struct TimeStepRequest {
+    double seconds = 1e-6;
+    bool automatic = false;
+    double safety = 0.7;
+  };
+  const TimeStepRequest& requested_time_step() const { return requested_; }
   std::string type;
 
  protected:
@@ -88,12 +104,15 @@ class Integrator {
     if (p.has("dt") && p.raw("dt").is_string()) {
       const std::string text = p.text("dt", std::nullopt);
       if (text != "auto") p.fail("dt", "expected a time step in seconds or \"auto\", got \"" + text + "\"");
-      auto_dt = true;
-      dt_safety = p.real("dt_safety", 0.7, Bound::above_below(0, 1));
+      requested_.automatic = true;
+      requested_.safety = p.real("dt_safety", 0.7, Bound::above_below(0, 1));
     } else {
-      dt = p.real("dt", 1e-6, Bound::positive());
+      requested_.seconds = p.real("dt", 1e-6, Bound::positive());
     }
   }
+
+ private:
+  TimeStepRequest requested_;
 };
 
 // A correction run after each integration step (LAMMPS's "fix ... end_of_step"): the place for

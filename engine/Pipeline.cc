@@ -2,18 +2,18 @@
 #include "engine/Pipeline.h"
 
 #include <dlfcn.h>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fmt/format.h>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
-#include <spdlog/spdlog.h>
 
-#include "engine/JsonDuplicates.h"
+#include "engine/JsonFile.h"
 #include "engine/Output.h"
 #include "engine/Registry.h"
 #include "engine/Scene.h"
@@ -21,35 +21,6 @@
 namespace dysmal {
 
 namespace fs = std::filesystem;
-
-json read_json_file(const std::string& path, const JsonFileKind& kind) {
-  // A regular file under a size cap (not a device or a pipe that never ends).
-  std::error_code ec;
-  const std::string& what = kind.what;
-  if (!fs::is_regular_file(path, ec))
-    throw ConfigError(kind.where, fmt::format("{} \"{}\" {}", what, path, fs::exists(path, ec) ? "is not a regular file" : "does not exist"));
-  if (fs::file_size(path, ec) > kind.max_bytes)
-    throw ConfigError(kind.where, fmt::format("{} \"{}\" is larger than the limit of {} MiB", what, path, kind.max_bytes >> 20));
-  std::ifstream in(path);
-  if (!in) throw ConfigError(kind.where, fmt::format("cannot open {} \"{}\"", what, path));
-  std::stringstream text;
-  text << in.rdbuf();
-  try {
-    json parsed = json::parse(text.str());
-    refuse_duplicate_keys(text.str(), path);
-    return parsed;
-  } catch (const json::parse_error& e) {
-    // Turn the byte offset into a line and column for the user.
-    const std::string s = text.str();
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < s.size(); ++i) {
-      if (s[i] == '\n') ++line, col = 1;
-      else ++col;
-    }
-    throw ConfigError(kind.where, fmt::format("{} is not valid JSON (line {}, column {}): {}", path, line,
-                                      col, plain_json_message(e.what())));
-  }
-}
 
 void apply_override(json& j, const std::string& assignment) {
   const auto eq = assignment.find('=');
@@ -172,7 +143,7 @@ long long read_run_length(Params run, double dt) {
 LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   LoadedPipeline out;
   root.text("description", "");
-  if (root.has("preset")) {  // expanded by apply_preset (engine/Presets.h) before loading
+  if (root.has("preset")) {  // expanded by apply_preset (apps/common/Presets.h) before loading
     root.text("preset", std::nullopt);
     if (!root.has("preset_applied"))
       root.fail("preset", "this loader does not expand presets (apply_preset was not called)");
@@ -209,12 +180,15 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
 
   Params integrator = root.object("integrator", true);
   sim.integrator = make_integrator(integrator, ctx);
-  if (sim.integrator->auto_dt) {
+  const auto& asked = sim.integrator->requested_time_step();
+  if (asked.automatic) {
     const double omega = sim.stiffest_frequency(), bound = sim.integrator->stability_bound();
     if (bound <= 0)
       integrator.fail("dt", fmt::format("\"auto\" needs a scheme with a stability limit; {} has none", sim.integrator->type));
     if (omega <= 0) integrator.fail("dt", "\"auto\": no force module gives a frequency estimate");
-    sim.integrator->dt = sim.integrator->dt_safety * bound / omega;
+    sim.set_time_step(asked.safety * bound / omega);
+  } else {
+    sim.set_time_step(asked.seconds);
   }
   for (auto& p : root.objects("post_step")) sim.post_steps.push_back(make_post_step(p, ctx));
   {

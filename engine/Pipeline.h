@@ -3,11 +3,11 @@
 #pragma once
 
 #include <cstdint>
-
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "engine/JsonFile.h"
 #include "engine/Params.h"
 #include "engine/Simulation.h"
 
@@ -32,16 +32,6 @@ struct LoadedPipeline {
 // sections, then calls root.finish() and sets the pipeline hash.
 LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options);
 
-// Parses a JSON file; a syntax error names the file, line and column.
-// What a JSON file is, for the checks and messages of read_json_file.
-struct JsonFileKind {
-  std::string what = "pipeline file";  // in messages: "pipeline file \"x.json\" ..."
-  std::string where;                    // the JSON path that named the file ("" = top)
-  std::uintmax_t max_bytes = std::uintmax_t(64) << 20;
-};
-// Reads a regular file under the size cap as JSON, refusing duplicate keys; every problem is a
-// ConfigError at kind.where naming the file.
-json read_json_file(const std::string& path, const JsonFileKind& kind = {});
 // Applies "a.b.c=value" to j (value parsed as JSON, else taken as a string).
 void apply_override(json& j, const std::string& assignment);
 

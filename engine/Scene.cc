@@ -10,9 +10,8 @@
 
 #include "engine/FoamGenerator.h"
 #include "engine/Geometry.h"
-#include "engine/JsonDuplicates.h"
+#include "engine/JsonFile.h"
 #include "engine/Output.h"
-#include "engine/Pipeline.h"
 
 namespace dysmal {
 
@@ -25,24 +24,6 @@ void read_materials(Params p, State& s) {
   m.mass_thickness = p.real("mass_thickness", 1e-5, Bound::positive());
   m.mass_current = p.choice("mass", "initial", {"initial", "current"}) == "current";
   p.finish();
-}
-
-double nominal_gas_constant(const State& s, double r) {
-  const double pi = std::acos(-1.0);
-  return (s.materials.p_out + s.materials.surface_tension / r) * pi * r * r * s.box.depth;
-}
-
-std::vector<Vec2> ellipse_ring(Vec2 c, double radius, int n, double aspect, double angle) {
-  const double pi = std::acos(-1.0);
-  const double a = radius * std::sqrt(aspect), b = radius / std::sqrt(aspect);
-  const double ca = std::cos(angle), sa = std::sin(angle);
-  std::vector<Vec2> ring(n);
-  for (int k = 0; k < n; ++k) {
-    const double t = 2 * pi * k / n;
-    const double ex = a * std::cos(t), ey = b * std::sin(t);
-    ring[k] = {c.x + ca * ex - sa * ey, c.y + sa * ex + ca * ey};
-  }
-  return ring;
 }
 
 namespace {

@@ -161,6 +161,13 @@ void Simulation::check_health(bool full) {
   timing_.guard += seconds_since(t0);
 }
 
+void Simulation::set_time_step(double dt) {
+  if (started_) throw std::logic_error("the time step is set before the run starts");
+  if (!(dt > 0) || !std::isfinite(dt))
+    throw std::logic_error(fmt::format("a time step must be positive and finite, got {}", dt));
+  dt_ = dt;
+}
+
 long long Simulation::run_steps(long long steps, const std::string& label) {
   if (!started_) start();
   const auto t0 = Clock::now();
@@ -176,13 +183,13 @@ long long Simulation::run_steps(long long steps, const std::string& label) {
     if (applied) {
       const auto tp = Clock::now();
       for (auto& m : post_steps)
-        if ((state.step + 1) % m->every == 0) m->apply(state, integrator->dt);
+        if ((state.step + 1) % m->every == 0) m->apply(state, dt_);
       timing_.post_step += seconds_since(tp);
     }
     account_step(measure, before);
     state.step += 1;
-    state.time += integrator->dt;
-    for (auto& w : state.walls) w.y += integrator->dt * w.velocity_y;
+    state.time += dt_;
+    for (auto& w : state.walls) w.y += dt_ * w.velocity_y;
     const bool full = guard.intersection_every > 0 && state.step % guard.intersection_every == 0;
     if (full || (guard.every > 0 && state.step % guard.every == 0)) {
       // Bubbles move far less than a period between checks; every distance between bubbles
@@ -211,7 +218,7 @@ double Simulation::stored_energy() const {
 // energies they changed where measured (stored_before: the energy before they ran), counted for
 // budget.every steps.
 void Simulation::account_step(bool measure, double stored_before) {
-  const double dt = integrator->dt;
+  const double dt = dt_;
   EnergyLedger& e = state.ledger;
   e.walls += dt * wall_power_in(state);
   e.films += dt * (state.contacts.dissipated_bubble + state.contacts.dissipated_wall);

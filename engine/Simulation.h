@@ -28,14 +28,6 @@ struct GuardSettings {
   long long intersection_every = 100;  // steps between self-intersection checks (and snapshots)
 };
 
-// A check a force module adds to the guard (e.g. crossing segments of different bubbles).
-// Returns a description of the problem, or nullopt when all is well.
-class HealthCheck {
- public:
-  virtual ~HealthCheck() = default;
-  virtual std::optional<std::string> check(const State& state) = 0;
-};
-
 // The power budget (spec 6): how often the run loop measures what the post-step modules do to
 // the stored energies (every force's stored_energy before and after their application; two
 // evaluations of the film energy), counting each measurement for the `every` steps it stands
@@ -93,7 +85,9 @@ class Simulation : public ForceEvaluation {
   bool stop_requested() const { return stop_flag && *stop_flag != 0; }
   void finish();
 
-  double dt() const { return integrator->dt; }
+  // The run's time step (s): set once by the loader, before the first step.
+  double dt() const { return dt_; }
+  void set_time_step(double dt);
   // The energy the budget stores (J): kinetic energy plus every force's stored_energy().
   double stored_energy() const;
   // Largest force-module frequency estimate times dt, against the integrator's bound.
@@ -105,7 +99,7 @@ class Simulation : public ForceEvaluation {
   bool started() const { return started_; }
 
  private:
-  StepContext context() { return StepContext{state, pool, *this}; }
+  StepContext context() { return StepContext{state, pool, *this, dt_}; }
   void check_health(bool full);
   [[noreturn]] void blow_up(const std::string& what);
   void sample_observables();
@@ -116,6 +110,7 @@ class Simulation : public ForceEvaluation {
   State last_valid_;
   std::vector<std::pair<int, std::pair<int, int>>> self_hits_;  // the guard scan, per thread
   Timing timing_;
+  double dt_ = 0;
   bool started_ = false;
   bool observables_started_ = false;
 };

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "engine/Geometry.h"
+#include "engine/Module.h"
 #include "engine/Registry.h"
-#include "engine/Simulation.h"
 #include "engine/ThreadPool.h"
 #include "forces/ContactParams.h"
 #include "forces/FilmLoop.h"

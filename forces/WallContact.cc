@@ -1,12 +1,13 @@
 // Bubble-wall contacts (spec section 3): the same force laws with the wall as the second body;
 // each wall accumulates the elastic and viscous force it receives.
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 #include <optional>
 #include <vector>
 
+#include "engine/Module.h"
 #include "engine/Registry.h"
-#include "engine/Simulation.h"
 #include "engine/ThreadPool.h"
 #include "forces/ContactParams.h"
 #include "forces/laws/FilmLaw.h"

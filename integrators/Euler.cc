@@ -40,7 +40,7 @@ class Euler : public Integrator {
   void step(StepContext& run) override {
     run.forces.compute_forces();
     auto& n = run.state.nodes;
-    const double dt = this->dt;
+    const double dt = run.dt;
     const bool forward = forward_;
     run.pool.for_blocks(n.size(), [&](std::size_t i0, std::size_t i1) {
       update(forward, dt, i0, i1, n.x.data(), n.y.data(), n.vx.data(), n.vy.data(), n.fx.data(),

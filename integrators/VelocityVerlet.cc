@@ -27,7 +27,7 @@ class VelocityVerlet : public Integrator {
     // A post-step module moved nodes since the last evaluation: the forces held are not those
     // of the current positions, and the first half kick needs them.
     if (run.state.version != forces_version_) run.forces.compute_forces();
-    const double h = 0.5 * dt;
+    const double dt = run.dt, h = 0.5 * dt;
     for (std::size_t i = 0; i < count; ++i) {
       const double ax = n.fx[i] / n.mass[i], ay = n.fy[i] / n.mass[i];
       half_vx_[i] = n.vx[i] + h * ax;

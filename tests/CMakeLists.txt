@@ -3,7 +3,7 @@ include(doctest)
 
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cc)
 add_executable(dysmal_tests main.cc ReferenceKernel.cc ${TEST_SOURCES})
-target_link_libraries(dysmal_tests PRIVATE dysmal_core doctest::doctest)
+target_link_libraries(dysmal_tests PRIVATE dysmal_app_support dysmal_core doctest::doctest)
 set_target_properties(dysmal_tests PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(dysmal_tests PRIVATE
   DYSMAL_PLUGIN_PATH="$<TARGET_FILE:harmonic_anchor>"

@@ -1,12 +1,13 @@
 // dysmal-run: runs any JSON pipeline. Thin: parse options, load, run, report.
-#include <boost/program_options.hpp>
 #include <fmt/format.h>
-#include <chrono>
-#include <iostream>
 #include <spdlog/spdlog.h>
 
-#include "apps/CommandLine.h"
-#include "engine/AppSupport.h"
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <iostream>
+
+#include "apps/common/AppSupport.h"
+#include "apps/common/CommandLine.h"
 #include "engine/Params.h"
 #include "engine/Registry.h"
 

@@ -4,10 +4,10 @@
 #include <boost/program_options.hpp>
 #include <iostream>
 
-#include "apps/CommandLine.h"
-#include "engine/AppSupport.h"
+#include "apps/common/AppSupport.h"
+#include "apps/common/CommandLine.h"
+#include "apps/common/Presets.h"
 #include "engine/Params.h"
-#include "engine/Presets.h"
 #include "studies/shear/ShearRun.h"
 
 namespace po = boost::program_options;

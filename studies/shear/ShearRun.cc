@@ -7,7 +7,7 @@
 #include <chrono>
 #include <filesystem>
 
-#include "engine/AppSupport.h"
+#include "apps/common/AppSupport.h"
 #include "engine/Checkpoint.h"
 #include "engine/Output.h"
 #include "engine/StopSignal.h"

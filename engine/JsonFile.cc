@@ -1,10 +1,13 @@
-// Duplicate-key scan: a SAX pass over the text that keeps, per open object, the keys seen and a
-// short form of their values.
-#include "engine/JsonDuplicates.h"
+// JSON files: read_json_file, and the duplicate-key scan (a SAX pass over the text that keeps,
+// per open object, the keys seen and a short form of their values).
+#include "engine/JsonFile.h"
 
 #include <fmt/format.h>
 
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <vector>
 
 #include "engine/Params.h"
@@ -107,6 +110,42 @@ std::string plain_json_message(const std::string& what) {
     if (colon != std::string::npos) m = m.substr(colon + 2);
   }
   return m;
+}
+
+namespace fs = std::filesystem;
+
+json read_json_file(const std::string& path, const JsonFileKind& kind) {
+  // A regular file under a size cap (not a device or a pipe that never ends).
+  std::error_code ec;
+  const std::string& what = kind.what;
+  if (!fs::is_regular_file(path, ec))
+    throw ConfigError(
+        kind.where, fmt::format("{} \"{}\" {}", what, path,
+                                fs::exists(path, ec) ? "is not a regular file" : "does not exist"));
+  if (fs::file_size(path, ec) > kind.max_bytes)
+    throw ConfigError(kind.where, fmt::format("{} \"{}\" is larger than the limit of {} MiB", what,
+                                              path, kind.max_bytes >> 20));
+  std::ifstream in(path);
+  if (!in) throw ConfigError(kind.where, fmt::format("cannot open {} \"{}\"", what, path));
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    json parsed = json::parse(text.str());
+    refuse_duplicate_keys(text.str(), path);
+    return parsed;
+  } catch (const json::parse_error& e) {
+    // Turn the byte offset into a line and column for the user.
+    const std::string s = text.str();
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < s.size(); ++i) {
+      if (s[i] == '\n')
+        ++line, col = 1;
+      else
+        ++col;
+    }
+    throw ConfigError(kind.where, fmt::format("{} is not valid JSON (line {}, column {}): {}", path,
+                                              line, col, plain_json_message(e.what())));
+  }
 }
 
 }  // namespace dysmal

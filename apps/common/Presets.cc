@@ -1,6 +1,6 @@
 // Presets: see Presets.h. The values and the errors they cost were measured by
 // scripts/validation_study.py (docs/performance.md, "Speed against error").
-#include "engine/Presets.h"
+#include "apps/common/Presets.h"
 
 #include <fmt/format.h>
 
@@ -34,17 +34,10 @@ const std::vector<Preset>& presets() {
         {"integrator", "", "dt", 1e-6}},
        {"post_step"}},
       {"fast",
-       "films ten times softer (k_e = 1e4 Pa) and dt = 2 us: 1.8 times faster than the seed's "
-       "settings, "
-       "wall stress within 2 % of the reference in the validation study of version 1's Eq. 4 "
-       "(measured at "
-       "most 1.1 %); with the film law +0.2, +0.4 and +2.4 +- 1.8 % at 116, 36.7 and 11.6 1/s (3 "
-       "seeds, "
-       "docs/performance.md); less robust than seed at full size: in the six-run study it stopped "
-       "run II "
-       "(240 bubbles) with a film squeezed through just after its 116 1/s hold, which seed ran "
-       "through "
-       "(docs/study.md)",
+       // What it costs and saves is measured in docs/performance.md ("Presets"), not here.
+       "films ten times softer (k_e = 1e4 Pa) and dt = 2 us: faster than seed, validated for "
+       "stress in the 60-bubble box; less robust than seed at full size (240 bubbles: it stopped "
+       "runs II, V and VI of the six-run study); speed and error in docs/performance.md",
        {{"forces", "segment_contact", "k_e", 1e4},
         {"forces", "wall_contact", "k_e", 1e4},
         {"integrator", "", "type", "euler"},
@@ -74,13 +67,15 @@ void apply_preset(nlohmann::json& config) {
   std::vector<std::string> known;
   for (const auto& p : presets()) known.push_back(p.name);
   if (!name_value.is_string())
-    throw ConfigError("preset", fmt::format("expected one of {}, got {}", fmt::join(known, ", "), name_value.dump()));
+    throw ConfigError("preset", fmt::format("expected one of {}, got {}", fmt::join(known, ", "),
+                                            name_value.dump()));
   const std::string name = name_value.get<std::string>();
   const Preset* preset = nullptr;
   for (const auto& p : presets())
     if (p.name == name) preset = &p;
   if (!preset)
-    throw ConfigError("preset", fmt::format("unknown preset \"{}\"; known: {}", name, fmt::join(known, ", ")));
+    throw ConfigError(
+        "preset", fmt::format("unknown preset \"{}\"; known: {}", name, fmt::join(known, ", ")));
   // A preset's values belong together (a time step fits a stiffness): a pipeline value that
   // differs from one of them is refused, naming both, rather than mixed in silently.
   nlohmann::json set = nlohmann::json::object(), same = nlohmann::json::object();
@@ -92,15 +87,17 @@ void apply_preset(nlohmann::json& config) {
     } else if (target[v.key] == v.value) {
       same[path] = v.value;
     } else {
-      throw ConfigError(path, fmt::format("the pipeline gives {} but preset \"{}\" sets {} together with its "
-                                          "other values; remove one of the two",
-                                          target[v.key].dump(), name, v.value.dump()));
+      throw ConfigError(
+          path, fmt::format("the pipeline gives {} but preset \"{}\" sets {} together with its "
+                            "other values; remove one of the two",
+                            target[v.key].dump(), name, v.value.dump()));
     }
   };
   for (const std::string& section : preset->absent)
     if (config.contains(section))
-      throw ConfigError(section, fmt::format("preset \"{}\" is a model without \"{}\"; remove one of the two",
-                                             name, section));
+      throw ConfigError(
+          section, fmt::format("preset \"{}\" is a model without \"{}\"; remove one of the two",
+                               name, section));
   for (const auto& v : preset->values) {
     if (v.section == "forces") {
       if (!config.contains("forces") || !config["forces"].is_array()) continue;
@@ -114,7 +111,8 @@ void apply_preset(nlohmann::json& config) {
       fill(config[v.section], v.section, v);
     }
   }
-  config["preset_applied"] = {{"summary", preset->summary}, {"set", set}, {"already_in_pipeline", same}};
+  config["preset_applied"] = {
+      {"summary", preset->summary}, {"set", set}, {"already_in_pipeline", same}};
 }
 
 }  // namespace dysmal

@@ -1,27 +1,28 @@
 // Shared driver support: see AppSupport.h.
-#include "engine/AppSupport.h"
+#include "apps/common/AppSupport.h"
 
+#include <fmt/format.h>
+#include <spdlog/sinks/base_sink.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
-#include <fmt/format.h>
-#include <spdlog/sinks/base_sink.h>
-#include <spdlog/spdlog.h>
-
 #include <memory>
 #include <mutex>
 
+#include "apps/common/Presets.h"
 #include "engine/Output.h"
-#include "engine/Presets.h"
 
 namespace dysmal {
 
 json load_config(const std::string& path, const std::vector<std::string>& overrides) {
   json config = read_json_file(path);
   if (!config.is_object())
-    throw ConfigError("", fmt::format("{} holds a JSON {}, but a pipeline is a JSON object ({{\"scene\": ..., "
-                                      "\"forces\": [...], ...}}, docs/pipeline.md)", path, config.type_name()));
+    throw ConfigError(
+        "", fmt::format("{} holds a JSON {}, but a pipeline is a JSON object ({{\"scene\": ..., "
+                        "\"forces\": [...], ...}}, docs/pipeline.md)",
+                        path, config.type_name()));
   for (const auto& o : overrides) apply_override(config, o);
   apply_preset(config);  // after --set: what the pipeline or the command line gives wins
   return config;
@@ -84,7 +85,8 @@ std::string finish_loading(Params& root, json& resolved, LoadedPipeline& lp, boo
   lp.sim->pipeline_hash = hash;
   if (check) {
     std::printf("%s\n", resolved.dump(2).c_str());
-    const std::string length = lp.steps > 0 ? fmt::format("{} steps of {:g} s; ", lp.steps, lp.sim->dt()) : "";
+    const std::string length =
+        lp.steps > 0 ? fmt::format("{} steps of {:g} s; ", lp.steps, lp.sim->dt()) : "";
     std::printf("# pipeline hash %s; %s%zu bubbles, %zu nodes; %s\n", hash.c_str(), length.c_str(),
                 lp.sim->state.bubble_count(), lp.sim->state.node_count(),
                 lp.sim->stability_hint().c_str());

@@ -5,14 +5,15 @@
 #include <iostream>
 #include <optional>
 
-#include "engine/AppSupport.h"
+#include "apps/common/AppSupport.h"
 
 namespace dysmal {
 
 // Parses argv into vm. Returns an exit code when the program should stop now (--help, or a
 // usage error, which is printed with the options), nothing when it should go on.
-inline std::optional<int> parse_command_line(const boost::program_options::options_description& opts,
-                                             int argc, char** argv, boost::program_options::variables_map& vm) {
+inline std::optional<int> parse_command_line(
+    const boost::program_options::options_description& opts, int argc, char** argv,
+    boost::program_options::variables_map& vm) {
   namespace po = boost::program_options;
   try {
     po::store(po::parse_command_line(argc, argv, opts), vm);

@@ -4,10 +4,9 @@
 // set is recorded under "preset_applied", so that --check and pipeline.json show it.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace dysmal {
 
