@@ -27,6 +27,7 @@ if(DYSMAL_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -49,7 +50,7 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/forces/FilmKernel.cc
   COMPILE_OPTIONS "-O3;-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
 target_include_directories(dysmal_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(dysmal_core PRIVATE DYSMAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
-target_link_libraries(dysmal_core PUBLIC fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json
+target_link_libraries(dysmal_core PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json
   Threads::Threads ${CMAKE_DL_LIBS})
 
 # What the command-line programs share and the engine does not need (application policy):
@@ -77,6 +78,12 @@ target_link_libraries(shear PRIVATE dysmal_shear)
 add_library(harmonic_anchor MODULE examples/plugin/harmonic_anchor.cc)
 target_include_directories(harmonic_anchor PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(harmonic_anchor PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+# The example post-step module and observable (docs/adding-a-module.md); the tests load them.
+foreach(example zero_momentum centre_of_mass)
+  add_library(${example} MODULE examples/plugin/${example}.cc)
+  target_include_directories(${example} PRIVATE ${CMAKE_SOURCE_DIR})
+  target_link_libraries(${example} PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+endforeach()
 
 if(DYSMAL_FUZZ)
   add_subdirectory(fuzz)

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -46,13 +48,23 @@ ShapeEllipse ellipse_from(const Moments& m) {
   ShapeEllipse e;
   e.area = m.area;
   e.centroid = {m.cx, m.cy};
-  const double mean = 0.5 * (m.ixx + m.iyy);
-  const double dev = length(0.5 * (m.ixx - m.iyy), m.ixy);
-  const double l1 = mean + dev, l2 = std::max(mean - dev, 0.0);
-  // For an ellipse of semi-axes a, b: the principal moments are A a^2 / 4 and A b^2 / 4.
+  // The second-moment tensor [[int x^2, int xy], [int xy, int y^2]] about the centroid; its
+  // eigenvalues (ascending) are A b^2 / 4 and A a^2 / 4 for an ellipse of semi-axes a >= b.
+  Eigen::Matrix2d tensor;
+  tensor << m.ixx, m.ixy, m.ixy, m.iyy;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver;
+  solver.computeDirect(tensor);  // closed form for 2x2
+  const double l1 = solver.eigenvalues()(1), l2 = std::max(solver.eigenvalues()(0), 0.0);
   e.semi_major = 2 * std::sqrt(l1 / m.area);
   e.semi_minor = 2 * std::sqrt(l2 / m.area);
-  e.orientation = 0.5 * std::atan2(2 * m.ixy, m.ixx - m.iyy);
+  // The major axis's angle, folded into (-pi/2, pi/2]; a circle (equal eigenvalues) has none
+  // and gets 0, as the closed form atan2(0, 0) / 2 gave.
+  const Eigen::Vector2d axis = solver.eigenvectors().col(1);
+  double angle = l1 - l2 > 1e-12 * std::abs(l1) ? std::atan2(axis.y(), axis.x()) : 0.0;
+  const double pi = std::acos(-1.0);
+  if (angle <= -0.5 * pi) angle += pi;
+  if (angle > 0.5 * pi) angle -= pi;
+  e.orientation = angle;
   return e;
 }
 

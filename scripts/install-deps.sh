@@ -3,7 +3,7 @@
 # when everything is there. Idempotent. Extra package names as arguments (CI's checks:
 # scripts/ci-checks.sh). Needs root (or sudo) only when something is missing.
 set -euo pipefail
-packages=(build-essential cmake libfmt-dev libspdlog-dev nlohmann-json3-dev
+packages=(build-essential cmake libeigen3-dev libfmt-dev libspdlog-dev nlohmann-json3-dev
           libboost-program-options-dev doctest-dev python3-matplotlib "$@")
 missing=()
 for p in "${packages[@]}"; do

@@ -10,6 +10,7 @@ import csv
 import json
 import math
 import os
+import sys
 
 import matplotlib
 
@@ -17,33 +18,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Ellipse, Polygon  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from shape import ellipse_of  # noqa: E402  (the engine's ellipse fit, one for every script)
+
 
 def read_csv(path):
     with open(path) as f:
         rows = list(csv.reader(line for line in f if not line.startswith("#")))
     return {h: [float(r[i]) for r in rows[1:]] for i, h in enumerate(rows[0])}
-
-
-def ellipse_of(xs, ys):
-    """Second-moment ellipse of a polygon: centre, semi-axes a >= b, angle."""
-    n = len(xs)
-    x0, y0 = xs[0], ys[0]
-    a2 = sx = sy = sxx = syy = sxy = 0.0
-    for k in range(n):
-        p, q = (xs[k] - x0, ys[k] - y0), (xs[(k + 1) % n] - x0, ys[(k + 1) % n] - y0)
-        c = p[0] * q[1] - q[0] * p[1]
-        a2 += c
-        sx += (p[0] + q[0]) * c
-        sy += (p[1] + q[1]) * c
-        sxx += (p[0] ** 2 + p[0] * q[0] + q[0] ** 2) * c
-        syy += (p[1] ** 2 + p[1] * q[1] + q[1] ** 2) * c
-        sxy += (p[0] * q[1] + 2 * p[0] * p[1] + 2 * q[0] * q[1] + q[0] * p[1]) * c
-    area = a2 / 2
-    cx, cy = sx / (3 * a2), sy / (3 * a2)
-    ixx, iyy, ixy = sxx / 12 - area * cx * cx, syy / 12 - area * cy * cy, sxy / 24 - area * cx * cy
-    mean, dev = (ixx + iyy) / 2, math.hypot((ixx - iyy) / 2, ixy)
-    return (cx + x0, cy + y0), 2 * math.sqrt((mean + dev) / area), 2 * math.sqrt(max(mean - dev, 0) / area), \
-        0.5 * math.atan2(2 * ixy, ixx - iyy)
 
 
 def flow_curve(runs, out):

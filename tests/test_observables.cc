@@ -1,7 +1,9 @@
 // Shape observables against hand-computed cases, and the state file round trip.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "engine/Geometry.h"
 #include "engine/Output.h"
@@ -40,6 +42,49 @@ TEST_CASE("a finely sampled ellipse gives its semi-axes and angle to O(1/N^2)") 
     CHECK(e.orientation == doctest::Approx(angle).epsilon(1e-9));
     CHECK(e.area == doctest::Approx(pi * 1e-6).epsilon(1e-5));
   }
+}
+
+TEST_CASE("the ellipse fit (Eigen's 2x2 eigensolver) agrees with the closed form to rounding") {
+  // Independent check of engine/Geometry.cc's Eigen path: the closed-form eigenvalues of a 2x2
+  // symmetric tensor, mean +- hypot(half difference, off-diagonal), and the angle
+  // atan2(2 ixy, ixx - iyy) / 2, on rings of aspect 1.01 to 4 at any angle. The two differ by
+  // rounding only: measured 3.4e-13 relative on the axes and 8.7e-13 rad on the angle.
+  std::uint64_t seed = 12345;
+  auto uniform = [&seed] {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return double(seed >> 11) * 0x1.0p-53;
+  };
+  double worst_axis = 0, worst_angle = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    const double aspect = 1.01 + 3 * uniform(), angle = pi * (uniform() - 0.5);
+    const int n = 8 + int(60 * uniform());
+    const auto ring = ellipse_ring({5e-3 * uniform(), 2e-3 * uniform()}, 1e-3, n, aspect, angle);
+    const auto e = polygon_ellipse(ring);
+    // The same moments by the shoelace sums, here about the centroid directly.
+    double a2 = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+    for (int k = 0; k < n; ++k) {
+      const Vec2 p = ring[k], q = ring[(k + 1) % n];
+      const double c = p.x * q.y - q.x * p.y;
+      a2 += c, sx += (p.x + q.x) * c, sy += (p.y + q.y) * c;
+      sxx += (p.x * p.x + p.x * q.x + q.x * q.x) * c;
+      syy += (p.y * p.y + p.y * q.y + q.y * q.y) * c;
+      sxy += (p.x * q.y + 2 * p.x * p.y + 2 * q.x * q.y + q.x * p.y) * c;
+    }
+    const double area = a2 / 2, cx = sx / (3 * a2), cy = sy / (3 * a2);
+    const double ixx = sxx / 12 - area * cx * cx, iyy = syy / 12 - area * cy * cy,
+                 ixy = sxy / 24 - area * cx * cy;
+    const double mean = (ixx + iyy) / 2, dev = std::hypot((ixx - iyy) / 2, ixy);
+    const double major = 2 * std::sqrt((mean + dev) / area), minor = 2 * std::sqrt((mean - dev) / area);
+    const double theta = 0.5 * std::atan2(2 * ixy, ixx - iyy);
+    worst_axis = std::max({worst_axis, std::abs(e.semi_major / major - 1), std::abs(e.semi_minor / minor - 1)});
+    double d = std::abs(e.orientation - theta);
+    worst_angle = std::max(worst_angle, std::min(d, pi - d));
+  }
+  MESSAGE("largest relative axis difference " << worst_axis << ", angle " << worst_angle << " rad");
+  // Bounds 30x the measured: the moments here, from absolute coordinates, round differently from
+  // the engine's (taken relative to the first node), and that, not the solver, sets the figures.
+  CHECK(worst_axis < 1e-11);
+  CHECK(worst_angle < 3e-11);
 }
 
 TEST_CASE("state files round-trip exactly") {

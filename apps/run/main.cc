@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
         "overwrite", "allow writing into an existing non-empty output directory")(
         "threads,t", po::value(&threads), "worker threads (overrides threads)")(
         "set", po::value(&sets)->composing(), "override a pipeline value: --set integrator.dt=5e-7")(
-        "list-modules", "list the registered forces, integrators and observables");
+        "list-modules", "list the registered forces, integrators, post-step modules and observables");
     po::variables_map vm;
     if (auto stop = parse_command_line(opts, argc, argv, vm)) return *stop;
     if (vm.count("list-modules")) {

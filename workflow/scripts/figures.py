@@ -29,6 +29,9 @@ from matplotlib.patches import Ellipse  # noqa: E402
 
 from study_csv import read_csv  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+from shape import ellipse_of  # noqa: E402  (the engine's ellipse fit, one for every script)
+
 MARKERS = {"I": "o", "II": "s", "III": "^", "IV": "v", "V": "D", "VI": "P"}
 
 
@@ -140,40 +143,6 @@ def read_vtp(path):
     return points, rings, cell
 
 
-def ellipse_of(poly):
-    """Centroid, semi-axes a >= b and major-axis angle of the ellipse with the polygon's second
-    moments of area (Green's theorem over the outline)."""
-    n = len(poly)
-    area = cx = cy = 0.0
-    for i in range(n):
-        x0, y0 = poly[i]
-        x1, y1 = poly[(i + 1) % n]
-        c = x0 * y1 - x1 * y0
-        area += c
-        cx += (x0 + x1) * c
-        cy += (y0 + y1) * c
-    area /= 2
-    cx /= 6 * area
-    cy /= 6 * area
-    ixx = iyy = ixy = 0.0
-    for i in range(n):
-        x0, y0 = poly[i][0] - cx, poly[i][1] - cy
-        x1, y1 = poly[(i + 1) % n][0] - cx, poly[(i + 1) % n][1] - cy
-        c = x0 * y1 - x1 * y0
-        ixx += (y0 * y0 + y0 * y1 + y1 * y1) * c  # integral of y^2
-        iyy += (x0 * x0 + x0 * x1 + x1 * x1) * c  # integral of x^2
-        ixy += (x0 * y1 + 2 * x0 * y0 + 2 * x1 * y1 + x1 * y0) * c
-    ixx /= 12
-    iyy /= 12
-    ixy /= 24
-    cxx, cyy, cxy = iyy / area, ixx / area, ixy / area  # covariance of x and y over the area
-    tr, det = cxx + cyy, cxx * cyy - cxy * cxy
-    disc = math.sqrt(max(tr * tr / 4 - det, 0.0))
-    l1, l2 = tr / 2 + disc, tr / 2 - disc
-    theta = 0.5 * math.atan2(2 * cxy, cxx - cyy)
-    return (cx, cy), 2 * math.sqrt(l1), 2 * math.sqrt(max(l2, 0.0)), theta
-
-
 def snapshot_near(results, run, time):
     d = os.path.join(results, f"run_{run}")
     best = None
@@ -202,7 +171,7 @@ def fig4(results, run, summary_rows, path, want=(116.0, 11.6)):
         skip = len(cell.get("deformation", [])) - len(rings)
         for k, ring in enumerate(rings):
             poly = [points[i] for i in ring]
-            (cx, cy), a, b, theta = ellipse_of(poly)
+            (cx, cy), a, b, theta = ellipse_of([p[0] for p in poly], [p[1] for p in poly])
             ratios.append(a / b - 1)
             if "deformation" in cell and abs(cell["deformation"][skip + k] - (a / b - 1)) > 1e-6 * max(1.0, a / b):
                 sys.exit(f"figures.py: error: {f} bubble {k}: the engine's deformation {cell['deformation'][skip + k]:.9g} "

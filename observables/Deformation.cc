@@ -48,9 +48,9 @@ ShapeSummary shape_summary(const State& s) {
   return r;
 }
 
-class ShapeOrder : public Observable {
+class Deformation : public Observable {
  public:
-  ShapeOrder(Params& p, const BuildContext&) {
+  Deformation(Params& p, const BuildContext&) {
     every = p.integer("every", 100, Bound::at_least(1));
     file_ = p.file_name("file", "deformation.csv");
     files = {file_};
@@ -87,7 +87,7 @@ class ShapeOrder : public Observable {
   RunningStats deformation_, order_, angle_, roughness_;
 };
 
-DYSMAL_REGISTER_OBSERVABLE("deformation", ShapeOrder,
+DYSMAL_REGISTER_OBSERVABLE("deformation", Deformation,
                            "mean ellipse deformation a/b - 1, nematic order S, mean angle, outline roughness")
 
 }  // namespace dysmal
