@@ -1,10 +1,10 @@
 // The segment-pair contact kernel of the force loop: the geometry of spec section 3 and the
 // viscous force of Eq. 3 in one inline function, sharing the cross and dot products between
-// the crossing test, the closest points and the overlap; the elastic part is the law's. It computes what segment_geometry()
-// and contact_force() (tests/ReferenceKernel.cc, the readable reference) compute; a test compares the
-// two on random pairs. Real = float evaluates the geometry in single precision from
-// coordinates taken relative to a0 in double, so the large absolute positions never lose
-// digits (docs/performance.md).
+// the crossing test, the closest points and the overlap; the elastic part is the law's. It computes
+// what segment_geometry() and contact_force() (tests/ReferenceKernel.cc, the readable reference)
+// compute; a test compares the two on random pairs. Real = float evaluates the geometry in single
+// precision from coordinates taken relative to a0 in double, so the large absolute positions never
+// lose digits (docs/performance.md).
 #pragma once
 
 #include <cmath>

@@ -63,19 +63,24 @@ class Deformation : public Observable {
   void sample(const Simulation& sim) override {
     const ShapeSummary r = shape_summary(sim.state);
     if (csv_.is_open())
-      csv_.row({double(sim.state.step), sim.state.time, r.deformation, r.nematic.order, r.nematic.angle, r.roughness});
+      csv_.row({double(sim.state.step), sim.state.time, r.deformation, r.nematic.order,
+                r.nematic.angle, r.roughness});
     if (!sim.averaging) return;
     deformation_.add(r.deformation), order_.add(r.nematic.order), angle_.add(r.nematic.angle);
     roughness_.add(r.roughness);
   }
-  void begin_window() override { deformation_.reset(), order_.reset(), angle_.reset(), roughness_.reset(); }
+  void begin_window() override {
+    deformation_.reset(), order_.reset(), angle_.reset(), roughness_.reset();
+  }
   std::vector<std::pair<std::string, double>> window_results() const override {
     return {{"deformation", deformation_.mean()},
             {"nematic_order", order_.mean()},
             {"mean_orientation", angle_.mean()},
             {"roughness", roughness_.mean()}};
   }
-  json save() const override { return {deformation_.save(), order_.save(), angle_.save(), roughness_.save()}; }
+  json save() const override {
+    return {deformation_.save(), order_.save(), angle_.save(), roughness_.save()};
+  }
   void restore(const json& j) override {
     deformation_.restore(j[0]), order_.restore(j[1]), angle_.restore(j[2]);
     if (j.size() > 3) roughness_.restore(j[3]);
@@ -87,7 +92,8 @@ class Deformation : public Observable {
   RunningStats deformation_, order_, angle_, roughness_;
 };
 
-DYSMAL_REGISTER_OBSERVABLE("deformation", Deformation,
-                           "mean ellipse deformation a/b - 1, nematic order S, mean angle, outline roughness")
+DYSMAL_REGISTER_OBSERVABLE(
+    "deformation", Deformation,
+    "mean ellipse deformation a/b - 1, nematic order S, mean angle, outline roughness")
 
 }  // namespace dysmal

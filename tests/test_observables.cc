@@ -74,9 +74,11 @@ TEST_CASE("the ellipse fit (Eigen's 2x2 eigensolver) agrees with the closed form
     const double ixx = sxx / 12 - area * cx * cx, iyy = syy / 12 - area * cy * cy,
                  ixy = sxy / 24 - area * cx * cy;
     const double mean = (ixx + iyy) / 2, dev = std::hypot((ixx - iyy) / 2, ixy);
-    const double major = 2 * std::sqrt((mean + dev) / area), minor = 2 * std::sqrt((mean - dev) / area);
+    const double major = 2 * std::sqrt((mean + dev) / area),
+                 minor = 2 * std::sqrt((mean - dev) / area);
     const double theta = 0.5 * std::atan2(2 * ixy, ixx - iyy);
-    worst_axis = std::max({worst_axis, std::abs(e.semi_major / major - 1), std::abs(e.semi_minor / minor - 1)});
+    worst_axis = std::max(
+        {worst_axis, std::abs(e.semi_major / major - 1), std::abs(e.semi_minor / minor - 1)});
     double d = std::abs(e.orientation - theta);
     worst_angle = std::max(worst_angle, std::min(d, pi - d));
   }

@@ -30,13 +30,16 @@ int main(int argc, char** argv) {
     std::string config, out;
     int threads = 0;
     std::vector<std::string> sets;
-    opts.add_options()("help,h", "show this help")("config,c", po::value(&config), "pipeline JSON file")(
+    opts.add_options()("help,h", "show this help")("config,c", po::value(&config),
+                                                   "pipeline JSON file")(
         "check", "validate, print the resolved pipeline with defaults, and exit")(
         "out,o", po::value(&out), "output directory (overrides output.dir)")(
         "overwrite", "allow writing into an existing non-empty output directory")(
         "threads,t", po::value(&threads), "worker threads (overrides threads)")(
-        "set", po::value(&sets)->composing(), "override a pipeline value: --set integrator.dt=5e-7")(
-        "list-modules", "list the registered forces, integrators, post-step modules and observables");
+        "set", po::value(&sets)->composing(),
+        "override a pipeline value: --set integrator.dt=5e-7")(
+        "list-modules",
+        "list the registered forces, integrators, post-step modules and observables");
     po::variables_map vm;
     if (auto stop = parse_command_line(opts, argc, argv, vm)) return *stop;
     if (vm.count("list-modules")) {
