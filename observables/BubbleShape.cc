@@ -2,6 +2,7 @@
 // per sample.
 #include <cmath>
 
+#include "engine/CsvObservable.h"
 #include "engine/Geometry.h"
 #include "engine/Output.h"
 #include "engine/Registry.h"
@@ -9,18 +10,13 @@
 
 namespace dysmal {
 
-class BubbleShape : public Observable {
+class BubbleShape : public CsvObservable {
  public:
-  BubbleShape(Params& p, const BuildContext&) {
-    every = p.integer("every", 100, Bound::at_least(1));
-    file_ = p.file_name("file", "bubble_shape.csv");
-    files = {file_};
-  }
+  BubbleShape(Params& p, const BuildContext&) : CsvObservable(p, "bubble_shape") {}
   void start(const Simulation&, const std::string& dir, const std::string& hash) override {
-    if (dir.empty()) return;
-    csv_.open(dir + "/" + file_, "bubble_shape", hash,
-              {"step", "time", "bubble", "area", "perimeter", "pressure", "centroid_x",
-               "centroid_y", "semi_major", "semi_minor", "orientation", "deformation"});
+    open_csv(dir, hash,
+             {"step", "time", "bubble", "area", "perimeter", "pressure", "centroid_x", "centroid_y",
+              "semi_major", "semi_minor", "orientation", "deformation"});
   }
   void sample(const Simulation& sim) override {
     if (!csv_.is_open()) return;
@@ -33,13 +29,8 @@ class BubbleShape : public Observable {
                 e.semi_major, e.semi_minor, e.orientation, e.semi_major / e.semi_minor - 1});
     }
   }
-  void finish(const Simulation&) override {
-    if (csv_.is_open()) csv_.flush();
-  }
 
  private:
-  std::string file_;
-  CsvWriter csv_;
 };
 
 DYSMAL_REGISTER_OBSERVABLE("bubble_shape", BubbleShape,

@@ -1,23 +1,19 @@
 // Contact health figures: pairs in range, minimum film thickness and viscous power, for
 // bubble-bubble and bubble-wall contacts (as the contact modules last found them).
+#include "engine/CsvObservable.h"
 #include "engine/Output.h"
 #include "engine/Registry.h"
 #include "engine/Simulation.h"
 
 namespace dysmal {
 
-class Contacts : public Observable {
+class Contacts : public CsvObservable {
  public:
-  Contacts(Params& p, const BuildContext&) {
-    every = p.integer("every", 100, Bound::at_least(1));
-    file_ = p.file_name("file", "contacts.csv");
-    files = {file_};
-  }
+  Contacts(Params& p, const BuildContext&) : CsvObservable(p, "contacts") {}
   void start(const Simulation&, const std::string& dir, const std::string& hash) override {
-    if (dir.empty()) return;
-    csv_.open(dir + "/" + file_, "contacts", hash,
-              {"step", "time", "bubble_pairs", "wall_pairs", "min_film_bubble", "min_film_wall",
-               "power_dissipated_bubble", "power_dissipated_wall"});
+    open_csv(dir, hash,
+             {"step", "time", "bubble_pairs", "wall_pairs", "min_film_bubble", "min_film_wall",
+              "power_dissipated_bubble", "power_dissipated_wall"});
   }
   void sample(const Simulation& sim) override {
     if (!csv_.is_open()) return;
@@ -27,8 +23,6 @@ class Contacts : public Observable {
   }
 
  private:
-  std::string file_;
-  CsvWriter csv_;
 };
 
 DYSMAL_REGISTER_OBSERVABLE("contacts", Contacts,

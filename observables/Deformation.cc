@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/Analysis.h"
+#include "engine/CsvObservable.h"
 #include "engine/Geometry.h"
 #include "engine/Output.h"
 #include "engine/Registry.h"
@@ -48,17 +49,12 @@ ShapeSummary shape_summary(const State& s) {
   return r;
 }
 
-class Deformation : public Observable {
+class Deformation : public CsvObservable {
  public:
-  Deformation(Params& p, const BuildContext&) {
-    every = p.integer("every", 100, Bound::at_least(1));
-    file_ = p.file_name("file", "deformation.csv");
-    files = {file_};
-  }
+  Deformation(Params& p, const BuildContext&) : CsvObservable(p, "deformation") {}
   void start(const Simulation&, const std::string& dir, const std::string& hash) override {
-    if (dir.empty()) return;
-    csv_.open(dir + "/" + file_, "deformation", hash,
-              {"step", "time", "deformation", "nematic_order", "mean_orientation", "roughness"});
+    open_csv(dir, hash,
+             {"step", "time", "deformation", "nematic_order", "mean_orientation", "roughness"});
   }
   void sample(const Simulation& sim) override {
     const ShapeSummary r = shape_summary(sim.state);
@@ -87,8 +83,6 @@ class Deformation : public Observable {
   }
 
  private:
-  std::string file_;
-  CsvWriter csv_;
   RunningStats deformation_, order_, angle_, roughness_;
 };
 

@@ -2,6 +2,7 @@
 // dissipative force removes.
 #include <cmath>
 
+#include "engine/CsvObservable.h"
 #include "engine/Geometry.h"
 #include "engine/Output.h"
 #include "engine/Registry.h"
@@ -9,13 +10,9 @@
 
 namespace dysmal {
 
-class Energy : public Observable {
+class Energy : public CsvObservable {
  public:
-  Energy(Params& p, const BuildContext&) {
-    every = p.integer("every", 100, Bound::at_least(1));
-    file_ = p.file_name("file", "energy.csv");
-    files = {file_};
-  }
+  Energy(Params& p, const BuildContext&) : CsvObservable(p, "energy") {}
   void start(const Simulation& sim, const std::string& dir, const std::string& hash) override {
     if (dir.empty()) return;
     std::vector<std::string> cols{"step", "time", "kinetic"};
@@ -24,7 +21,7 @@ class Energy : public Observable {
       if (!std::isnan(f->dissipated_power())) cols.push_back("power_dissipated_" + f->type);
     }
     cols.push_back("total");
-    csv_.open(dir + "/" + file_, "energy", hash, cols);
+    open_csv(dir, hash, cols);
   }
   void sample(const Simulation& sim) override {
     if (!csv_.is_open()) return;
@@ -43,8 +40,6 @@ class Energy : public Observable {
   }
 
  private:
-  std::string file_;
-  CsvWriter csv_;
 };
 
 DYSMAL_REGISTER_OBSERVABLE("energy", Energy,

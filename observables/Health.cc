@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "engine/Analysis.h"
+#include "engine/CsvObservable.h"
 #include "engine/Geometry.h"
 #include "engine/Output.h"
 #include "engine/Registry.h"
@@ -25,13 +26,9 @@ struct Budget {
   }
 };
 
-class Health : public Observable {
+class Health : public CsvObservable {
  public:
-  Health(Params& p, const BuildContext&) {
-    every = p.integer("every", 100, Bound::at_least(1));
-    file_ = p.file_name("file", "health.csv");
-    files = {file_};
-  }
+  Health(Params& p, const BuildContext&) : CsvObservable(p, "health") {}
   void start(const Simulation& sim, const std::string& dir, const std::string& hash) override {
     total_area0_ = 0;
     for (std::size_t b = 0; b < sim.state.bubble_count(); ++b) total_area0_ += bubble_area(sim.state, int(b));
@@ -41,11 +38,11 @@ class Health : public Observable {
     // in (kinetic and stored parts), the tension's non-conservative power, the rate of change of
     // the stored energy (kinetic + surface + gas + film), and the residual in + post + tension -
     // dissipated - stored (0 for a closed budget, up to the time-step error); 0 in the first row.
-    csv_.open(dir + "/" + file_, "health", hash,
-              {"step", "time", "area_drift", "min_film_bubble", "min_film_wall", "bubble_pairs",
-               "wall_pairs", "max_speed", "power_in", "power_dissipated", "power_post_step",
-               "power_post_kinetic", "power_tension", "power_stored", "power_residual",
-               "stored_energy", "max_weight", "max_turning"});
+    open_csv(dir, hash,
+             {"step", "time", "area_drift", "min_film_bubble", "min_film_wall", "bubble_pairs",
+              "wall_pairs", "max_speed", "power_in", "power_dissipated", "power_post_step",
+              "power_post_kinetic", "power_tension", "power_stored", "power_residual",
+              "stored_energy", "max_weight", "max_turning"});
   }
   void sample(const Simulation& sim) override {
     const State& s = sim.state;
@@ -168,8 +165,6 @@ class Health : public Observable {
   }
 
  private:
-  std::string file_;
-  CsvWriter csv_;
   double total_area0_ = 1;
   RunningStats power_in_, power_out_, contacts_, power_post_, power_kinetic_, power_tension_,
       power_stored_;

@@ -3,27 +3,24 @@
 #include <cmath>
 
 #include "engine/Analysis.h"
+#include "engine/CsvObservable.h"
 #include "engine/Output.h"
 #include "engine/Registry.h"
 #include "engine/Simulation.h"
 
 namespace dysmal {
 
-class WallStress : public Observable {
+class WallStress : public CsvObservable {
  public:
-  WallStress(Params& p, const BuildContext& ctx) {
-    every = p.integer("every", 100, Bound::at_least(1));
-    file_ = p.file_name("file", "wall_stress.csv");
-    files = {file_};
+  WallStress(Params& p, const BuildContext& ctx) : CsvObservable(p, "wall_stress") {
     if (ctx.state.walls.size() != 2 || !ctx.state.box.periodic_x)
       p.fail("type", "wall_stress needs two walls and a periodic box (scene.box)");
   }
   void start(const Simulation& sim, const std::string& dir, const std::string& hash) override {
     stress_scale_ = mean_nominal_diameter(sim.state) / sim.state.materials.surface_tension;
-    if (dir.empty()) return;
-    csv_.open(dir + "/" + file_, "wall_stress", hash,
-              {"step", "time", "stress_bottom", "stress_top", "stress_mean", "elastic_stress_bottom",
-               "elastic_stress_top", "viscous_fx_bottom", "viscous_fx_top"});
+    open_csv(dir, hash,
+             {"step", "time", "stress_bottom", "stress_top", "stress_mean", "elastic_stress_bottom",
+              "elastic_stress_top", "viscous_fx_bottom", "viscous_fx_top"});
   }
   void sample(const Simulation& sim) override {
     const State& s = sim.state;
@@ -56,8 +53,6 @@ class WallStress : public Observable {
   }
 
  private:
-  std::string file_;
-  CsvWriter csv_;
   RunningStats mean_, bottom_, top_, elastic_;
   double stress_scale_ = NAN;  // <d> / sigma
 };

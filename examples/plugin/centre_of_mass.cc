@@ -1,22 +1,21 @@
 // Example observable (docs/adding-a-module.md): the foam's centre of mass and its velocity, as
 // a time series (centre_of_mass.csv) and, per averaging window, the mean x velocity in
 // summary.csv (a shear run's summary gets the column "mean_vx_cm").
-#include "engine/Output.h"
+#include "engine/CsvObservable.h"
 #include "engine/Registry.h"
 #include "engine/Simulation.h"
 
 namespace {
 
-class CentreOfMass : public dysmal::Observable {
+// CsvObservable (engine/CsvObservable.h) reads "every" and "file" (centre_of_mass.csv), names
+// the file for the loader's checks, opens it when the run has an output directory and flushes
+// it at the end.
+class CentreOfMass : public dysmal::CsvObservable {
  public:
-  CentreOfMass(dysmal::Params& p, const dysmal::BuildContext&) {
-    every = p.integer("every", 100, dysmal::Bound::at_least(1));
-    file_ = p.file_name("file", "centre_of_mass.csv");
-    files = {file_};  // the loader refuses two observables writing one file
-  }
+  CentreOfMass(dysmal::Params& p, const dysmal::BuildContext&)
+      : CsvObservable(p, "centre_of_mass") {}
   void start(const dysmal::Simulation&, const std::string& dir, const std::string& hash) override {
-    if (dir.empty()) return;  // a run without an output directory writes nothing
-    csv_.open(dir + "/" + file_, "centre_of_mass", hash, {"step", "time", "x", "y", "vx", "vy"});
+    open_csv(dir, hash, {"step", "time", "x", "y", "vx", "vy"});
   }
   void sample(const dysmal::Simulation& sim) override {
     const auto& n = sim.state.nodes;
@@ -43,8 +42,6 @@ class CentreOfMass : public dysmal::Observable {
   double last_vx() const { return last_vx_; }
 
  private:
-  std::string file_;
-  dysmal::CsvWriter csv_;
   double sum_vx_ = 0, last_vx_ = 0;
   long long count_ = 0;
 };
