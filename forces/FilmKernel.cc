@@ -12,7 +12,7 @@
 #include <cstring>
 
 #include "forces/RingKernels.h"
-#include "forces/laws/FilmLaw.h"  // kFilmTinyLength
+#include "forces/laws/FilmLaw.h"  // the law: film_gap, film_inside, film_point, film_share_gradient
 
 namespace dysmal {
 
@@ -57,15 +57,8 @@ __attribute__((always_inline)) inline void gaps_body(const FilmGapInput& in, std
     const double xi = x[i], yi = y[i], xj = x[j], yj = y[j], xe = x[j1], ye = y[j1];
     const double sh = image_shift(xj - xi, length, half, inv);
     const bool far = box_beyond(xi, yi, xj, yj, xe, ye, sh, range);
-    // node_segment_gap(xi, s0, s1) with s0 = (xj + sh, yj), s1 = (xe + sh, ye).
-    const double s0x = xj + sh, s1x = xe + sh;
-    const double dx = s1x - s0x, dy = ye - yj, dd = dx * dx + dy * dy;
-    double t = ((xi - s0x) * dx + (yi - yj) * dy) / (dd > 0 ? dd : 1.0);
-    t = dd > 0 ? t : 0.0;
-    t = t < 0 ? 0.0 : (t > 1 ? 1.0 : t);
-    const double rx = xi - (s0x + t * dx), ry = yi - (yj + t * dy);
-    const double g = std::sqrt(rx * rx + ry * ry);
-    gap[k] = far ? INFINITY : g;
+    // The law's gap (its normal, unused here, is left out by the compiler).
+    gap[k] = far ? INFINITY : film_gap(xi, yi, xj + sh, yj, xe + sh, ye).gap;
   }
 }
 
@@ -100,12 +93,10 @@ __attribute__((always_inline)) inline std::size_t moved_body(const double* __res
   return count;
 }
 
-constexpr double kTinyLength = kFilmTinyLength;
-
-// Every operation in the order FilmLaw.h does it (node_segment_gap, inside_outline,
-// node_share, film_force with sides = 1/2, add_share_gradient), so the values are the same
-// bits; tests/test_film_kernel.cc checks that against FilmLaw.h.
-// kTangential: viscous_mode "tangential", a template parameter because GCC 12 does not
+// The film law's own operations (forces/laws/FilmLaw.h: film_gap, film_inside, film_point,
+// film_share_gradient, the functions the readable law calls too), so a change of the law is
+// one edit there; tests/test_film_kernel.cc checks that every instruction set gives the law's
+// bits. kTangential: viscous_mode "tangential", a template parameter because GCC 12 does not
 // vectorise a select on a loop-invariant bool ("relevant stmt not supported").
 template <bool kTangential>
 __attribute__((always_inline)) inline void contacts_loop(
@@ -119,78 +110,39 @@ __attribute__((always_inline)) inline void contacts_loop(
     double* __restrict o_e, double* __restrict o_d, double* __restrict o_g,
     double* __restrict o_in) {
   const double length = in.length_x, half = 0.5 * length, inv = length > 0 ? 1 / length : 0.0;
-  const double depth = in.depth, k_e = in.k_e, d_e = in.d_e, d_int = in.d_int, mu = in.viscosity,
-               l_floor = in.l_floor;
+  ContactParams p;  // the law's parameters, loop-invariant
+  p.depth = in.depth, p.k_e = in.k_e, p.d_e = in.d_e, p.d_int = in.d_int;
+  p.viscosity = in.viscosity, p.l_floor = in.l_floor;
   for (std::size_t w = w0; w < w1; ++w) {
     const int i = node[w], j = seg[w], j1 = end[w];
     const int ip = prev[i], in_ = next[i], jp = prev[j], jn = next[j1];
     const double xi = x[i], yi = y[i];
     const double sh = image_shift(x[j] - xi, length, half, inv);
-    // node_segment_gap
     const double s0x = x[j] + sh, s0y = y[j], s1x = x[j1] + sh, s1y = y[j1];
-    const double dx = s1x - s0x, dy = s1y - s0y, dd = dx * dx + dy * dy;
-    double t = ((xi - s0x) * dx + (yi - s0y) * dy) / (dd > 0 ? dd : 1.0);
-    t = dd > 0 ? t : 0.0;
-    t = t < 0 ? 0.0 : (t > 1 ? 1.0 : t);
-    const double rx = xi - (s0x + t * dx), ry = yi - (s0y + t * dy);
-    const double gap = std::sqrt(rx * rx + ry * ry);
-    const double inv_gap = 1 / (gap > 0 ? gap : 1.0);
-    const double nx = gap > 0 ? rx * inv_gap : 0.0, ny = gap > 0 ? ry * inv_gap : 0.0;
-    // inside_outline: u the segment's outward normal; m the adjacent segment's at the nearer
-    // end (sp-s0 at the start, s1-sn at the end), u itself in the interior; ref the end (s0
-    // in the interior). Both neighbours are loaded whatever t is: a load under a condition
-    // keeps GCC from vectorising.
-    const double ux = s1y - s0y, uy = -(s1x - s0x);
-    const bool at_start = t <= 0, at_end = t >= 1;  // t is in [0, 1]: not both
+    const NodeGap g = film_gap(xi, yi, s0x, s0y, s1x, s1y);
+    // Both of the segment's neighbours are loaded whatever t is: a load under a condition keeps
+    // GCC from vectorising.
     const double spx = x[jp] + sh, spy = y[jp], snx = x[jn] + sh, sny = y[jn];
-    const double psx = s0y - spy, psy = -(s0x - spx), pex = sny - s1y, pey = -(snx - s1x);
-    const double mx = at_start ? psx : (at_end ? pex : ux),
-                 my = at_start ? psy : (at_end ? pey : uy);
-    const double refx = at_end ? s1x : s0x, refy = at_end ? s1y : s0y;
-    const double ddx = xi - refx, ddy = yi - refy;
-    const double lu = std::sqrt(ux * ux + uy * uy), lm = std::sqrt(mx * mx + my * my);
-    const double du = ddx * ux + ddy * uy, dm = ddx * mx + ddy * my;
-    const double side = du * std::max(lm, kTinyLength) + dm * std::max(lu, kTinyLength);
-    o_in[w] = side <= 0 ? 1.0 : 0.0;
+    o_in[w] = film_inside(xi, yi, g.t, spx, spy, s0x, s0y, s1x, s1y, snx, sny) ? 1.0 : 0.0;
     // node_share
     const double ax = xi - x[ip], ay = yi - y[ip], la = std::sqrt(ax * ax + ay * ay);
     const double bx = x[in_] - xi, by = y[in_] - yi, lb = std::sqrt(bx * bx + by * by);
     const double share = 0.5 * (la + lb);
-    // film_force(gap, share, sides = 0.5, v_i, v_q)
+    // film_force(gap, share, sides = 1/2, v_i, v_q)
+    const double t = g.t;
     const double vqx = (1 - t) * vx[j] + t * vx[j1], vqy = (1 - t) * vy[j] + t * vy[j1];
-    const double scale = 0.5 * share * depth;
-    const bool elastic = gap < d_e, viscous = gap < d_int;
-    const double q = 1 - gap / d_e;
-    const double push = scale * k_e * q;
-    double fx = 0, fy = 0;
-    fx += elastic ? push * nx : 0.0;
-    fy += elastic ? push * ny : 0.0;
-    o_e[w] = elastic ? 0.5 * scale * k_e * d_e * q * q : 0.0;
-    const double dU_dw = elastic ? 0.5 * 0.5 * depth * k_e * d_e * q * q : 0.0;
-    double dvx = vx[i] - vqx, dvy = vy[i] - vqy;
-    const double along = -dvx * ny + dvy * nx;
-    if constexpr (kTangential) dvx = -ny * along, dvy = nx * along;
-    const double c = scale * mu / (gap > l_floor ? gap : l_floor);
-    fx -= viscous ? c * dvx : 0.0;
-    fy -= viscous ? c * dvy : 0.0;
-    o_d[w] = viscous ? c * (dvx * dvx + dvy * dvy) : 0.0;
+    const FilmPoint f =
+        film_point<kTangential>(g.gap, g.nx, g.ny, share, 0.5, vx[i] - vqx, vy[i] - vqy, p);
+    double fx = f.fx, fy = f.fy;
+    o_e[w] = f.energy;
+    o_d[w] = f.dissipated;
     o_0x[w] = -(1 - t) * fx, o_0y[w] = -(1 - t) * fy;
     o_1x[w] = -t * fx, o_1y[w] = -t * fy;
     // add_share_gradient(a, la, b, lb, dU_dw) onto (0, on_node = f, 0)
-    const bool shares = dU_dw != 0;
-    const double cg = 0.5 * dU_dw;
-    const double ia = la > 0 ? 1 / (la > 0 ? la : 1.0) : 0.0,
-                 ib = lb > 0 ? 1 / (lb > 0 ? lb : 1.0) : 0.0;
-    const double tax = ax * ia, tay = ay * ia, tbx = bx * ib, tby = by * ib;
     double px = 0, py = 0, qx = 0, qy = 0;
-    px += shares ? cg * tax : 0.0;
-    py += shares ? cg * tay : 0.0;
-    fx -= shares ? cg * (tax - tbx) : 0.0;
-    fy -= shares ? cg * (tay - tby) : 0.0;
-    qx -= shares ? cg * tbx : 0.0;
-    qy -= shares ? cg * tby : 0.0;
+    film_share_gradient(ax, ay, la, bx, by, lb, f.share_gradient, px, py, fx, fy, qx, qy);
     o_nx[w] = fx, o_ny[w] = fy, o_px[w] = px, o_py[w] = py, o_qx[w] = qx, o_qy[w] = qy;
-    o_g[w] = gap;
+    o_g[w] = g.gap;
   }
 }
 

@@ -22,52 +22,24 @@
 
 namespace dysmal {
 
-// The Verlet skin's default: 160 um for the film law, whose per-step filter keeps only the
-// candidates near enough, so that a wider list costs little and halves the rebuilds (+7 % on
-// the standard scene, 1 thread, alternating runs; docs/performance.md); 80 um for eq4 and
-// gradient, which evaluate every listed pair on every step.
-namespace {
-const std::vector<std::string> kElasticLaws = {"film", "eq4", "gradient"};
-
-double read_skin(Params& p) {
-  const bool film = p.choice("elastic_law", "film", kElasticLaws) == "film";
-  return p.real("skin", film ? 1.6e-4 : 8e-5, Bound::non_negative());
-}
-}  // namespace
-
 class SegmentContact : public Force, public HealthCheck {
  public:
   SegmentContact(Params& p, const BuildContext& ctx)
       : c_(read_contact_params(p, ctx.state)),
-        neighbours_(c_.range(), read_skin(p),
+        law_(&find_law(p)),
+        neighbours_(c_.range(), p.real("skin", law_->skin, Bound::non_negative()),
                     p.choice("neighbours", "verlet", {"verlet", "all_pairs"}) == "all_pairs",
                     p.flag("self_contact", false)),
         single_(p.choice("precision", "double", {"double", "single"}) == "single"),
         pool_(ctx.pool) {
-    // "eq4": the spec's Eq. 4 (force along l̂, split as `split` says). "gradient": minus the
-    // gradient of U = k_e dz d_e l_con (1 - l/d_e)^2 / 2, i.e. Eq. 4 weighted by the closest
-    // points plus the force of the overlap's own gradient (docs/model.md, "Energy growth").
-    // "film" (spec 3a, the default): each node against the nearest segment of each other
-    // bubble, Eq. 3 and 4 as stress densities over the node's share of its outline.
-    const std::string law = p.choice("elastic_law", "film", kElasticLaws);
-    film_ = law == "film";
+    film_ = law_->compute_single == nullptr;
     if (film_ && p.flag("self_contact", false))
       p.fail("self_contact", "the film law acts between bubbles only; use elastic_law \"eq4\" for self contact");
     if (film_ && single_) p.fail("precision", "the film law runs in double precision only");
     // The loop is chosen once: one instantiation per law and precision, no branch per pair.
-    if (film_) {
-      compute_law_ = &SegmentContact::compute_film;
-    } else if (law == "gradient") {
-      compute_law_ = single_ ? &SegmentContact::compute_pairs<GradientLaw, float>
-                             : &SegmentContact::compute_pairs<GradientLaw, double>;
-      energy_law_ = &SegmentContact::pair_energy<GradientLaw>;
-      concentration_ = GradientLaw::concentration(c_);
-    } else {
-      compute_law_ = single_ ? &SegmentContact::compute_pairs<Eq4Law, float>
-                             : &SegmentContact::compute_pairs<Eq4Law, double>;
-      energy_law_ = &SegmentContact::pair_energy<Eq4Law>;
-      concentration_ = Eq4Law::concentration(c_);
-    }
+    compute_law_ = single_ ? law_->compute_single : law_->compute_double;
+    energy_law_ = law_->energy;
+    concentration_ = law_->concentration(c_);
     const int t = pool_->size();
     buffers_.resize(t);
     tallies_.resize(t);
@@ -197,12 +169,11 @@ class SegmentContact : public Force, public HealthCheck {
   std::optional<std::string> check(const State&) override { return crossing_; }
   double max_frequency(const State& s) const override { return contact_frequency(c_, s, concentration_); }
   DtAdvice dt_advice() const override {
-    if (compute_law_ != &SegmentContact::compute_pairs<GradientLaw, double> &&
-        compute_law_ != &SegmentContact::compute_pairs<GradientLaw, float>)
-      return {};
-    return {5e-7,
-            "docs/model.md (\"Energy growth\") advises for elastic_law \"gradient\" (its "
-            "energy drift and node bunching were measured at 1 us)"};
+    if (law_->advised_dt <= 0) return {};
+    return {law_->advised_dt,
+            fmt::format("docs/model.md (\"Energy growth\") measured as adequate for "
+                        "elastic_law \"{}\"",
+                        law_->name)};
   }
   double dissipated_power() const override { return dissipated_; }
   // The film energy sum of U = k_e dz d_e l_con (1 - l/d_e)^2 / 2 over the pairs in the
@@ -250,7 +221,51 @@ class SegmentContact : public Force, public HealthCheck {
         return where + ": " + fold + ", a slack or overloaded outline, not a squeezed film";
     return where + " (a film was squeezed through)";
   }
+  // The elastic laws by name: each entry is what the module needs of one law. The pair laws
+  // (forces/laws/: Eq4Law, GradientLaw) give their own name, default skin, advised dt
+  // and frequency concentration; adding one is its header, one line in laws() and its test.
+  // The film law (spec 3a, forces/laws/FilmLaw.h) runs its own loop (forces/FilmLoop.cc), in
+  // double precision only.
+  struct Law {
+    std::string name;
+    void (SegmentContact::*compute_double)(State&);
+    void (SegmentContact::*compute_single)(State&);        // nullptr: double precision only
+    double (SegmentContact::*energy)(const State&) const;  // nullptr: the film loop's
+    double (*concentration)(const ContactParams&);
+    double skin;        // the Verlet skin's default (m)
+    double advised_dt;  // s, 0 for none
+  };
+  template <class L>
+  static Law pair_law() {
+    return {L::name,
+            &SegmentContact::compute_pairs<L, double>,
+            &SegmentContact::compute_pairs<L, float>,
+            &SegmentContact::pair_energy<L>,
+            &L::concentration,
+            L::default_skin,
+            L::advised_dt};
+  }
+  static const std::vector<Law>& laws() {
+    // The film law's skin: 160 um, since its per-step filter keeps only the candidates near
+    // enough, so a wider list costs little and halves the rebuilds (+7 % on the standard scene,
+    // 1 thread, alternating runs; docs/performance.md).
+    static const std::vector<Law> table = {{"film", &SegmentContact::compute_film, nullptr, nullptr,
+                                            [](const ContactParams&) { return 1.0; }, 1.6e-4, 0.0},
+                                           pair_law<Eq4Law>(),
+                                           pair_law<GradientLaw>()};
+    return table;
+  }
+  static const Law& find_law(Params& p) {
+    std::vector<std::string> names;
+    for (const auto& l : laws()) names.push_back(l.name);
+    const std::string name = p.choice("elastic_law", "film", names);
+    for (const auto& l : laws())
+      if (l.name == name) return l;
+    throw std::logic_error("elastic_law: " + name);  // choice() refused any other name
+  }
+
   ContactParams c_;
+  const Law* law_;
   SegmentNeighbours neighbours_;
   bool single_;  // pair geometry in float from a0-relative coordinates (a cost lever)
   ThreadPool* pool_;

@@ -9,6 +9,10 @@ namespace dysmal {
 
 struct Eq4Law {
   static constexpr const char* name = "eq4";
+  // The Verlet skin's default (m): every listed pair is evaluated on every step, so a narrow
+  // list pays (80 um; docs/performance.md).
+  static constexpr double default_skin = 8e-5;
+  static constexpr double advised_dt = 0;  // none beyond the stability limit
   // Frequency estimate: the equal split shares a contact's spring between two nodes; the
   // closest-point split can put it on one (twice the stiffness per node mass).
   static double concentration(const ContactParams& p) { return p.closest ? 2 : 1; }

@@ -40,6 +40,10 @@ inline void add_projection_gradient(Vec2 s0, Vec2 s1, Vec2 q0, Vec2 q1, double w
 
 struct GradientLaw {
   static constexpr const char* name = "gradient";
+  static constexpr double default_skin = 8e-5;  // m, as Eq4Law
+  // docs/model.md ("Energy growth") measured its energy drift and node bunching at 1 us and
+  // found 0.5 us adequate: an accuracy advice, not a stability bound.
+  static constexpr double advised_dt = 5e-7;
   // The closest-point weights put a pair's whole spring on one node where the closest point is
   // an end point: twice the stiffness per node mass of the equal split.
   static double concentration(const ContactParams&) { return 2; }
