@@ -139,11 +139,13 @@ class Observable {
   virtual void start(const Simulation& sim, const std::string& dir, const std::string& hash) = 0;
   virtual void sample(const Simulation& sim) = 0;
   virtual void finish(const Simulation&) {}
-  // Averaging windows (the shear driver: one per hold, after its transient). Samples taken while
-  // sim.averaging is set go into the window; results are named scalars for summary.csv.
+  // Averaging windows, opened and closed by whoever drives the run (a study: the shear driver
+  // opens one per hold, studies/shear/ShearDriver.h). Samples taken while sim.averaging is set
+  // go into the window; results are named scalars for the driver's summary.
   virtual void begin_window() {}
   virtual std::vector<std::pair<std::string, double>> window_results() const { return {}; }
-  // Called when a window closes; label is the window's wall shear rate.
+  // Called when a window closes, with the driver's label for it (a number; the shear driver's
+  // is the hold's wall shear rate).
   virtual void end_window(const Simulation&, double /*label*/) {}
   // Accumulators, for checkpoints taken inside a window.
   virtual json save() const { return json::object(); }
@@ -157,8 +159,8 @@ class Observable {
   // The files (plain names in the output directory) this observable writes; the loader refuses
   // two observables writing the same one and any of the engine's own files.
   std::vector<std::string> files;
-  // Those of files whose rows are keyed by window (first column: the window's label, a wall
-  // shear rate) rather than by step: a resumed run keeps their rows of finished windows only.
+  // Those of files whose rows are keyed by window (first column: the window's label) rather
+  // than by step: a resumed run keeps their rows of finished windows only.
   std::vector<std::string> window_files;
 };
 

@@ -1,6 +1,10 @@
 // The shear study (spec section 5), after the foam's relaxation (engine/FoamRelaxation.h): a sweep
 // of wall shear rates each held for a duration with a transient left out of the averages,
 // summary.csv, checkpoints and resume.
+// The observables' averaging windows (engine/Module.h) are the holds: one opens when a rate's
+// transient is over and closes at the end of its hold, labelled with the hold's wall shear
+// rate (1/s); a summary row is that rate, then every observable's window results in pipeline
+// order, then the hold's end time.
 #pragma once
 
 #include <string>
