@@ -19,7 +19,6 @@ struct ContactParams {
   bool tangential = false;  // viscous_mode "tangential": only the part of v_a - v_b across l̂
   bool lever = false;       // split "lever": by the overlap centre instead of equal halves
   bool closest = false;     // split "closest": by the closest points' parameters (spec's wording)
-  bool film = false;        // wall_contact elastic_law "film" (spec 3a): per-node collocation
   double range() const { return d_e > d_int ? d_e : d_int; }
 };
 

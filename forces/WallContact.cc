@@ -26,7 +26,7 @@ class WallContact : public Force, public HealthCheck {
     // the viscous part against the wall's velocity at the same node.
     const std::string law = p.choice("elastic_law", "film", {"film", "nearest", "per_node"});
     per_node_ = law == "per_node";
-    c_.film = law == "film";
+    film_ = law == "film";
     if (ctx.state.walls.empty())
       p.fail("type", "wall_contact needs walls: set scene.box.walls to true");
   }
@@ -38,7 +38,7 @@ class WallContact : public Force, public HealthCheck {
     const int threads = pool_ ? pool_->size() : 1;
     tallies_.resize(threads);
     const std::size_t walls = s.walls.size();
-    const bool refresh = c_.film && near_walls_stale(s, threads);
+    const bool refresh = film_ && near_walls_stale(s, threads);
     if (refresh) prepare_near_walls(s, threads);
     auto work = [&](int t) {
       Tally& tally = tallies_[t];
@@ -48,12 +48,12 @@ class WallContact : public Force, public HealthCheck {
       auto& n = s.nodes;
       const double reach = c_.range();
       const auto [b0, b1] = ThreadPool::block(s.bubble_count(), t, threads);
-      if (c_.film && refresh) list_near_walls(s, t, b0, b1);
+      if (film_ && refresh) list_near_walls(s, t, b0, b1);
       for (std::size_t w = 0; w < walls; ++w) {
         const Wall& wall = s.walls[w];
         WallSum& sum = tally.wall[w];
         const Vec2 v_wall{wall.velocity_x, wall.velocity_y};
-        if (c_.film) {
+        if (film_) {
           film_wall(s, wall, near_[t][w], tally, sum);
           continue;
         }
@@ -118,7 +118,7 @@ class WallContact : public Force, public HealthCheck {
   // The film energy against the walls (the film law's potential; the other laws store none that
   // their forces conserve, and report none).
   double potential_energy(const State& s) const override {
-    if (!c_.film) return std::nan("");
+    if (!film_) return std::nan("");
     double u = 0;
     for (const Wall& wall : s.walls)
       for (std::size_t b = 0; b < s.bubble_count(); ++b) {
@@ -241,6 +241,7 @@ class WallContact : public Force, public HealthCheck {
   std::vector<double> ref_y_, ref_wall_y_;           // y of the nodes and walls at the listing
   int near_threads_ = -1;
   bool per_node_ = false;
+  bool film_ = false;  // elastic_law "film" (spec 3a): per-node collocation
   std::optional<std::string> crossing_;
   double dissipated_ = 0;
 };

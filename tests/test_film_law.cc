@@ -15,7 +15,6 @@ using testing::rectangle;
 namespace {
 ContactParams film_params() {
   ContactParams p;
-  p.film = true;
   return p;
 }
 double bubble_fx(const State& s, int b) {
