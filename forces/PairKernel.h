@@ -7,6 +7,7 @@
 // lose digits (docs/performance.md).
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
 
 #include "forces/ContactParams.h"
@@ -48,34 +49,37 @@ template <class Real, class Law>
 [[gnu::always_inline]] inline PairOutcome pair_kernel(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1, Vec2 va, Vec2 vb,
                                const ContactParams& p, PairForce& out) {
   using R = Real;
-  const R dx = R(a1.x - a0.x), dy = R(a1.y - a0.y);  // a's direction
-  const R ex = R(b1.x - b0.x), ey = R(b1.y - b0.y);  // b's direction
-  const R u0x = R(b0.x - a0.x), u0y = R(b0.y - a0.y);  // b0 from a0
-  const R u1x = R(b1.x - a0.x), u1y = R(b1.y - a0.y);  // b1 from a0
-  const R w1x = R(a1.x - b0.x), w1y = R(a1.y - b0.y);  // a1 from b0 (a0 from b0 is -u0)
+  using V = Eigen::Matrix<R, 2, 1>;
+  // cross(u, v) = u x v (the z component); Eigen's 2-vectors have dot but no 2-D cross.
+  auto cross = [](const V& u, const V& v) { return u.x() * v.y() - u.y() * v.x(); };
+  auto rel = [](Vec2 q, Vec2 o) { return V(R(q.x - o.x), R(q.y - o.y)); };  // q - o, in Real
+  const V d = rel(a1, a0), e = rel(b1, b0);    // a's and b's directions
+  const V u0 = rel(b0, a0), u1 = rel(b1, a0);  // b0, b1 from a0
+  const V w1 = rel(a1, b0);                    // a1 from b0 (a0 from b0 is -u0)
   // Sides: b0, b1 against the line of a; a0, a1 against the line of b.
-  const R o1 = dx * u0y - dy * u0x, o2 = dx * u1y - dy * u1x;
-  const R o3 = ey * u0x - ex * u0y, o4 = ex * w1y - ey * w1x;
+  const R o1 = cross(d, u0), o2 = cross(d, u1);
+  const R o3 = cross(u0, e), o4 = cross(e, w1);
   if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
     return PairOutcome::crossing;
-  const R dd = dx * dx + dy * dy, ee = ex * ex + ey * ey;
+  const R dd = d.squaredNorm(), ee = e.squaredNorm();
   const R inv_dd = dd > 0 ? R(1) / dd : R(0), inv_ee = ee > 0 ? R(1) / ee : R(0);
   // Parameters of the end points' projections: b's ends on a, a's ends on b.
-  const R tb0 = (u0x * dx + u0y * dy) * inv_dd, tb1 = (u1x * dx + u1y * dy) * inv_dd;
-  const R ta0 = -(u0x * ex + u0y * ey) * inv_ee, ta1 = (w1x * ex + w1y * ey) * inv_ee;
+  const R tb0 = u0.dot(d) * inv_dd, tb1 = u1.dot(d) * inv_dd;
+  const R ta0 = -u0.dot(e) * inv_ee, ta1 = w1.dot(e) * inv_ee;
   auto clamp01 = [](R t) { return t < 0 ? R(0) : (t > 1 ? R(1) : t); };
   const R cb0 = clamp01(tb0), cb1 = clamp01(tb1), ca0 = clamp01(ta0), ca1 = clamp01(ta1);
   // Non-crossing segments: the closest pair involves an end point. Vectors point_b - point_a.
-  const R n0x = -(-u0x - ca0 * ex), n0y = -(-u0y - ca0 * ey);  // a0 to its foot on b
-  const R n1x = -(w1x - ca1 * ex), n1y = -(w1y - ca1 * ey);    // a1 to its foot on b
-  const R n2x = u0x - cb0 * dx, n2y = u0y - cb0 * dy;          // b0's foot on a to b0
-  const R n3x = u1x - cb1 * dx, n3y = u1y - cb1 * dy;          // b1's foot on a to b1
-  const R c0 = n0x * n0x + n0y * n0y, c1 = n1x * n1x + n1y * n1y;
-  const R c2 = n2x * n2x + n2y * n2y, c3 = n3x * n3x + n3y * n3y;
-  R best = c0, nx = n0x, ny = n0y, pa = 0, pb = ca0;
-  if (c1 < best) best = c1, nx = n1x, ny = n1y, pa = 1, pb = ca1;
-  if (c2 < best) best = c2, nx = n2x, ny = n2y, pa = cb0, pb = 0;
-  if (c3 < best) best = c3, nx = n3x, ny = n3y, pa = cb1, pb = 1;
+  const V n0 = u0 + ca0 * e;  // a0 to its foot on b
+  const V n1 = ca1 * e - w1;  // a1 to its foot on b
+  const V n2 = u0 - cb0 * d;  // b0's foot on a to b0
+  const V n3 = u1 - cb1 * d;  // b1's foot on a to b1
+  const R c0 = n0.squaredNorm(), c1 = n1.squaredNorm(), c2 = n2.squaredNorm(),
+          c3 = n3.squaredNorm();
+  R best = c0, pa = 0, pb = ca0;
+  V n = n0;
+  if (c1 < best) best = c1, n = n1, pa = 1, pb = ca1;
+  if (c2 < best) best = c2, n = n2, pa = cb0, pb = 0;
+  if (c3 < best) best = c3, n = n3, pa = cb1, pb = 1;
   if (best == 0) return PairOutcome::crossing;  // touching: l̂ undefined
   const double range = p.range();
   if (double(best) >= range * range) return PairOutcome::none;
@@ -87,7 +91,7 @@ template <class Real, class Law>
   if (overlap <= 0) return PairOutcome::none;
   const double dist = std::sqrt(double(best));
   out.distance = dist;
-  const double ux = double(nx) / dist, uy = double(ny) / dist;  // l̂, from a towards b
+  const Eigen::Vector2d l = n.template cast<double>() / dist;  // l̂, from a towards b
   // Node weights of the elastic and the viscous parts (a0, a1 by 1 - s, s; b0, b1 likewise).
   double sa = 0.5, sb = 0.5;
   if (p.lever) sa = 0.5 * double(lo_a + hi_a), sb = 0.5 * double(lo_b + hi_b);
@@ -97,21 +101,21 @@ template <class Real, class Law>
   if (dist < p.d_e) {
     PairShape shape;
     shape.a0 = a0, shape.a1 = a1, shape.b0 = b0, shape.b1 = b1;
-    shape.distance = dist, shape.ux = ux, shape.uy = uy, shape.overlap = overlap;
+    shape.distance = dist, shape.ux = l.x(), shape.uy = l.y(), shape.overlap = overlap;
     shape.q = 1 - dist / p.d_e;
     shape.pa = double(pa), shape.pb = double(pb), shape.sa = sa, shape.sb = sb;
     Law::add_elastic(shape, p, out);
   }
   out.dissipated = 0;
   if (dist < p.d_int) {
-    double dvx = va.x - vb.x, dvy = va.y - vb.y;
-    if (p.tangential) {
-      const double along = -dvx * uy + dvy * ux;  // component along t = (-l̂.y, l̂.x)
-      dvx = -uy * along, dvy = ux * along;
+    Eigen::Vector2d dv(va.x - vb.x, va.y - vb.y);
+    if (p.tangential) {  // the component along t = (-l̂.y, l̂.x)
+      const Eigen::Vector2d t(-l.y(), l.x());
+      dv = t * dv.dot(t);
     }
     const double c = p.viscosity * overlap * p.depth / (dist > p.l_floor ? dist : p.l_floor);
-    add_split(out, -c * dvx, -c * dvy, sa, sb);
-    out.dissipated = c * (dvx * dvx + dvy * dvy);
+    add_split(out, -c * dv.x(), -c * dv.y(), sa, sb);
+    out.dissipated = c * dv.squaredNorm();
   }
   return PairOutcome::active;
 }

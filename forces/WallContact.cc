@@ -17,16 +17,17 @@ namespace dysmal {
 
 class WallContact : public Force, public HealthCheck {
  public:
-  WallContact(Params& p, const BuildContext& ctx) : c_(read_contact_params(p, ctx.state)), pool_(ctx.pool) {
-    // "nearest" (the spec): the segment's elastic force from its nearer node's distance, split
-    // by halves. "per_node" (a variant for study, docs/model.md): each node carries half the
-    // projected length at its own distance, k_e (l_con/2) dz (1 - h_i/d_e), the gradient of
-    // sum_i k_e (l_con/2) dz (d_e - h_i)^2 / (2 d_e) at fixed l_con.
+  WallContact(Params& p, const BuildContext& ctx)
+      : c_(read_contact_params(p, ctx.state)), pool_(ctx.pool) {
     // "film" (spec 3a, the default): each node at its own gap over its share of the outline,
-    // the viscous part against the wall's velocity at the same node.
-    const std::string law = p.choice("elastic_law", "film", {"film", "nearest", "per_node"});
-    per_node_ = law == "per_node";
+    // the viscous part against the wall's velocity at the same node. The segment-mode laws of
+    // version 1 (forces/laws/WallSegmentLaw.h) are a table keyed by name.
+    std::vector<std::string> names{"film"};
+    for (const SegmentLaw& l : kSegmentLaws) names.push_back(l.name);
+    const std::string law = p.choice("elastic_law", "film", names);
     film_ = law == "film";
+    for (const SegmentLaw& l : kSegmentLaws)
+      if (law == l.name) split_ = l.split;
     if (ctx.state.walls.empty())
       p.fail("type", "wall_contact needs walls: set scene.box.walls to true");
   }
@@ -70,22 +71,19 @@ class WallContact : public Force, public HealthCheck {
               continue;
             }
             const Vec2 va{0.5 * (n.vx[i] + n.vx[j]), 0.5 * (n.vy[i] + n.vy[j])};
+            const double overlap = std::abs(n.x[j] - n.x[i]);
             const WallSegmentForce f =
-                wall_segment_law(hi, hj, std::abs(n.x[j] - n.x[i]), wall.normal_y, va, v_wall, c_);
+                wall_segment_law(hi, hj, overlap, wall.normal_y, va, v_wall, c_);
             if (!f.active) continue;
             ++tally.contacts;
             tally.min_film = std::min(tally.min_film, std::min(hi, hj));
             tally.dissipated += f.dissipated;
-            Vec2 ei{0.5 * f.elastic.x, 0.5 * f.elastic.y}, ej = ei;
-            if (per_node_) {
-              const double push = c_.k_e * 0.5 * std::abs(n.x[j] - n.x[i]) * c_.depth * wall.normal_y;
-              ei = {0, hi < c_.d_e ? push * (1 - hi / c_.d_e) : 0.0};
-              ej = {0, hj < c_.d_e ? push * (1 - hj / c_.d_e) : 0.0};
-            }
-            n.fx[i] += ei.x + 0.5 * f.viscous.x, n.fy[i] += ei.y + 0.5 * f.viscous.y;
-            n.fx[j] += ej.x + 0.5 * f.viscous.x, n.fy[j] += ej.y + 0.5 * f.viscous.y;
-            sum.elastic_x -= ei.x + ej.x, sum.elastic_y -= ei.y + ej.y;
-            sum.viscous_x -= f.viscous.x, sum.viscous_y -= f.viscous.y;
+            const WallSplit e = split_(f, hi, hj, overlap, wall.normal_y, c_);
+            const Eigen::Vector2d half_viscous = 0.5 * f.viscous;
+            n.fx[i] += e.on_i.x() + half_viscous.x(), n.fy[i] += e.on_i.y() + half_viscous.y();
+            n.fx[j] += e.on_j.x() + half_viscous.x(), n.fy[j] += e.on_j.y() + half_viscous.y();
+            sum.elastic_x -= e.on_i.x() + e.on_j.x(), sum.elastic_y -= e.on_i.y() + e.on_j.y();
+            sum.viscous_x -= f.viscous.x(), sum.viscous_y -= f.viscous.y();
           }
         }
       }
@@ -139,6 +137,16 @@ class WallContact : public Force, public HealthCheck {
   }
 
  private:
+  // The segment-mode laws (forces/laws/WallSegmentLaw.h), by name.
+  using Split = WallSplit (*)(const WallSegmentForce&, double, double, double, double,
+                              const ContactParams&);
+  struct SegmentLaw {
+    const char* name;
+    Split split;
+  };
+  static constexpr SegmentLaw kSegmentLaws[] = {{NearestWallLaw::name, &NearestWallLaw::split},
+                                                {PerNodeWallLaw::name, &PerNodeWallLaw::split}};
+
   struct WallSum {
     double elastic_x = 0, elastic_y = 0, viscous_x = 0, viscous_y = 0;
   };
@@ -240,8 +248,8 @@ class WallContact : public Force, public HealthCheck {
   std::vector<std::vector<std::vector<int>>> near_;  // [thread][wall]: nodes near the wall
   std::vector<double> ref_y_, ref_wall_y_;           // y of the nodes and walls at the listing
   int near_threads_ = -1;
-  bool per_node_ = false;
-  bool film_ = false;  // elastic_law "film" (spec 3a): per-node collocation
+  bool film_ = false;                     // elastic_law "film" (spec 3a): per-node collocation
+  Split split_ = &NearestWallLaw::split;  // the segment-mode law otherwise
   std::optional<std::string> crossing_;
   double dissipated_ = 0;
 };

@@ -296,9 +296,9 @@ TEST_CASE("the wall law of the engine equals the reference kernel on random segm
       if (!f.active) continue;
       ++active;
       const double scale = std::abs(ref.elastic.y) + std::abs(ref.viscous.x) + std::abs(ref.viscous.y);
-      CHECK(std::abs(f.elastic.y - ref.elastic.y) <= 1e-12 * scale);
-      CHECK(std::abs(f.viscous.x - ref.viscous.x) <= 1e-12 * scale);
-      CHECK(std::abs(f.viscous.y - ref.viscous.y) <= 1e-12 * scale);
+      CHECK(std::abs(f.elastic.y() - ref.elastic.y) <= 1e-12 * scale);
+      CHECK(std::abs(f.viscous.x() - ref.viscous.x) <= 1e-12 * scale);
+      CHECK(std::abs(f.viscous.y() - ref.viscous.y) <= 1e-12 * scale);
       CHECK(f.dissipated == doctest::Approx(ref.dissipated).epsilon(1e-12));
     }
     CHECK(active > 100);

@@ -3,6 +3,7 @@
 // points (the gradient of l) plus the overlap's own gradient, which Eq. 4 leaves out.
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
 
 #include "forces/PairKernel.h"
@@ -10,30 +11,38 @@
 namespace dysmal {
 
 namespace detail {
+inline Eigen::Vector2d as_eigen(Vec2 v) {
+  return {v.x, v.y};
+}
+
 // Gradient of the clipped projected length |d| (clamp(t1) - clamp(t0)) of q0-q1 on s0-s1
-// (t: parameters of q0, q1 on s), added with weight w to g[s0], g[s1], g[q0], g[q1].
-inline void add_projection_gradient(Vec2 s0, Vec2 s1, Vec2 q0, Vec2 q1, double w, Vec2* gs0,
-                                    Vec2* gs1, Vec2* gq0, Vec2* gq1) {
-  const double dx = s1.x - s0.x, dy = s1.y - s0.y, len = std::sqrt(dx * dx + dy * dy);
+// (t: parameters of q0, q1 on s), added with weight w to g[s0], g[s1], g[q0], g[q1]. Scalar
+// geometry, written with Eigen's fixed-size vectors (no heap, unrolled).
+inline void add_projection_gradient(Vec2 s0v, Vec2 s1v, Vec2 q0v, Vec2 q1v, double w,
+                                    Eigen::Vector2d& gs0, Eigen::Vector2d& gs1,
+                                    Eigen::Vector2d& gq0, Eigen::Vector2d& gq1) {
+  const Eigen::Vector2d s0 = as_eigen(s0v), d = as_eigen(s1v) - s0;
+  const double len = d.norm();
   if (len == 0) return;
-  const double ux = dx / len, uy = dy / len;
-  const Vec2 q[2] = {q0, q1};
-  Vec2* gq[2] = {gq0, gq1};
-  const double proj[2] = {(q0.x - s0.x) * ux + (q0.y - s0.y) * uy, (q1.x - s0.x) * ux + (q1.y - s0.y) * uy};
+  const Eigen::Vector2d u = d / len;
+  const Eigen::Vector2d r[2] = {as_eigen(q0v) - s0, as_eigen(q1v) - s0};  // q from s0
+  Eigen::Vector2d* gq[2] = {&gq0, &gq1};
+  const double proj[2] = {r[0].dot(u), r[1].dot(u)};
   const double sign = proj[1] >= proj[0] ? 1 : -1;  // the length is |g(t1) - g(t0)|
   for (int j = 0; j < 2; ++j) {
     const double c = (j == 1 ? sign : -sign) * w;  // + for the upper end, - for the lower
     if (proj[j] <= 0) continue;                   // clipped at s0: g = 0
     if (proj[j] >= len) {                          // clipped at s1: g = |d|
-      gs1->x += c * ux, gs1->y += c * uy;
-      gs0->x -= c * ux, gs0->y -= c * uy;
+      gs1 += c * u;
+      gs0 -= c * u;
       continue;
     }
-    // g = (q - s0) . u: d/dq = u; d/ds1 = perpendicular part of (q - s0) over |d|; d/ds0 the rest.
-    const double rx = q[j].x - s0.x - proj[j] * ux, ry = q[j].y - s0.y - proj[j] * uy;
-    gq[j]->x += c * ux, gq[j]->y += c * uy;
-    gs1->x += c * rx / len, gs1->y += c * ry / len;
-    gs0->x -= c * (ux + rx / len), gs0->y -= c * (uy + ry / len);
+    // g = (q - s0) . u: d/dq = u; d/ds1 = the perpendicular part of (q - s0) over |d|; d/ds0
+    // the rest.
+    const Eigen::Vector2d perp = (r[j] - proj[j] * u) / len;
+    *gq[j] += c * u;
+    gs1 += c * perp;
+    gs0 -= c * (u + perp);
   }
 }
 }  // namespace detail
@@ -52,10 +61,11 @@ struct GradientLaw {
     out.energy = 0.5 * magnitude * p.d_e * s.q;
     add_split(out, -magnitude * s.ux, -magnitude * s.uy, s.pa, s.pb);
     const double w = -0.25 * p.k_e * p.depth * p.d_e * s.q * s.q;  // -dU/dl_con times 1/2 (mean)
-    Vec2 g[4] = {{0, 0}, {0, 0}, {0, 0}, {0, 0}};
-    detail::add_projection_gradient(s.a0, s.a1, s.b0, s.b1, w, &g[0], &g[1], &g[2], &g[3]);
-    detail::add_projection_gradient(s.b0, s.b1, s.a0, s.a1, w, &g[2], &g[3], &g[0], &g[1]);
-    for (int k = 0; k < 4; ++k) out.fx[k] += g[k].x, out.fy[k] += g[k].y;
+    Eigen::Vector2d g[4] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                            Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+    detail::add_projection_gradient(s.a0, s.a1, s.b0, s.b1, w, g[0], g[1], g[2], g[3]);
+    detail::add_projection_gradient(s.b0, s.b1, s.a0, s.a1, w, g[2], g[3], g[0], g[1]);
+    for (int k = 0; k < 4; ++k) out.fx[k] += g[k].x(), out.fy[k] += g[k].y();
   }
 };
 
