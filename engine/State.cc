@@ -24,7 +24,75 @@ int State::add_bubble(const std::vector<Vec2>& ring, const std::vector<Vec2>& ve
     nodes.segment_weight.push_back(1);
     nodes.bubble.push_back(id);
   }
+  ++topology;
   return id;
+}
+
+void State::replace_bubble(int b, const std::vector<BubbleSpec>& parts) {
+  if (b < 0 || std::size_t(b) >= bubbles.size())
+    throw std::out_of_range("replace_bubble: no such bubble");
+  if (parts.empty())
+    throw std::invalid_argument("replace_bubble: no parts (removing a bubble is not supported)");
+  for (const BubbleSpec& p : parts) {
+    if (p.ring.size() < 3) throw std::invalid_argument("a bubble needs at least 3 nodes");
+    if ((!p.velocity.empty() && p.velocity.size() != p.ring.size()) ||
+        (!p.mass.empty() && p.mass.size() != p.ring.size()))
+      throw std::invalid_argument("replace_bubble: velocities and masses need one entry per node");
+  }
+  NodeArrays old = std::move(nodes);
+  nodes = NodeArrays{};
+  const std::size_t total = old.size() - bubbles.count[b] + [&] {
+    std::size_t n = 0;
+    for (const BubbleSpec& p : parts) n += p.ring.size();
+    return n;
+  }();
+  for (auto* v : {&nodes.x, &nodes.y, &nodes.vx, &nodes.vy, &nodes.fx, &nodes.fy, &nodes.mass,
+                  &nodes.segment_weight})
+    v->reserve(total);
+  nodes.bubble.reserve(total);
+  std::vector<int> need_masses;  // parts given without masses
+  auto put = [&](int id, const BubbleSpec& p) {
+    bubbles.first[id] = static_cast<int>(nodes.size());
+    bubbles.count[id] = static_cast<int>(p.ring.size());
+    bubbles.nominal_radius[id] = p.nominal_radius;
+    bubbles.gas_constant[id] = p.gas_constant;
+    for (std::size_t k = 0; k < p.ring.size(); ++k) {
+      nodes.x.push_back(p.ring[k].x), nodes.y.push_back(p.ring[k].y);
+      nodes.vx.push_back(p.velocity.empty() ? 0.0 : p.velocity[k].x);
+      nodes.vy.push_back(p.velocity.empty() ? 0.0 : p.velocity[k].y);
+      nodes.fx.push_back(0), nodes.fy.push_back(0);
+      nodes.mass.push_back(p.mass.empty() ? 0.0 : p.mass[k]);
+      nodes.segment_weight.push_back(1);
+      nodes.bubble.push_back(id);
+    }
+    if (p.mass.empty()) need_masses.push_back(id);
+  };
+  const std::size_t before = bubbles.size();
+  for (std::size_t id = 0; id < before; ++id) {
+    if (int(id) == b) {
+      put(b, parts[0]);
+      continue;
+    }
+    const int first = bubbles.first[id], n = bubbles.count[id];
+    bubbles.first[id] = static_cast<int>(nodes.size());
+    for (int k = first; k < first + n; ++k) {
+      nodes.x.push_back(old.x[k]), nodes.y.push_back(old.y[k]);
+      nodes.vx.push_back(old.vx[k]), nodes.vy.push_back(old.vy[k]);
+      nodes.fx.push_back(old.fx[k]), nodes.fy.push_back(old.fy[k]);
+      nodes.mass.push_back(old.mass[k]);
+      nodes.segment_weight.push_back(old.segment_weight[k]);
+      nodes.bubble.push_back(static_cast<int>(id));
+    }
+  }
+  for (std::size_t k = 1; k < parts.size(); ++k) {
+    const int id = static_cast<int>(bubbles.size());
+    bubbles.first.push_back(0), bubbles.count.push_back(0);
+    bubbles.nominal_radius.push_back(0), bubbles.gas_constant.push_back(0);
+    put(id, parts[k]);
+  }
+  for (const int id : need_masses) update_masses(id, id + 1);
+  ++topology;
+  ++version;
 }
 
 void State::update_masses() { update_masses(0, bubbles.size()); }

@@ -120,10 +120,26 @@ class State {
   // post-step module, a restore): caches that depend on positions (an integrator's forces of
   // the last evaluation) compare it with the version they were built at.
   std::uint64_t version = 0;
+  // Bumped whenever the count or the order of bubbles or nodes changes (add_bubble,
+  // replace_bubble: a break-up, a restore). Every cache built on the rings' layout (neighbour
+  // lists, film candidates, wall lists, ring links, scratch sized per ring) keeps the topology it
+  // was built at and rebuilds when it differs, even where the node count happens to be the same.
+  std::uint64_t topology = 0;
 
   // Appends a bubble entity with the given counter-clockwise ring of nodes; returns its id.
   int add_bubble(const std::vector<Vec2>& ring, const std::vector<Vec2>& velocity,
                  double nominal_radius, double gas_constant);
+  // One bubble as replace_bubble takes it: its ring, velocities and node masses (one per node;
+  // empty velocities are zero, empty masses are set by update_masses from the lengths).
+  struct BubbleSpec {
+    std::vector<Vec2> ring, velocity;
+    std::vector<double> mass;
+    double nominal_radius = 0, gas_constant = 0;
+  };
+  // Replaces bubble b by parts: parts[0] takes b's id and its place in the node arrays, the
+  // others are appended as new bubbles (ids bubble_count(), ...). Nodes after b move; forces of
+  // the new nodes are zero and segment weights 1. Bumps topology and version.
+  void replace_bubble(int b, const std::vector<BubbleSpec>& parts);
   // Node masses from segment lengths: m_k = rho d_e l_k dz, half of each segment to each node.
   void update_masses();
   // The same for bubbles [b0, b1) only (a thread's share).

@@ -85,7 +85,8 @@ void FilmLoop::rebuild(const State& s, const SegmentNeighbours& list, ThreadPool
     pool->run(place_block);
   else
     for (int t = 0; t < threads; ++t) place_block(t);
-  if (prev_.size() != n) {
+  if (links_topology_ != s.topology || prev_.size() != n) {
+    links_topology_ = s.topology;
     prev_.resize(n), next_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
       prev_[i] = s.prev_node(int(i)), next_[i] = s.next_node(int(i));

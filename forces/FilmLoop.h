@@ -89,6 +89,7 @@ class FilmLoop {
   mutable long long filters_ = 0;
   mutable std::vector<double> gap_;  // per candidate, this step's gap (INFINITY: out of range)
   std::vector<int> prev_, next_;     // per node, its ring neighbours
+  std::uint64_t links_topology_ = ~std::uint64_t(0);  // State::topology they were made at
   // This step's contacts (at most one per group; thread t writes from its first group on) and
   // their forces, as structure of arrays (FilmKernel.h's FilmForceOutput).
   struct Scratch {

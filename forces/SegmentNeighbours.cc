@@ -21,7 +21,7 @@ bool SegmentNeighbours::excluded(const State& s, int a, int b) const {
 }
 
 bool SegmentNeighbours::needs_rebuild(const State& s) const {
-  if (all_pairs_ || ref_x_.size() != s.node_count()) return true;
+  if (all_pairs_ || topology_ != s.topology || ref_x_.size() != s.node_count()) return true;
   const double limit2 = 0.25 * skin_ * skin_;
   const double* x = s.nodes.x.data();
   const double* y = s.nodes.y.data();
@@ -44,12 +44,13 @@ bool SegmentNeighbours::update(const State& s, ThreadPool* pool) {
 
 void SegmentNeighbours::build(const State& s, ThreadPool* pool) {
   const std::size_t n = s.node_count();
-  if (next_.size() != n) {
+  if (topology_ != s.topology || next_.size() != n) {
     next_.resize(n);
     for (std::size_t b = 0; b < s.bubble_count(); ++b) {
       const int first = s.bubbles.first[b], count = s.bubbles.count[b];
       for (int k = 0; k < count; ++k) next_[first + k] = first + (k + 1) % count;
     }
+    topology_ = s.topology;
   }
   const auto& x = s.nodes.x;
   const auto& y = s.nodes.y;

@@ -37,6 +37,7 @@ class SegmentNeighbours {
   double cutoff_, skin_;
   bool all_pairs_, self_contact_;
   std::vector<int> next_;
+  std::uint64_t topology_ = ~std::uint64_t(0);  // State::topology at the last build
   std::vector<SegmentPair> pairs_;
   std::vector<double> ref_x_, ref_y_;
   // Cell-list scratch, kept between builds so rebuilding allocates nothing once warm.

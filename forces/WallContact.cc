@@ -166,7 +166,8 @@ class WallContact : public Force, public HealthCheck {
   static constexpr double kWallSkin = 1e-4;  // m: 5 ranges of the seed's films
   bool near_walls_stale(const State& s, int threads) {
     const std::size_t n = s.node_count();
-    if (near_threads_ != threads || ref_y_.size() != n || ref_wall_y_.size() != s.walls.size())
+    if (near_threads_ != threads || near_topology_ != s.topology || ref_y_.size() != n ||
+        ref_wall_y_.size() != s.walls.size())
       return true;
     const double half = 0.5 * kWallSkin;
     for (std::size_t w = 0; w < s.walls.size(); ++w)
@@ -200,6 +201,7 @@ class WallContact : public Force, public HealthCheck {
     ref_wall_y_.resize(s.walls.size());
     for (std::size_t w = 0; w < s.walls.size(); ++w) ref_wall_y_[w] = s.walls[w].y;
     near_threads_ = threads;
+    near_topology_ = s.topology;
   }
 
   // The film law against one wall for the listed nodes: the wall is the facing body, with no
@@ -248,6 +250,7 @@ class WallContact : public Force, public HealthCheck {
   std::vector<std::vector<std::vector<int>>> near_;  // [thread][wall]: nodes near the wall
   std::vector<double> ref_y_, ref_wall_y_;           // y of the nodes and walls at the listing
   int near_threads_ = -1;
+  std::uint64_t near_topology_ = ~std::uint64_t(0);  // State::topology of the lists
   bool film_ = false;                     // elastic_law "film" (spec 3a): per-node collocation
   Split split_ = &NearestWallLaw::split;  // the segment-mode law otherwise
   std::optional<std::string> crossing_;

@@ -1,0 +1,240 @@
+// Bubble break-up (issue 23, docs/breakup.md): the post-step module `breakup` splits a bubble
+// whose outline stress (or elongation) passes a critical value into two, along its short axis.
+#include "poststep/Breakup.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "engine/Geometry.h"
+#include "engine/Registry.h"
+
+namespace dysmal {
+
+namespace {
+
+using V2 = Eigen::Vector2d;
+
+struct Point {
+  V2 x, v;  // position and velocity
+};
+
+double ring_area(const std::vector<Point>& r) {
+  double a = 0;
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    const V2& p = r[k].x;
+    const V2& q = r[(k + 1) % r.size()].x;
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * a;
+}
+
+double ring_perimeter(const std::vector<Point>& r) {
+  double p = 0;
+  for (std::size_t k = 0; k < r.size(); ++k) p += (r[(k + 1) % r.size()].x - r[k].x).norm();
+  return p;
+}
+
+// The part of ring r where side(x) >= 0 (side affine in x), with velocities interpolated at the
+// crossings: Sutherland-Hodgman against one half-plane, which is exact for a ring that crosses
+// the line twice.
+std::vector<Point> clip(const std::vector<Point>& r, const V2& normal, double offset) {
+  auto side = [&](const V2& x) { return normal.dot(x) - offset; };
+  std::vector<Point> out;
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    const Point& p = r[k];
+    const Point& q = r[(k + 1) % r.size()];
+    const double sp = side(p.x), sq = side(q.x);
+    if (sp >= 0) out.push_back(p);
+    if ((sp >= 0) != (sq >= 0)) {
+      const double t = sp / (sp - sq);
+      out.push_back({p.x + t * (q.x - p.x), p.v + t * (q.v - p.v)});
+    }
+  }
+  return out;
+}
+
+// n points at even arc length along the closed ring r, starting at its first point.
+std::vector<Point> resample(const std::vector<Point>& r, int n) {
+  const double total = ring_perimeter(r);
+  std::vector<Point> out;
+  out.reserve(n);
+  std::size_t k = 0;
+  double walked = 0;  // arc length at the start of edge k
+  for (int i = 0; i < n; ++i) {
+    const double target = total * double(i) / double(n);
+    double len = (r[(k + 1) % r.size()].x - r[k].x).norm();
+    while (walked + len < target && k + 1 < r.size()) {
+      walked += len;
+      ++k;
+      len = (r[(k + 1) % r.size()].x - r[k].x).norm();
+    }
+    const Point& p = r[k];
+    const Point& q = r[(k + 1) % r.size()];
+    const double t = len > 0 ? std::clamp((target - walked) / len, 0.0, 1.0) : 0.0;
+    out.push_back({p.x + t * (q.x - p.x), p.v + t * (q.v - p.v)});
+  }
+  return out;
+}
+
+}  // namespace
+
+double bubble_tension_stress(const State& s, int b) {
+  const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+  Eigen::Matrix2d t = Eigen::Matrix2d::Zero();
+  for (int k = 0; k < n; ++k) {
+    const int i = first + k, j = first + (k + 1) % n;
+    const V2 d(s.nodes.x[j] - s.nodes.x[i], s.nodes.y[j] - s.nodes.y[i]);
+    const double l = d.norm();
+    if (l > 0) t += d * d.transpose() / l;
+  }
+  t *= s.materials.surface_tension / bubble_area(s, b);
+  return std::sqrt(0.25 * (t(0, 0) - t(1, 1)) * (t(0, 0) - t(1, 1)) + t(0, 1) * t(0, 1));
+}
+
+std::optional<std::pair<State::BubbleSpec, State::BubbleSpec>> split_bubble(const State& s, int b,
+                                                                            const SplitOptions& o,
+                                                                            std::string* why) {
+  const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+  std::vector<Point> ring(n);
+  double mass = 0;
+  V2 momentum = V2::Zero();
+  for (int k = 0; k < n; ++k) {
+    const int i = first + k;
+    ring[k] = {V2(s.nodes.x[i], s.nodes.y[i]), V2(s.nodes.vx[i], s.nodes.vy[i])};
+    mass += s.nodes.mass[i];
+    momentum += s.nodes.mass[i] * ring[k].v;
+  }
+  const ShapeEllipse e = bubble_ellipse(s, b);
+  const V2 axis(std::cos(e.orientation), std::sin(e.orientation));  // the major axis
+  const V2 centre(e.centroid.x, e.centroid.y);
+  int crossings = 0;
+  for (int k = 0; k < n; ++k)
+    crossings +=
+        (axis.dot(ring[k].x - centre) >= 0) != (axis.dot(ring[(k + 1) % n].x - centre) >= 0);
+  if (crossings != 2) {
+    if (why)
+      *why = fmt::format("its outline crosses the cut line {} times (a bent bubble)", crossings);
+    return std::nullopt;
+  }
+  const double spacing = bubble_perimeter(s, b) / n;
+  std::vector<Point> half[2];
+  for (int h = 0; h < 2; ++h) {
+    const V2 normal = h == 0 ? V2(axis) : V2(-axis);
+    const std::vector<Point> part = clip(ring, normal, normal.dot(centre) + 0.5 * o.gap);
+    if (part.size() < 3) {
+      if (why) *why = "a half is empty (the gap is wider than the bubble)";
+      return std::nullopt;
+    }
+    const int nodes = o.fixed_nodes > 0
+                          ? o.fixed_nodes
+                          : std::max(o.min_nodes, int(std::lround(ring_perimeter(part) / spacing)));
+    half[h] = resample(part, nodes);
+  }
+  const double area[2] = {ring_area(half[0]), ring_area(half[1])};
+  double length_sum = 0;
+  for (const auto& h : half) length_sum += ring_perimeter(h);
+  State::BubbleSpec spec[2];
+  V2 new_momentum = V2::Zero();
+  for (int h = 0; h < 2; ++h) {
+    const std::vector<Point>& r = half[h];
+    const std::size_t m = r.size();
+    State::BubbleSpec& d = spec[h];
+    d.ring.resize(m), d.velocity.resize(m), d.mass.resize(m);
+    for (std::size_t k = 0; k < m; ++k) {
+      const double before = (r[k].x - r[(k + m - 1) % m].x).norm(),
+                   after = (r[(k + 1) % m].x - r[k].x).norm();
+      d.mass[k] = mass * 0.5 * (before + after) / length_sum;
+      new_momentum += d.mass[k] * r[k].v;
+    }
+    const double share = area[h] / (area[0] + area[1]);
+    d.gas_constant = s.bubbles.gas_constant[b] * share;
+    d.nominal_radius = s.bubbles.nominal_radius[b] * std::sqrt(share);
+  }
+  const V2 shift = (momentum - new_momentum) / mass;
+  for (int h = 0; h < 2; ++h)
+    for (std::size_t k = 0; k < half[h].size(); ++k) {
+      const V2 v = half[h][k].v + shift;
+      spec[h].ring[k] = {half[h][k].x.x(), half[h][k].x.y()};
+      spec[h].velocity[k] = {v.x(), v.y()};
+    }
+  return std::make_pair(std::move(spec[0]), std::move(spec[1]));
+}
+
+namespace {
+
+// The module. Checked every `check_every` steps (the criterion costs a pass over every node);
+// at most one split per bubble per check, the bubbles in id order.
+class Breakup : public PostStep {
+ public:
+  Breakup(Params& p, const BuildContext& ctx) : initial_(ctx.state.bubble_count()) {
+    criterion_ = p.choice("criterion", "stress", {"stress", "aspect"});
+    if (criterion_ == "stress") {
+      // Pa: the outline stress bubble_tension_stress() above which a bubble splits.
+      critical_ = p.real("critical_stress", std::nullopt, Bound::positive());
+    } else {
+      // a / b of the second-moment ellipse above which a bubble splits.
+      critical_ = p.real("critical_aspect", std::nullopt, Bound::at_least(1.0 + 1e-9));
+    }
+    check_every_ = p.integer("check_every", 100, Bound::at_least(1));
+    options_.gap = p.real("gap", 1e-5, Bound::positive());
+    options_.min_nodes = int(p.integer("min_nodes", 12, Bound::at_least(6)));
+    // m: no daughter smaller than this nominal radius (0: no limit).
+    min_radius_ = p.real("min_radius", 0.0, Bound::non_negative());
+  }
+
+  void apply(State& s, double) override {
+    if ((s.step + 1) % check_every_ != 0) return;
+    const std::size_t count = s.bubble_count();
+    for (std::size_t b = 0; b < count; ++b) {
+      const double measure =
+          criterion_ == "stress" ? bubble_tension_stress(s, int(b)) : aspect(s, int(b));
+      if (!(measure > critical_)) continue;
+      if (s.bubbles.nominal_radius[b] / std::sqrt(2.0) < min_radius_) continue;
+      std::string why;
+      auto parts = split_bubble(s, int(b), options_, &why);
+      if (!parts) {
+        if (!warned_)
+          spdlog::warn(
+              "breakup: bubble {} passed the criterion at t = {:.6g} s but was not split: {}", b,
+              s.time, why);
+        warned_ = true;
+        continue;
+      }
+      s.replace_bubble(int(b), {parts->first, parts->second});
+      spdlog::info(
+          "breakup: bubble {} split at t = {:.6g} s ({} {:.4g} > {:.4g}); new bubble {}, {} "
+          "bubbles",
+          b, s.time, criterion_ == "stress" ? "stress" : "aspect", measure, critical_,
+          s.bubble_count() - 1, s.bubble_count());
+    }
+  }
+
+  // Splits so far: bubbles beyond the pipeline's own (there is no coalescence).
+  std::size_t splits(const State& s) const { return s.bubble_count() - initial_; }
+
+ private:
+  static double aspect(const State& s, int b) {
+    const ShapeEllipse e = bubble_ellipse(s, b);
+    return e.semi_minor > 0 ? e.semi_major / e.semi_minor : INFINITY;
+  }
+
+  std::size_t initial_;
+  std::string criterion_;
+  double critical_ = 0, min_radius_ = 0;
+  long long check_every_ = 100;
+  SplitOptions options_;
+  bool warned_ = false;
+};
+
+}  // namespace
+
+DYSMAL_REGISTER_POST_STEP("breakup", Breakup,
+                          "bubble break-up (issue 23): a bubble past a critical outline stress or "
+                          "elongation splits in two along its short axis")
+
+}  // namespace dysmal

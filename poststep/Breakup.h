@@ -1,0 +1,41 @@
+// Bubble break-up (issue 23; docs/breakup.md): the criterion and the split, as functions that the
+// post-step module `breakup` (poststep/Breakup.cc) and its tests share.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "engine/State.h"
+
+namespace dysmal {
+
+// The deviatoric part of bubble b's outline stress (Pa): with d_k a segment's vector and l_k its
+// length, T = (sigma / A) sum_k d_k d_k^T / l_k is the stress the outline's tension sigma carries
+// over the bubble's area A (a bubble's share of the foam's Batchelor stress, the pressure part
+// left out); its shear magnitude sqrt(((T_xx - T_yy) / 2)^2 + T_xy^2) is 0 for a regular polygon
+// and grows with elongation.
+double bubble_tension_stress(const State& s, int b);
+
+struct SplitOptions {
+  double gap = 1e-5;   // m: the two daughters' cut faces start this far apart (a film)
+  int min_nodes = 12;  // nodes of a daughter at least
+  int fixed_nodes =
+      0;  // > 0: each daughter exactly this many (tests: a split that keeps the count)
+};
+
+// The two daughters of bubble b, cut along its short axis (the line through its centroid at
+// right angles to the major axis of its second-moment ellipse), each half clipped gap / 2 from
+// that line and resampled at even arc length with nodes in proportion to its perimeter (at the
+// parent's mean segment length). What they conserve:
+//  - gas amount: the daughters' gas constants sum to the parent's, shared by area;
+//  - outline material (the node masses, rho d_e l dz of the model): the parent's total mass,
+//    shared by the daughters' nodes in proportion to their segment lengths;
+//  - momentum: velocities interpolated along the outline, then shifted by one common amount so
+//    that sum m v is the parent's.
+// Area is lost only to the gap strip (gap times the cut's length) and to the resampling's chords.
+// Empty when the outline crosses the cut line more than twice (a bent bubble: no clean halves),
+// with the reason in why.
+std::optional<std::pair<State::BubbleSpec, State::BubbleSpec>> split_bubble(
+    const State& s, int b, const SplitOptions& options, std::string* why = nullptr);
+
+}  // namespace dysmal

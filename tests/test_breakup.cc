@@ -1,0 +1,240 @@
+// Bubble break-up (issue 23): the split conserves what it claims to (poststep/Breakup.h), the
+// criterion leaves a bubble below it alone, a split among neighbours crosses nothing, every
+// cache of the force modules follows the changed counts, and a run that splits resumes bit for
+// bit (tests/test_shear_run.cc has the CLI side).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/Geometry.h"
+#include "engine/Output.h"
+#include "poststep/Breakup.h"
+#include "tests/Helpers.h"
+
+using namespace dysmal;
+
+namespace {
+
+// One bubble of nominal radius r, `aspect` elongated at `angle`, with masses from its lengths and
+// a velocity field of a translation plus a rotation (so that momentum is not trivially zero).
+State elongated(double aspect, double angle, int nodes = 64, double r = 1e-3) {
+  State s;
+  s.materials = Materials{};
+  const Vec2 c{2e-3, 1e-3};
+  const std::vector<Vec2> ring = ellipse_ring(c, r, nodes, aspect, angle);
+  std::vector<Vec2> v(ring.size());
+  for (std::size_t k = 0; k < ring.size(); ++k)
+    v[k] = {0.01 - 5 * (ring[k].y - c.y), -0.02 + 5 * (ring[k].x - c.x)};
+  s.add_bubble(ring, v, r, nominal_gas_constant(s, r));
+  s.update_masses();
+  return s;
+}
+
+struct Totals {
+  double mass = 0, px = 0, py = 0, area = 0, gas = 0;
+};
+Totals totals(const State& s) {
+  Totals t;
+  for (std::size_t i = 0; i < s.node_count(); ++i) {
+    t.mass += s.nodes.mass[i];
+    t.px += s.nodes.mass[i] * s.nodes.vx[i];
+    t.py += s.nodes.mass[i] * s.nodes.vy[i];
+  }
+  for (std::size_t b = 0; b < s.bubble_count(); ++b)
+    t.area += bubble_area(s, int(b)), t.gas += s.bubbles.gas_constant[b];
+  return t;
+}
+
+double longest_segment(const State& s) {
+  double l = 0;
+  for (std::size_t i = 0; i < s.node_count(); ++i) {
+    const int j = s.next_node(int(i));
+    l = std::max(l, length(s.nodes.x[j] - s.nodes.x[i], s.nodes.y[j] - s.nodes.y[i]));
+  }
+  return l;
+}
+
+}  // namespace
+
+TEST_CASE("the outline stress is zero for a regular polygon and grows with elongation") {
+  // A regular polygon's sum of d d^T / l is isotropic (exactly, by symmetry): zero to rounding
+  // against sigma / R = 14 Pa.
+  const double round = bubble_tension_stress(elongated(1.0, 0.0), 0);
+  CHECK(std::abs(round) < 1e-12 * 14);
+  double last = 0;
+  for (double aspect : {1.2, 1.5, 2.0, 3.0}) {
+    const double t = bubble_tension_stress(elongated(aspect, 0.4), 0);
+    MESSAGE("aspect ", aspect, ": outline stress ", t, " Pa");
+    CHECK(t > last);
+    last = t;
+  }
+  // Rotating the bubble leaves the magnitude as it is (a tensor invariant), to rounding.
+  CHECK(bubble_tension_stress(elongated(2.0, 0.0), 0) ==
+        doctest::Approx(bubble_tension_stress(elongated(2.0, 1.1), 0)).epsilon(1e-9));
+}
+
+TEST_CASE("a hand-made elongated bubble splits into two, conserving gas, material and momentum") {
+  for (double angle : {0.0, 0.3, -1.2}) {
+    State s = elongated(4.0, angle);
+    const Totals before = totals(s);
+    const ShapeEllipse e = bubble_ellipse(s, 0);
+    const double spacing = bubble_perimeter(s, 0) / s.bubbles.count[0];
+    const double longest = longest_segment(s);
+    SplitOptions o;
+    std::string why;
+    auto parts = split_bubble(s, 0, o, &why);
+    REQUIRE_MESSAGE(parts, why);
+    s.replace_bubble(0, {parts->first, parts->second});
+    REQUIRE(s.bubble_count() == 2);
+    const Totals after = totals(s);
+    // Gas amount and node masses are shared out by fractions that sum to 1: a few roundings.
+    CHECK(after.gas == doctest::Approx(before.gas).epsilon(1e-14));
+    CHECK(after.mass == doctest::Approx(before.mass).epsilon(1e-13));
+    // Momentum: the common shift makes sum m v the parent's; the rounding of the sums over
+    // ~100 nodes of m v of magnitude m * 0.02 m/s: 1e-12 of |m| * 0.03 m/s.
+    const double p_scale = before.mass * 0.03;
+    CHECK(std::abs(after.px - before.px) < 1e-12 * p_scale);
+    CHECK(std::abs(after.py - before.py) < 1e-12 * p_scale);
+    // Area: lost to the gap strip (gap times the cut, the cut at most the minor diameter 2b) and
+    // to the resampling's chords; each new node lies on the old outline, so a new chord cuts off
+    // at most the triangle at an old corner, of area <= L^2 theta / 2 (L the longer of the two
+    // spacings, theta the corner's turning angle), and the turning angles of a convex ring sum to
+    // 2 pi: <= pi L^2 per daughter. Nothing is gained.
+    const double L = std::max(longest, spacing);
+    const double bound = o.gap * 2 * e.semi_minor + 2 * M_PI * L * L;
+    const double lost = before.area - after.area;
+    MESSAGE("angle ", angle, ": area lost ", lost / before.area, " of the parent's (bound ",
+            bound / before.area, ")");
+    CHECK(lost >= 0);
+    CHECK(lost <= bound);
+    // Nodes in proportion to perimeter, at the parent's spacing (12 at least).
+    for (int b = 0; b < 2; ++b) {
+      const double expect = bubble_perimeter(s, b) / spacing;
+      CHECK(std::abs(s.bubbles.count[b] - expect) <= 1.0);
+      CHECK(bubble_area(s, b) > 0);  // counter-clockwise, as every ring
+      CHECK_FALSE(bubble_self_intersection(s, b));
+    }
+    // The two outlines start at least the gap apart: every node of a daughter is gap / 2 or
+    // more from the cut line, on its own side.
+    const Vec2 axis{std::cos(e.orientation), std::sin(e.orientation)};
+    double closest[2] = {INFINITY, INFINITY};
+    for (int b = 0; b < 2; ++b)
+      for (int k = 0; k < s.bubbles.count[b]; ++k) {
+        const int i = s.bubbles.first[b] + k;
+        const double side =
+            (s.nodes.x[i] - e.centroid.x) * axis.x + (s.nodes.y[i] - e.centroid.y) * axis.y;
+        closest[b] = std::min(closest[b], b == 0 ? side : -side);
+      }
+    CHECK(closest[0] >= 0.5 * o.gap * (1 - 1e-9));
+    CHECK(closest[1] >= 0.5 * o.gap * (1 - 1e-9));
+    CHECK(s.topology > 1);
+  }
+}
+
+TEST_CASE("the breakup module splits a bubble above the criterion and never one below it") {
+  const double aspect = 1.6;
+  const double stress = bubble_tension_stress(elongated(aspect, 0.0, 40), 0);
+  for (const double factor : {1.05, 0.95}) {  // critical stress 5 % above, then below, the bubble's
+    json c = testing::single_bubble(40, 1e-3, aspect);
+    c["post_step"] = {
+        {{"type", "breakup"}, {"critical_stress", factor * stress}, {"check_every", 1}}};
+    c["run"]["steps"] = 1;
+    LoadedPipeline lp = testing::load(c);
+    Simulation& sim = *lp.sim;
+    sim.run_steps(1);
+    CHECK(sim.state.bubble_count() == (factor > 1 ? 1u : 2u));
+    if (factor > 1) {
+      // Below it for good: the bubble relaxes towards round, and its stress only falls.
+      sim.run_steps(2000);
+      CHECK(sim.state.bubble_count() == 1);
+    }
+  }
+}
+
+namespace {
+// A small walled, periodic foam (tests/test_shear_run.cc's tiny sweep: 12 bubbles of 24 nodes)
+// with the film law between bubbles and at the walls, relaxed by the shear driver into contact.
+json small_foam(const std::string& state) {
+  return {
+      {"scene",
+       {{"box", {{"periodic_x", true}, {"length_x", 8e-3}, {"walls", true}, {"height_y", 6e-3}}},
+        {"state", state}}},
+      {"forces",
+       {{{"type", "surface_tension"}},
+        {{"type", "ideal_gas_pressure"}},
+        {{"type", "segment_contact"}},
+        {{"type", "wall_contact"}}}},
+      {"integrator", {{"type", "euler"}, {"dt", 1e-6}}},
+      {"run", {{"steps", 1}}},
+      {"threads", 1},
+      {"output", {{"dir", ""}}}};
+}
+std::string relaxed_small_foam(const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const json c = {
+      {"scene",
+       {{"box", {{"periodic_x", true}, {"length_x", 8e-3}, {"walls", true}, {"height_y", 6e-3}}},
+        {"foam", {{"count", 12}, {"packing_fraction", 0.85}, {"nodes", 24}, {"seed", 3}}}}},
+      {"forces",
+       {{{"type", "surface_tension"}},
+        {{"type", "ideal_gas_pressure"}},
+        {{"type", "segment_contact"}},
+        {{"type", "wall_contact"}}}},
+      {"integrator", {{"type", "euler"}, {"dt", 1e-6}}},
+      {"protocol", {{"rates", {20.0}}, {"hold", 0.001}}},
+      {"foam_relaxation", {{"ramp", 0.01}, {"settle", 0.05}}},
+      {"observables", json::array()}};
+  std::ofstream(dir + "/foam.json") << c.dump(1);
+  REQUIRE(testing::run_command(std::string(DYSMAL_SHEAR_PATH) + " --config " + dir +
+                               "/foam.json --out " + dir + "/relax --relax-only") == 0);
+  return dir + "/relax/relaxed_state.json";
+}
+}  // namespace
+
+TEST_CASE(
+    "after a split every force module's caches follow the new counts: the forces equal a fresh "
+    "build's") {
+  // The neighbour lists, film candidates and wall lists of the running modules were built for 12
+  // bubbles of 24 nodes; after a split they must give the forces that modules built afresh on
+  // the split state give, bit for bit (the same code on the same state in the same order). Two
+  // splits: one that changes the node count, then one (12 + 12 nodes from a 24-node parent) that
+  // keeps it, where a cache keyed on the count alone would go stale unseen.
+  const std::string base = testing::fresh_dir("breakup_cache");
+  LoadedPipeline lp = testing::load(small_foam(relaxed_small_foam(base)));
+  Simulation& sim = *lp.sim;
+  sim.run_steps(100);
+  REQUIRE(sim.state.contacts.bubble_pairs + sim.state.contacts.wall_pairs > 0);
+  for (int round = 0; round < 2; ++round) {
+    State& s = sim.state;
+    int b = -1;  // the most stressed of the bubbles with the pipeline's 24 nodes
+    for (int k = 0; k < int(s.bubble_count()); ++k)
+      if (s.bubbles.count[k] == 24 &&
+          (b < 0 || bubble_tension_stress(s, k) > bubble_tension_stress(s, b)))
+        b = k;
+    REQUIRE(b >= 0);
+    SplitOptions o;
+    if (round == 1) o.fixed_nodes = 12;  // keep the node count: 12 + 12 for the 24-node parent
+    const std::size_t nodes_before = s.node_count();
+    auto parts = split_bubble(s, b, o);
+    REQUIRE(parts);
+    s.replace_bubble(b, {parts->first, parts->second});
+    if (round == 0) CHECK(s.node_count() > nodes_before);
+    if (round == 1) CHECK(s.node_count() == nodes_before);
+    sim.compute_forces();
+    write_state_file(s, base + "/split.json");
+    LoadedPipeline fresh = testing::load(small_foam(base + "/split.json"));
+    fresh.sim->compute_forces();
+    REQUIRE(fresh.sim->state.node_count() == s.node_count());
+    int differ = 0;
+    for (std::size_t i = 0; i < s.node_count(); ++i)
+      differ += !testing::same_bits(s.nodes.fx[i], fresh.sim->state.nodes.fx[i]) ||
+                !testing::same_bits(s.nodes.fy[i], fresh.sim->state.nodes.fy[i]);
+    CHECK(differ == 0);
+    CHECK(s.contacts.bubble_pairs == fresh.sim->state.contacts.bubble_pairs);
+    CHECK(s.contacts.wall_pairs == fresh.sim->state.contacts.wall_pairs);
+    if (round == 0) sim.run_steps(200);  // the caches then go on from the split state
+  }
+  std::filesystem::remove_all(base);
+}
