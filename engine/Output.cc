@@ -125,6 +125,7 @@ json state_to_json(const State& s, bool with_dynamics) {
     json jb;
     jb["nominal_radius"] = s.bubbles.nominal_radius[b];
     jb["gas_constant"] = s.bubbles.gas_constant[b];
+    if (s.bubbles.born[b] != BubbleArrays::kNotBorn) jb["born"] = s.bubbles.born[b];
     auto range = [&](const std::vector<double>& v) { return std::vector<double>(v.begin() + first, v.begin() + first + n); };
     jb["x"] = range(s.nodes.x);
     jb["y"] = range(s.nodes.y);
@@ -212,6 +213,7 @@ void state_from_json(const json& j, State& s, const std::string& path, bool wall
     const double radius = number(jb["nominal_radius"], where + ".nominal_radius");
     const double gas = number(jb["gas_constant"], where + ".gas_constant");
     const int id = s.add_bubble(ring, vel, radius, gas);
+    if (jb.contains("born")) s.bubbles.born[id] = number(jb["born"], where + ".born");
     if (jb.contains("segment_weight")) {
       const json& w = jb["segment_weight"];
       if (!w.is_array() || w.size() != n)

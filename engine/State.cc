@@ -13,6 +13,7 @@ int State::add_bubble(const std::vector<Vec2>& ring, const std::vector<Vec2>& ve
   bubbles.count.push_back(static_cast<int>(ring.size()));
   bubbles.nominal_radius.push_back(nominal_radius);
   bubbles.gas_constant.push_back(gas_constant);
+  bubbles.born.push_back(BubbleArrays::kNotBorn);
   for (std::size_t k = 0; k < ring.size(); ++k) {
     nodes.x.push_back(ring[k].x);
     nodes.y.push_back(ring[k].y);
@@ -56,6 +57,7 @@ void State::replace_bubble(int b, const std::vector<BubbleSpec>& parts) {
     bubbles.count[id] = static_cast<int>(p.ring.size());
     bubbles.nominal_radius[id] = p.nominal_radius;
     bubbles.gas_constant[id] = p.gas_constant;
+    bubbles.born[id] = p.born;
     for (std::size_t k = 0; k < p.ring.size(); ++k) {
       nodes.x.push_back(p.ring[k].x), nodes.y.push_back(p.ring[k].y);
       nodes.vx.push_back(p.velocity.empty() ? 0.0 : p.velocity[k].x);
@@ -88,6 +90,7 @@ void State::replace_bubble(int b, const std::vector<BubbleSpec>& parts) {
     const int id = static_cast<int>(bubbles.size());
     bubbles.first.push_back(0), bubbles.count.push_back(0);
     bubbles.nominal_radius.push_back(0), bubbles.gas_constant.push_back(0);
+    bubbles.born.push_back(BubbleArrays::kNotBorn);
     put(id, parts[k]);
   }
   for (const int id : need_masses) update_masses(id, id + 1);

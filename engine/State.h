@@ -37,6 +37,9 @@ struct BubbleArrays {
   std::vector<int> first, count;
   std::vector<double> nominal_radius;  // R_b (m)
   std::vector<double> gas_constant;    // w_b = p_in * V (J)
+  // The time (s) of the break-up that made the bubble; kNotBorn for a bubble of the scene.
+  std::vector<double> born;
+  static constexpr double kNotBorn = -1e300;
   std::size_t size() const { return first.size(); }
 };
 
@@ -135,6 +138,7 @@ class State {
     std::vector<Vec2> ring, velocity;
     std::vector<double> mass;
     double nominal_radius = 0, gas_constant = 0;
+    double born = BubbleArrays::kNotBorn;
   };
   // Replaces bubble b by parts: parts[0] takes b's id and its place in the node arrays, the
   // others are appended as new bubbles (ids bubble_count(), ...). Nodes after b move; forces of

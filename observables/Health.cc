@@ -38,11 +38,30 @@ class Health : public CsvObservable {
     // in (kinetic and stored parts), the tension's non-conservative power, the rate of change of
     // the stored energy (kinetic + surface + gas + film), and the residual in + post + tension -
     // dissipated - stored (0 for a closed budget, up to the time-step error); 0 in the first row.
-    open_csv(dir, hash,
-             {"step", "time", "area_drift", "min_film_bubble", "min_film_wall", "bubble_pairs",
-              "wall_pairs", "max_speed", "power_in", "power_dissipated", "power_post_step",
-              "power_post_kinetic", "power_tension", "power_stored", "power_residual",
-              "stored_energy", "max_weight", "max_turning"});
+    // With break-up on (a "breakup" post-step module), two more columns: the bubbles and nodes
+    // there are at the sample (the splits so far are the bubbles beyond the first row's).
+    counts_ = false;
+    for (const auto& m : sim.post_steps) counts_ |= m->type == "breakup";
+    std::vector<std::string> columns{"step",
+                                     "time",
+                                     "area_drift",
+                                     "min_film_bubble",
+                                     "min_film_wall",
+                                     "bubble_pairs",
+                                     "wall_pairs",
+                                     "max_speed",
+                                     "power_in",
+                                     "power_dissipated",
+                                     "power_post_step",
+                                     "power_post_kinetic",
+                                     "power_tension",
+                                     "power_stored",
+                                     "power_residual",
+                                     "stored_energy",
+                                     "max_weight",
+                                     "max_turning"};
+    if (counts_) columns.insert(columns.end(), {"bubbles", "nodes"});
+    open_csv(dir, hash, columns);
   }
   void sample(const Simulation& sim) override {
     const State& s = sim.state;
@@ -68,11 +87,28 @@ class Health : public CsvObservable {
     }
     last_ = s.ledger, last_stored_ = stored, last_time_ = s.time, have_last_ = true;
     const double film = std::min(s.contacts.min_film_bubble, s.contacts.min_film_wall);
-    if (csv_.is_open())
-      csv_.row({double(s.step), s.time, drift, s.contacts.min_film_bubble, s.contacts.min_film_wall,
-                double(s.contacts.bubble_pairs), double(s.contacts.wall_pairs), vmax, b.in,
-                b.dissipated, b.post_kinetic + b.post_stored, b.post_kinetic, b.tension, b.stored,
-                b.residual(), stored, wmax, turn});
+    if (csv_.is_open()) {
+      std::vector<double> row{double(s.step),
+                              s.time,
+                              drift,
+                              s.contacts.min_film_bubble,
+                              s.contacts.min_film_wall,
+                              double(s.contacts.bubble_pairs),
+                              double(s.contacts.wall_pairs),
+                              vmax,
+                              b.in,
+                              b.dissipated,
+                              b.post_kinetic + b.post_stored,
+                              b.post_kinetic,
+                              b.tension,
+                              b.stored,
+                              b.residual(),
+                              stored,
+                              wmax,
+                              turn};
+      if (counts_) row.insert(row.end(), {double(s.bubble_count()), double(s.node_count())});
+      csv_.row(row);
+    }
     if (!sim.averaging) return;
     if (b.valid) {
       power_in_.add(b.in), power_out_.add(b.dissipated),
@@ -172,6 +208,7 @@ class Health : public CsvObservable {
   EnergyLedger last_;
   double last_stored_ = 0, last_time_ = 0;
   bool have_last_ = false;
+  bool counts_ = false;  // bubbles and nodes columns (break-up on)
 };
 
 DYSMAL_REGISTER_OBSERVABLE(

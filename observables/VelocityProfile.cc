@@ -25,8 +25,7 @@ class VelocityProfile : public Observable {
     count_.assign(bins_, 0.0);
   }
   void start(const Simulation& sim, const std::string& dir, const std::string& hash) override {
-    const auto& m = sim.state.materials;
-    rate_scale_ = m.viscosity * mean_nominal_diameter(sim.state) / m.surface_tension;
+    rescale(sim.state);
     if (dir.empty()) return;
     series_.open(dir + "/foam_shear_rate.csv", "foam_shear_rate", hash, {"step", "time", "foam_shear_rate"});
     profiles_.open(dir + "/velocity_profile.csv", "velocity_profile", hash,
@@ -50,6 +49,7 @@ class VelocityProfile : public Observable {
     return fit_line(ys, vs).slope;
   }
   void sample(const Simulation& sim) override {
+    if (sim.state.topology != scale_topology_) rescale(sim.state);  // a break-up changed <d>
     std::vector<double> sum(bins_, 0.0), count(bins_, 0.0);
     bin_velocities(sim.state, bins_, sum, count);
     const double instant = fit(sim.state, sum, count);
@@ -93,7 +93,13 @@ class VelocityProfile : public Observable {
   int bins_, exclude_;
   std::vector<double> sum_, count_;
   double last_rate_ = NAN;
-  double rate_scale_ = NAN;  // mu <d> / sigma
+  // mu <d> / sigma, <d> as in wall_stress (the bubbles at the window's last sample).
+  void rescale(const State& s) {
+    rate_scale_ = s.materials.viscosity * mean_nominal_diameter(s) / s.materials.surface_tension;
+    scale_topology_ = s.topology;
+  }
+  double rate_scale_ = NAN;
+  std::uint64_t scale_topology_ = 0;
   RunningStats instant_;  // slopes of the single samples, for the spread
   CsvWriter series_, profiles_;
 };

@@ -17,13 +17,14 @@ class WallStress : public CsvObservable {
       p.fail("type", "wall_stress needs two walls and a periodic box (scene.box)");
   }
   void start(const Simulation& sim, const std::string& dir, const std::string& hash) override {
-    stress_scale_ = mean_nominal_diameter(sim.state) / sim.state.materials.surface_tension;
+    rescale(sim.state);
     open_csv(dir, hash,
              {"step", "time", "stress_bottom", "stress_top", "stress_mean", "elastic_stress_bottom",
               "elastic_stress_top", "viscous_fx_bottom", "viscous_fx_top"});
   }
   void sample(const Simulation& sim) override {
     const State& s = sim.state;
+    if (s.topology != scale_topology_) rescale(s);  // a break-up changed <d>
     const double area = s.box.length_x * s.box.depth;
     const auto& b = s.walls[0];
     const auto& t = s.walls[1];
@@ -54,7 +55,14 @@ class WallStress : public CsvObservable {
 
  private:
   RunningStats mean_, bottom_, top_, elastic_;
-  double stress_scale_ = NAN;  // <d> / sigma
+  // <d> / sigma, <d> the mean nominal diameter of the bubbles there are: with break-up on, those
+  // at the window's last sample (the same in a straight and a resumed run).
+  void rescale(const State& s) {
+    stress_scale_ = mean_nominal_diameter(s) / s.materials.surface_tension;
+    scale_topology_ = s.topology;
+  }
+  double stress_scale_ = NAN;
+  std::uint64_t scale_topology_ = 0;
 };
 
 DYSMAL_REGISTER_OBSERVABLE("wall_stress", WallStress,

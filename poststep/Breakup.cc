@@ -20,7 +20,8 @@ namespace {
 using V2 = Eigen::Vector2d;
 
 struct Point {
-  V2 x, v;  // position and velocity
+  V2 x, v;              // position and velocity
+  bool on_cut = false;  // a point where the outline meets the cut line
 };
 
 double ring_area(const std::vector<Point>& r) {
@@ -52,7 +53,32 @@ std::vector<Point> clip(const std::vector<Point>& r, const V2& normal, double of
     if (sp >= 0) out.push_back(p);
     if ((sp >= 0) != (sq >= 0)) {
       const double t = sp / (sp - sq);
-      out.push_back({p.x + t * (q.x - p.x), p.v + t * (q.v - p.v)});
+      out.push_back({p.x + t * (q.x - p.x), p.v + t * (q.v - p.v), true});
+    }
+  }
+  return out;
+}
+
+// The clipped half of a ring, with the parent's nodes kept where they are (so its curved part
+// has the parent's spacing and loses no area), the cut face divided at that spacing, and a
+// parent node closer than half a spacing to a cut point dropped (no stub segment).
+std::vector<Point> close_half(const std::vector<Point>& part, double spacing) {
+  const std::size_t n = part.size();
+  std::vector<Point> out;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point& p = part[k];
+    const Point& prev = part[(k + n - 1) % n];
+    const Point& next = part[(k + 1) % n];
+    if (!p.on_cut && ((prev.on_cut && (p.x - prev.x).norm() < 0.5 * spacing) ||
+                      (next.on_cut && (next.x - p.x).norm() < 0.5 * spacing)))
+      continue;
+    out.push_back(p);
+    if (p.on_cut && next.on_cut) {  // the cut face, from the exit point to the entry point
+      const int pieces = std::max(1, int(std::lround((next.x - p.x).norm() / spacing)));
+      for (int i = 1; i < pieces; ++i) {
+        const double t = double(i) / pieces;
+        out.push_back({p.x + t * (next.x - p.x), p.v + t * (next.v - p.v), false});
+      }
     }
   }
   return out;
@@ -76,7 +102,7 @@ std::vector<Point> resample(const std::vector<Point>& r, int n) {
     const Point& p = r[k];
     const Point& q = r[(k + 1) % r.size()];
     const double t = len > 0 ? std::clamp((target - walked) / len, 0.0, 1.0) : 0.0;
-    out.push_back({p.x + t * (q.x - p.x), p.v + t * (q.v - p.v)});
+    out.push_back({p.x + t * (q.x - p.x), p.v + t * (q.v - p.v), false});
   }
   return out;
 }
@@ -123,6 +149,7 @@ std::optional<std::pair<State::BubbleSpec, State::BubbleSpec>> split_bubble(cons
   }
   const double spacing = bubble_perimeter(s, b) / n;
   std::vector<Point> half[2];
+  double half_area[2] = {0, 0};
   for (int h = 0; h < 2; ++h) {
     const V2 normal = h == 0 ? V2(axis) : V2(-axis);
     const std::vector<Point> part = clip(ring, normal, normal.dot(centre) + 0.5 * o.gap);
@@ -130,12 +157,12 @@ std::optional<std::pair<State::BubbleSpec, State::BubbleSpec>> split_bubble(cons
       if (why) *why = "a half is empty (the gap is wider than the bubble)";
       return std::nullopt;
     }
-    const int nodes = o.fixed_nodes > 0
-                          ? o.fixed_nodes
-                          : std::max(o.min_nodes, int(std::lround(ring_perimeter(part) / spacing)));
-    half[h] = resample(part, nodes);
+    half[h] = close_half(part, spacing);
+    const int want = o.fixed_nodes > 0 ? o.fixed_nodes : std::max(o.min_nodes, int(half[h].size()));
+    if (int(half[h].size()) != want) half[h] = resample(half[h], want);
+    half_area[h] = ring_area(half[h]);
   }
-  const double area[2] = {ring_area(half[0]), ring_area(half[1])};
+  const double area[2] = {half_area[0], half_area[1]};
   double length_sum = 0;
   for (const auto& h : half) length_sum += ring_perimeter(h);
   State::BubbleSpec spec[2];
@@ -185,12 +212,21 @@ class Breakup : public PostStep {
     options_.min_nodes = int(p.integer("min_nodes", 12, Bound::at_least(6)));
     // m: no daughter smaller than this nominal radius (0: no limit).
     min_radius_ = p.real("min_radius", 0.0, Bound::non_negative());
+    // s: a daughter is not tested until this long after its birth. A fresh daughter is a
+    // half-bubble with a flat face and two corners, whose outline stress and elongation are
+    // those of its cut shape, not of the flow: tested at once, it splits again, and its
+    // daughters too (a cascade seen in the tiny sweep at 200 1/s: 12 bubbles became 22 within
+    // 0.1 ms). The time to round off is the capillary time of the films, mu R / sigma ~ 0.1 ms
+    // for the seed's foam, and the shape's own ringing, some ms (docs/breakup.md).
+    cooldown_ = p.real("cooldown", 0.01, Bound::non_negative());
   }
 
   void apply(State& s, double) override {
     if ((s.step + 1) % check_every_ != 0) return;
     const std::size_t count = s.bubble_count();
     for (std::size_t b = 0; b < count; ++b) {
+      if (s.bubbles.born[b] != BubbleArrays::kNotBorn && s.time - s.bubbles.born[b] < cooldown_)
+        continue;
       const double measure =
           criterion_ == "stress" ? bubble_tension_stress(s, int(b)) : aspect(s, int(b));
       if (!(measure > critical_)) continue;
@@ -205,6 +241,7 @@ class Breakup : public PostStep {
         warned_ = true;
         continue;
       }
+      parts->first.born = parts->second.born = s.time;
       s.replace_bubble(int(b), {parts->first, parts->second});
       spdlog::info(
           "breakup: bubble {} split at t = {:.6g} s ({} {:.4g} > {:.4g}); new bubble {}, {} "
@@ -225,7 +262,7 @@ class Breakup : public PostStep {
 
   std::size_t initial_;
   std::string criterion_;
-  double critical_ = 0, min_radius_ = 0;
+  double critical_ = 0, min_radius_ = 0, cooldown_ = 0.01;
   long long check_every_ = 100;
   SplitOptions options_;
   bool warned_ = false;

@@ -19,20 +19,24 @@ double bubble_tension_stress(const State& s, int b);
 struct SplitOptions {
   double gap = 1e-5;   // m: the two daughters' cut faces start this far apart (a film)
   int min_nodes = 12;  // nodes of a daughter at least
-  int fixed_nodes =
-      0;  // > 0: each daughter exactly this many (tests: a split that keeps the count)
+  // > 0: each daughter exactly this many nodes (tests: a split that keeps the node count).
+  int fixed_nodes = 0;
 };
 
 // The two daughters of bubble b, cut along its short axis (the line through its centroid at
 // right angles to the major axis of its second-moment ellipse), each half clipped gap / 2 from
-// that line and resampled at even arc length with nodes in proportion to its perimeter (at the
-// parent's mean segment length). What they conserve:
+// that line. Each keeps the parent's nodes on its side (so its curve has the parent's spacing
+// and shape), and its cut face is divided at the parent's mean segment length: nodes in
+// proportion to perimeter (resampled at even arc length only to reach min_nodes). What they
+// conserve:
 //  - gas amount: the daughters' gas constants sum to the parent's, shared by area;
 //  - outline material (the node masses, rho d_e l dz of the model): the parent's total mass,
 //    shared by the daughters' nodes in proportion to their segment lengths;
 //  - momentum: velocities interpolated along the outline, then shifted by one common amount so
 //    that sum m v is the parent's.
-// Area is lost only to the gap strip (gap times the cut's length) and to the resampling's chords.
+// Area is lost only to the gap strip (gap times the cut's length) and to the parent nodes dropped
+// beside the cut points; the gas, shared by area, starts the daughters that fraction (some 0.3 %
+// for the seed's bubbles) above the parent's absolute pressure.
 // Empty when the outline crosses the cut line more than twice (a bent bubble: no clean halves),
 // with the reason in why.
 std::optional<std::pair<State::BubbleSpec, State::BubbleSpec>> split_bubble(

@@ -356,3 +356,45 @@ TEST_CASE("overwrite removes the previous run's outputs and keeps other files - 
   CHECK(testing::run_command(std::string(DYSMAL_SHEAR_PATH) + " --resume " + dir) == 2);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("a sweep whose bubbles break resumes bit for bit, and health.csv counts the bubbles") {
+  // The tiny sweep at 200 and 100 1/s with break-up at an outline stress of 1.5 Pa: 12 bubbles
+  // become 24 over the first rate (measured), the splits between 1149 and 2299 steps. Stopped at
+  // step 1800 (after 8 splits, some daughters inside their cooldown, whose birth times the
+  // checkpoint must carry) and resumed: every output equals the straight run's.
+  json c = tiny_sweep();
+  c["protocol"]["rates"] = {200.0, 100.0};
+  c["post_step"] = {{{"type", "redistribute"}},
+                    {{"type", "breakup"}, {"critical_stress", 1.5}, {"check_every", 50}}};
+  c["observables"].push_back({{"type", "health"}, {"every", 50}});
+  const std::string dir = testing::fresh_dir("shear_breakup");
+  const std::string config = write_config(dir, c);
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir +
+                               "/straight") == 0);
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir +
+                               "/split --stop-at-step 1800") == 0);
+  REQUIRE(testing::run_command(shear_exe() + " --resume " + dir + "/split") == 0);
+  const json a = json::parse(read_text(dir + "/straight/final_state.json"));
+  CHECK(a["bubbles"].size() > 12);
+  for (const char* f : {"final_state.json", "summary.csv", "wall_stress.csv", "health.csv",
+                        "deformation.csv", "velocity_profile.csv"})
+    CHECK_MESSAGE(read_text(dir + "/straight/" + f) == read_text(dir + "/split/" + f), f);
+  // health.csv's last two columns: the bubbles and nodes at each sample, from 12 up.
+  std::ifstream in(dir + "/straight/health.csv");
+  std::string line;
+  std::getline(in, line), std::getline(in, line);
+  const auto columns = split_csv(line);
+  REQUIRE(columns.size() >= 2);
+  CHECK(columns[columns.size() - 2] == "bubbles");
+  CHECK(columns.back() == "nodes");
+  double first = -1, last = -1;
+  while (std::getline(in, line)) {
+    const double n = std::stod(split_csv(line).at(columns.size() - 2));
+    if (first < 0) first = n;
+    CHECK(n >= last);  // no coalescence: the count only grows
+    last = n;
+  }
+  CHECK(first == 12);
+  CHECK(last == double(a["bubbles"].size()));
+  fs::remove_all(dir);
+}
