@@ -199,8 +199,14 @@ namespace {
 class Breakup : public PostStep {
  public:
   Breakup(Params& p, const BuildContext& ctx) : initial_(ctx.state.bubble_count()) {
-    criterion_ = p.choice("criterion", "stress", {"stress", "aspect"});
-    if (criterion_ == "stress") {
+    // "capillary" (the default): tau_b R_b / sigma, the bubble's outline stress over its own
+    // capillary pressure scale, a capillary number of the stress: a daughter, smaller, needs a
+    // larger stress to break again, so splits stop at a size (a cascade to the nodes' limit
+    // does not). "stress": tau_b itself (Pa), the same threshold for every size.
+    criterion_ = p.choice("criterion", "capillary", {"capillary", "stress", "aspect"});
+    if (criterion_ == "capillary") {
+      critical_ = p.real("critical_capillary", std::nullopt, Bound::positive());
+    } else if (criterion_ == "stress") {
       // Pa: the outline stress bubble_tension_stress() above which a bubble splits.
       critical_ = p.real("critical_stress", std::nullopt, Bound::positive());
     } else {
@@ -227,8 +233,11 @@ class Breakup : public PostStep {
     for (std::size_t b = 0; b < count; ++b) {
       if (s.bubbles.born[b] != BubbleArrays::kNotBorn && s.time - s.bubbles.born[b] < cooldown_)
         continue;
-      const double measure =
-          criterion_ == "stress" ? bubble_tension_stress(s, int(b)) : aspect(s, int(b));
+      const double measure = criterion_ == "aspect" ? aspect(s, int(b))
+                             : criterion_ == "stress"
+                                 ? bubble_tension_stress(s, int(b))
+                                 : bubble_tension_stress(s, int(b)) * s.bubbles.nominal_radius[b] /
+                                       s.materials.surface_tension;
       if (!(measure > critical_)) continue;
       if (s.bubbles.nominal_radius[b] / std::sqrt(2.0) < min_radius_) continue;
       std::string why;
@@ -246,8 +255,7 @@ class Breakup : public PostStep {
       spdlog::info(
           "breakup: bubble {} split at t = {:.6g} s ({} {:.4g} > {:.4g}); new bubble {}, {} "
           "bubbles",
-          b, s.time, criterion_ == "stress" ? "stress" : "aspect", measure, critical_,
-          s.bubble_count() - 1, s.bubble_count());
+          b, s.time, criterion_, measure, critical_, s.bubble_count() - 1, s.bubble_count());
     }
   }
 

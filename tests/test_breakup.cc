@@ -138,8 +138,10 @@ TEST_CASE("the breakup module splits a bubble above the criterion and never one 
   const double stress = bubble_tension_stress(elongated(aspect, 0.0, 40), 0);
   for (const double factor : {1.05, 0.95}) {  // critical stress 5 % above, then below, the bubble's
     json c = testing::single_bubble(40, 1e-3, aspect);
-    c["post_step"] = {
-        {{"type", "breakup"}, {"critical_stress", factor * stress}, {"check_every", 1}}};
+    c["post_step"] = {{{"type", "breakup"},
+                       {"criterion", "stress"},
+                       {"critical_stress", factor * stress},
+                       {"check_every", 1}}};
     c["run"]["steps"] = 1;
     LoadedPipeline lp = testing::load(c);
     Simulation& sim = *lp.sim;

@@ -365,7 +365,10 @@ TEST_CASE("a sweep whose bubbles break resumes bit for bit, and health.csv count
   json c = tiny_sweep();
   c["protocol"]["rates"] = {200.0, 100.0};
   c["post_step"] = {{{"type", "redistribute"}},
-                    {{"type", "breakup"}, {"critical_stress", 1.5}, {"check_every", 50}}};
+                    {{"type", "breakup"},
+                     {"criterion", "stress"},
+                     {"critical_stress", 1.5},
+                     {"check_every", 50}}};
   c["observables"].push_back({{"type", "health"}, {"every", 50}});
   const std::string dir = testing::fresh_dir("shear_breakup");
   const std::string config = write_config(dir, c);

@@ -22,7 +22,8 @@ def main():
     study = {"name": "t", "preset": "fast", "preset_for": {"II": "seed"}, "threads": 1,
              "protocol": {"rates": [116, 11.6], "hold_strain": 2, "hold_min": 0.2, "hold_max": 1.0},
              "protocol_for": {"V": {"rates": [11.6]}},
-             "observables": {"layering": {"series_every": 5000}}}
+             "observables": {"layering": {"series_every": 5000}},
+             "post_step_add": [{"type": "breakup", "critical_capillary": 0.5}]}
     with open(os.path.join(work, "study.json"), "w") as f:
         json.dump(study, f)
     failures = []
@@ -53,6 +54,8 @@ def main():
                 check(("k_e" in f_) == (want == "seed"), f"{run}: {f_['type']} k_e {f_.get('k_e')} with {want}")
         check(r["materials"] == base["materials"], f"{run}: materials changed")
         check(r["post_step"] == base["post_step"], f"{run}: post_step changed")
+        check(s["post_step"] == base["post_step"] + study["post_step_add"],
+              f"{run}: the sweep's post_step is {s['post_step']}, not the run's plus post_step_add")
         check([f_["type"] for f_ in r["forces"]] == [f_["type"] for f_ in base["forces"]], f"{run}: forces changed")
         check(s["scene"].get("state") == f"../relax_{run}/relaxed_state.json" and "foam" not in s["scene"],
               f"{run}: the sweep does not start from the relaxed state")
@@ -63,6 +66,10 @@ def main():
         check(len(lay) == 1 and lay[0]["series_every"] == 5000 and lay[0]["bins"] == 60,
               f"{run}: layering settings not merged into the run's own: {lay}")
         check("output" not in r, f"{run}: the run's output.dir was kept")
+        out = subprocess.run([shear, "--config", sweep, "--check"], capture_output=True, text=True,
+                             cwd=os.path.dirname(sweep))
+        check(out.returncode == 0 or "relaxed_state" in out.stderr,
+              f"{run}: shear --check refused the sweep pipeline for another reason than its missing state: {out.stderr.strip()}")
         out = subprocess.run([shear, "--config", relax, "--check"], capture_output=True, text=True)
         check(out.returncode == 0, f"{run}: shear --check refused the relaxation pipeline: {out.stderr.strip()}")
         if out.returncode == 0:

@@ -4,7 +4,8 @@ run's initial configuration and the sweep that starts from the relaxed state.
 
 The run's own pipeline (examples/runs/run_<name>.json) gives the physics; the study's config
 gives what the study changes: a preset in place of the run's integrator and film stiffness, the
-protocol (rates, holds), the threads, and observable settings; `preset_for` and `protocol_for`
+protocol (rates, holds), the threads, observable settings, and post-step modules added to the
+sweep (post_step_add); `preset_for` and `protocol_for`
 change the preset or protocol keys of single runs. Nothing else is touched.
 
   make_pipeline.py --run examples/runs/run_II.json --study workflow/config/reduced.yaml \\
@@ -98,6 +99,9 @@ def main():
     del sweep["scene"]["foam"]
     sweep["scene"]["state"] = a.state
     sweep.pop("foam_relaxation", None)
+    # Post-step modules the study adds to the sweep only (e.g. break-up, docs/breakup.md): the
+    # relaxation stays the run's own, so its relaxed state is the same as in any other study.
+    sweep["post_step"] = sweep.get("post_step", []) + copy.deepcopy(study.get("post_step_add") or [])
     for path, p in ((a.relax, relax), (a.sweep, sweep)):
         with open(path, "w") as f:
             json.dump(p, f, indent=2)

@@ -1,0 +1,33 @@
+# Break-up over the top decade (issue 23, docs/breakup.md): runs II and V of the seed study at the
+# top-decade study's settings (workflow/config/top_decade.yaml: preset seed, 116 -> 11.6 1/s at
+# 10 per decade, 2 s per rate) with the breakup post-step module added to the sweep. A bubble
+# splits when its capillary number of stress, tau_b R_b / sigma (tau_b its outline stress,
+# R_b its nominal radius), passes 0.6. The two configs, 0.4 and 0.6, bracket the bubbles at
+# the end of run V's 116 1/s hold without break-up (tau_b R / sigma: median 0.31, 99th
+# percentile 0.62; tau_b: 4.4 and 8.7 Pa, the largest 9.1 Pa) and so the seed's wall stresses
+# there (8.5-8.8 Pa, tau R / sigma = 0.61-0.63): the seed says the critical stress of its
+# reference is "close to" the stresses it reached.
+# About 22 s of simulated time per run: some 2.5 h per run on one quiet thread.
+name: breakup_high
+results: workflow/results/breakup_high
+runs: [II, V]
+run_configs: examples/runs
+preset: seed
+threads: 1            # two runs side by side on 2 cores
+protocol:
+  rates: [116.0, 92.14207522801665, 73.19105195970242, 58.13771910076358, 46.18043178420567, 36.682420857953204, 29.13788260551113, 23.145042853639005, 18.384761032548916, 14.60353477681234, 11.6]
+  holds: [2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0]
+  transient: 0.25
+  checkpoint_every: 0.1
+post_step_add:
+  - {type: breakup, criterion: capillary, critical_capillary: 0.6, check_every: 100, cooldown: 0.01}
+observables:
+  wall_stress: {every: 250}
+  velocity_profile: {every: 1000}
+  deformation: {every: 1000}
+  layering: {every: 1000, series_every: 10000}
+  health: {every: 1000}
+  snapshots: {every: 0, at_hold_ends: [116.0, 11.6]}
+resources:
+  sweep: {mem_mb: 2000, runtime: 360}
+  relax: {mem_mb: 2000, runtime: 10}
