@@ -97,16 +97,16 @@ TEST_CASE("a hand-made elongated bubble splits into two, conserving gas, materia
     const double p_scale = before.mass * 0.03;
     CHECK(std::abs(after.px - before.px) < 1e-12 * p_scale);
     CHECK(std::abs(after.py - before.py) < 1e-12 * p_scale);
-    // Area: lost to the gap strip (gap times the cut, the cut at most the minor diameter 2b) and
-    // to the resampling's chords; each new node lies on the old outline, so a new chord cuts off
-    // at most the triangle at an old corner, of area <= L^2 theta / 2 (L the longer of the two
-    // spacings, theta the corner's turning angle), and the turning angles of a convex ring sum to
-    // 2 pi: <= pi L^2 per daughter. Nothing is gained.
+    // Area: lost to the gap strip (gap times the cut, the cut at most the minor diameter 2b)
+    // and to the parent nodes dropped within half a spacing of a cut point (at most one on each
+    // side of each of a daughter's two cut points, each a triangle of base <= L and height
+    // <= spacing / 2, L the longest segment): <= gap 2b + 2 * 2 * 2 * L spacing / 4. The
+    // parent's other nodes are kept, so nothing else changes; nothing is gained.
     const double L = std::max(longest, spacing);
-    const double bound = o.gap * 2 * e.semi_minor + 2 * M_PI * L * L;
+    const double bound = o.gap * 2 * e.semi_minor + 2 * L * spacing;
     const double lost = before.area - after.area;
-    MESSAGE("angle ", angle, ": area lost ", lost / before.area, " of the parent's (bound ",
-            bound / before.area, ")");
+    MESSAGE("angle ", angle, ": area lost ", lost / before.area, " of the parent's (bound ", bound / before.area,
+            ", the gap strip alone ", o.gap * 2 * e.semi_minor / before.area, ")");
     CHECK(lost >= 0);
     CHECK(lost <= bound);
     // Nodes in proportion to perimeter, at the parent's spacing (12 at least).
