@@ -176,6 +176,14 @@ run_case("post_step_unknown", with_(RUN, (["post_step"], [{"type": "smooth"}])),
          ["post_step[0].type"])
 run_case("redistribute_rate_negative",
          with_(RUN, (["post_step"], [{"type": "redistribute", "rate": -1}])), ["post_step[0].rate"])
+run_case("breakup_no_critical_value",
+         with_(RUN, (["post_step"], [{"type": "breakup"}])), ["post_step[0].critical_capillary"])
+run_case("breakup_critical_of_another_criterion",
+         with_(RUN, (["post_step"], [{"type": "breakup", "criterion": "aspect", "critical_stress": 5}])),
+         ["post_step[0]", "critical_aspect"])
+run_case("breakup_aspect_not_above_one",
+         with_(RUN, (["post_step"], [{"type": "breakup", "criterion": "aspect", "critical_aspect": 1.0}])),
+         ["post_step[0].critical_aspect"])
 
 # --- files that are not pipelines ----------------------------------------------------------
 case("config_top_array", "run", {"p.json": "[]"}, ["--config", "p.json", "--check"], ["p.json"])
