@@ -25,12 +25,35 @@ void generate_foam(Params p, State& s) {
   FoamSpec f;
   f.count = static_cast<int>(p.integer("count", 240, Bound::closed(1, 100000)));
   f.packing_fraction = p.real("packing_fraction", 0.93, Bound::above_below(0, 1));
-  f.radius_spread = p.real("radius_spread", 0.05, {0.0, 1.0, false, true});
+  // The size distribution (issue 22, docs/polydisperse.md): each takes only its own keys.
+  const std::string sizes = p.choice("sizes", "uniform", {"uniform", "lognormal", "bidisperse"});
+  if (sizes == "uniform") {
+    f.sizes = FoamSpec::Sizes::uniform;
+    f.radius_spread = p.real("radius_spread", 0.05, {0.0, 1.0, false, true});
+  } else if (sizes == "lognormal") {
+    f.sizes = FoamSpec::Sizes::lognormal;
+    f.polydispersity = p.real("polydispersity", std::nullopt, Bound::above_below(0, 2));
+  } else {
+    f.sizes = FoamSpec::Sizes::bidisperse;
+    f.radius_ratio = p.real("radius_ratio", std::nullopt, Bound::at_least(1.0));
+    f.large_fraction = p.real("large_fraction", 0.5, Bound::closed(0, 1));
+  }
+  const std::vector<std::string> own =
+      sizes == "uniform"     ? std::vector<std::string>{"radius_spread"}
+      : sizes == "lognormal" ? std::vector<std::string>{"polydispersity"}
+                             : std::vector<std::string>{"radius_ratio", "large_fraction"};
+  for (const char* other : {"radius_spread", "polydispersity", "radius_ratio", "large_fraction"})
+    if (p.has(other) && std::find(own.begin(), own.end(), other) == own.end())
+      p.fail(other,
+             fmt::format("is not a key of the \"{}\" size distribution (scene.foam.sizes)", sizes));
   f.nodes = static_cast<int>(p.integer("nodes", 40, Bound::closed(3, 10000)));
+  f.nodes_by_size = p.flag("nodes_by_size", false);
+  if (f.nodes_by_size)
+    f.min_nodes = static_cast<int>(p.integer("min_nodes", 12, Bound::closed(3, 10000)));
   f.seed = static_cast<std::uint64_t>(p.integer("seed", 1, Bound::non_negative()));
   f.initial_scale = p.real("initial_scale", 0.9, {0.0, 1.0, true, false});
   p.finish();
-  check_scene_size(double(f.count) * f.nodes, p.path_of("count"));
+  check_scene_size(double(f.count) * f.nodes * (f.nodes_by_size ? 3 : 1), p.path_of("count"));
   generate_foam(f, s, p.path());
 }
 
@@ -52,6 +75,46 @@ void check_scene_size(double nodes, const std::string& path) {
                                         nodes, nodes * per_node / 1e9, limit, memory / 1e9));
 }
 
+std::vector<double> foam_radii(const FoamSpec& f) {
+  std::uint64_t rng = f.seed;
+  std::vector<double> radius(f.count);
+  switch (f.sizes) {
+    case FoamSpec::Sizes::uniform:  // the seed's: +-spread about 1
+      for (auto& r : radius) r = 1 + f.radius_spread * (2 * next_uniform(rng) - 1);
+      break;
+    case FoamSpec::Sizes::lognormal: {
+      // ln r normal with variance s2 = ln(1 + p^2) and mean -s2/2: then mean(r) = 1 and
+      // std(r)/mean(r) = p exactly for the distribution. Normals by Box-Muller, one per pair
+      // of uniforms (1 - u keeps the logarithm finite).
+      const double s2 = std::log1p(f.polydispersity * f.polydispersity), sd = std::sqrt(s2);
+      const double two_pi = 2 * std::acos(-1.0);
+      for (auto& r : radius) {
+        const double u1 = 1 - next_uniform(rng), u2 = next_uniform(rng);
+        const double z = std::sqrt(-2 * std::log(u1)) * std::cos(two_pi * u2);
+        r = std::exp(-0.5 * s2 + sd * z);
+      }
+      break;
+    }
+    case FoamSpec::Sizes::bidisperse: {
+      // Exactly round(fraction * count) large bubbles, at places drawn from the seed.
+      const int large = static_cast<int>(std::lround(f.large_fraction * f.count));
+      for (int b = 0; b < f.count; ++b) radius[b] = b < large ? f.radius_ratio : 1.0;
+      for (std::size_t i = radius.size(); i > 1; --i)
+        std::swap(radius[i - 1], radius[static_cast<std::size_t>(next_uniform(rng) * i)]);
+      break;
+    }
+  }
+  return radius;
+}
+
+double polydispersity(const std::vector<double>& r) {
+  double mean = 0, sq = 0;
+  for (double v : r) mean += v;
+  mean /= double(r.size());
+  for (double v : r) sq += (v - mean) * (v - mean);
+  return std::sqrt(sq / double(r.size())) / mean;
+}
+
 void generate_foam(const FoamSpec& f, State& s, const std::string& path) {
   const double pi = std::acos(-1.0);
   if (!s.box.periodic_x || s.walls.size() != 2)
@@ -60,13 +123,20 @@ void generate_foam(const FoamSpec& f, State& s, const std::string& path) {
     throw ConfigError(path + ".packing_fraction",
                       fmt::format("must be in (0, 1), got {}", f.packing_fraction));
   const double lx = s.box.length_x, ly = s.walls[1].y - s.walls[0].y;
+  std::vector<double> radius = foam_radii(f);
+  // The lattice and ring phases draw from their own stream, after the sizes' (so that the
+  // uniform sizes and everything after them keep the draws they had before the other
+  // distributions existed: the seed's foams are unchanged).
   std::uint64_t rng = f.seed;
-  std::vector<double> radius(f.count);
-  for (auto& r : radius) r = 1 + f.radius_spread * (2 * next_uniform(rng) - 1);
+  if (f.sizes == FoamSpec::Sizes::uniform)
+    for (int b = 0; b < f.count; ++b) next_uniform(rng);
+  else
+    rng ^= 0x5bd1e9955bd1e995ull;
   double sum_sq = 0;
   for (double r : radius) sum_sq += r * r;
   const double scale = std::sqrt(f.packing_fraction * lx * ly / (pi * sum_sq));
   for (auto& r : radius) r *= scale;
+  const double r_mean = std::accumulate(radius.begin(), radius.end(), 0.0) / f.count;
   const double r_max = *std::max_element(radius.begin(), radius.end());
   if (2 * r_max >= ly)
     throw ConfigError(path, fmt::format("the largest bubble (radius {:.4g} m) is wider than the "
@@ -99,8 +169,12 @@ void generate_foam(const FoamSpec& f, State& s, const std::string& path) {
     const int site = order[b], r = site / cols, c = site % cols;
     const Vec2 center{(c + 0.5 + 0.5 * (r % 2)) * ax, s.walls[0].y + (r + 0.5) * ay};
     const double ring_radius = f.initial_scale * fit * radius[b] / r_max;
-    const double phase = 2 * pi * next_uniform(rng) / f.nodes;
-    auto ring = ellipse_ring(center, ring_radius, f.nodes, 1.0, phase);
+    const int nodes =
+        f.nodes_by_size
+            ? std::max(f.min_nodes, static_cast<int>(std::lround(f.nodes * radius[b] / r_mean)))
+            : f.nodes;
+    const double phase = 2 * pi * next_uniform(rng) / nodes;
+    auto ring = ellipse_ring(center, ring_radius, nodes, 1.0, phase);
     s.add_bubble(ring, {}, radius[b], nominal_gas_constant(s, radius[b]));
   }
   s.wrap_bubbles();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "engine/Params.h"
 #include "engine/State.h"
@@ -10,10 +11,17 @@
 namespace dysmal {
 
 struct FoamSpec {
+  enum class Sizes { uniform, lognormal, bidisperse };
   int count = 240;
   double packing_fraction = 0.93;
-  double radius_spread = 0.05;  // radii uniform in mean * [1 - spread, 1 + spread]
-  int nodes = 40;
+  Sizes sizes = Sizes::uniform;
+  double radius_spread = 0.05;  // uniform: radii in mean * [1 - spread, 1 + spread]
+  double polydispersity = 0.2;  // lognormal: std / mean of the radius
+  double radius_ratio = 1.4;    // bidisperse: large / small radius
+  double large_fraction = 0.5;  // bidisperse: number fraction of large bubbles
+  int nodes = 40;               // per bubble, or for a bubble of the mean radius (nodes_by_size)
+  bool nodes_by_size = false;   // node count in proportion to the nominal radius (perimeter)
+  int min_nodes = 12;           // with nodes_by_size: no bubble with fewer
   std::uint64_t seed = 1;
   double initial_scale = 0.9;   // ring radius / largest radius that fits its lattice cell
 };
@@ -29,5 +37,10 @@ void generate_foam(const FoamSpec& spec, State& s, const std::string& path = "sc
 
 // A reproducible uniform number in [0, 1) from a 64-bit state (splitmix64).
 double next_uniform(std::uint64_t& state);
+// The nominal radii of a foam spec before scaling to the packing fraction (mean about 1), drawn
+// from spec.seed: what generate_foam places, in bubble order.
+std::vector<double> foam_radii(const FoamSpec& spec);
+// std / mean of the values (population form): the polydispersity of a list of radii.
+double polydispersity(const std::vector<double>& radii);
 
 }  // namespace dysmal

@@ -6,12 +6,14 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <mutex>
 
 #include "apps/common/Presets.h"
+#include "engine/FoamGenerator.h"
 #include "engine/Output.h"
 
 namespace dysmal {
@@ -94,6 +96,23 @@ std::string finish_loading(Params& root, json& resolved, LoadedPipeline& lp, boo
   }
   prepare_output_dir(lp.sim->output_dir, overwrite || lp.overwrite);
   write_file_atomic(lp.sim->output_dir + "/pipeline.json", resolved.dump(2) + "\n");
+  // A generated foam: its size distribution as placed (issue 22), one row per bubble.
+  if (resolved.contains("scene") && resolved["scene"].contains("foam")) {
+    const State& s = lp.sim->state;
+    std::string csv =
+        fmt::format("# dysmal bubble_sizes, pipeline {}\nbubble,nominal_radius,nodes\n", hash);
+    std::vector<double> radii(s.bubbles.nominal_radius);
+    for (std::size_t b = 0; b < s.bubble_count(); ++b)
+      csv += fmt::format("{},{:.10g},{}\n", b, s.bubbles.nominal_radius[b], s.bubbles.count[b]);
+    write_file_atomic(lp.sim->output_dir + "/bubble_sizes.csv", csv);
+    const auto [lo, hi] = std::minmax_element(radii.begin(), radii.end());
+    const auto [nlo, nhi] = std::minmax_element(s.bubbles.count.begin(), s.bubbles.count.end());
+    spdlog::info(
+        "foam: {} bubbles, nominal radii {:.4g} to {:.4g} mm, polydispersity (std/mean of R) "
+        "{:.4f}, "
+        "{} to {} nodes; bubble_sizes.csv",
+        s.bubble_count(), 1e3 * *lo, 1e3 * *hi, polydispersity(radii), *nlo, *nhi);
+  }
   // A terminal gets a progress line rewritten in place; a log file (a batch job) a line a minute.
   lp.sim->progress = true;
   lp.sim->progress_tty = isatty(STDERR_FILENO);
