@@ -71,8 +71,9 @@ TEST_CASE("the outline stress is zero for a regular polygon and grows with elong
     last = t;
   }
   // Rotating the bubble leaves the magnitude as it is (a tensor invariant), to rounding.
-  CHECK(bubble_tension_stress(elongated(2.0, 0.0), 0) ==
-        doctest::Approx(bubble_tension_stress(elongated(2.0, 1.1), 0)).epsilon(1e-9));
+  const double t0 = bubble_tension_stress(elongated(2.0, 0.0), 0),
+               t1 = bubble_tension_stress(elongated(2.0, 1.1), 0);
+  CHECK(std::abs(t0 - t1) <= 1e-9 * t0);
 }
 
 TEST_CASE("a hand-made elongated bubble splits into two, conserving gas, material and momentum") {
@@ -90,8 +91,8 @@ TEST_CASE("a hand-made elongated bubble splits into two, conserving gas, materia
     REQUIRE(s.bubble_count() == 2);
     const Totals after = totals(s);
     // Gas amount and node masses are shared out by fractions that sum to 1: a few roundings.
-    CHECK(after.gas == doctest::Approx(before.gas).epsilon(1e-14));
-    CHECK(after.mass == doctest::Approx(before.mass).epsilon(1e-13));
+    CHECK(std::abs(after.gas - before.gas) <= 1e-14 * before.gas);
+    CHECK(std::abs(after.mass - before.mass) <= 1e-13 * before.mass);
     // Momentum: the common shift makes sum m v the parent's; the rounding of the sums over
     // ~100 nodes of m v of magnitude m * 0.02 m/s: 1e-12 of |m| * 0.03 m/s.
     const double p_scale = before.mass * 0.03;
@@ -105,8 +106,9 @@ TEST_CASE("a hand-made elongated bubble splits into two, conserving gas, materia
     const double L = std::max(longest, spacing);
     const double bound = o.gap * 2 * e.semi_minor + 2 * L * spacing;
     const double lost = before.area - after.area;
-    MESSAGE("angle ", angle, ": area lost ", lost / before.area, " of the parent's (bound ", bound / before.area,
-            ", the gap strip alone ", o.gap * 2 * e.semi_minor / before.area, ")");
+    MESSAGE("angle ", angle, ": area lost ", lost / before.area, " of the parent's (bound ",
+            bound / before.area, ", the gap strip alone ", o.gap * 2 * e.semi_minor / before.area,
+            ")");
     CHECK(lost >= 0);
     CHECK(lost <= bound);
     // Nodes in proportion to perimeter, at the parent's spacing (12 at least).

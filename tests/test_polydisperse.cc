@@ -96,7 +96,7 @@ TEST_CASE("every distribution reaches the packing fraction, and nodes follow the
       area += M_PI * r * r, r_mean += r;
     }
     r_mean /= 240;
-    CHECK(area == doctest::Approx(0.93 * 0.047 * 0.01725).epsilon(1e-12));
+    CHECK(std::abs(area - 0.93 * 0.047 * 0.01725) <= 1e-12 * area);
     // Node counts: round(40 R_b / <R>), at least 12, so each bubble's nominal segment 2 pi R_b /
     // n_b is 2 pi <R> / 40 to within the rounding of n_b (half a node in 40 R_b / <R>).
     const bool by_size = f.value("nodes_by_size", false);
@@ -180,4 +180,102 @@ TEST_CASE(
   CHECK(worst < 1.1);
   CHECK(std::abs(ll / ls - 1) < 0.1);
   std::filesystem::remove_all(dir);
+}
+
+// ---- the swirl measures on constructed fields (observables/Swirl.h) ----
+#include "observables/Swirl.h"
+
+namespace {
+// Points on a jittered square lattice of spacing a in [0, L) x [0, H), periodic in x.
+BubblePoints lattice(int nx, int ny, double a, std::uint64_t seed = 9) {
+  BubblePoints p;
+  p.period = nx * a;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      p.x.push_back({(i + 0.5 + 0.3 * (next_uniform(seed) - 0.5)) * a,
+                     (j + 0.5 + 0.3 * (next_uniform(seed) - 0.5)) * a});
+  p.v.assign(p.x.size(), Vec2{});
+  return p;
+}
+}  // namespace
+
+TEST_CASE("swirl: a pure shear has no non-affine motion, vorticity or D2min") {
+  const double a = 2e-3, rate = 50;
+  BubblePoints p = lattice(24, 10, a);
+  for (std::size_t i = 0; i < p.x.size(); ++i) p.v[i] = {rate * p.x[i].y, 0};
+  const auto u = nonaffine_velocities(p, 0, 10 * a, 10);
+  double worst = 0;
+  for (const Vec2& v : u) worst = std::max(worst, std::hypot(v.x, v.y));
+  // The profile is interpolated through each bin's mean velocity at its mean height, so a linear
+  // profile is reproduced: zero to rounding of velocities of up to rate * 10 a = 1 m/s.
+  CHECK(worst <= 1e-14 * rate * 10 * a);
+  // The affine displacement of the same shear over a time t: D2min zero to rounding.
+  std::vector<Vec2> after = p.x;
+  for (Vec2& x : after) x.x += rate * 0.01 * x.y;  // a strain of 0.5
+  double d2 = 0;
+  for (double v : d2min(p.x, after, p.period, 2.5 * a))
+    if (std::isfinite(v)) d2 = std::max(d2, v);
+  // Rounding of separations of a few a: d2 ~ (1e-16 * 3 a)^2; 1e-28 a^2 leaves room.
+  CHECK(d2 < 1e-28 * a * a);
+  // The non-affine field's vorticity is rounding too (velocities of 1e-14 m/s over a).
+  for (double w : point_vorticity(p, u, 2.5 * a))
+    if (std::isfinite(w)) CHECK(std::abs(w) < 1e-10 * rate);
+}
+
+TEST_CASE("swirl: a rigid rotation has vorticity 2 Omega, and a Rankine vortex its circulation") {
+  const double a = 1e-3, omega = 3.0;
+  BubblePoints p = lattice(40, 40, a);
+  p.period = 0;  // a vortex in open space: no image
+  const Vec2 c{20 * a, 20 * a};
+  std::vector<Vec2> rigid(p.x.size());
+  for (std::size_t i = 0; i < p.x.size(); ++i)
+    rigid[i] = {-omega * (p.x[i].y - c.y), omega * (p.x[i].x - c.x)};
+  // A linear field: the least-squares gradient is exact, to rounding.
+  for (double w : point_vorticity(p, rigid, 2.5 * a))
+    CHECK(std::abs(w - 2 * omega) <= 1e-9 * 2 * omega);
+  // Rankine vortex of core R0 = 5a: u_theta = Omega r inside, Omega R0^2 / r outside; its
+  // circulation is 2 pi Omega R0^2, all of it vorticity in the core. Sum omega_i over the points
+  // times the area per point (a^2), out to 12a: the gradient fit smears the core's edge over the
+  // neighbour radius, which moves circulation but does not create it; measured 1.2e-4 off.
+  const double r0 = 5 * a;
+  std::vector<Vec2> rankine(p.x.size());
+  for (std::size_t i = 0; i < p.x.size(); ++i) {
+    const double dx = p.x[i].x - c.x, dy = p.x[i].y - c.y, r = std::hypot(dx, dy);
+    const double ut = r < r0 ? omega * r : omega * r0 * r0 / r;
+    rankine[i] = {-ut * dy / r, ut * dx / r};
+  }
+  const auto w = point_vorticity(p, rankine, 2.5 * a);
+  double circulation = 0;
+  for (std::size_t i = 0; i < p.x.size(); ++i)
+    if (std::hypot(p.x[i].x - c.x, p.x[i].y - c.y) < 12 * a && std::isfinite(w[i]))
+      circulation += w[i] * a * a;
+  const double exact = 2 * M_PI * omega * r0 * r0;
+  MESSAGE("Rankine vortex: circulation ", circulation, " against ", exact);
+  CHECK(std::abs(circulation - exact) <= 0.01 * exact);
+}
+
+TEST_CASE("swirl: correlation length of a field of one scale, and D2min of a local rearrangement") {
+  // u = (cos(2 pi y / lambda), 0) on a lattice: C(r) averages cos(2 pi dy / lambda) over
+  // directions, which is J0(2 pi r / lambda); J0 = 1/e at 2 pi r / lambda = 1.6127, so the
+  // length is 0.2567 lambda for an isotropic average. The 48 a tall domain has fewer pairs at
+  // large vertical separations than that average, which lengthens it: measured 0.2723 (6 %);
+  // the check allows 10 %.
+  const double a = 1e-3, lambda = 12 * a;
+  BubblePoints p = lattice(48, 48, a);
+  std::vector<Vec2> u(p.x.size());
+  for (std::size_t i = 0; i < p.x.size(); ++i) u[i] = {std::cos(2 * M_PI * p.x[i].y / lambda), 0};
+  const double len = correlation_length(p, u, 0.25 * a, 20 * a);
+  MESSAGE("correlation length ", len / lambda, " lambda (J0's 1/e point: 0.2567)");
+  CHECK(std::abs(len / lambda - 0.2567) <= 0.1 * 0.2567);
+  // D2min: one point moved by delta while the rest stay: its own D2min is about delta^2 (its
+  // neighbours' best J is the identity; measured), and the points far from it stay at zero.
+  std::vector<Vec2> after = p.x;
+  const std::size_t moved = 24 * 48 + 24;
+  const double delta = 0.2 * a;
+  after[moved].x += delta;
+  const auto d2 = d2min(p.x, after, p.period, 2.5 * a);
+  MESSAGE("moved point: D2min ", d2[moved] / (delta * delta), " delta^2");
+  CHECK(d2[moved] > 0.5 * delta * delta);
+  CHECK(d2[moved] <= delta * delta * 1.0001);
+  CHECK(d2[0] < 1e-20 * a * a);
 }

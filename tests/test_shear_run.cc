@@ -357,7 +357,9 @@ TEST_CASE("overwrite removes the previous run's outputs and keeps other files - 
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("a sweep whose bubbles break resumes bit for bit, and health.csv counts the bubbles") {
+TEST_CASE(
+    "a sweep whose bubbles break resumes bit for bit (swirl.csv too), and health.csv counts the "
+    "bubbles") {
   // The tiny sweep at 200 and 100 1/s with break-up at an outline stress of 1.5 Pa: 12 bubbles
   // become 24 over the first rate (measured), the splits between 1149 and 2299 steps. Stopped at
   // step 1800 (after 8 splits, some daughters inside their cooldown, whose birth times the
@@ -370,6 +372,8 @@ TEST_CASE("a sweep whose bubbles break resumes bit for bit, and health.csv count
                      {"critical_stress", 1.5},
                      {"check_every", 50}}};
   c["observables"].push_back({{"type", "health"}, {"every", 50}});
+  // The swirl observable too: its D2min reference positions cross the checkpoint and the splits.
+  c["observables"].push_back({{"type", "swirl"}, {"every", 50}, {"lag", 4}});
   const std::string dir = testing::fresh_dir("shear_breakup");
   const std::string config = write_config(dir, c);
   REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir +
@@ -379,8 +383,10 @@ TEST_CASE("a sweep whose bubbles break resumes bit for bit, and health.csv count
   REQUIRE(testing::run_command(shear_exe() + " --resume " + dir + "/split") == 0);
   const json a = json::parse(read_text(dir + "/straight/final_state.json"));
   CHECK(a["bubbles"].size() > 12);
+  CHECK(fs::file_size(dir + "/straight/swirl.csv") >
+        1000);  // written, so the comparison below means something
   for (const char* f : {"final_state.json", "summary.csv", "wall_stress.csv", "health.csv",
-                        "deformation.csv", "velocity_profile.csv"})
+                        "deformation.csv", "velocity_profile.csv", "swirl.csv"})
     CHECK_MESSAGE(read_text(dir + "/straight/" + f) == read_text(dir + "/split/" + f), f);
   // health.csv's last two columns: the bubbles and nodes at each sample, from 12 up.
   std::ifstream in(dir + "/straight/health.csv");
