@@ -8,6 +8,19 @@ as the seed paper's:
                         moderate rate's hold (Fig. 4)
   fig5a_deformation     mean a/b - 1 against tau <d>/sigma (Fig. 5a)
   fig5b_nematic_order   nematic order S against tau <d>/sigma (Fig. 5b)
+  transitions.csv       each run's transition: where the flow curve's log-log slope changes most
+
+The transition of a run is located on its flow curve (stress against foam shear rate, rates with a
+positive foam rate only): between each pair of neighbouring segments the change of the log-log
+slope n = dln tau / dln gamma is taken, and the point shared by the pair with the largest change
+is the transition (its tau <d>/sigma, both slopes and the rates go to transitions.csv). With
+2-s holds at 10 rates per decade this resolves the transition to one rate step (a factor 1.26).
+
+Fig. 2a draws the paper's kind of guide curves, tau = a + b gamma^n for n = 1/2, 1 and 2,
+chosen, not fitted: a is half the study's lowest stress (a yield-like offset), and b puts each
+curve through the median of the runs' stresses at an anchor: n = 1/2 at the lowest foam rates,
+n = 1 at the median transition, n = 2 at the highest rates. The region labels C and D are placed
+either side of the median transition; A and B lie below the top decade and are not located here.
 
   figures.py --results workflow/results/reduced --summary .../study_summary.csv --layering-run V --out .../figures
 
@@ -47,7 +60,61 @@ def label(run, rows):
     return f"{run}: mu = {float(r['viscosity']) * 1e3:.1f} mPa s, sigma = {float(r['surface_tension']) * 1e3:.0f} mN/m"
 
 
-def curves(runs, x, y, xlabel, ylabel, title, path, xlog=True, ylog=True):
+def transition(rows):
+    """The point of a run's flow curve where the log-log slope changes most: a dict with the
+    foam and wall rates there, tau <d>/sigma, and the slopes below and above; None with fewer than
+    three usable points."""
+    pts = sorted((float(r["foam_shear_rate"]), float(r["shear_stress"]), r) for r in rows
+                 if float(r["foam_shear_rate"]) > 0 and float(r["shear_stress"]) > 0)
+    if len(pts) < 3:
+        return None
+    slope = [(math.log(pts[k + 1][1]) - math.log(pts[k][1])) / (math.log(pts[k + 1][0]) - math.log(pts[k][0]))
+             if pts[k + 1][0] != pts[k][0] else 0.0 for k in range(len(pts) - 1)]
+    k = max(range(len(slope) - 1), key=lambda i: abs(slope[i + 1] - slope[i]))
+    r = pts[k + 1][2]
+    return {"foam_shear_rate": pts[k + 1][0], "wall_shear_rate": float(r["wall_shear_rate"]),
+            "stress_dimless": float(r["stress_dimless"]), "slope_below": slope[k], "slope_above": slope[k + 1]}
+
+
+def median(values):
+    v = sorted(values)
+    return v[len(v) // 2] if len(v) % 2 else 0.5 * (v[len(v) // 2 - 1] + v[len(v) // 2])
+
+
+def guides(ax, runs, transitions):
+    """Fig. 2a's guide curves tau = a + b gamma^n (n = 1/2, 1, 2; chosen as the module docstring
+    says) and the C / D labels either side of the median transition."""
+    pts = [(float(r["foam_shear_rate"]), float(r["shear_stress"])) for rows in runs.values() for r in rows
+           if float(r["foam_shear_rate"]) > 0 and float(r["shear_stress"]) > 0]
+    if len(pts) < 3:
+        return
+    rates = sorted(p[0] for p in pts)
+    lo, hi = rates[0], rates[-1]
+    a = 0.5 * min(p[1] for p in pts)
+    g_t = median([t["foam_shear_rate"] for t in transitions.values()]) if transitions else math.sqrt(lo * hi)
+
+    def stress_near(g):  # the median over runs of each run's stress at its rate nearest g
+        near = []
+        for rows in runs.values():
+            ok = [r for r in rows if float(r["foam_shear_rate"]) > 0]
+            if ok:
+                r = min(ok, key=lambda r: abs(math.log(float(r["foam_shear_rate"]) / g)))
+                near.append(float(r["shear_stress"]))
+        return median(near)
+
+    for n, anchor, style in ((0.5, lo, ":"), (1.0, g_t, "--"), (2.0, hi, "-.")):
+        b = max(stress_near(anchor) - a, 1e-12) / anchor ** n
+        gs = [lo * (hi / lo) ** (i / 60) for i in range(61)]
+        ax.plot(gs, [a + b * g ** n for g in gs], color="0.4", ls=style, lw=0.9,
+                label=f"guide: tau = {a:.2g} + b gamma^{n:g}")
+    if transitions:
+        y = ax.get_ylim()[1] if ax.get_yscale() != "log" else max(p[1] for p in pts) * 1.15
+        ax.axvline(g_t, color="0.6", lw=0.6)
+        ax.text(g_t * 1.08, y, "D", fontsize=12, va="top")
+        ax.text(g_t / 1.35, y, "C", fontsize=12, va="top")
+
+
+def curves(runs, x, y, xlabel, ylabel, title, path, xlog=True, ylog=True, transitions=None, xlim=None):
     """One curve per run of column y against column x of the study summary."""
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for run, rows in runs.items():
@@ -66,6 +133,11 @@ def curves(runs, x, y, xlabel, ylabel, title, path, xlog=True, ylog=True):
         ax.set_xscale("log")
     if ylog:
         ax.set_yscale("log")
+    if transitions is not None:
+        guides(ax, runs, transitions)
+    if xlim:  # the paper's range, widened where a run goes beyond it (run V reaches 0.73)
+        top = max([float(r[x]) for rows in runs.values() for r in rows] + [0.0])
+        ax.set_xlim(xlim[0], max(xlim[1], 1.03 * top))
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=10)
@@ -204,8 +276,18 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     rows = read_csv(a.summary)
     runs = by_run(rows)
+    transitions = {run: t for run, t in ((run, transition(rs)) for run, rs in runs.items()) if t}
+    with open(os.path.join(a.out, "transitions.csv"), "w") as f:
+        f.write("run,wall_shear_rate,foam_shear_rate,stress_dimless,slope_below,slope_above\n")
+        for run, t in transitions.items():
+            f.write(f"{run},{t['wall_shear_rate']:.6g},{t['foam_shear_rate']:.6g},{t['stress_dimless']:.4f},"
+                    f"{t['slope_below']:.3f},{t['slope_above']:.3f}\n")
+            print(f"figures.py: run {run}: transition at foam rate {t['foam_shear_rate']:.4g} 1/s "
+                  f"(wall {t['wall_shear_rate']:.4g}), tau <d>/sigma {t['stress_dimless']:.3f}, "
+                  f"log-log slope {t['slope_below']:.2f} below, {t['slope_above']:.2f} above")
     curves(runs, "foam_shear_rate", "shear_stress", "foam shear rate (1/s)", "wall shear stress (Pa)",
-           "Flow curves (cf. the seed's Fig. 2a)", os.path.join(a.out, "fig2a_flow_curves.png"))
+           "Flow curves (cf. the seed's Fig. 2a)", os.path.join(a.out, "fig2a_flow_curves.png"),
+           transitions=transitions)
     curves(runs, "capillary_number", "stress_dimless", "Ca = mu gamma <d> / sigma", "tau <d> / sigma",
            "Dimensionless flow curves (cf. Fig. 2b)", os.path.join(a.out, "fig2b_dimensionless.png"))
     layering_run = a.layering_run if a.layering_run in runs else next(iter(runs))
@@ -213,9 +295,11 @@ def main():
     snapshot_run = a.snapshot_run if a.snapshot_run in runs else next(iter(runs))
     fig4(a.results, snapshot_run, runs[snapshot_run], os.path.join(a.out, "fig4_snapshots.png"))
     curves(runs, "stress_dimless", "deformation", "tau <d> / sigma", "mean a/b - 1",
-           "Bubble deformation (cf. Fig. 5a)", os.path.join(a.out, "fig5a_deformation.png"), xlog=False, ylog=False)
+           "Bubble deformation (cf. Fig. 5a)", os.path.join(a.out, "fig5a_deformation.png"), xlog=False, ylog=False,
+           xlim=(0, 0.64))
     curves(runs, "stress_dimless", "nematic_order", "tau <d> / sigma", "nematic order S",
-           "Nematic order (cf. Fig. 5b)", os.path.join(a.out, "fig5b_nematic_order.png"), xlog=False, ylog=False)
+           "Nematic order (cf. Fig. 5b)", os.path.join(a.out, "fig5b_nematic_order.png"), xlog=False, ylog=False,
+           xlim=(0, 0.64))
     print(f"figures in {a.out}")
 
 
