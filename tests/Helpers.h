@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -67,5 +68,36 @@ inline int run_command(const std::string& cmd) {
   const int rc = std::system((cmd + " > /dev/null 2>&1").c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
+
+// The tiny sweep's box (tests/test_shear_run.cc): 8 mm x 6 mm, periodic in x, between walls.
+inline json tiny_box() {
+  return {{"periodic_x", true}, {"length_x", 8e-3}, {"walls", true}, {"height_y", 6e-3}};
+}
+// The four forces of a walled foam, at their defaults (the film law).
+inline json foam_forces() {
+  return {{{"type", "surface_tension"}},
+          {{"type", "ideal_gas_pressure"}},
+          {{"type", "segment_contact"}},
+          {{"type", "wall_contact"}}};
+}
+
+#ifdef DYSMAL_SHEAR_PATH
+// Writes config (a shear pipeline with a generated foam) to dir/foam.json, relaxes it with the
+// shear driver (--relax-only) and returns the relaxed state's path, or "" when the driver failed.
+inline std::string relax_foam(const std::string& dir, const json& config) {
+  std::filesystem::create_directories(dir);
+  {
+    std::FILE* f = std::fopen((dir + "/foam.json").c_str(), "w");
+    if (!f) return "";
+    const std::string text = config.dump(1);
+    std::fwrite(text.data(), 1, text.size(), f);
+    std::fclose(f);
+  }
+  if (run_command(std::string(DYSMAL_SHEAR_PATH) + " --config " + dir + "/foam.json --out " + dir +
+                  "/relax --relax-only") != 0)
+    return "";
+  return dir + "/relax/relaxed_state.json";
+}
+#endif
 
 }  // namespace dysmal::testing

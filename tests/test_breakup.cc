@@ -161,39 +161,25 @@ namespace {
 // A small walled, periodic foam (tests/test_shear_run.cc's tiny sweep: 12 bubbles of 24 nodes)
 // with the film law between bubbles and at the walls, relaxed by the shear driver into contact.
 json small_foam(const std::string& state) {
-  return {
-      {"scene",
-       {{"box", {{"periodic_x", true}, {"length_x", 8e-3}, {"walls", true}, {"height_y", 6e-3}}},
-        {"state", state}}},
-      {"forces",
-       {{{"type", "surface_tension"}},
-        {{"type", "ideal_gas_pressure"}},
-        {{"type", "segment_contact"}},
-        {{"type", "wall_contact"}}}},
-      {"integrator", {{"type", "euler"}, {"dt", 1e-6}}},
-      {"run", {{"steps", 1}}},
-      {"threads", 1},
-      {"output", {{"dir", ""}}}};
+  return {{"scene", {{"box", testing::tiny_box()}, {"state", state}}},
+          {"forces", testing::foam_forces()},
+          {"integrator", {{"type", "euler"}, {"dt", 1e-6}}},
+          {"run", {{"steps", 1}}},
+          {"threads", 1},
+          {"output", {{"dir", ""}}}};
 }
 std::string relaxed_small_foam(const std::string& dir) {
-  std::filesystem::create_directories(dir);
-  const json c = {
-      {"scene",
-       {{"box", {{"periodic_x", true}, {"length_x", 8e-3}, {"walls", true}, {"height_y", 6e-3}}},
-        {"foam", {{"count", 12}, {"packing_fraction", 0.85}, {"nodes", 24}, {"seed", 3}}}}},
-      {"forces",
-       {{{"type", "surface_tension"}},
-        {{"type", "ideal_gas_pressure"}},
-        {{"type", "segment_contact"}},
-        {{"type", "wall_contact"}}}},
-      {"integrator", {{"type", "euler"}, {"dt", 1e-6}}},
-      {"protocol", {{"rates", {20.0}}, {"hold", 0.001}}},
-      {"foam_relaxation", {{"ramp", 0.01}, {"settle", 0.05}}},
-      {"observables", json::array()}};
-  std::ofstream(dir + "/foam.json") << c.dump(1);
-  REQUIRE(testing::run_command(std::string(DYSMAL_SHEAR_PATH) + " --config " + dir +
-                               "/foam.json --out " + dir + "/relax --relax-only") == 0);
-  return dir + "/relax/relaxed_state.json";
+  const std::string path = testing::relax_foam(
+      dir, {{"scene",
+             {{"box", testing::tiny_box()},
+              {"foam", {{"count", 12}, {"packing_fraction", 0.85}, {"nodes", 24}, {"seed", 3}}}}},
+            {"forces", testing::foam_forces()},
+            {"integrator", {{"type", "euler"}, {"dt", 1e-6}}},
+            {"protocol", {{"rates", {20.0}}, {"hold", 0.001}}},
+            {"foam_relaxation", {{"ramp", 0.01}, {"settle", 0.05}}},
+            {"observables", json::array()}});
+  REQUIRE(!path.empty());
+  return path;
 }
 }  // namespace
 

@@ -128,33 +128,27 @@ TEST_CASE(
   // the two sizes agree to 10 % (measured 3.5 %, the rounding of 16.7 and 23.3 nodes to 17 and
   // 23: 2 pi R / n differs by 1.4 * 17 / 23 - 1 = 3.5 %).
   const std::string dir = testing::fresh_dir("bidisperse");
-  std::filesystem::create_directories(dir);
-  const json c = {
-      {"scene",
-       {{"box", {{"periodic_x", true}, {"length_x", 9e-3}, {"walls", true}, {"height_y", 6e-3}}},
-        {"foam",
-         {{"count", 16},
-          {"packing_fraction", 0.9},
-          {"nodes", 20},
-          {"sizes", "bidisperse"},
-          {"radius_ratio", 1.4},
-          {"nodes_by_size", true},
-          {"seed", 5}}}}},
-      {"forces",
-       {{{"type", "surface_tension"}},
-        {{"type", "ideal_gas_pressure"}},
-        {{"type", "segment_contact"}},
-        {{"type", "wall_contact"}}}},
-      {"post_step", {{{"type", "redistribute"}, {"rate", 1e5}, {"max_step", 5e-6}}}},
-      {"integrator", {{"type", "euler"}, {"variant", "semi_implicit"}, {"dt", 1e-6}}},
-      {"protocol", {{"rates", {20.0}}, {"hold", 0.001}}},
-      {"foam_relaxation", {{"ramp", 0.02}, {"settle", 0.15}}},
-      {"observables", json::array()}};
-  std::ofstream(dir + "/foam.json") << c.dump(1);
-  REQUIRE(testing::run_command(std::string(DYSMAL_SHEAR_PATH) + " --config " + dir +
-                               "/foam.json --out " + dir + "/relax --relax-only") == 0);
+  const std::string relaxed = testing::relax_foam(
+      dir,
+      {{"scene",
+        {{"box", {{"periodic_x", true}, {"length_x", 9e-3}, {"walls", true}, {"height_y", 6e-3}}},
+         {"foam",
+          {{"count", 16},
+           {"packing_fraction", 0.9},
+           {"nodes", 20},
+           {"sizes", "bidisperse"},
+           {"radius_ratio", 1.4},
+           {"nodes_by_size", true},
+           {"seed", 5}}}}},
+       {"forces", testing::foam_forces()},
+       {"post_step", {{{"type", "redistribute"}, {"rate", 1e5}, {"max_step", 5e-6}}}},
+       {"integrator", {{"type", "euler"}, {"variant", "semi_implicit"}, {"dt", 1e-6}}},
+       {"protocol", {{"rates", {20.0}}, {"hold", 0.001}}},
+       {"foam_relaxation", {{"ramp", 0.02}, {"settle", 0.15}}},
+       {"observables", json::array()}});
+  REQUIRE(!relaxed.empty());
   State s;
-  std::ifstream in(dir + "/relax/relaxed_state.json");
+  std::ifstream in(relaxed);
   state_from_json(json::parse(in), s, "relaxed_state.json");
   int smallest = 1 << 30, largest = 0;
   double mean_len[2] = {0, 0}, n_of[2] = {0, 0}, worst = 0;
