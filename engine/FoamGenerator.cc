@@ -53,7 +53,7 @@ void generate_foam(Params p, State& s) {
   f.seed = static_cast<std::uint64_t>(p.integer("seed", 1, Bound::non_negative()));
   f.initial_scale = p.real("initial_scale", 0.9, {0.0, 1.0, true, false});
   p.finish();
-  check_scene_size(double(f.count) * f.nodes * (f.nodes_by_size ? 3 : 1), p.path_of("count"));
+  check_scene_size(double(f.count) * f.nodes, p.path_of("count"));
   generate_foam(f, s, p.path());
 }
 
@@ -137,6 +137,17 @@ void generate_foam(const FoamSpec& f, State& s, const std::string& path) {
   const double scale = std::sqrt(f.packing_fraction * lx * ly / (pi * sum_sq));
   for (auto& r : radius) r *= scale;
   const double r_mean = std::accumulate(radius.begin(), radius.end(), 0.0) / f.count;
+  auto nodes_of = [&](double r) {
+    return f.nodes_by_size
+               ? std::max(f.min_nodes,
+                          static_cast<int>(std::lround(std::min(1e6, f.nodes * r / r_mean))))
+               : f.nodes;
+  };
+  if (f.nodes_by_size) {  // the count by size, checked before any ring is made
+    double total = 0;
+    for (double r : radius) total += nodes_of(r);
+    check_scene_size(total, path + ".nodes");
+  }
   const double r_max = *std::max_element(radius.begin(), radius.end());
   if (2 * r_max >= ly)
     throw ConfigError(path, fmt::format("the largest bubble (radius {:.4g} m) is wider than the "
@@ -169,10 +180,7 @@ void generate_foam(const FoamSpec& f, State& s, const std::string& path) {
     const int site = order[b], r = site / cols, c = site % cols;
     const Vec2 center{(c + 0.5 + 0.5 * (r % 2)) * ax, s.walls[0].y + (r + 0.5) * ay};
     const double ring_radius = f.initial_scale * fit * radius[b] / r_max;
-    const int nodes =
-        f.nodes_by_size
-            ? std::max(f.min_nodes, static_cast<int>(std::lround(f.nodes * radius[b] / r_mean)))
-            : f.nodes;
+    const int nodes = nodes_of(radius[b]);
     const double phase = 2 * pi * next_uniform(rng) / nodes;
     auto ring = ellipse_ring(center, ring_radius, nodes, 1.0, phase);
     s.add_bubble(ring, {}, radius[b], nominal_gas_constant(s, radius[b]));

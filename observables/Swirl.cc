@@ -158,7 +158,7 @@ class Swirl : public CsvObservable {
   Swirl(Params& p, const BuildContext& ctx) : CsvObservable(p, "swirl", 1000) {
     if (ctx.state.walls.size() != 2)
       p.fail("type", "swirl needs the two walls (the mean flow is binned between them)");
-    bins_ = static_cast<int>(p.integer("bins", 20, Bound::at_least(2)));
+    bins_ = static_cast<int>(p.integer("bins", 20, Bound::closed(2, 100000)));
     // In units of the mean nominal diameter <d>.
     radius_ = p.real("neighbour_radius", 2.0, Bound::positive());
     dr_ = p.real("correlation_bin", 0.25, Bound::positive());

@@ -215,7 +215,7 @@ class Breakup : public PostStep {
     }
     check_every_ = p.integer("check_every", 100, Bound::at_least(1));
     options_.gap = p.real("gap", 1e-5, Bound::positive());
-    options_.min_nodes = int(p.integer("min_nodes", 12, Bound::at_least(6)));
+    options_.min_nodes = int(p.integer("min_nodes", 12, Bound::closed(6, 10000)));
     // m: no daughter smaller than this nominal radius (0: no limit).
     min_radius_ = p.real("min_radius", 0.0, Bound::non_negative());
     // s: a daughter is not tested until this long after its birth. A fresh daughter is a
