@@ -35,7 +35,7 @@ void generate_foam(Params p, State& s) {
     f.polydispersity = p.real("polydispersity", std::nullopt, Bound::above_below(0, 2));
   } else {
     f.sizes = FoamSpec::Sizes::bidisperse;
-    f.radius_ratio = p.real("radius_ratio", std::nullopt, Bound::at_least(1.0));
+    f.radius_ratio = p.real("radius_ratio", std::nullopt, Bound::closed(1.0, 100.0));
     f.large_fraction = p.real("large_fraction", 0.5, Bound::closed(0, 1));
   }
   const std::vector<std::string> own =
@@ -136,6 +136,12 @@ void generate_foam(const FoamSpec& f, State& s, const std::string& path) {
   for (double r : radius) sum_sq += r * r;
   const double scale = std::sqrt(f.packing_fraction * lx * ly / (pi * sum_sq));
   for (auto& r : radius) r *= scale;
+  for (double r : radius)
+    if (!(r > 0 && std::isfinite(r)))
+      throw ConfigError(
+          path,
+          fmt::format("the size distribution gives a bubble of radius {} m: choose a narrower one",
+                      r));
   const double r_mean = std::accumulate(radius.begin(), radius.end(), 0.0) / f.count;
   auto nodes_of = [&](double r) {
     return f.nodes_by_size

@@ -269,6 +269,12 @@ shear_case("transient_one", with_(SHEAR, (["protocol", "transient"], 1.0)), ["pr
 shear_case("foam_count_huge", with_(SHEAR, (["scene", "foam", "count"], 1e9)), ["scene.foam.count"])
 shear_case("foam_period_narrow", with_(SHEAR, (["scene", "box", "length_x"], 1e-5),
                                        (["scene", "box", "height_y"], 1e20)), ["scene.foam", "period"])
+shear_case("foam_radius_ratio_huge",
+           with_(SHEAR, (["scene", "foam", "sizes"], "bidisperse"), (["scene", "foam", "radius_ratio"], 1e9)),
+           ["scene.foam.radius_ratio"])
+shear_case("foam_size_key_of_another_distribution",
+           with_(SHEAR, (["scene", "foam", "sizes"], "lognormal"), (["scene", "foam", "polydispersity"], 0.2),
+                 (["scene", "foam", "radius_spread"], 0.1)), ["scene.foam.radius_spread", "lognormal"])
 shear_case("packing_fraction_above_one", with_(SHEAR, (["scene", "foam", "packing_fraction"], 1.5)),
            ["scene.foam.packing_fraction"])
 shear_case("foam_without_walls", with_(SHEAR, (["scene", "box", "walls"], False),
