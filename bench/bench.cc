@@ -13,7 +13,8 @@
 //   --study FILE: the study's own pipeline instead (issue 19), e.g. examples/runs/run_V.json with
 //   workflow/config/top_decade.yaml's observables: its materials, forces, post-step modules,
 //   integrator and observables on the standard relaxed pack (the file's box must be the standard
-//   one), sheared at 116 1/s; the post-step and observables shares are printed.
+//   one), sheared at 116 1/s; the post-step and observables shares are printed. With --scaling
+//   too, the larger scenes (the pack tiled along x) run the study's pipeline as well.
 // The relaxed pack is cached as bench_pack_<bubbles>.json in the working directory.
 #include <signal.h>
 #include <sys/prctl.h>
@@ -52,7 +53,7 @@ json study_observables() {
           {{"type", "health"}, {"every", 1000}}};
 }
 
-json study_pipeline(int bubbles, int threads) {
+json study_pipeline(int bubbles, int threads, double length) {
   std::ifstream in(g_study);
   if (!in) {
     std::fprintf(stderr, "dysmal-bench: cannot read --study %s\n", g_study.c_str());
@@ -63,6 +64,7 @@ json study_pipeline(int bubbles, int threads) {
     c.erase(k);
   c["threads"] = threads;
   c["scene"]["foam"]["count"] = bubbles;
+  c["scene"]["box"]["length_x"] = length;  // --scaling: the pack tiled along x
   c["observables"] = study_observables();
   c["run"] = {{"steps", 1}};
   c["output"] = {{"dir", ""}};
@@ -70,7 +72,7 @@ json study_pipeline(int bubbles, int threads) {
 }
 
 json pipeline(int bubbles, int threads, double length) {
-  if (!g_study.empty() && bubbles == 240) return study_pipeline(bubbles, threads);
+  if (!g_study.empty()) return study_pipeline(bubbles, threads, length);
   return {{"threads", threads},
           {"scene", {{"box", {{"periodic_x", true}, {"length_x", length}, {"walls", true}, {"height_y", kGap}}},
                      {"foam", {{"count", bubbles}, {"packing_fraction", 0.93}, {"seed", 1}}}}},
@@ -130,7 +132,7 @@ State tiled(const State& pack, int copies) {
 }
 
 struct Result {
-  double steps_per_s = 0, node_steps_per_s = 0;
+  double steps_per_s = 0, node_steps_per_s = 0, dt = 0;
 };
 
 // --set overrides (a cost lever, for example forces.2.precision=single), applied to the
@@ -161,7 +163,7 @@ Result measure(const State& start, int threads, long long steps, bool report,
   sim.run_steps(steps);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const Timing& t = sim.timing();
-  Result r{steps / wall, steps * double(sim.state.node_count()) / wall};
+  Result r{steps / wall, steps * double(sim.state.node_count()) / wall, sim.dt()};
   if (!report) return r;
   const double total = t.total - before.total;
   const double neighbour = sim.state.contacts.neighbour_seconds - neighbour_before;
@@ -174,9 +176,11 @@ Result measure(const State& start, int threads, long long steps, bool report,
   const double forces = t.forces - before.forces, obs = t.observables - before.observables,
                guard = t.guard - before.guard, post = t.post_step - before.post_step;
   const double bookkeeping = forces - contact - neighbour - other;  // clear, masses
-  std::printf("threads=%d: %lld steps in %.3f s: %.1f steps/s, %.4g node-steps/s; %lld bubble pairs in range, "
-              "%lld candidate pairs listed\n", threads, steps, wall, r.steps_per_s, r.node_steps_per_s,
-              sim.state.contacts.bubble_pairs, sim.state.contacts.listed_pairs);
+  std::printf(
+      "threads=%d: %lld steps in %.3f s: %.1f steps/s, %.4g node-steps/s, %.3g simulated s "
+      "per wall hour (dt %g us); %lld bubble pairs in range, %lld candidate pairs listed\n",
+      threads, steps, wall, r.steps_per_s, r.node_steps_per_s, r.steps_per_s * r.dt * 3600,
+      r.dt * 1e6, sim.state.contacts.bubble_pairs, sim.state.contacts.listed_pairs);
   std::printf(
       "threads=%d: time: neighbour search %.1f%% (%lld rebuilds), contacts %.1f%%, other forces "
       "%.1f%%, "
@@ -259,8 +263,10 @@ int main(int argc, char** argv) {
         "the study's pipeline: %s (its forces, post-step modules and integrator; the study's "
         "observables) on the standard pack\n",
         g_study.c_str());
-  std::printf("standard scene: %zu bubbles, %zu nodes, wall shear rate %g 1/s, dt 1 us\n", pack.bubble_count(),
-              pack.node_count(), kRate);
+  std::printf(
+      "standard scene: %zu bubbles, %zu nodes, wall shear rate %g 1/s (dt: the measured "
+      "pipeline's, on each result line)\n",
+      pack.bubble_count(), pack.node_count(), kRate);
   std::printf("film kernel: %s instructions (DYSMAL_SIMD=sse2, avx2 or avx512 chooses)\n",
               film_kernel_isa());
   Result best;
@@ -276,14 +282,16 @@ int main(int argc, char** argv) {
     std::printf(
         "scaling (threads=%d, %lld node-steps each): bubbles, nodes, node-steps/s, ns per "
         "node-step, "
-        "peak memory so far (MiB)\n",
+        "peak memory so far (MiB), that peak per node (kB; an upper bound while the largest scene "
+        "so far is this one)\n",
         best_threads, steps * 9600);
     auto run = [&](const State& s) {
       const long long n = static_cast<long long>(s.node_count());
       const Result r = measure(s, best_threads, std::max(1000LL, steps * 9600 / n), false,
                                std::max(200LL, 1000LL * 9600 / n));
-      std::printf("  %zu, %zu, %.4g, %.1f, %.1f\n", s.bubble_count(), s.node_count(),
-                  r.node_steps_per_s, 1e9 / r.node_steps_per_s, peak_memory_mib());
+      std::printf("  %zu, %zu, %.4g, %.1f, %.1f, %.2f\n", s.bubble_count(), s.node_count(),
+                  r.node_steps_per_s, 1e9 / r.node_steps_per_s, peak_memory_mib(),
+                  peak_memory_mib() * 1024.0 / double(s.node_count()));
       std::fflush(stdout);
     };
     run(relaxed(60, kLength240 / 4));

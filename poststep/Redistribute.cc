@@ -51,7 +51,9 @@ class Redistribute : public PostStep {
   double power() const override { return power_; }
 
  private:
-  struct Scratch {
+  // One per thread, each on its own cache lines: `added` is written after every bubble, and two
+  // threads writing one line would pass it between their cores at every write.
+  struct alignas(64) Scratch {
     std::vector<double> ring;  // 17 n + 10: the kernel's arrays
     double added = 0;
   };

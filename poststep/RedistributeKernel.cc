@@ -71,10 +71,12 @@ __attribute__((always_inline)) inline double ring_body(const RedistributeRing& r
   double* __restrict pvx = py + (n + 2);
   double* __restrict pvy = pvx + (n + 2);
   double* __restrict pw = pvy + (n + 2);
+  // (memcpy, one array at a time: GCC 12 copied the five in one loop element by element.)
+  const std::size_t bytes = sizeof(double) * std::size_t(n);
   px[0] = x[n - 1], py[0] = y[n - 1], pvx[0] = vx[n - 1], pvy[0] = vy[n - 1], pw[0] = weight[n - 1];
-  for (int k = 0; k < n; ++k)
-    px[k + 1] = x[k], py[k + 1] = y[k], pvx[k + 1] = vx[k], pvy[k + 1] = vy[k],
-           pw[k + 1] = weight[k];
+  std::memcpy(px + 1, x, bytes), std::memcpy(py + 1, y, bytes);
+  std::memcpy(pvx + 1, vx, bytes), std::memcpy(pvy + 1, vy, bytes);
+  std::memcpy(pw + 1, weight, bytes);
   px[n + 1] = x[0], py[n + 1] = y[0], pvx[n + 1] = vx[0], pvy[n + 1] = vy[0], pw[n + 1] = weight[0];
   // New place on the circle through the neighbours (tangent ~ a/|a| |b| + b/|b| |a|, curvature
   // 2 (a x b) / (|a| |b| |a + b|), moved by arc length d to second order), velocity interpolated
@@ -119,11 +121,10 @@ __attribute__((always_inline)) inline double ring_body(const RedistributeRing& r
   // the order in which the scalar loop over nodes applied them).
   for (int k = 0; k + 1 < n; ++k) weight[k] = (weight[k] + give[k]) + take[k + 1];
   weight[n - 1] = (weight[n - 1] + take[0]) + give[n - 1];
+  std::memcpy(x, nx, bytes), std::memcpy(y, ny, bytes);
+  std::memcpy(vx, nvx, bytes), std::memcpy(vy, nvy, bytes);
   double added = 0;
-  for (int k = 0; k < n; ++k) {
-    x[k] = nx[k], y[k] = ny[k], vx[k] = nvx[k], vy[k] = nvy[k];
-    added += ke[k];
-  }
+  for (int k = 0; k < n; ++k) added += ke[k];
   return added;
 }
 
