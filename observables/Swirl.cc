@@ -164,7 +164,7 @@ class Swirl : public CsvObservable {
     dr_ = p.real("correlation_bin", 0.25, Bound::positive());
     lag_ = p.integer("lag", 10, Bound::at_least(1));  // samples between D^2_min's two times
   }
-  void start(const Simulation& sim, const std::string& dir, const std::string& hash) override {
+  void start(const Simulation&, const std::string& dir, const std::string& hash) override {
     open_csv(
         dir, hash,
         {"step", "time", "nonaffine_speed", "nonaffine_vorticity", "correlation_length", "d2min"});

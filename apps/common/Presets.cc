@@ -35,9 +35,10 @@ const std::vector<Preset>& presets() {
        {"post_step"}},
       {"fast",
        // What it costs and saves is measured in docs/performance.md ("Presets"), not here.
-       "films ten times softer (k_e = 1e4 Pa) and dt = 2 us: faster than seed, validated for "
-       "stress in the 60-bubble box; less robust than seed at full size (240 bubbles: it stopped "
-       "runs II, V and VI of the six-run study); speed and error in docs/performance.md",
+       "films ten times softer (k_e = 1e4 Pa) and dt = 2 us: about 1.7 times the simulated time "
+       "per wall hour of seed; validated for stress in the 60-bubble box, and under model 2.1 it "
+       "holds runs V and VI through 2 s at 116 1/s (run V's stress -0.6 +- 0.8 % against seed; "
+       "under model 2 it had stopped runs II, V and VI); speed and error in docs/performance.md",
        {{"forces", "segment_contact", "k_e", 1e4},
         {"forces", "wall_contact", "k_e", 1e4},
         {"integrator", "", "type", "euler"},

@@ -16,7 +16,8 @@ What each side computes, so the ratio is read fairly:
   ours:   per node, surface tension along both segments, gas pressure on the polygon, the film
           law against the nearest segment of every other bubble within d_int (node-segment
           pairs, with viscous and elastic parts), wall contacts, outline redistribution every
-          2 steps, the guard, the observables; double precision.
+          2 steps (every step in the study's pipeline, --study, the default since issue 19), the
+          guard, the observables; double precision.
   LAMMPS: per bead, 2 bonds (ring and spoke to the ring's centre atom, the spokes standing in
           for the gas pressure so that the rings stay pressed together), 1 angle, soft pairs
           within 1.2 bead spacings (atom-atom pairs, neighbour skin 0.3), velocity Verlet; no
@@ -40,9 +41,11 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def ours(build, threads, steps):
-    out = subprocess.run([os.path.join(build, "bench", "dysmal-bench"), str(steps), "--threads", str(threads)],
-                         capture_output=True, text=True, cwd=tempfile.gettempdir())
+def ours(build, threads, steps, study=None):
+    cmd = [os.path.join(build, "bench", "dysmal-bench"), str(steps), "--threads", str(threads)]
+    if study:
+        cmd += ["--study", os.path.abspath(study)]
+    out = subprocess.run(cmd, capture_output=True, text=True, cwd=tempfile.gettempdir())
     if out.returncode != 0:
         sys.exit(f"lammps_rings.py: error: dysmal-bench failed: {out.stderr.strip()[-500:]}")
     m = re.findall(r"node-steps/s: ([0-9.e+]+) \(threads=(\d+)\)", out.stdout)
@@ -159,14 +162,18 @@ def main():
     ap.add_argument("--state", default=os.path.join(ROOT, "workflow/results/reduced/run_III/final_state.json"))
     ap.add_argument("--steps", type=int, default=4000, help="steps of each side's timed part")
     ap.add_argument("--length", type=float, default=47e-3, help="the state's period along x (m)")
+    ap.add_argument("--study", default=os.path.join(ROOT, "examples/runs/run_V.json"),
+                    help="ours runs dysmal-bench --study FILE, the study's own pipeline (issue 19: "
+                         "redistribution every step, the study's observables); '' for the standard scene")
     a = ap.parse_args()
     if not shutil.which("lmp"):
         sys.exit("lammps_rings.py: error: lmp not found: apt-get install lammps")
     work = tempfile.mkdtemp(prefix="dysmal-peers-")
     n = write_data(a.state, os.path.join(work, "rings.data"), a.length)
     print(f"# {n} atoms; ours first, then LAMMPS, {a.steps} steps each", flush=True)
-    o1 = ours(a.build, 1, a.steps)
-    o2 = ours(a.build, 2, a.steps)
+    print(f"# ours: " + (f"the study's pipeline, {a.study}" if a.study else "the standard scene"), flush=True)
+    o1 = ours(a.build, 1, a.steps, a.study)
+    o2 = ours(a.build, 2, a.steps, a.study)
     l1, neighs = lammps(work, 1, a.steps, n)
     l2, _ = lammps(work, 2, a.steps, n)
     print("# LAMMPS: " + ", then ".join(f"{v:.2f}" for v in neighs) +
