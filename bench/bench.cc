@@ -5,7 +5,8 @@
 // last `node-steps/s: <number> (threads=<n>)` for the best thread count.
 //   dysmal-bench [steps (5000)] [--scaling] [--threads n] [--set path=value]...   --scaling: 60,
 //   240, 960, 3840, 15360 bubbles, the same node-steps each;
-//   --threads: only that thread count (for profiling); --set path=value: change the measured
+//   --threads: only that thread count (for profiling); --tile n: the pack repeated n times along
+//   x instead (for profiling one size); --set path=value: change the measured
 //   pipeline (forces: 0 surface_tension, 1 ideal_gas_pressure, 2 segment_contact, 3 wall_contact);
 //   --contend: one CPU-bound process (a busy loop) runs beside the measurement, as on a shared
 //   machine (issue 11: two threads must never be slower than one then);
@@ -217,6 +218,7 @@ double peak_memory_mib() {
 int main(int argc, char** argv) {
   long long steps = 5000;
   bool scaling = false, contend = false;
+  int tile = 1;  // --tile n: measure the pack repeated n times along x (for profiling a size)
   std::vector<int> thread_counts{1, 2};
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--scaling") == 0) scaling = true;
@@ -228,6 +230,8 @@ int main(int argc, char** argv) {
     else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) g_overrides.push_back(argv[++i]);
     else if (std::strcmp(argv[i], "--study") == 0 && i + 1 < argc)
       g_study = argv[++i];
+    else if (std::strcmp(argv[i], "--tile") == 0 && i + 1 < argc && std::atoi(argv[i + 1]) >= 1)
+      tile = std::atoi(argv[++i]);
     else if (argv[i][0] != '\0' && std::strspn(argv[i], "0123456789") == std::strlen(argv[i]) &&
              std::atoll(argv[i]) > 0)
       steps = std::atoll(argv[i]);
@@ -235,7 +239,7 @@ int main(int argc, char** argv) {
       std::fprintf(
           stderr,
           "dysmal-bench: unknown argument \"%s\"\nusage: dysmal-bench [steps (5000)] [--scaling] "
-          "[--threads n] [--contend] [--fixed-pool] [--study pipeline.json] [--set "
+          "[--threads n] [--tile n] [--contend] [--fixed-pool] [--study pipeline.json] [--set "
           "path=value]...\n",
           argv[i]);
       return 2;
@@ -246,7 +250,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "dysmal-bench: --threads must be >= 1\n");
       return 2;
     }
-  const State pack = relaxed(240, kLength240);
+  const State base = relaxed(240, kLength240);
+  const State pack = tile > 1 ? tiled(base, tile) : base;
   pid_t busy = -1;
   if (contend) {
     busy = fork();
@@ -295,7 +300,7 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     };
     run(relaxed(60, kLength240 / 4));
-    for (int copies : {1, 4, 16, 64}) run(tiled(pack, copies));
+    for (int copies : {1, 4, 16, 64}) run(tiled(base, copies));
     std::printf("peak memory: %.1f MiB (whole process, largest scene included)\n", peak_memory_mib());
   }
   if (busy > 0) {

@@ -37,8 +37,10 @@ void State::replace_bubble(int b, const std::vector<BubbleSpec>& parts) {
   for (const BubbleSpec& p : parts) {
     if (p.ring.size() < 3) throw std::invalid_argument("a bubble needs at least 3 nodes");
     if ((!p.velocity.empty() && p.velocity.size() != p.ring.size()) ||
-        (!p.mass.empty() && p.mass.size() != p.ring.size()))
-      throw std::invalid_argument("replace_bubble: velocities and masses need one entry per node");
+        (!p.mass.empty() && p.mass.size() != p.ring.size()) ||
+        (!p.weight.empty() && p.weight.size() != p.ring.size()))
+      throw std::invalid_argument(
+          "replace_bubble: velocities, masses and weights need one entry per node");
   }
   NodeArrays old = std::move(nodes);
   nodes = NodeArrays{};
@@ -64,7 +66,7 @@ void State::replace_bubble(int b, const std::vector<BubbleSpec>& parts) {
       nodes.vy.push_back(p.velocity.empty() ? 0.0 : p.velocity[k].y);
       nodes.fx.push_back(0), nodes.fy.push_back(0);
       nodes.mass.push_back(p.mass.empty() ? 0.0 : p.mass[k]);
-      nodes.segment_weight.push_back(1);
+      nodes.segment_weight.push_back(p.weight.empty() ? 1.0 : p.weight[k]);
       nodes.bubble.push_back(id);
     }
     if (p.mass.empty()) need_masses.push_back(id);

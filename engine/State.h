@@ -132,17 +132,19 @@ class State {
   // Appends a bubble entity with the given counter-clockwise ring of nodes; returns its id.
   int add_bubble(const std::vector<Vec2>& ring, const std::vector<Vec2>& velocity,
                  double nominal_radius, double gas_constant);
-  // One bubble as replace_bubble takes it: its ring, velocities and node masses (one per node;
-  // empty velocities are zero, empty masses are set by update_masses from the lengths).
+  // One bubble as replace_bubble takes it: its ring, velocities, node masses and segment weights
+  // (one per node; empty velocities are zero, empty masses are set by update_masses from the
+  // lengths, empty weights are 1).
   struct BubbleSpec {
     std::vector<Vec2> ring, velocity;
-    std::vector<double> mass;
+    std::vector<double> mass, weight;
     double nominal_radius = 0, gas_constant = 0;
     double born = BubbleArrays::kNotBorn;
   };
   // Replaces bubble b by parts: parts[0] takes b's id and its place in the node arrays, the
   // others are appended as new bubbles (ids bubble_count(), ...). Nodes after b move; forces of
-  // the new nodes are zero and segment weights 1. Bumps topology and version.
+  // the new nodes are zero and their segment weights the parts' own (1 where not given). Bumps
+  // topology and version.
   void replace_bubble(int b, const std::vector<BubbleSpec>& parts);
   // Node masses from segment lengths: m_k = rho d_e l_k dz, half of each segment to each node.
   void update_masses();

@@ -22,6 +22,9 @@ using V2 = Eigen::Vector2d;
 struct Point {
   V2 x, v;              // position and velocity
   bool on_cut = false;  // a point where the outline meets the cut line
+  // The surface material of the segment from this point to the next, in units of length (the
+  // parent's segment k holds w_k P / N): what the daughters' segment weights are made from.
+  double material = 0;
 };
 
 double ring_area(const std::vector<Point>& r) {
@@ -53,7 +56,12 @@ std::vector<Point> clip(const std::vector<Point>& r, const V2& normal, double of
     if (sp >= 0) out.push_back(p);
     if ((sp >= 0) != (sq >= 0)) {
       const double t = sp / (sp - sq);
-      out.push_back({p.x + t * (q.x - p.x), p.v + t * (q.v - p.v), true});
+      // Segment p-q is cut at t: inside, the part before the cut keeps t of its material (and
+      // the crossing starts the cut face, whose material close_half gives); outside, the
+      // crossing starts the part after the cut, with 1 - t of it.
+      const double after = sp >= 0 ? 0.0 : p.material * (1 - t);
+      if (sp >= 0) out.back().material = p.material * t;
+      out.push_back({p.x + t * (q.x - p.x), p.v + t * (q.v - p.v), true, after});
     }
   }
   return out;
@@ -62,48 +70,65 @@ std::vector<Point> clip(const std::vector<Point>& r, const V2& normal, double of
 // The clipped half of a ring, with the parent's nodes kept where they are (so its curved part
 // has the parent's spacing and loses no area), the cut face divided at that spacing, and a
 // parent node closer than half a spacing to a cut point dropped (no stub segment).
+// A dropped node's segment joins the one before it, material and all. The cut face is new
+// surface: each of its segments gets its own length of material (unstretched).
 std::vector<Point> close_half(const std::vector<Point>& part, double spacing) {
   const std::size_t n = part.size();
   std::vector<Point> out;
+  double before_first = 0;  // material of nodes dropped before the first one kept
   for (std::size_t k = 0; k < n; ++k) {
     const Point& p = part[k];
     const Point& prev = part[(k + n - 1) % n];
     const Point& next = part[(k + 1) % n];
     if (!p.on_cut && ((prev.on_cut && (p.x - prev.x).norm() < 0.5 * spacing) ||
-                      (next.on_cut && (next.x - p.x).norm() < 0.5 * spacing)))
+                      (next.on_cut && (next.x - p.x).norm() < 0.5 * spacing))) {
+      (out.empty() ? before_first : out.back().material) += p.material;
       continue;
+    }
     out.push_back(p);
     if (p.on_cut && next.on_cut) {  // the cut face, from the exit point to the entry point
       const int pieces = std::max(1, int(std::lround((next.x - p.x).norm() / spacing)));
+      const double piece = (next.x - p.x).norm() / pieces;
+      out.back().material = piece;
       for (int i = 1; i < pieces; ++i) {
         const double t = double(i) / pieces;
-        out.push_back({p.x + t * (next.x - p.x), p.v + t * (next.v - p.v), false});
+        out.push_back({p.x + t * (next.x - p.x), p.v + t * (next.v - p.v), false, piece});
       }
     }
   }
+  if (!out.empty()) out.back().material += before_first;
   return out;
 }
 
-// n points at even arc length along the closed ring r, starting at its first point.
+// n points at even arc length along the closed ring r, starting at its first point; each new
+// segment holds the material of the stretch of r it covers (r's material spread evenly along
+// each of its segments).
 std::vector<Point> resample(const std::vector<Point>& r, int n) {
   const double total = ring_perimeter(r);
   std::vector<Point> out;
   out.reserve(n);
+  std::vector<double> material_at(n + 1, 0.0);  // the material from r's first point on
+  double all_material = 0;
+  for (const Point& p : r) all_material += p.material;
+  material_at[n] = all_material;
   std::size_t k = 0;
-  double walked = 0;  // arc length at the start of edge k
+  double walked = 0, passed = 0;  // arc length and material at the start of edge k
   for (int i = 0; i < n; ++i) {
     const double target = total * double(i) / double(n);
     double len = (r[(k + 1) % r.size()].x - r[k].x).norm();
     while (walked + len < target && k + 1 < r.size()) {
       walked += len;
+      passed += r[k].material;
       ++k;
       len = (r[(k + 1) % r.size()].x - r[k].x).norm();
     }
     const Point& p = r[k];
     const Point& q = r[(k + 1) % r.size()];
     const double t = len > 0 ? std::clamp((target - walked) / len, 0.0, 1.0) : 0.0;
+    material_at[i] = passed + t * p.material;
     out.push_back({p.x + t * (q.x - p.x), p.v + t * (q.v - p.v), false});
   }
+  for (int i = 0; i < n; ++i) out[i].material = material_at[i + 1] - material_at[i];
   return out;
 }
 
@@ -129,9 +154,11 @@ std::optional<std::pair<State::BubbleSpec, State::BubbleSpec>> split_bubble(cons
   std::vector<Point> ring(n);
   double mass = 0;
   V2 momentum = V2::Zero();
+  const double parent_perimeter = bubble_perimeter(s, b);
   for (int k = 0; k < n; ++k) {
     const int i = first + k;
-    ring[k] = {V2(s.nodes.x[i], s.nodes.y[i]), V2(s.nodes.vx[i], s.nodes.vy[i])};
+    ring[k] = {V2(s.nodes.x[i], s.nodes.y[i]), V2(s.nodes.vx[i], s.nodes.vy[i]), false,
+               s.nodes.segment_weight[i] * parent_perimeter / n};
     mass += s.nodes.mass[i];
     momentum += s.nodes.mass[i] * ring[k].v;
   }
@@ -147,7 +174,7 @@ std::optional<std::pair<State::BubbleSpec, State::BubbleSpec>> split_bubble(cons
       *why = fmt::format("its outline crosses the cut line {} times (a bent bubble)", crossings);
     return std::nullopt;
   }
-  const double spacing = bubble_perimeter(s, b) / n;
+  const double spacing = parent_perimeter / n;
   std::vector<Point> half[2];
   double half_area[2] = {0, 0};
   for (int h = 0; h < 2; ++h) {
@@ -171,7 +198,15 @@ std::optional<std::pair<State::BubbleSpec, State::BubbleSpec>> split_bubble(cons
     const std::vector<Point>& r = half[h];
     const std::size_t m = r.size();
     State::BubbleSpec& d = spec[h];
-    d.ring.resize(m), d.velocity.resize(m), d.mass.resize(m);
+    d.ring.resize(m), d.velocity.resize(m), d.mass.resize(m), d.weight.resize(m);
+    // Segment weights from the material each segment carries, mean 1 (spec 4b's w_k = N dm_k):
+    // a segment kept from the parent keeps its stretch (to one factor per daughter), the cut
+    // face starts unstretched. (Floored at 1e-3 of the mean: a segment clipped to nothing.)
+    double material = 0;
+    for (const Point& p : r) material += std::max(p.material, 1e-3 * spacing);
+    for (std::size_t k = 0; k < m; ++k)
+      d.weight[k] =
+          o.carry_material ? std::max(r[k].material, 1e-3 * spacing) * double(m) / material : 1.0;
     for (std::size_t k = 0; k < m; ++k) {
       const double before = (r[k].x - r[(k + m - 1) % m].x).norm(),
                    after = (r[(k + 1) % m].x - r[k].x).norm();
@@ -216,6 +251,11 @@ class Breakup : public PostStep {
     check_every_ = p.integer("check_every", 100, Bound::at_least(1));
     options_.gap = p.real("gap", 1e-5, Bound::positive());
     options_.min_nodes = int(p.integer("min_nodes", 12, Bound::closed(6, 10000)));
+    // "reset" (default): the daughters' segment weights are 1, the surface material evened out
+    // at the split; "carry": they carry the parent's (split_bubble). Neither is validated: in one
+    // 0.1-s pilot each at 116 1/s (docs/breakup.md), "carry" held the 0.4 criterion longer
+    // (19.3 against 12.2 ms) and the 0.6 one shorter (62.8 ms against the whole 0.1 s).
+    options_.carry_material = p.choice("material", "reset", {"reset", "carry"}) == "carry";
     // m: no daughter smaller than this nominal radius (0: no limit).
     min_radius_ = p.real("min_radius", 0.0, Bound::non_negative());
     // s: a daughter is not tested until this long after its birth. A fresh daughter is a

@@ -21,6 +21,9 @@ struct SplitOptions {
   int min_nodes = 12;  // nodes of a daughter at least
   // > 0: each daughter exactly this many nodes (tests: a split that keeps the node count).
   int fixed_nodes = 0;
+  // true: the daughters' segment weights carry the parent's surface material (see split_bubble);
+  // false: they are all 1, the material evened out at the split (the module's default, below).
+  bool carry_material = true;
 };
 
 // The two daughters of bubble b, cut along its short axis (the line through its centroid at
@@ -33,7 +36,14 @@ struct SplitOptions {
 //  - outline material (the node masses, rho d_e l dz of the model): the parent's total mass,
 //    shared by the daughters' nodes in proportion to their segment lengths;
 //  - momentum: velocities interpolated along the outline, then shifted by one common amount so
-//    that sum m v is the parent's.
+//    that sum m v is the parent's;
+//  - surface material (the segment weights, spec 4b): a daughter's segment taken from the parent
+//    carries the parent segment's material (a part of it where the cut or a dropped node
+//    shortened it), the cut face is new material at its own length, and the weights are those
+//    amounts scaled to mean 1. So every segment kept from the parent keeps its stretch up to one
+//    factor per daughter, and the tension does not jump where the parent's material was uneven.
+//    With carry_material false the weights are 1 instead: the material is evened out at the
+//    split (what the module did before 2026-12-16, and still its default: docs/breakup.md).
 // Area is lost only to the gap strip (gap times the cut's length) and to the parent nodes dropped
 // beside the cut points; the gas, shared by area, starts the daughters that fraction (some 0.3 %
 // for the seed's bubbles) above the parent's absolute pressure.

@@ -4,6 +4,7 @@
 // bit (tests/test_shear_run.cc has the CLI side).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -132,6 +133,59 @@ TEST_CASE("a hand-made elongated bubble splits into two, conserving gas, materia
     CHECK(closest[0] >= 0.5 * o.gap * (1 - 1e-9));
     CHECK(closest[1] >= 0.5 * o.gap * (1 - 1e-9));
     CHECK(s.topology > 1);
+  }
+}
+
+TEST_CASE("a split carries the parent's surface material: kept segments keep their stretch") {
+  for (double angle : {0.0, 0.3, -1.2}) {
+    State s = elongated(4.0, angle);
+    const int n = s.bubbles.count[0];
+    // Uneven material, mean 1 exactly over the ring (three whole periods of a sine, rounding).
+    const double pi = std::acos(-1.0);
+    for (int k = 0; k < n; ++k) s.nodes.segment_weight[k] = 1 + 0.6 * std::sin(3 * 2 * pi * k / n);
+    const State parent = s;
+    const double P = bubble_perimeter(parent, 0);
+    auto stretch = [](const State& st, int b, int k) {  // (l_k / P) / (w_k / N), spec 4b
+      const int f = st.bubbles.first[b], m = st.bubbles.count[b], i = f + k, j = f + (k + 1) % m;
+      const double l = length(st.nodes.x[j] - st.nodes.x[i], st.nodes.y[j] - st.nodes.y[i]);
+      return (l / bubble_perimeter(st, b)) / (st.nodes.segment_weight[i] / m);
+    };
+    auto parts = split_bubble(s, 0, SplitOptions{});
+    REQUIRE(parts);
+    s.replace_bubble(0, {parts->first, parts->second});
+    for (int d = 0; d < 2; ++d) {
+      const int m = s.bubbles.count[d], f = s.bubbles.first[d];
+      double sum = 0;
+      for (int k = 0; k < m; ++k) sum += s.nodes.segment_weight[f + k];
+      CHECK(std::abs(sum - m) <= 1e-12 * m);  // mean 1, as spec 4b's weights
+      // Segments whose two ends are consecutive parent nodes, found by their exact coordinates
+      // (kept nodes are copied, not recomputed): their stretch over the parent's is one factor.
+      std::vector<double> ratio;
+      for (int k = 0; k < m; ++k) {
+        const int i = f + k, j = f + (k + 1) % m;
+        for (int q = 0; q < n; ++q)
+          if (parent.nodes.x[q] == s.nodes.x[i] && parent.nodes.y[q] == s.nodes.y[i] &&
+              parent.nodes.x[(q + 1) % n] == s.nodes.x[j] &&
+              parent.nodes.y[(q + 1) % n] == s.nodes.y[j])
+            ratio.push_back(stretch(s, d, k) / stretch(parent, 0, q));
+      }
+      REQUIRE(ratio.size() >= std::size_t(m) / 2);  // most of a daughter is the parent's outline
+      const auto [lo, hi] = std::minmax_element(ratio.begin(), ratio.end());
+      MESSAGE("angle ", angle, ", daughter ", d, ": ", ratio.size(), " of ", m,
+              " segments kept; their stretch over the parent's ", *lo, " to ", *hi);
+      // One factor for all of them (the daughter's total material over its perimeter), to the
+      // rounding of sums over ~40 segments; the parent's own stretch spans 0.6-2.5 here.
+      CHECK(*hi - *lo <= 1e-12 * *hi);
+      // And near 1 (measured 1.5-1.6 %; allowed 5 %): the face gets material at its own length.
+      CHECK(std::abs(*lo - 1) < 0.05);
+    }
+    // The module's default, "reset": the daughters' weights are 1.
+    SplitOptions reset;
+    reset.carry_material = false;
+    auto even = split_bubble(parent, 0, reset);
+    REQUIRE(even);
+    for (const auto* part : {&even->first, &even->second})
+      for (double w : part->weight) CHECK(w == 1.0);
   }
 }
 
