@@ -128,6 +128,11 @@ class PostStep {
   // change of the stored energies it causes is measured by the run loop (Simulation,
   // "budget_every"), which knows every force.
   virtual double power() const { return 0; }
+  // true where this application may be a rare event that changes the rings' layout (a split:
+  // State::topology). The run loop then measures the stored energy just before and after it
+  // and, if the topology changed, counts that jump once, instead of extrapolating it over
+  // budget_every steps as it does for the smooth modules. Called just before apply().
+  virtual bool event_due(const State&) const { return false; }
   long long every = 1;
   std::string type;
 };

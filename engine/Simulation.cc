@@ -180,13 +180,23 @@ long long Simulation::run_steps(long long steps, const std::string& label) {
     for (auto& m : post_steps) applied |= (state.step + 1) % m->every == 0;
     const bool measure = applied && budget.every > 0 && (state.step + 1) % budget.every == 0;
     const double before = measure ? stored_energy() : 0.0;
+    double event_jump = 0;  // the stored energy that event modules' applications changed
     if (applied) {
       const auto tp = Clock::now();
-      for (auto& m : post_steps)
-        if ((state.step + 1) % m->every == 0) m->apply(state, dt_);
+      for (auto& m : post_steps) {
+        if ((state.step + 1) % m->every != 0) continue;
+        if (budget.every <= 0 || !m->event_due(state)) {
+          m->apply(state, dt_);
+          continue;
+        }
+        const auto layout = state.topology;
+        const double e0 = stored_energy();
+        m->apply(state, dt_);
+        if (state.topology != layout) event_jump += stored_energy() - e0;
+      }
       timing_.post_step += seconds_since(tp);
     }
-    account_step(measure, before);
+    account_step(measure, before, event_jump);
     state.step += 1;
     state.time += dt_;
     for (auto& w : state.walls) w.y += dt_ * w.velocity_y;
@@ -216,8 +226,9 @@ double Simulation::stored_energy() const {
 // The step's channels (spec 6) into state.ledger: the forces' powers at the evaluation this
 // step used, times dt; the post-step modules' kinetic energy as they report it; the stored
 // energies they changed where measured (stored_before: the energy before they ran), counted for
-// budget.every steps.
-void Simulation::account_step(bool measure, double stored_before) {
+// budget.every steps; and the event modules' jumps (event_jump, measured around each
+// application that changed the topology), counted once, in post_stored too.
+void Simulation::account_step(bool measure, double stored_before, double event_jump) {
   const double dt = dt_;
   EnergyLedger& e = state.ledger;
   e.walls += dt * wall_power_in(state);
@@ -230,11 +241,12 @@ void Simulation::account_step(bool measure, double stored_before) {
     if ((state.step + 1) % m->every == 0) kinetic += m->power() * dt * double(m->every);
   // (power() is the kinetic energy of one application over dt * every.)
   e.post_kinetic += kinetic;
+  e.post_stored += event_jump;
   if (measure) {
     const auto tp = Clock::now();
     // Every post-step module runs every post_steps[0]->every steps (checked by the loader).
     const double stands_for = double(budget.every) / double(post_steps[0]->every);
-    e.post_stored += (stored_energy() - stored_before - kinetic) * stands_for;
+    e.post_stored += (stored_energy() - stored_before - kinetic - event_jump) * stands_for;
     timing_.post_step += seconds_since(tp);
   }
 }

@@ -103,7 +103,7 @@ class Simulation : public ForceEvaluation {
   void check_health(bool full);
   [[noreturn]] void blow_up(const std::string& what);
   void sample_observables();
-  void account_step(bool measure, double stored_before);
+  void account_step(bool measure, double stored_before, double event_jump);
   void print_progress(const std::string& label, long long left_in_call);
   Clock::time_point progress_clock_{};
   long long progress_steps_ = -1;

@@ -154,7 +154,7 @@ std::optional<std::pair<State::BubbleSpec, State::BubbleSpec>> split_bubble(cons
   std::vector<Point> ring(n);
   double mass = 0;
   V2 momentum = V2::Zero();
-  const double parent_perimeter = bubble_perimeter(s, b);
+  const double parent_perimeter = bubble_perimeter(s, b), parent_area = bubble_area(s, b);
   for (int k = 0; k < n; ++k) {
     const int i = first + k;
     ring[k] = {V2(s.nodes.x[i], s.nodes.y[i]), V2(s.nodes.vx[i], s.nodes.vy[i]), false,
@@ -214,7 +214,8 @@ std::optional<std::pair<State::BubbleSpec, State::BubbleSpec>> split_bubble(cons
       new_momentum += d.mass[k] * r[k].v;
     }
     const double share = area[h] / (area[0] + area[1]);
-    d.gas_constant = s.bubbles.gas_constant[b] * share;
+    d.gas_constant = o.keep_pressure ? s.bubbles.gas_constant[b] * area[h] / parent_area
+                                     : s.bubbles.gas_constant[b] * share;
     d.nominal_radius = s.bubbles.nominal_radius[b] * std::sqrt(share);
   }
   const V2 shift = (momentum - new_momentum) / mass;
@@ -256,6 +257,12 @@ class Breakup : public PostStep {
     // 0.1-s pilot each at 116 1/s (docs/breakup.md), "carry" held the 0.4 criterion longer
     // (19.3 against 12.2 ms) and the 0.6 one shorter (62.8 ms against the whole 0.1 s).
     options_.carry_material = p.choice("material", "reset", {"reset", "carry"}) == "carry";
+    // "pressure" (default): each daughter starts at the parent's pressure, the gap strip's share
+    // of the gas lost (some 0.3 %); "amount": the gas amount is kept and the daughters start
+    // that much above the parent's pressure (300 Pa against a Laplace pressure of 14 Pa), which
+    // pushed films through (docs/breakup.md: the 0.4 pilot stopped at 12.2 ms with "amount",
+    // 22.7 ms with "pressure"; the tiny cascade of the tests stopped at 2.9 ms, and ran through).
+    options_.keep_pressure = p.choice("gas", "pressure", {"pressure", "amount"}) == "pressure";
     // m: no daughter smaller than this nominal radius (0: no limit).
     min_radius_ = p.real("min_radius", 0.0, Bound::non_negative());
     // s: a daughter is not tested until this long after its birth. A fresh daughter is a
@@ -266,6 +273,10 @@ class Breakup : public PostStep {
     // for the seed's foam, and the shape's own ringing, some ms (docs/breakup.md).
     cooldown_ = p.real("cooldown", 0.01, Bound::non_negative());
   }
+
+  // A split is an event for the power budget (PostStep::event_due): the steps the criterion is
+  // checked on.
+  bool event_due(const State& s) const override { return (s.step + 1) % check_every_ == 0; }
 
   void apply(State& s, double) override {
     if ((s.step + 1) % check_every_ != 0) return;

@@ -24,6 +24,11 @@ struct SplitOptions {
   // true: the daughters' segment weights carry the parent's surface material (see split_bubble);
   // false: they are all 1, the material evened out at the split (the module's default, below).
   bool carry_material = true;
+  // false: the daughters share the parent's gas amount by area, so they start above its pressure
+  // by the area the gap strip took (some 0.3 %, 300 Pa of absolute pressure against a Laplace
+  // pressure of 14 Pa for the seed's bubbles); true: each starts at the parent's pressure, and
+  // that strip's share of the gas is lost instead (the module's default, docs/breakup.md).
+  bool keep_pressure = false;
 };
 
 // The two daughters of bubble b, cut along its short axis (the line through its centroid at
@@ -32,7 +37,9 @@ struct SplitOptions {
 // and shape), and its cut face is divided at the parent's mean segment length: nodes in
 // proportion to perimeter (resampled at even arc length only to reach min_nodes). What they
 // conserve:
-//  - gas amount: the daughters' gas constants sum to the parent's, shared by area;
+//  - gas amount: the daughters' gas constants sum to the parent's, shared by area (or, with
+//    keep_pressure, each daughter's is the parent's pressure times its own area: the gap strip's
+//    share is lost, and no daughter starts above the parent's pressure);
 //  - outline material (the node masses, rho d_e l dz of the model): the parent's total mass,
 //    shared by the daughters' nodes in proportion to their segment lengths;
 //  - momentum: velocities interpolated along the outline, then shifted by one common amount so

@@ -133,3 +133,60 @@ TEST_CASE(
   CHECK(kinetic == doctest::Approx(k1 - k0).epsilon(1e-9));
   CHECK(stored == doctest::Approx((e1 - e0) - (k1 - k0)).epsilon(1e-6));
 }
+
+TEST_CASE("power budget: a split's energy jump is counted once, whatever budget.every") {
+  // The sheared foam above with break-up by outline stress (tests/test_shear_run.cc's tiny
+  // cascade: 1.5 Pa at 200 1/s splits bubbles within 1-3 ms), run with the budget measured every
+  // step and every 50 steps. The trajectory is the same (the budget only measures); the ledger's
+  // post-step channel must be too, up to the extrapolation of redistribution's small smooth part.
+  // Before the event channel (2026-12-16) a split on a measuring step was counted 50 times.
+  struct Result {
+    double residual = 0, jump = 0, walls = 0;
+    std::size_t bubbles = 0;
+  };
+  auto run = [](long long every) {
+    json c = sheared_foam(1e-6);
+    c["post_step"].push_back({{"type", "breakup"},
+                              {"criterion", "stress"},
+                              {"critical_stress", 1.5},
+                              {"check_every", 50}});
+    c["budget"]["every"] = every;
+    LoadedPipeline lp = testing::load(c);
+    Simulation& sim = *lp.sim;
+    FoamRelaxation relax;
+    relax.ramp = 0.01, relax.settle = 0.05;
+    relax_foam(sim, relax);
+    const double u = 200 * 6e-3;
+    sim.state.walls[0].velocity_x = -u / 2, sim.state.walls[1].velocity_x = u / 2;
+    const EnergyLedger l0 = sim.state.ledger;
+    const double e0 = sim.stored_energy();
+    Result r;
+    // 2400 steps: splits from 1.45 ms on; this cascade stops by a squeezed film at 2.91 ms.
+    for (int i = 0; i < 2400; ++i) {
+      const auto layout = sim.state.topology;
+      const double post_before = sim.state.ledger.post_stored;
+      sim.run_steps(1);
+      if (sim.state.topology != layout) r.jump += sim.state.ledger.post_stored - post_before;
+    }
+    const EnergyLedger& l = sim.state.ledger;
+    r.walls = l.walls - l0.walls;
+    r.residual = (l.walls - l0.walls) - (l.films - l0.films) +
+                 (l.nonconservative - l0.nonconservative) + (l.post_kinetic - l0.post_kinetic) +
+                 (l.post_stored - l0.post_stored) - (sim.stored_energy() - e0);
+    r.bubbles = sim.state.bubble_count();
+    return r;
+  };
+  const Result each = run(1), sparse = run(50);
+  MESSAGE("bubbles 12 -> " << each.bubbles << "; walls' work " << each.walls
+                           << " J; the splits' jumps " << each.jump << " J (measured every step); "
+                           << "residual " << each.residual << " J every step, " << sparse.residual
+                           << " J every 50 steps");
+  REQUIRE(each.bubbles > 12);  // splits happened
+  CHECK(sparse.bubbles == each.bubbles);
+  // The jumps matter (measured: 8 times the walls' work over the window, mostly the two new
+  // faces' surface energy of each split): counted 50 times they would move the residual by 49 of
+  // them. Counted once, the two residuals differ by the extrapolation of redistribution's smooth
+  // part only: measured 7 % of the jumps; allowed 20 %.
+  REQUIRE(std::abs(each.jump) > 0.01 * each.walls);
+  CHECK(std::abs(sparse.residual - each.residual) < 0.2 * std::abs(each.jump));
+}
