@@ -170,9 +170,24 @@ FilmTally FilmLoop::evaluate_groups(const State& s, const ContactParams& p, cons
                             w.next_x.data(), w.next_y.data(), w.s0_x.data(),   w.s0_y.data(),
                             w.s1_x.data(),   w.s1_y.data(),   w.energy.data(), w.dissipated.data(),
                             w.gap.data(),    w.inside.data()};
-  film_contact_forces(fin, g0, contacts, out);
-  // Pass 2c: the tally and the sums, contact by contact in order.
-  for (std::size_t c = g0; c < contacts; ++c) {
+  // Passes 2b and 2c chunk by chunk, so that the chunk's 14 output arrays (some 57 kB at 512
+  // contacts) are still in cache when 2c reads them: over all contacts at once they are 14
+  // doubles a node, 17 MB for 3840 bubbles, and they left the L2 cache between the passes
+  // (docs/performance.md, "Scale"). Each contact's film is its own, and 2c still takes them in
+  // order: the same bits.
+  constexpr std::size_t kChunk = 512;
+  for (std::size_t chunk = g0; chunk < contacts; chunk += kChunk) {
+    const std::size_t chunk_end = std::min(contacts, chunk + kChunk);
+    film_contact_forces(fin, chunk, chunk_end, out);
+    tally_contacts(w, chunk, chunk_end, tally, fx, fy);
+  }
+  return tally;
+}
+
+// Pass 2c for contacts [c0, c1): the tally and the sums, contact by contact in order.
+void FilmLoop::tally_contacts(const Scratch& w, std::size_t c0, std::size_t c1, FilmTally& tally,
+                              double* fx, double* fy) const {
+  for (std::size_t c = c0; c < c1; ++c) {
     const int i = w.node[c], j = w.segment[c], j1 = w.end[c];
     if (w.inside[c] != 0) {
       if (!tally.crossing) tally.crossing = std::make_pair(i, w.other[c]);
@@ -190,7 +205,6 @@ FilmTally FilmLoop::evaluate_groups(const State& s, const ContactParams& p, cons
     fx[j] += w.s0_x[c], fy[j] += w.s0_y[c];
     fx[j1] += w.s1_x[c], fy[j1] += w.s1_y[c];
   }
-  return tally;
 }
 
 FilmTally FilmLoop::evaluate(const State& s, const ContactParams& p, ThreadPool* pool,

@@ -98,6 +98,9 @@ class FilmLoop {
         energy, dissipated, gap, inside;
     void resize(std::size_t n);
   };
+  // evaluate_groups' last pass over contacts [c0, c1) of w: the tally and the force sums.
+  void tally_contacts(const Scratch& w, std::size_t c0, std::size_t c1, FilmTally& tally,
+                      double* fx, double* fy) const;
   mutable Scratch scratch_;
   mutable std::vector<FilmTally> tallies_;
 };
