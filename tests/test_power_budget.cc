@@ -34,6 +34,15 @@ json sheared_foam(double dt) {
       {"output", {{"dir", ""}}}};
 }
 
+// Relaxes the foam into contact and sets the walls moving at `rate` (1/s) across the 6-mm gap.
+void relax_and_shear(Simulation& sim, double rate) {
+  FoamRelaxation relax;
+  relax.ramp = 0.01, relax.settle = 0.05;
+  relax_foam(sim, relax);
+  const double u = rate * 6e-3;
+  sim.state.walls[0].velocity_x = -u / 2, sim.state.walls[1].velocity_x = u / 2;
+}
+
 struct Window {
   double worst = 0;  // largest |residual| over the window's steps (J)
   double without_nc = 0, without_post = 0, without_films = 0;  // the same, one channel left out
@@ -46,11 +55,7 @@ struct Window {
 Window residuals(double dt) {
   LoadedPipeline lp = testing::load(sheared_foam(dt));
   Simulation& sim = *lp.sim;
-  FoamRelaxation relax;
-  relax.ramp = 0.01, relax.settle = 0.05;
-  relax_foam(sim, relax);
-  const double u = 150 * 6e-3;
-  sim.state.walls[0].velocity_x = -u / 2, sim.state.walls[1].velocity_x = u / 2;
+  relax_and_shear(sim, 150);
   const long long warm = std::llround(2e-3 / dt), steps = std::llround(2e-3 / dt);
   sim.run_steps(warm);
   const EnergyLedger l0 = sim.state.ledger;
@@ -105,10 +110,7 @@ TEST_CASE(
   // ledger's two post-step entries for that step must be those changes (budget.every = 1).
   LoadedPipeline lp = testing::load(sheared_foam(1e-6));
   Simulation& sim = *lp.sim;
-  FoamRelaxation relax;
-  relax.ramp = 0.01, relax.settle = 0.05;
-  relax_foam(sim, relax);
-  sim.state.walls[0].velocity_x = -0.45, sim.state.walls[1].velocity_x = 0.45;
+  relax_and_shear(sim, 150);  // walls at -0.45 and 0.45 m/s
   sim.run_steps(1000);
   // Replay the next step by hand: the integrator, then the module on a copy.
   Simulation& s2 = sim;
@@ -153,11 +155,7 @@ TEST_CASE("power budget: a split's energy jump is counted once, whatever budget.
     c["budget"]["every"] = every;
     LoadedPipeline lp = testing::load(c);
     Simulation& sim = *lp.sim;
-    FoamRelaxation relax;
-    relax.ramp = 0.01, relax.settle = 0.05;
-    relax_foam(sim, relax);
-    const double u = 200 * 6e-3;
-    sim.state.walls[0].velocity_x = -u / 2, sim.state.walls[1].velocity_x = u / 2;
+    relax_and_shear(sim, 200);
     const EnergyLedger l0 = sim.state.ledger;
     const double e0 = sim.stored_energy();
     Result r;
