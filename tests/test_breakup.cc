@@ -144,7 +144,6 @@ TEST_CASE("a split carries the parent's surface material: kept segments keep the
     const double pi = std::acos(-1.0);
     for (int k = 0; k < n; ++k) s.nodes.segment_weight[k] = 1 + 0.6 * std::sin(3 * 2 * pi * k / n);
     const State parent = s;
-    const double P = bubble_perimeter(parent, 0);
     auto stretch = [](const State& st, int b, int k) {  // (l_k / P) / (w_k / N), spec 4b
       const int f = st.bubbles.first[b], m = st.bubbles.count[b], i = f + k, j = f + (k + 1) % m;
       const double l = length(st.nodes.x[j] - st.nodes.x[i], st.nodes.y[j] - st.nodes.y[i]);
