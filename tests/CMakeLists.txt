@@ -43,6 +43,11 @@ if(DYSMAL_PYTHON3)
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readback.py $<TARGET_FILE:shear>
                    ${CMAKE_CURRENT_BINARY_DIR}/readback)
   set_tests_properties("readback: snapshots by VTK and CSV files by pandas" PROPERTIES SKIP_RETURN_CODE 77)
+  # The swirl picture (issue 22): scripts/plot_nonaffine.py's own reading of snapshots gives the
+  # engine's non-affine speed (swirl.csv) at the same steps.
+  add_test(NAME "swirl picture: plot_nonaffine.py reads the engine's non-affine speed from snapshots"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/nonaffine_picture.py $<TARGET_FILE:shear>
+                   ${CMAKE_CURRENT_BINARY_DIR}/nonaffine_picture)
   # The study workflow's pipeline maker: presets, per-run settings, sweeps from relaxed states.
   add_test(NAME "study workflow: make_pipeline.py puts a study's preset and protocol into a run's pipeline"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/workflow_pipelines.py $<TARGET_FILE:shear>
