@@ -194,6 +194,7 @@ std::optional<std::pair<State::BubbleSpec, State::BubbleSpec>> split_bubble(cons
   for (const auto& h : half) length_sum += ring_perimeter(h);
   State::BubbleSpec spec[2];
   V2 new_momentum = V2::Zero();
+  double new_mass = 0;
   for (int h = 0; h < 2; ++h) {
     const std::vector<Point>& r = half[h];
     const std::size_t m = r.size();
@@ -207,10 +208,15 @@ std::optional<std::pair<State::BubbleSpec, State::BubbleSpec>> split_bubble(cons
     for (std::size_t k = 0; k < m; ++k)
       d.weight[k] =
           o.carry_material ? std::max(r[k].material, 1e-3 * spacing) * double(m) / material : 1.0;
+    // Mass per length: the parent's total over the daughters' outlines, or the model's.
+    const double per_length = o.model_mass
+                                  ? s.materials.density * s.materials.mass_thickness * s.box.depth
+                                  : mass / length_sum;
     for (std::size_t k = 0; k < m; ++k) {
       const double before = (r[k].x - r[(k + m - 1) % m].x).norm(),
                    after = (r[(k + 1) % m].x - r[k].x).norm();
-      d.mass[k] = mass * 0.5 * (before + after) / length_sum;
+      d.mass[k] = per_length * 0.5 * (before + after);
+      new_mass += d.mass[k];
       new_momentum += d.mass[k] * r[k].v;
     }
     const double share = area[h] / (area[0] + area[1]);
@@ -218,7 +224,7 @@ std::optional<std::pair<State::BubbleSpec, State::BubbleSpec>> split_bubble(cons
                                      : s.bubbles.gas_constant[b] * share;
     d.nominal_radius = s.bubbles.nominal_radius[b] * std::sqrt(share);
   }
-  const V2 shift = (momentum - new_momentum) / mass;
+  const V2 shift = (momentum - new_momentum) / new_mass;
   for (int h = 0; h < 2; ++h)
     for (std::size_t k = 0; k < half[h].size(); ++k) {
       const V2 v = half[h][k].v + shift;
@@ -263,6 +269,11 @@ class Breakup : public PostStep {
     // pushed films through (docs/breakup.md: the 0.4 pilot stopped at 12.2 ms with "amount",
     // 22.7 ms with "pressure"; the tiny cascade of the tests stopped at 2.9 ms, and ran through).
     options_.keep_pressure = p.choice("gas", "pressure", {"pressure", "amount"}) == "pressure";
+    // "model" (default): the daughters' node masses are rho d_e l dz from their own segments
+    // (spec 4), the cut faces bringing their films' mass; "conserve": the parent's total mass
+    // shared by length, which thins the mass per length at every split and takes the films
+    // past their stability limit after two generations (docs/breakup.md, "Mass per length").
+    options_.model_mass = p.choice("mass", "model", {"model", "conserve"}) == "model";
     // m: no daughter smaller than this nominal radius (0: no limit).
     min_radius_ = p.real("min_radius", 0.0, Bound::non_negative());
     // s: a daughter is not tested until this long after its birth. A fresh daughter is a

@@ -29,6 +29,14 @@ struct SplitOptions {
   // pressure of 14 Pa for the seed's bubbles); true: each starts at the parent's pressure, and
   // that strip's share of the gas is lost instead (the module's default, docs/breakup.md).
   bool keep_pressure = false;
+  // true: each daughter's node masses are the model's, rho d_e l dz from its own segments (spec
+  // 4), so the cut faces bring the mass of their new films and the mass per length, which sets
+  // the films' stability limit, stays the model's (the module's default, docs/breakup.md);
+  // false: the parent's total mass is shared out by length, which dilutes the mass per length by
+  // the parent's perimeter over the daughters' (about 0.61 for a round parent) at every split,
+  // and so raises the films' frequency by 1 / sqrt(0.61) per generation: past the Euler limit
+  // after two generations at the seed's dt (1.41 -> 1.80 -> 2.31).
+  bool model_mass = false;
 };
 
 // The two daughters of bubble b, cut along its short axis (the line through its centroid at
@@ -41,9 +49,10 @@ struct SplitOptions {
 //    keep_pressure, each daughter's is the parent's pressure times its own area: the gap strip's
 //    share is lost, and no daughter starts above the parent's pressure);
 //  - outline material (the node masses, rho d_e l dz of the model): the parent's total mass,
-//    shared by the daughters' nodes in proportion to their segment lengths;
+//    shared by the daughters' nodes in proportion to their segment lengths; or, with model_mass,
+//    the model's mass on every segment, so the mass grows by that of the two cut faces;
 //  - momentum: velocities interpolated along the outline, then shifted by one common amount so
-//    that sum m v is the parent's;
+//    that sum m v is the parent's (with either mass rule);
 //  - surface material (the segment weights, spec 4b): a daughter's segment taken from the parent
 //    carries the parent segment's material (a part of it where the cut or a dropped node
 //    shortened it), the cut face is new material at its own length, and the weights are those

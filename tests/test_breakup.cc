@@ -136,6 +136,61 @@ TEST_CASE("a hand-made elongated bubble splits into two, conserving gas, materia
   }
 }
 
+TEST_CASE("with model masses a split keeps the mass per length, and momentum") {
+  // Spec 4: m = rho d_e l dz, half of each segment to each node. The module's default gives the
+  // daughters exactly that (the cut faces bring their films' mass); the old rule shares the
+  // parent's total, so the mass per length falls by the parent's perimeter over the daughters'.
+  for (double angle : {0.0, 0.3, -1.2}) {
+    State s = elongated(4.0, angle);
+    const double per_length = s.materials.density * s.materials.mass_thickness * s.box.depth;
+    const Totals before = totals(s);
+    const double parent_perimeter = bubble_perimeter(s, 0);
+    CHECK(std::abs(before.mass / parent_perimeter - per_length) <= 1e-13 * per_length);
+    SplitOptions model;
+    model.model_mass = true;
+    State split = s;
+    auto parts = split_bubble(split, 0, model);
+    REQUIRE(parts);
+    split.replace_bubble(0, {parts->first, parts->second});
+    const Totals after = totals(split);
+    double perimeters = 0;
+    for (int b = 0; b < 2; ++b) {
+      const int f = split.bubbles.first[b], m = split.bubbles.count[b];
+      perimeters += bubble_perimeter(split, b);
+      for (int k = 0; k < m; ++k) {  // every node: half of each of its two segments
+        const int i = f + k, ip = f + (k + m - 1) % m, in = f + (k + 1) % m;
+        const double l0 = length(split.nodes.x[i] - split.nodes.x[ip],
+                                 split.nodes.y[i] - split.nodes.y[ip]),
+                     l1 = length(split.nodes.x[in] - split.nodes.x[i],
+                                 split.nodes.y[in] - split.nodes.y[i]);
+        const double expect = 0.5 * per_length * (l0 + l1);
+        CHECK(std::abs(split.nodes.mass[i] - expect) <= 1e-13 * expect);
+      }
+    }
+    // The mass grows by the cut faces' films: per_length times the added perimeter.
+    const double added = perimeters - parent_perimeter;
+    MESSAGE("angle ", angle, ": the daughters' perimeter is ", perimeters / parent_perimeter,
+            " of the parent's; the mass grows by ", after.mass / before.mass - 1);
+    CHECK(added > 0);
+    CHECK(std::abs((after.mass - before.mass) - per_length * added) <= 1e-12 * before.mass);
+    // Momentum: the parent's, through the common shift (rounding as in the test above).
+    const double p_scale = before.mass * 0.03;
+    CHECK(std::abs(after.px - before.px) < 1e-12 * p_scale);
+    CHECK(std::abs(after.py - before.py) < 1e-12 * p_scale);
+    // The old rule conserves the total instead, and so thins the mass per length by
+    // parent_perimeter / perimeters (about 0.8 for this aspect-4 ellipse, 0.61 for a circle).
+    State old = s;
+    auto kept = split_bubble(old, 0, SplitOptions{});
+    REQUIRE(kept);
+    old.replace_bubble(0, {kept->first, kept->second});
+    double old_perimeters = 0;
+    for (int b = 0; b < 2; ++b) old_perimeters += bubble_perimeter(old, b);
+    const double thinned = totals(old).mass / old_perimeters / per_length;
+    CHECK(std::abs(thinned - parent_perimeter / old_perimeters) <= 1e-12);
+    CHECK(thinned < 0.9);
+  }
+}
+
 TEST_CASE("a split carries the parent's surface material: kept segments keep their stretch") {
   for (double angle : {0.0, 0.3, -1.2}) {
     State s = elongated(4.0, angle);
