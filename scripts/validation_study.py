@@ -49,6 +49,11 @@ VARIANTS = {
     "k_e 1e4, dt 3 us": (["forces.2.k_e=1e4", "forces.3.k_e=1e4", "integrator.dt=3e-6"], ""),
     "k_e 1e3, dt 8 us": (["forces.2.k_e=1e3", "forces.3.k_e=1e3", "integrator.dt=8e-6"], ""),
     "mass x4, dt 2 us": (["materials.density=4000", "integrator.dt=2e-6"], "rho x 4"),
+    # Node mass through materials.mass_thickness (issue 19): x4 halves the films' stability
+    # estimate omega = sqrt(2 k_e / (rho d_m d_e)), so dt may double.
+    "mass_thickness x4, dt 2 us": (["materials.mass_thickness=4e-5", "integrator.dt=2e-6"], "d_m x 4"),
+    "mass_thickness x4, k_e 1e4, dt 4 us": (["materials.mass_thickness=4e-5", "forces.2.k_e=1e4",
+                                             "forces.3.k_e=1e4", "integrator.dt=4e-6"], "d_m x 4"),
     "single, dt 1 us": (["forces.2.precision=single"], "pair geometry in float"),
     "single, dt 2 us": (["forces.2.precision=single", "integrator.dt=2e-6"], ""),
     "20 nodes, dt 2 us": (["scene.foam.nodes=20", "integrator.dt=2e-6"], ""),
@@ -265,6 +270,9 @@ def main():
     ap.add_argument("--shear", default=os.path.join(ROOT, "build/shear"))
     ap.add_argument("--run", default=os.path.join(ROOT, "build/dysmal-run"))
     ap.add_argument("--retime", action="store_true", help="redo the clean timings")
+    ap.add_argument("--no-timing", action="store_true",
+                    help="skip the clean timings (other work shares the machine); time later with "
+                         "--table-only --retime")
     a = ap.parse_args()
     names = a.only or list(VARIANTS)
     for n in names:
@@ -285,7 +293,7 @@ def main():
     import json
     timing_file = os.path.join(a.out, "timings.json")
     clean = json.load(open(timing_file)) if os.path.exists(timing_file) else {}
-    if not a.table_only or a.retime:
+    if (not a.table_only and not a.no_timing) or a.retime:
         for n in VARIANTS:
             if n not in clean or a.retime:
                 t = time_variant(a.out, n, a.run)

@@ -7,6 +7,10 @@
 # percentile 0.62; tau_b: 4.4 and 8.7 Pa, the largest 9.1 Pa) and so the seed's wall stresses
 # there (8.5-8.8 Pa, tau R / sigma = 0.61-0.63): the seed says the critical stress of its
 # reference is "close to" the stresses it reached.
+# min_radius 0.5 mm: no daughter below half the seed's radius (two generations), the size at which
+# a daughter keeps 20 nodes at the foam's spacing, the count that folds in the dense foam
+# (docs/performance.md); without it the 0.4 pilot cascaded to 0.17-mm, 12-node bubbles and
+# stopped at 55 ms (docs/breakup.md, "Mass per length, and a resolution limit").
 # About 22 s of simulated time per run: some 2.5 h per run on one quiet thread.
 name: breakup_high
 results: workflow/results/breakup_high
@@ -20,7 +24,7 @@ protocol:
   transient: 0.25
   checkpoint_every: 0.1
 post_step_add:
-  - {type: breakup, criterion: capillary, critical_capillary: 0.6, check_every: 100, cooldown: 0.01}
+  - {type: breakup, criterion: capillary, critical_capillary: 0.6, check_every: 100, cooldown: 0.01, min_radius: 5.0e-4}
 observables:
   wall_stress: {every: 250}
   velocity_profile: {every: 1000}
