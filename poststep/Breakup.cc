@@ -243,8 +243,9 @@ class Breakup : public PostStep {
   Breakup(Params& p, const BuildContext& ctx) : initial_(ctx.state.bubble_count()) {
     // "capillary" (the default): tau_b R_b / sigma, the bubble's outline stress over its own
     // capillary pressure scale, a capillary number of the stress: a daughter, smaller, needs a
-    // larger stress to break again, so splits stop at a size (a cascade to the nodes' limit
-    // does not). "stress": tau_b itself (Pa), the same threshold for every size.
+    // larger stress to break again (but it is a shape measure, and in the sheared dense foam
+    // small daughters are as deformed as their parents: min_radius, not the criterion, ends a
+    // cascade; docs/breakup.md). "stress": tau_b itself (Pa), the same threshold for every size.
     criterion_ = p.choice("criterion", "capillary", {"capillary", "stress", "aspect"});
     if (criterion_ == "capillary") {
       critical_ = p.real("critical_capillary", std::nullopt, Bound::positive());
