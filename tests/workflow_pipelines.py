@@ -2,7 +2,7 @@
 """workflow/scripts/make_pipeline.py, checked against what a study config asks for (issue 10):
 the study's preset replaces the run's own integrator and film stiffness (the engine then fills
 them in, and `shear --check` accepts the result), preset_for and protocol_for change single
-runs, the sweep pipeline starts from the relaxed state (no generator, no relaxation) and the
+runs, foam_for changes one run's foam keys (a second seed), the sweep pipeline starts from the relaxed state (no generator, no relaxation) and the
 run's physics (materials, forces' other keys, post-step) is untouched. The study file is JSON
 here, so the test needs no PyYAML.
   workflow_pipelines.py SHEAR WORKDIR"""
@@ -22,6 +22,7 @@ def main():
     study = {"name": "t", "preset": "fast", "preset_for": {"II": "seed"}, "threads": 1,
              "protocol": {"rates": [116, 11.6], "hold_strain": 2, "hold_min": 0.2, "hold_max": 1.0},
              "protocol_for": {"V": {"rates": [11.6]}},
+             "foam_for": {"V": {"seed": 8}},
              "observables": {"layering": {"series_every": 5000}},
              "post_step_add": [{"type": "breakup", "critical_capillary": 0.5}]}
     with open(os.path.join(work, "study.json"), "w") as f:
@@ -62,6 +63,11 @@ def main():
         check("foam_relaxation" not in s, f"{run}: the sweep would relax again")
         check(r["protocol"]["rates"] == ([11.6] if run == "V" else [116, 11.6]), f"{run}: rates {r['protocol']['rates']}")
         check(r["protocol"]["hold_min"] == 0.2, f"{run}: protocol keys lost")
+        want_seed = 8 if run == "V" else base["scene"]["foam"]["seed"]
+        check(r["scene"]["foam"]["seed"] == want_seed and
+              {k: v for k, v in r["scene"]["foam"].items() if k != "seed"} ==
+              {k: v for k, v in base["scene"]["foam"].items() if k != "seed"},
+              f"{run}: foam {r['scene']['foam']}, want the run's with seed {want_seed} (foam_for)")
         lay = [o for o in r["observables"] if o["type"] == "layering"]
         check(len(lay) == 1 and lay[0]["series_every"] == 5000 and lay[0]["bins"] == 60,
               f"{run}: layering settings not merged into the run's own: {lay}")

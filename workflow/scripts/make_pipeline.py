@@ -73,7 +73,8 @@ def main():
     ap.add_argument("--relax", required=True, help="relaxation pipeline to write")
     ap.add_argument("--sweep", required=True, help="sweep pipeline to write")
     ap.add_argument("--state", required=True, help="relaxed state, relative to the sweep pipeline's folder")
-    ap.add_argument("--name", required=True, help="the run's name (I ... VI): picks a preset_for entry")
+    ap.add_argument("--name", required=True,
+                    help="the run's name (I ... VI): picks its preset_for, protocol_for and foam_for entries")
     a = ap.parse_args()
     study = load_study(a.study)
     with open(a.run) as f:
@@ -86,6 +87,8 @@ def main():
         base["threads"] = int(study["threads"])
     if "foam" in study:  # e.g. a tiny study's bubble count
         base["scene"]["foam"].update(study["foam"])
+    # One run's own foam keys, e.g. a second seed of the same pipeline (foam_for: {name: {seed: 2}}).
+    base["scene"]["foam"].update((study.get("foam_for") or {}).get(a.name, {}))
     if "box" in study:
         base["scene"]["box"].update(study["box"])
     set_observables(base, study.get("observables"))
