@@ -1,0 +1,136 @@
+#!/usr/bin/python3
+"""The polydisperse study's comparison (issue 22, docs/polydisperse.md): for each foam of
+workflow/config/polydisperse.yaml (and its second seed where it has run), per wall rate: the
+flow curve, tau<d>/sigma against Ca, deformation and nematic order, the layering contrast (the
+seed's Fig. 3 measure: std/mean of the centroid histogram's bin fractions, layering.csv) and the
+swirl measures (summary.csv: rms non-affine speed (m/s), vorticity (1/s),
+correlation length over <d>, D2min). Prints one markdown table and draws one figure of six
+panels against the foams' measured polydispersity (std/mean of the nominal radii).
+
+Each run's folder may be finished (summary.csv) or not: the holds it has finished are used, and
+the table says how many each run has. A measure's seed spread is the two seeds' half difference.
+
+  polydisperse_figures.py [--results workflow/results/polydisperse] [--out DIR]
+"""
+import argparse
+import math
+import os
+import statistics
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
+from study_csv import read_csv  # noqa: E402
+
+FOAMS = ["uniform_005", "lognormal_020", "lognormal_035", "bidisperse_14"]
+
+
+def f(r, k):
+    try:
+        return float(r[k])
+    except (KeyError, TypeError, ValueError):
+        return float("nan")
+
+
+def polydispersity(run_dir):
+    rows = read_csv(os.path.join(run_dir, "bubble_sizes.csv")) if os.path.exists(
+        os.path.join(run_dir, "bubble_sizes.csv")) else []
+    radii = [f(r, "nominal_radius") for r in rows]
+    radii = [x for x in radii if x > 0]
+    return statistics.pstdev(radii) / statistics.mean(radii) if len(radii) > 1 else float("nan")
+
+
+def contrast_by_rate(run_dir):
+    path = os.path.join(run_dir, "layering.csv")
+    out = {}
+    if not os.path.exists(path):
+        return out
+    by = {}
+    for r in read_csv(path):
+        by.setdefault(round(f(r, "wall_shear_rate"), 6), []).append(f(r, "fraction"))
+    for rate, fr in by.items():
+        m = statistics.mean(fr)
+        out[rate] = statistics.pstdev(fr) / m if m > 0 else float("nan")
+    return out
+
+
+def load(results, run):
+    d = os.path.join(results, f"run_{run}")
+    path = os.path.join(d, "summary.csv")
+    if not os.path.exists(path):
+        return None
+    rows = read_csv(path)
+    contrast = contrast_by_rate(d)
+    for r in rows:
+        r["layering_contrast"] = contrast.get(round(f(r, "wall_shear_rate"), 6), float("nan"))
+    # the relaxed foam's sizes: the relaxation folder has bubble_sizes.csv; the sweep's own may too
+    p = polydispersity(d)
+    if math.isnan(p):
+        p = polydispersity(os.path.join(results, f"relax_{run}"))
+    return {"rows": rows, "polydispersity": p}
+
+
+COLUMNS = [("shear_stress", "tau (Pa)", "{:.3g}"), ("stress_dimless", "tau<d>/sigma", "{:.3f}"),
+           ("capillary_number", "Ca", "{:.2g}"), ("deformation", "a/b-1", "{:.3f}"),
+           ("nematic_order", "S", "{:.2f}"), ("layering_contrast", "layering contrast", "{:.2f}"),
+           ("nonaffine_speed", "non-affine rms (m/s)", "{:.3g}"),
+           ("nonaffine_vorticity", "vorticity (1/s)", "{:.3g}"), ("swirl_length", "swirl length / <d>", "{:.3g}"),
+           ("d2min", "D2min / <d>^2", "{:.3g}")]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--results", default="workflow/results/polydisperse")
+    ap.add_argument("--out", default=None, help="folder for polydisperse.png (default RESULTS/figures)")
+    a = ap.parse_args()
+    data = {}
+    for foam in FOAMS:
+        for run in (foam, foam + "_s2"):
+            got = load(a.results, run)
+            if got:
+                data[run] = got
+    if not data:
+        sys.exit(f"polydisperse_figures.py: error: no run of {a.results} has a summary.csv yet")
+    print("| run | polydispersity | holds | wall rate (1/s) | " + " | ".join(c[1] for c in COLUMNS) + " |")
+    print("|---|---|---|---|" + "---|" * len(COLUMNS))
+    for run, d in data.items():
+        for r in d["rows"]:
+            cells = [fmt.format(f(r, k)) for k, _, fmt in COLUMNS]
+            print(f"| {run} | {d['polydispersity']:.3f} | {len(d['rows'])} | {f(r, 'wall_shear_rate'):.3g} | "
+                  + " | ".join(cells) + " |")
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    panels = [("shear_stress", "stress (Pa)"), ("layering_contrast", "layering contrast"),
+              ("nonaffine_speed", "non-affine rms speed (m/s)"), ("swirl_length", "swirl length / <d>"),
+              ("d2min", "D2min / <d>^2"), ("nematic_order", "nematic order S")]
+    rates = sorted({round(f(r, "wall_shear_rate"), 6) for d in data.values() for r in d["rows"]}, reverse=True)
+    fig, axes = plt.subplots(2, 3, figsize=(12, 7))
+    for ax, (key, label) in zip(axes.flat, panels):
+        for rate in rates:
+            pts = []
+            for run, d in data.items():
+                for r in d["rows"]:
+                    if round(f(r, "wall_shear_rate"), 6) == rate and not math.isnan(f(r, key)):
+                        pts.append((d["polydispersity"], f(r, key), run.endswith("_s2")))
+            if not pts:
+                continue
+            pts.sort()
+            line, = ax.plot([p[0] for p in pts if not p[2]], [p[1] for p in pts if not p[2]], "o-",
+                            label=f"{rate:.3g} 1/s")
+            ax.plot([p[0] for p in pts if p[2]], [p[1] for p in pts if p[2]], "s", mfc="none",
+                    color=line.get_color())
+        ax.set_xlabel("polydispersity (std/mean of R)")
+        ax.set_ylabel(label)
+    axes.flat[0].legend(fontsize=8, title="wall rate (open: seed 2)")
+    fig.suptitle("Polydisperse foams (issue 22): bidisperse foam at its measured polydispersity")
+    fig.tight_layout()
+    out = a.out or os.path.join(a.results, "figures")
+    os.makedirs(out, exist_ok=True)
+    path = os.path.join(out, "polydisperse.png")
+    fig.savefig(path, dpi=120)
+    print(f"\nfigure: {path}")
+
+
+if __name__ == "__main__":
+    main()
