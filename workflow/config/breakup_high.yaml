@@ -1,6 +1,6 @@
 # Break-up over the top decade (issue 23, docs/breakup.md): runs II and V of the seed study at the
 # top-decade study's settings (workflow/config/top_decade.yaml: preset seed, 116 -> 11.6 1/s at
-# 10 per decade, 2 s per rate) with the breakup post-step module added to the sweep. A bubble
+# 10 per decade) with the breakup post-step module added to the sweep. A bubble
 # splits when its capillary number of stress, tau_b R_b / sigma (tau_b its outline stress,
 # R_b its nominal radius), passes 0.6. The two configs, 0.4 and 0.6, bracket the bubbles at
 # the end of run V's 116 1/s hold without break-up (tau_b R / sigma: median 0.31, 99th
@@ -11,7 +11,11 @@
 # a daughter keeps 20 nodes at the foam's spacing, the count that folds in the dense foam
 # (docs/performance.md); without it the 0.4 pilot cascaded to 0.17-mm, 12-node bubbles and
 # stopped at 55 ms (docs/breakup.md, "Mass per length, and a resolution limit").
-# About 22 s of simulated time per run: some 2.5 h per run on one quiet thread.
+# Holds of 0.5 s, not the top-decade study's 2 s (issue 23 allows shorter holds with the reason):
+# the foam that breaks grows to about 710 bubbles (1.7 times the nodes) in its first 0.1 s at
+# 116 1/s, so 2-s holds would cost some 8 h per run on one thread; 0.5 s per rate is 5.5 s of
+# simulated time per run, about 1.5 h. The comparison without break-up takes the same windows
+# (each hold's first 0.5 s, less its first quarter) from the top-decade runs' time series.
 name: breakup_high
 results: workflow/results/breakup_high
 runs: [II, V]
@@ -20,7 +24,7 @@ preset: seed
 threads: 1            # two runs side by side on 2 cores
 protocol:
   rates: [116.0, 92.14207522801665, 73.19105195970242, 58.13771910076358, 46.18043178420567, 36.682420857953204, 29.13788260551113, 23.145042853639005, 18.384761032548916, 14.60353477681234, 11.6]
-  holds: [2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0]
+  holds: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5]
   transient: 0.25
   checkpoint_every: 0.1
 post_step_add:
