@@ -239,6 +239,21 @@ std::optional<std::pair<int, int>> bubble_self_intersection(const State& s, int 
   return std::nullopt;
 }
 
+double lightest_mass_share(const State& s) {
+  const double per_length = s.materials.density * s.materials.mass_thickness * s.box.depth;
+  double lightest = 1;
+  for (std::size_t b = 0; b < s.bubble_count(); ++b) {
+    const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+    for (int k = 0; k < n; ++k) {
+      const int i = first + k, ip = first + (k + n - 1) % n, in = first + (k + 1) % n;
+      const double l = 0.5 * (length(s.nodes.x[i] - s.nodes.x[ip], s.nodes.y[i] - s.nodes.y[ip]) +
+                              length(s.nodes.x[in] - s.nodes.x[i], s.nodes.y[in] - s.nodes.y[i]));
+      if (l > 0) lightest = std::min(lightest, s.nodes.mass[i] / (per_length * l));
+    }
+  }
+  return lightest;
+}
+
 double turning_angle(const State& s, int b, int k) {
   const int first = s.bubbles.first[b], n = s.bubbles.count[b];
   const int i = first + k, ip = first + (k + n - 1) % n, in = first + (k + 1) % n;

@@ -21,6 +21,11 @@ Vec2 bubble_centroid(const State& s, int b);
 Vec2 bubble_mean_velocity(const State& s, int b);
 double kinetic_energy(const State& s);
 
+// The smallest over nodes of a node's mass over the model's mass for half its two segments,
+// rho d_e dz (l_prev + l_next) / 2 (spec 4): 1 where masses follow the current lengths; the
+// films' frequency at that node is the model's over its square root. 1 for an empty state.
+double lightest_mass_share(const State& s);
+
 // The ellipse with the same second moments of area as the polygon.
 struct ShapeEllipse {
   double area = 0;

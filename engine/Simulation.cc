@@ -113,12 +113,26 @@ void Simulation::blow_up(const std::string& what) {
     where = fmt::format(" The last valid state (step {}, t = {:.9g} s) is in {}.", last_valid_.step,
                         last_valid_.time, path);
   }
+  // The forces' estimates take the model's mass per length, rho d_e dz; a node lighter than that
+  // for its segments (a split that shared out its parent's mass, masses from initial lengths on a
+  // stretched outline) rings faster, by 1 / sqrt of its share: say so where it matters.
+  const double lightest = lightest_mass_share(state);
+  std::string mass_note;
+  double w = stiffest_frequency();
+  if (lightest < 0.95 && w > 0) {
+    w /= std::sqrt(lightest);
+    mass_note = fmt::format(
+        "; but the lightest node carries {:.3g} of the model's mass for its segments' length, "
+        "which raises omega to {:.3g} 1/s: omega*dt = {:.3g}",
+        lightest, w, w * dt());
+  }
   // Blame the time step only where it is near or past its limit.
-  const double w = stiffest_frequency(), bound = integrator->stability_bound();
+  const double bound = integrator->stability_bound();
   const bool dt_suspect = w <= 0 || bound <= 0 || w * dt() >= 0.8 * bound;
-  throw BlowUp(fmt::format("run stopped at step {}, t = {:.9g} s: {}. {}: {}.{}", state.step,
-                           state.time, what, dt_suspect ? "Likely cause" : "Time step (within its limit)",
-                           stability_hint(), where));
+  throw BlowUp(fmt::format("run stopped at step {}, t = {:.9g} s: {}. {}: {}{}.{}", state.step,
+                           state.time, what,
+                           dt_suspect ? "Likely cause" : "Time step (within its limit)",
+                           stability_hint(), mass_note, where));
 }
 
 void Simulation::check_health(bool full) {

@@ -188,6 +188,10 @@ TEST_CASE("with model masses a split keeps the mass per length, and momentum") {
     const double thinned = totals(old).mass / old_perimeters / per_length;
     CHECK(std::abs(thinned - parent_perimeter / old_perimeters) <= 1e-12);
     CHECK(thinned < 0.9);
+    // What the guard's message reads (lightest_mass_share): 1 with model masses, and the thinned
+    // share with the old rule, where every node has it.
+    CHECK(std::abs(lightest_mass_share(split) - 1) <= 1e-12);
+    CHECK(std::abs(lightest_mass_share(old) - thinned) <= 1e-12);
   }
 }
 
