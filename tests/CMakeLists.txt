@@ -48,6 +48,11 @@ if(DYSMAL_PYTHON3)
   add_test(NAME "swirl picture: plot_nonaffine.py reads the engine's non-affine speed from snapshots"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/nonaffine_picture.py $<TARGET_FILE:shear>
                    ${CMAKE_CURRENT_BINARY_DIR}/nonaffine_picture)
+  # The break-up study's comparison (issue 23): the runs without break-up averaged over the
+  # break-up holds' windows, checked on made-up folders with answers known by hand.
+  add_test(NAME "break-up comparison: breakup_compare.py averages the runs without break-up over the same windows"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/breakup_compare_check.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/breakup_compare_check)
   # The study workflow's pipeline maker: presets, per-run settings, sweeps from relaxed states.
   add_test(NAME "study workflow: make_pipeline.py puts a study's preset and protocol into a run's pipeline"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/workflow_pipelines.py $<TARGET_FILE:shear>

@@ -1,0 +1,94 @@
+#!/usr/bin/python3
+"""scripts/breakup_compare.py on made-up folders whose answers are known by hand: a run without
+break-up with 2-s holds whose wall stress grows as 1 + t (Pa), and a break-up run with 0.5-s
+holds and a transient of a quarter. The run without break-up must be averaged over each hold's
+0.125-0.5 s: the mean of 1 + t there is 1.3125 Pa in the first hold (t 0.125-0.5 s) and 3.3125 Pa
+in the second (t 2.125-2.5 s), to the sampling (every 1 ms: exact for a linear series whose
+window holds whole samples at both ends), and to the table's 3 digits. tau<d>/sigma and Ca use the foam's mean diameter.
+  breakup_compare_check.py WORKDIR"""
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def write_csv(path, header, rows):
+    with open(path, "w") as f:
+        f.write("# dysmal test pipeline_hash=0\n" + ",".join(header) + "\n")
+        for r in rows:
+            f.write(",".join(repr(x) for x in r) + "\n")
+
+
+def main():
+    work = sys.argv[1]
+    shutil.rmtree(work, ignore_errors=True)
+    ref, brk = os.path.join(work, "ref", "run_V"), os.path.join(work, "breakup_low", "run_V")
+    os.makedirs(ref), os.makedirs(brk)
+    materials = {"surface_tension": 0.014, "viscosity": 0.0036}
+    json.dump({"materials": materials, "protocol": {"rates": [100.0, 50.0], "holds": [2.0, 2.0]}},
+              open(os.path.join(ref, "pipeline.json"), "w"))
+    json.dump({"bubbles": [{"nominal_radius": 1e-3}, {"nominal_radius": 1.5e-3}]},
+              open(os.path.join(ref, "final_state.json"), "w"))
+    times = [i * 1e-3 for i in range(4001)]
+    write_csv(os.path.join(ref, "wall_stress.csv"), ["step", "time", "stress_mean"],
+              [(i, t, 1 + t) for i, t in enumerate(times)])
+    write_csv(os.path.join(ref, "foam_shear_rate.csv"), ["step", "time", "foam_shear_rate"],
+              [(i, t, 90.0 if t < 2 else 45.0) for i, t in enumerate(times)])
+    write_csv(os.path.join(ref, "deformation.csv"), ["step", "time", "deformation", "nematic_order"],
+              [(i, t, 0.4, 0.8) for i, t in enumerate(times)])
+    json.dump({"materials": materials,
+               "protocol": {"rates": [100.0, 50.0], "holds": [0.5, 0.5], "transient": 0.25}},
+              open(os.path.join(brk, "pipeline.json"), "w"))
+    cols = ["wall_shear_rate", "shear_stress", "foam_shear_rate", "stress_dimless", "capillary_number",
+            "deformation", "nematic_order"]
+    write_csv(os.path.join(brk, "summary.csv"), cols,
+              [(100.0, 6.0, 95.0, 0.5, 0.03, 0.3, 0.8), (50.0, 4.0, 48.0, 0.4, 0.02, 0.2, 0.9)])
+    write_csv(os.path.join(brk, "health.csv"), ["step", "time", "bubbles"],
+              [(0, 0.0, 2), (1, 0.3, 3), (2, 0.5, 4), (3, 0.9, 5), (4, 1.0, 5)])
+    out = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts/breakup_compare.py"), "--breakup",
+                          os.path.join(work, "breakup_low"), "--reference", os.path.join(work, "ref"),
+                          "--runs", "V", "--out", os.path.join(work, "b.png")],
+                         capture_output=True, text=True)
+    failures = []
+    if out.returncode != 0:
+        failures.append(f"rc {out.returncode}: {out.stderr}")
+    rows = [line for line in out.stdout.splitlines() if re.match(r"\| (100|50) \|", line)]
+    d = 2 * (1e-3 + 1.5e-3) / 2  # the foam's mean diameter
+    want = {"100": (1.3125, 90.0, 4), "50": (3.3125, 45.0, 5)}
+    for line in rows:
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        tau0 = float(cells[1].split("/")[0])
+        g0 = float(cells[2].split("/")[0])
+        dimless0 = float(cells[3].split("/")[0])
+        ca0 = float(cells[4].split("/")[0])
+        tau_w, g_w, bubbles_w = want[cells[0]]
+        # The table prints 3 significant digits (1.31, 3.31); the wrong windows give 1.25 (no
+        # transient left out), 2.06 (the 2-s hold's own window) or 1.31 + 2 (the wrong hold).
+        if abs(tau0 - tau_w) > 0.006 * tau_w:
+            failures.append(f"rate {cells[0]}: stress without break-up {tau0}, want {tau_w}")
+        if abs(g0 - g_w) > 1e-3 * g_w:
+            failures.append(f"rate {cells[0]}: foam rate {g0}, want {g_w}")
+        if abs(dimless0 - tau_w * d / 0.014) > 2e-3:
+            failures.append(f"rate {cells[0]}: tau<d>/sigma {dimless0}, want {tau_w * d / 0.014}")
+        if abs(ca0 - 0.0036 * g_w * d / 0.014) > 2e-3 * ca0:
+            failures.append(f"rate {cells[0]}: Ca {ca0}, want {0.0036 * g_w * d / 0.014}")
+        if float(cells[-1]) != bubbles_w:
+            failures.append(f"rate {cells[0]}: {cells[-1]} bubbles at the hold's end, want {bubbles_w}")
+    if len(rows) != 2:
+        failures.append(f"{len(rows)} table rows, want 2:\n{out.stdout}")
+    if not os.path.exists(os.path.join(work, "b.png")):
+        failures.append("no figure")
+    for f in failures:
+        print("FAIL:", f)
+    if failures:
+        sys.exit(1)
+    print("ok: the run without break-up averaged over the break-up holds' windows; counts at the holds' ends")
+    shutil.rmtree(work)
+
+
+if __name__ == "__main__":
+    main()
