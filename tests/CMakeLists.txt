@@ -53,6 +53,10 @@ if(DYSMAL_PYTHON3)
   add_test(NAME "break-up comparison: breakup_compare.py averages the runs without break-up over the same windows"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/breakup_compare_check.py
                    ${CMAKE_CURRENT_BINARY_DIR}/breakup_compare_check)
+  # The polydisperse study's comparison (issue 22): polydispersity and layering contrast by hand.
+  add_test(NAME "polydisperse comparison: polydisperse_figures.py computes polydispersity and layering contrast"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/polydisperse_figures_check.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/polydisperse_figures_check)
   # The study workflow's pipeline maker: presets, per-run settings, sweeps from relaxed states.
   add_test(NAME "study workflow: make_pipeline.py puts a study's preset and protocol into a run's pipeline"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/workflow_pipelines.py $<TARGET_FILE:shear>

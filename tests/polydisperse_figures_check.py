@@ -1,0 +1,68 @@
+#!/usr/bin/python3
+"""scripts/polydisperse_figures.py on a made-up results folder whose answers are known by hand:
+a foam of radii 1, 1, 2 and 2 mm (polydispersity std/mean = 0.5 / 1.5 = 0.333) and a layering
+histogram of bin fractions 0, 0.5, 0 and 0.5 (contrast std/mean = 0.25 / 0.25 = 1.00) at one
+rate and 0.25 in every bin at the other (contrast 0.00); a second seed's run is found by its
+"_s2" name.
+  polydisperse_figures_check.py WORKDIR"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def write_csv(path, header, rows):
+    with open(path, "w") as f:
+        f.write("# dysmal test pipeline_hash=0\n" + ",".join(header) + "\n")
+        for r in rows:
+            f.write(",".join(repr(x) for x in r) + "\n")
+
+
+def main():
+    work = sys.argv[1]
+    shutil.rmtree(work, ignore_errors=True)
+    for run in ("lognormal_020", "lognormal_020_s2"):
+        d = os.path.join(work, f"run_{run}")
+        os.makedirs(d)
+        write_csv(os.path.join(d, "bubble_sizes.csv"), ["bubble", "nominal_radius", "nodes"],
+                  [(0, 1e-3, 40), (1, 1e-3, 40), (2, 2e-3, 80), (3, 2e-3, 80)])
+        write_csv(os.path.join(d, "layering.csv"), ["wall_shear_rate", "y", "fraction"],
+                  [(11.6, y, f) for y, f in zip((1, 2, 3, 4), (0, 0.5, 0, 0.5))] +
+                  [(2.5, y, 0.25) for y in (1, 2, 3, 4)])
+        write_csv(os.path.join(d, "summary.csv"),
+                  ["wall_shear_rate", "shear_stress", "nonaffine_speed", "swirl_length", "d2min"],
+                  [(11.6, 2.0, 0.01, 1.5, 0.02), (2.5, 1.0, 0.005, 2.5, 0.01)])
+    out = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts/polydisperse_figures.py"),
+                          "--results", work, "--out", os.path.join(work, "fig")], capture_output=True, text=True)
+    failures = []
+    if out.returncode != 0:
+        failures.append(f"rc {out.returncode}: {out.stderr}")
+    lines = out.stdout.splitlines()
+    header = next((line for line in lines if line.startswith("| run |")), "")
+    names = [c.strip() for c in header.strip("|").split("|")]
+    rows = [[c.strip() for c in line.strip("|").split("|")] for line in lines if re.match(r"\| lognormal_020", line)]
+    if len(rows) != 4:
+        failures.append(f"{len(rows)} rows, want 4 (two runs, two rates):\n{out.stdout}")
+    for r in rows:
+        row = dict(zip(names, r))
+        if row.get("polydispersity") != "0.333":
+            failures.append(f"{row.get('run')}: polydispersity {row.get('polydispersity')}, want 0.333")
+        want = "1.00" if row.get("wall rate (1/s)") == "11.6" else "0.00"
+        if row.get("layering contrast") != want:
+            failures.append(f"{row.get('run')} at {row.get('wall rate (1/s)')}: contrast "
+                            f"{row.get('layering contrast')}, want {want}")
+    if not os.path.exists(os.path.join(work, "fig", "polydisperse.png")):
+        failures.append("no figure")
+    for f in failures:
+        print("FAIL:", f)
+    if failures:
+        sys.exit(1)
+    print("ok: polydispersity and layering contrast as computed by hand, both seeds found")
+    shutil.rmtree(work)
+
+
+if __name__ == "__main__":
+    main()
