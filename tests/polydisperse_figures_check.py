@@ -12,13 +12,8 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def write_csv(path, header, rows):
-    with open(path, "w") as f:
-        f.write("# dysmal test pipeline_hash=0\n" + ",".join(header) + "\n")
-        for r in rows:
-            f.write(",".join(repr(x) for x in r) + "\n")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from csv_fixture import write_csv  # noqa: E402
 
 
 def main():
