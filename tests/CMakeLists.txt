@@ -57,6 +57,10 @@ if(DYSMAL_PYTHON3)
   add_test(NAME "polydisperse comparison: polydisperse_figures.py computes polydispersity and layering contrast"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/polydisperse_figures_check.py
                    ${CMAKE_CURRENT_BINARY_DIR}/polydisperse_figures_check)
+  # The study's transition locators and the curves' spread (issue 20): flow_curve.py on made-up
+  # summaries with a known kink, a known rise of the nematic order and a known spread.
+  add_test(NAME "study figures: flow_curve.py locates a known transition and a known spread"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/flow_curve_check.py)
   # The study workflow's pipeline maker: presets, per-run settings, sweeps from relaxed states.
   add_test(NAME "study workflow: make_pipeline.py puts a study's preset and protocol into a run's pipeline"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/workflow_pipelines.py $<TARGET_FILE:shear>

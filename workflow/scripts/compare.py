@@ -8,7 +8,11 @@ summary and layering files (prints Markdown tables; nothing here is fitted by ha
   4. layering per rate (run V by default): the contrast of the centroid histogram, the standard
      deviation of the bin fractions over their mean (0 for a uniform gap; larger for layers);
   5. deformation and nematic order against tau<d>/sigma: a least-squares line of a/b - 1 on
-     tau<d>/sigma per run, and S per rate.
+     tau<d>/sigma per run, and S per rate;
+  6. the transition per run, located two ways (flow_curve.py: the flow curve's largest change of
+     log-log slope, and the nematic order's largest rise as the rate falls), with tau<d>/sigma,
+     Ca, the slopes and the effective viscosity there; then the spread of tau<d>/sigma across
+     runs at equal Ca below, across and above the runs' transitions.
 
   compare.py --results workflow/results/reduced [--layering-run V]
 """
@@ -17,21 +21,13 @@ import math
 import os
 import statistics
 
+from flow_curve import by_order, by_slope, spread
+from flow_curve import interp_loglog as interp_log
 from study_csv import read_csv
 
 
 def f(r, k):
     return float(r[k])
-
-
-def interp_log(xs, ys, x):
-    """ln-ln interpolation of y(x) on points sorted by x; None outside their range."""
-    pts = sorted((a, b) for a, b in zip(xs, ys) if a > 0 and b > 0)
-    for (x0, y0), (x1, y1) in zip(pts, pts[1:]):
-        if x0 <= x <= x1 and x1 > x0:
-            t = (math.log(x) - math.log(x0)) / (math.log(x1) - math.log(x0))
-            return math.exp(math.log(y0) + t * (math.log(y1) - math.log(y0)))
-    return None
 
 
 def main():
@@ -107,6 +103,26 @@ def main():
         c0 = my - c1 * mx
         s = " ".join(f"{f(r, 'nematic_order'):.2f}" for r in rs)
         print(f"| {name} | {min(x):.3g} - {max(x):.3g} | {min(y):.3f} - {max(y):.3f} | {c0:.3f} + {c1:.3f} x | {s} |")
+
+    print("\n### 6. The transition, located two ways, and the spread of the curves either side\n")
+    print("| run | flow curve: wall rate (1/s) | tau<d>/sigma | Ca | slope below / above | "
+          "tau/gamma_foam below / above (Pa s) | nematic order: wall rates (1/s) | S above -> below | "
+          "tau<d>/sigma (last in D) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    transitions = {}
+    for name, rs in runs.items():
+        t, o = by_slope(rs), by_order(rs)
+        transitions[name] = t
+        ts = (f"{t['wall_shear_rate']:.4g} | {t['stress_dimless']:.3f} | {t['capillary_number']:.3g} | "
+              f"{t['slope_below']:.2f} / {t['slope_above']:.2f} | {t['viscosity_below']:.3g} / {t['viscosity_above']:.3g}"
+              if t else "- | - | - | - | -")
+        os_ = (f"{o['wall_rate_above']:.4g} -> {o['wall_rate_below']:.4g} | {o['order_above']:.2f} -> "
+               f"{o['order_below']:.2f} | {o['stress_dimless']:.3f}" if o else "- | - | -")
+        print(f"| {name} | {ts} | {os_} |")
+    print("\n| Ca | where (against the covering runs' transitions) | runs | mean tau<d>/sigma | spread (max/min - 1) |")
+    print("|---|---|---|---|---|")
+    for ca, vals, sp, where in spread(runs, transitions):
+        print(f"| {ca:.3g} | {where} | {' '.join(sorted(vals))} | {statistics.mean(vals.values()):.3g} | {sp:.0%} |")
 
 
 if __name__ == "__main__":

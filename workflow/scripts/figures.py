@@ -10,17 +10,20 @@ as the seed paper's:
   fig5b_nematic_order   nematic order S against tau <d>/sigma (Fig. 5b)
   transitions.csv       each run's transition: where the flow curve's log-log slope changes most
 
-The transition of a run is located on its flow curve (stress against foam shear rate, rates with a
-positive foam rate only): between each pair of neighbouring segments the change of the log-log
-slope n = dln tau / dln gamma is taken, and the point shared by the pair with the largest change
-is the transition (its tau <d>/sigma, both slopes and the rates go to transitions.csv). With
-2-s holds at 10 rates per decade this resolves the transition to one rate step (a factor 1.26).
+The transition of a run is located two ways (flow_curve.py): on its flow curve, where the log-log
+slope d ln tau / d ln gamma_foam changes most between neighbouring segments (the seed's abrupt
+change of dtau/dgamma), and on its nematic order, the neighbouring pair of rates across which S
+rises most as the rate falls (the foam ordering). Both go to transitions.csv. With 2-s holds at 10
+rates per decade each resolves the transition to one rate step (a factor 1.26).
 
 Fig. 2a draws the paper's kind of guide curves, tau = a + b gamma^n for n = 1/2, 1 and 2,
 chosen, not fitted: a is half the study's lowest stress (a yield-like offset), and b puts each
-curve through the median of the runs' stresses at an anchor: n = 1/2 at the lowest foam rates,
-n = 1 at the median transition, n = 2 at the highest rates. The region labels C and D are placed
-either side of the median transition; A and B lie below the top decade and are not located here.
+curve through the median of the runs' stresses at an anchor rate: n = 1/2 at the median of the
+runs' lowest sheared foam rates (a point counts as sheared where the foam rate is at least a
+tenth of the wall rate; below that the foam slides at the walls as a plug, and its foam rate is
+not the rate the stress belongs to), n = 1 at the median transition, n = 2 at the highest rates.
+The region labels C and D are placed either side of the median transition; A and B lie below the
+top decade and are not located here.
 
   figures.py --results workflow/results/reduced --summary .../study_summary.csv --layering-run V --out .../figures
 
@@ -40,6 +43,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Ellipse  # noqa: E402
 
+from flow_curve import by_order, by_slope  # noqa: E402
 from study_csv import read_csv  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
@@ -60,22 +64,6 @@ def label(run, rows):
     return f"{run}: mu = {float(r['viscosity']) * 1e3:.1f} mPa s, sigma = {float(r['surface_tension']) * 1e3:.0f} mN/m"
 
 
-def transition(rows):
-    """The point of a run's flow curve where the log-log slope changes most: a dict with the
-    foam and wall rates there, tau <d>/sigma, and the slopes below and above; None with fewer than
-    three usable points."""
-    pts = sorted((float(r["foam_shear_rate"]), float(r["shear_stress"]), r) for r in rows
-                 if float(r["foam_shear_rate"]) > 0 and float(r["shear_stress"]) > 0)
-    if len(pts) < 3:
-        return None
-    slope = [(math.log(pts[k + 1][1]) - math.log(pts[k][1])) / (math.log(pts[k + 1][0]) - math.log(pts[k][0]))
-             if pts[k + 1][0] != pts[k][0] else 0.0 for k in range(len(pts) - 1)]
-    k = max(range(len(slope) - 1), key=lambda i: abs(slope[i + 1] - slope[i]))
-    r = pts[k + 1][2]
-    return {"foam_shear_rate": pts[k + 1][0], "wall_shear_rate": float(r["wall_shear_rate"]),
-            "stress_dimless": float(r["stress_dimless"]), "slope_below": slope[k], "slope_above": slope[k + 1]}
-
-
 def median(values):
     v = sorted(values)
     return v[len(v) // 2] if len(v) % 2 else 0.5 * (v[len(v) // 2 - 1] + v[len(v) // 2])
@@ -90,6 +78,11 @@ def guides(ax, runs, transitions):
         return
     rates = sorted(p[0] for p in pts)
     lo, hi = rates[0], rates[-1]
+    sheared = [min(float(r["foam_shear_rate"]) for r in rows
+                   if float(r["foam_shear_rate"]) >= 0.1 * float(r["wall_shear_rate"]))
+               for rows in runs.values()
+               if any(float(r["foam_shear_rate"]) >= 0.1 * float(r["wall_shear_rate"]) for r in rows)]
+    g_lo = median(sheared) if sheared else lo
     a = 0.5 * min(p[1] for p in pts)
     g_t = median([t["foam_shear_rate"] for t in transitions.values()]) if transitions else math.sqrt(lo * hi)
 
@@ -102,7 +95,7 @@ def guides(ax, runs, transitions):
                 near.append(float(r["shear_stress"]))
         return median(near)
 
-    for n, anchor, style in ((0.5, lo, ":"), (1.0, g_t, "--"), (2.0, hi, "-.")):
+    for n, anchor, style in ((0.5, g_lo, ":"), (1.0, g_t, "--"), (2.0, hi, "-.")):
         b = max(stress_near(anchor) - a, 1e-12) / anchor ** n
         gs = [lo * (hi / lo) ** (i / 60) for i in range(61)]
         ax.plot(gs, [a + b * g ** n for g in gs], color="0.4", ls=style, lw=0.9,
@@ -276,12 +269,20 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     rows = read_csv(a.summary)
     runs = by_run(rows)
-    transitions = {run: t for run, t in ((run, transition(rs)) for run, rs in runs.items()) if t}
+    transitions = {run: t for run, t in ((run, by_slope(rs)) for run, rs in runs.items()) if t}
+    orders = {run: by_order(rs) for run, rs in runs.items()}
     with open(os.path.join(a.out, "transitions.csv"), "w") as f:
-        f.write("run,wall_shear_rate,foam_shear_rate,stress_dimless,slope_below,slope_above\n")
+        # by_slope's point (the flow curve), then by_order's pair (the nematic order's rise)
+        f.write("run,wall_shear_rate,foam_shear_rate,stress_dimless,capillary_number,slope_below,slope_above,"
+                "viscosity_below,viscosity_above,order_wall_rate_above,order_wall_rate_below,order_rise,"
+                "order_stress_dimless\n")
         for run, t in transitions.items():
+            o = orders.get(run) or {}
             f.write(f"{run},{t['wall_shear_rate']:.6g},{t['foam_shear_rate']:.6g},{t['stress_dimless']:.4f},"
-                    f"{t['slope_below']:.3f},{t['slope_above']:.3f}\n")
+                    f"{t['capillary_number']:.4g},{t['slope_below']:.3f},{t['slope_above']:.3f},"
+                    f"{t['viscosity_below']:.4g},{t['viscosity_above']:.4g},"
+                    f"{o.get('wall_rate_above', float('nan')):.6g},{o.get('wall_rate_below', float('nan')):.6g},"
+                    f"{o.get('rise', float('nan')):.3f},{o.get('stress_dimless', float('nan')):.4f}\n")
             print(f"figures.py: run {run}: transition at foam rate {t['foam_shear_rate']:.4g} 1/s "
                   f"(wall {t['wall_shear_rate']:.4g}), tau <d>/sigma {t['stress_dimless']:.3f}, "
                   f"log-log slope {t['slope_below']:.2f} below, {t['slope_above']:.2f} above")

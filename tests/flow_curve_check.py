@@ -1,0 +1,73 @@
+#!/usr/bin/python3
+"""workflow/scripts/flow_curve.py on made-up summary rows whose answers are known by construction:
+  - a flow curve tau = gamma^(1/2) up to gamma_t = 40 1/s and tau = 40^(1/2) (flat) above, on
+    rates 10 per decade: the log-log slope goes 0.5 -> 0.5 -> 0 -> 0, so by_slope must return the
+    shared point at gamma_t, slopes 0.5 below and 0 above (to rounding, 1e-9);
+  - an order S that falls as the rate falls (0.02 per step) except one rise of 0.09 between the
+    wall rates 58 and 46 1/s, and a smaller one of 0.05 elsewhere: by_order must return the
+    larger, with the faster rate's tau<d>/sigma;
+  - two runs with the same tau<d>/sigma(Ca) = Ca^0.3 below Ca = 0.02 and one 10 % higher above
+    (ln-ln interpolation is exact for a power law): the spread must be 0 (to 1e-9) at every Ca up
+    to the last point under both transitions, and 10 % from the first point over them.
+  flow_curve_check.py"""
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
+from flow_curve import by_order, by_slope, spread  # noqa: E402
+
+
+def row(wall, foam, tau, s=0.9, dimless=None, ca=None):
+    return {"wall_shear_rate": str(wall), "foam_shear_rate": str(foam), "shear_stress": str(tau),
+            "nematic_order": str(s), "stress_dimless": str(dimless if dimless is not None else tau / 10),
+            "capillary_number": str(ca if ca is not None else foam * 1e-4)}
+
+
+def check(ok, what):
+    if not ok:
+        print("FAIL:", what)
+        sys.exit(1)
+    print("ok:", what)
+
+
+def main():
+    rates = [100 * 10 ** (-k / 10) for k in range(12)] + [40.0]
+    rates = sorted(set(round(r, 9) for r in rates), reverse=True)
+    rows = [row(g, g, math.sqrt(min(g, 40.0))) for g in rates]
+    t = by_slope(rows)
+    check(t is not None and abs(t["foam_shear_rate"] - 40.0) < 1e-9, f"by_slope finds the kink at 40 1/s ({t and t['foam_shear_rate']})")
+    check(abs(t["slope_below"] - 0.5) < 1e-9 and abs(t["slope_above"]) < 1e-9,
+          f"slopes 0.5 below and 0 above ({t['slope_below']}, {t['slope_above']})")
+    # the effective viscosity tau/gamma at the neighbouring points, by hand
+    below = [g for g in rates if g < 40][0]
+    check(abs(t["viscosity_below"] - math.sqrt(below) / below) < 1e-12, "effective viscosity below the kink")
+
+    walls = [116, 92, 73, 58, 46, 37, 29, 23]
+    s = [0.80, 0.78, 0.83, 0.81, 0.90, 0.88, 0.86, 0.84]  # rises: 92->73 by 0.05, 58->46 by 0.09
+    rows = [row(w, w, 1.0, s=sv, dimless=0.01 * w) for w, sv in zip(walls, s)]
+    o = by_order(rows)
+    check(o["wall_rate_above"] == 58 and o["wall_rate_below"] == 46 and abs(o["rise"] - 0.09) < 1e-12,
+          f"by_order finds the larger rise, 58 -> 46 1/s ({o['wall_rate_above']} -> {o['wall_rate_below']})")
+    check(abs(o["stress_dimless"] - 0.58) < 1e-12, "by_order's tau<d>/sigma is the faster rate's")
+    check(by_order([row(w, w, 1.0, s=0.9 - 0.01 * k) for k, w in enumerate(walls)]) is None,
+          "no rise, no transition by order")
+
+    cas = [1e-4 * 10 ** (k / 5) for k in range(16)]  # 1e-4 .. 1e-1
+    a = [row(1, 1, 1, dimless=c ** 0.3, ca=c) for c in cas]
+    b = [row(1, 1, 1, dimless=c ** 0.3 * (1.1 if c > 0.02 else 1.0), ca=c) for c in cas]
+    trans = {"a": {"capillary_number": 0.02}, "b": {"capillary_number": 0.02}}
+    rows = spread({"a": a, "b": b}, trans)
+    # below, up to the last point under 0.02 (the segment across 0.02 interpolates the step)
+    last_below = max(c for c in cas if c < 0.02)
+    below = [sp for ca, _, sp, where in rows if where == "below" and ca <= last_below]
+    above = [(ca, sp) for ca, _, sp, where in rows if where == "above"]
+    check(below and max(below) < 1e-9, f"no spread below the transitions ({len(below)} points)")
+    # above, both runs' points lie beyond the first point past 0.02: there b = 1.1 a exactly
+    first_above = min(c for c in cas if c > 0.02)
+    exact = [sp for ca, sp in above if ca >= first_above]
+    check(exact and all(abs(sp - 0.1) < 1e-9 for sp in exact), f"10 % above the transitions ({len(exact)} points)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,95 @@
+"""Locating the transition out of region D on a run's summary rows (one row per rate, the columns of
+study_summary.csv), two ways that do not share data, for figures.py and compare.py:
+
+  by_slope(rows)   on the flow curve (stress against foam shear rate, rates with a positive foam
+                   rate only): between each pair of neighbouring segments, the change of the
+                   log-log slope n = dln tau / dln gamma; the point shared by the pair with the
+                   largest change is the transition. This is the seed's definition (an abrupt
+                   change of dtau/dgamma), to one rate step: a factor 1.26 at 10 rates per decade.
+  by_order(rows)   on the nematic order: the neighbouring pair of rates across which S rises most
+                   as the rate falls (the foam ordering into layers; below the transition S falls
+                   with the rate, so this is the one rise). Its tau <d>/sigma is the pair's upper
+                   point, the last one in region D.
+
+and the spread of the runs' dimensionless curves (tau <d>/sigma at equal Ca, ln-ln interpolated)
+below, across and above the located transitions (spread()).
+"""
+import math
+
+
+def _f(r, k):
+    return float(r[k])
+
+
+def by_slope(rows):
+    """The point of a run's flow curve where the log-log slope changes most: a dict with the foam
+    and wall rates there, tau <d>/sigma, Ca, the slopes below and above, and the effective
+    viscosity tau/gamma_foam at the neighbouring points; None with fewer than three usable
+    points."""
+    pts = sorted((_f(r, "foam_shear_rate"), _f(r, "shear_stress"), i) for i, r in enumerate(rows)
+                 if _f(r, "foam_shear_rate") > 0 and _f(r, "shear_stress") > 0)
+    if len(pts) < 3:
+        return None
+    slope = [(math.log(pts[k + 1][1]) - math.log(pts[k][1])) / (math.log(pts[k + 1][0]) - math.log(pts[k][0]))
+             if pts[k + 1][0] != pts[k][0] else 0.0 for k in range(len(pts) - 1)]
+    k = max(range(len(slope) - 1), key=lambda i: abs(slope[i + 1] - slope[i]))
+    r = rows[pts[k + 1][2]]
+    return {"foam_shear_rate": pts[k + 1][0], "wall_shear_rate": _f(r, "wall_shear_rate"),
+            "stress_dimless": _f(r, "stress_dimless"), "capillary_number": _f(r, "capillary_number"),
+            "slope_below": slope[k], "slope_above": slope[k + 1],
+            "viscosity_below": pts[k][1] / pts[k][0], "viscosity_at": pts[k + 1][1] / pts[k + 1][0],
+            "viscosity_above": pts[k + 2][1] / pts[k + 2][0]}
+
+
+def by_order(rows):
+    """The neighbouring pair of rates (in wall-rate order) across which S rises most as the rate
+    falls: a dict with both wall rates, S at each, the rise, and tau <d>/sigma and Ca at the upper
+    (faster) point; None when S never rises as the rate falls."""
+    pts = sorted(rows, key=lambda r: -_f(r, "wall_shear_rate"))
+    best = None
+    for hi, lo in zip(pts, pts[1:]):
+        rise = _f(lo, "nematic_order") - _f(hi, "nematic_order")
+        if rise > 0 and (best is None or rise > best["rise"]):
+            best = {"wall_rate_above": _f(hi, "wall_shear_rate"), "wall_rate_below": _f(lo, "wall_shear_rate"),
+                    "order_above": _f(hi, "nematic_order"), "order_below": _f(lo, "nematic_order"), "rise": rise,
+                    "stress_dimless": _f(hi, "stress_dimless"), "capillary_number": _f(hi, "capillary_number")}
+    return best
+
+
+def interp_loglog(xs, ys, x):
+    """ln-ln interpolation of y(x) through the points (sorted here); None outside their range or
+    where a value is not positive."""
+    pts = sorted((a, b) for a, b in zip(xs, ys) if a > 0 and b > 0)
+    for (x0, y0), (x1, y1) in zip(pts, pts[1:]):
+        if x0 <= x <= x1 and x1 > x0:
+            t = (math.log(x) - math.log(x0)) / (math.log(x1) - math.log(x0))
+            return math.exp(math.log(y0) + t * (math.log(y1) - math.log(y0)))
+    return None
+
+
+def spread(runs, transitions, per_decade=4):
+    """The spread of tau <d>/sigma across runs at equal Ca, on a grid of `per_decade` points per
+    decade: rows (Ca, {run: value}, max/min - 1, where) for every Ca at least two runs cover, where
+    `where` is "below" (under every covering run's transition Ca), "above" (over every one's) or
+    "across". runs: {name: rows}; transitions: {name: by_slope(...)}."""
+    cas = [_f(r, "capillary_number") for rs in runs.values() for r in rs if _f(r, "capillary_number") > 0]
+    if not cas:
+        return []
+    lo, hi = min(cas), max(cas)
+    out = []
+    k = math.floor(math.log10(lo) * per_decade)
+    while 10 ** (k / per_decade) <= hi:
+        ca = 10 ** (k / per_decade)
+        k += 1
+        vals = {}
+        for name, rs in runs.items():
+            v = interp_loglog([_f(r, "capillary_number") for r in rs], [_f(r, "stress_dimless") for r in rs], ca)
+            if v is not None:
+                vals[name] = v
+        if len(vals) < 2:
+            continue
+        cat = [transitions[n]["capillary_number"] for n in vals if transitions.get(n)]
+        where = ("below" if cat and all(ca < c for c in cat) else
+                 "above" if cat and all(ca > c for c in cat) else "across")
+        out.append((ca, vals, max(vals.values()) / min(vals.values()) - 1, where))
+    return out
