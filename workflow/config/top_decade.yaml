@@ -11,6 +11,7 @@
 name: top_decade
 results: workflow/results/top_decade
 runs: [I, II, III, IV, V, VI]
+snapshot_run: V        # Fig. 4 from run V, the seed's choice (its 116 and 11.6 1/s hold ends)
 run_configs: examples/runs
 preset: seed
 threads: 1            # two runs side by side on 2 cores
