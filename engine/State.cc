@@ -1,6 +1,9 @@
 // The entity-component store: adding bubbles, node masses, periodic wrapping.
 #include "engine/State.h"
 
+#include <algorithm>
+#include <cmath>
+#include <random>
 #include <stdexcept>
 
 namespace dysmal {
@@ -139,6 +142,20 @@ void State::wrap_bubbles() {
     const int first = bubbles.first[b], n = bubbles.count[b];
     for (int k = 0; k < n; ++k) nodes.x[first + k] += shift;
   }
+}
+
+double perturb_node_positions(State& s, std::uint64_t seed, double size) {
+  std::mt19937_64 rng(seed);  // the engine is specified to give the same sequence everywhere
+  auto unit = [&] { return double(rng() >> 11) * 0x1.0p-53; };  // in [0, 1), 53 random bits
+  double largest = 0;
+  for (std::size_t i = 0; i < s.nodes.size(); ++i) {
+    const double r = size * std::sqrt(unit()), a = 2 * M_PI * unit();
+    s.nodes.x[i] += r * std::cos(a);
+    s.nodes.y[i] += r * std::sin(a);
+    largest = std::max(largest, r);
+  }
+  ++s.version;  // the nodes moved outside the integrator
+  return largest;
 }
 
 }  // namespace dysmal

@@ -166,4 +166,11 @@ class State {
   }
 };
 
+// Moves every node by a pseudo-random vector, uniform in the disc of radius `size` (m), drawn from
+// a generator seeded with `seed` (the same displacements on every platform for a seed). For
+// restarting a run on a neighbouring trajectory, e.g. after a rare fold (docs/breakup.md,
+// "Retrying a fold"); positions only, so area and gas amount change by about size / R.
+// Returns the largest displacement made.
+double perturb_node_positions(State& s, std::uint64_t seed, double size);
+
 }  // namespace dysmal

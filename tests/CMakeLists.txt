@@ -61,6 +61,11 @@ if(DYSMAL_PYTHON3)
   # summaries with a known kink, a known rise of the nematic order and a known spread.
   add_test(NAME "study figures: flow_curve.py locates a known transition and a known spread"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/flow_curve_check.py)
+  # The sweep's retry of a rare fold in a break-up run (issue 23): sweep.sh with a stand-in for
+  # shear that blows up as told; seeds, kept states, the retry limit, signals passed on.
+  add_test(NAME "study workflow: sweep.sh retries a break-up run's fold with a fresh perturbation"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_retry.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/sweep_retry)
   # The study workflow's pipeline maker: presets, per-run settings, sweeps from relaxed states.
   add_test(NAME "study workflow: make_pipeline.py puts a study's preset and protocol into a run's pipeline"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/workflow_pipelines.py $<TARGET_FILE:shear>

@@ -407,3 +407,61 @@ TEST_CASE(
   CHECK(last == double(a["bubbles"].size()));
   fs::remove_all(dir);
 }
+
+TEST_CASE("perturb_node_positions moves every node by at most its size, the same way for a seed") {
+  LoadedPipeline lp = testing::load(testing::single_bubble(40));
+  State& s = lp.sim->state;
+  const State before = s;
+  const std::uint64_t v = s.version;
+  const double size = 1e-9;
+  const double largest = perturb_node_positions(s, 7, size);
+  double most = 0, least = 1;
+  for (std::size_t i = 0; i < s.nodes.size(); ++i) {
+    const double d = length(s.nodes.x[i] - before.nodes.x[i], s.nodes.y[i] - before.nodes.y[i]);
+    most = std::max(most, d), least = std::min(least, d);
+  }
+  // Uniform in the disc: no node beyond the size (to the rounding of positions near 1e-3 m,
+  // 1e-19 m), every node moved (a zero draw has probability 2^-53 per node), and the largest
+  // displacement as reported.
+  CHECK(most <= size * (1 + 1e-6));
+  CHECK(least > 0);
+  CHECK(std::abs(most - largest) < 1e-15);
+  CHECK(s.version == v + 1);  // moved outside the integrator: position caches rebuild
+  State again = before, other = before;
+  perturb_node_positions(again, 7, size);
+  perturb_node_positions(other, 8, size);
+  CHECK(again.nodes.x == s.nodes.x);
+  CHECK(again.nodes.y == s.nodes.y);
+  CHECK(other.nodes.x != s.nodes.x);
+}
+
+TEST_CASE("--perturb starts or resumes a sweep on a neighbouring trajectory and records it") {
+  const std::string dir = testing::fresh_dir("shear_perturb");
+  const std::string config = write_config(dir, tiny_sweep());
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir + "/plain") ==
+          0);
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir +
+                               "/p --perturb 1") == 0);
+  // The perturbed run differs from the plain one, and says where it was perturbed.
+  CHECK(read_text(dir + "/plain/final_state.json") != read_text(dir + "/p/final_state.json"));
+  const std::string record = read_text(dir + "/p/perturbations.csv");
+  CHECK(record.find("step,time,seed,size,largest\n0,0,1,") != std::string::npos);
+  // A resumed run perturbed at its checkpoint: a second row, at the checkpoint's step.
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir +
+                               "/r --stop-at-step 5500") == 0);
+  REQUIRE(testing::run_command(shear_exe() + " --resume " + dir +
+                               "/r --perturb 2 --perturb-size 1e-8") == 0);
+  const std::string rows = read_text(dir + "/r/perturbations.csv");
+  CHECK(rows.find("\n5500,") != std::string::npos);
+  CHECK(rows.find(",2,1e-08,") != std::string::npos);
+  // Bad values are refused before any work (exit 2).
+  CHECK(testing::run_command(shear_exe() + " --config " + config + " --out " + dir +
+                             "/bad --perturb 0") == 2);
+  CHECK(testing::run_command(shear_exe() + " --config " + config + " --out " + dir +
+                             "/bad --perturb 1 --perturb-size 1e-3") == 2);
+  CHECK(testing::run_command(shear_exe() + " --config " + config + " --out " + dir +
+                             "/bad --perturb-size 1e-9") == 2);
+  CHECK(testing::run_command(shear_exe() + " --config " + config + " --check --perturb 1") == 2);
+  CHECK_FALSE(fs::exists(dir + "/bad/pipeline.json"));
+  fs::remove_all(dir);
+}

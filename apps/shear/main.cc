@@ -28,6 +28,12 @@ int main(int argc, char** argv) {
         "overwrite", "allow writing into an existing non-empty output directory")(
         "set", po::value(&o.sets)->composing(), "override a value: --set protocol.hold=0.5")(
         "stop-at-step", po::value(&o.stop_at_step), "write a checkpoint and stop at this step")(
+        "perturb", po::value(&o.perturb_seed),
+        "before the sweep starts or resumes, move every node by up to --perturb-size in a "
+        "direction drawn from this seed (>= 1), recorded in perturbations.csv: a neighbouring "
+        "trajectory, e.g. after a rare fold (docs/breakup.md)")(
+        "perturb-size", po::value(&o.perturb_size),
+        "m, the largest displacement of --perturb (default 1e-9)")(
         "list-presets", "print the presets (name, summary, the values each sets) as JSON and exit")(
         "relax-only",
         "relax the foam, write relaxed_state.json and stop (a sweep starts from it with "
@@ -42,11 +48,23 @@ int main(int argc, char** argv) {
       std::cout << presets_json().dump(2) << "\n";
       return 0;
     }
+    if (vm.count("perturb") && o.perturb_seed < 1)
+      throw ConfigError("--perturb", "expected a seed >= 1");
+    if (vm.count("perturb-size") && !vm.count("perturb"))
+      throw ConfigError("--perturb-size", "given without --perturb");
+    if (vm.count("perturb-size") && !(o.perturb_size > 0 && o.perturb_size <= 1e-6))
+      throw ConfigError("--perturb-size",
+                        fmt::format("expected a size in (0, 1e-6] m (a thousandth of a node "
+                                    "spacing at most), got {:g}",
+                                    o.perturb_size));
     o.check = vm.count("check") > 0;
     o.overwrite = vm.count("overwrite") > 0;
     o.relax_only = vm.count("relax-only") > 0;
     if (o.relax_only && !o.resume.empty())
       throw ConfigError("--relax-only", "a run being resumed has been relaxed already");
+    if (o.perturb_seed && (o.relax_only || o.check))
+      throw ConfigError("--perturb",
+                        "moves the nodes of a sweep; it does nothing with --check or --relax-only");
     return run_shear_study(o);
   });
 }

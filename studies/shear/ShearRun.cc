@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 
 #include "apps/common/AppSupport.h"
 #include "engine/Checkpoint.h"
@@ -35,6 +36,27 @@ void add_missing_observables(json& config) {
       listed |= o.is_object() && o.value("type", "") == type;
     if (!listed) config["observables"].push_back({{"type", type}});
   }
+}
+// --perturb: moves every node by up to o.perturb_size before the sweep starts or resumes, and
+// appends a row (step, time, seed, size, the largest displacement made) to perturbations.csv, so
+// that a results folder says which trajectory it followed (docs/breakup.md, "Retrying a fold").
+void apply_perturbation(Simulation& sim, const ShearOptions& o) {
+  if (o.perturb_seed == 0) return;
+  const double largest =
+      perturb_node_positions(sim.state, std::uint64_t(o.perturb_seed), o.perturb_size);
+  const std::string path = sim.output_dir + "/perturbations.csv";
+  const bool fresh = !std::filesystem::exists(path);
+  std::ofstream f(path, std::ios::app);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  if (fresh)
+    f << "# dysmal perturbations pipeline_hash=" << sim.pipeline_hash
+      << "\nstep,time,seed,size,largest\n";
+  f << fmt::format("{},{:.17g},{},{:.17g},{:.17g}\n", sim.state.step, sim.state.time,
+                   o.perturb_seed, o.perturb_size, largest);
+  spdlog::warn(
+      "perturbation (--perturb {}): every node moved by up to {:g} m at step {} (t = {:.6g} s); "
+      "recorded in {}",
+      o.perturb_seed, o.perturb_size, sim.state.step, sim.state.time, path);
 }
 }  // namespace
 
@@ -143,6 +165,7 @@ int run_shear_study(const ShearOptions& o) {
     else
       spdlog::info("resuming {} at step {} (t = {:.6g} s), rate {}/{}", o.resume, sim.state.step,
                    sim.state.time, index + 1, protocol.rates.size());
+    apply_perturbation(sim, o);
     sim.start(true);
     install_stop_handlers();  // from here a SIGTERM or SIGINT ends the run with a checkpoint
     sim.stop_flag = stop_flag();
@@ -160,6 +183,7 @@ int run_shear_study(const ShearOptions& o) {
         return kOk;
       }
     }
+    apply_perturbation(sim, o);
     // The relaxation has no checkpoint: a signal before this point ends the process as usual.
     install_stop_handlers();
     sim.stop_flag = stop_flag();

@@ -15,6 +15,10 @@ struct ShearOptions {
   bool check = false, overwrite = false;
   bool relax_only = false;      // relax the foam, write relaxed_state.json, stop
   long long stop_at_step = -1;  // checkpoint and stop there
+  // > 0: before the sweep starts (or resumes) every node moves by up to perturb_size (m) in a
+  // direction drawn from this seed (perturb_node_positions), recorded in perturbations.csv.
+  long long perturb_seed = 0;
+  double perturb_size = 1e-9;
 };
 
 // The observables summary.csv needs; added to a pipeline that does not list them.

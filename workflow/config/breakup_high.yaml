@@ -26,7 +26,10 @@ protocol:
   rates: [116.0, 92.14207522801665, 73.19105195970242, 58.13771910076358, 46.18043178420567, 36.682420857953204, 29.13788260551113, 23.145042853639005, 18.384761032548916, 14.60353477681234, 11.6]
   holds: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5]
   transient: 0.25
-  checkpoint_every: 0.1
+  # every 20 ms (some 5 MB, every 10-20 s of wall time): a fold sends the sweep back to its last
+  # checkpoint with a perturbation (workflow/scripts/sweep.sh; docs/breakup.md, "Retrying a fold"),
+  # and the folds of the pilots came 4-60 ms after the hold started
+  checkpoint_every: 0.02
 post_step_add:
   - {type: breakup, criterion: capillary, critical_capillary: 0.6, check_every: 100, cooldown: 0.01, min_radius: 5.0e-4}
 observables:
