@@ -22,7 +22,6 @@ import os
 import statistics
 
 from flow_curve import by_order, by_slope, spread
-from flow_curve import interp_loglog as interp_log
 from study_csv import read_csv
 
 
@@ -44,21 +43,9 @@ def main():
     print("| Ca | runs covering it | mean tau<d>/sigma | spread (max/min - 1) |")
     print("|---|---|---|---|")
     cas = sorted(f(r, "capillary_number") for r in rows if f(r, "capillary_number") > 0)
-    lo, hi = cas[0], cas[-1]
-    k = 0
-    while True:
-        ca = lo * 10 ** (k / 2)
-        if ca > hi:
-            break
-        k += 1
-        vals = {}
-        for name, rs in runs.items():
-            v = interp_log([f(r, "capillary_number") for r in rs], [f(r, "stress_dimless") for r in rs], ca)
-            if v is not None:
-                vals[name] = v
-        if len(vals) >= 2:
-            print(f"| {ca:.3g} | {' '.join(sorted(vals))} | {statistics.mean(vals.values()):.3g} | "
-                  f"{max(vals.values()) / min(vals.values()) - 1:.0%} |")
+    grid = [cas[0] * 10 ** (k / 2) for k in range(200) if cas[0] * 10 ** (k / 2) <= cas[-1]]
+    for ca, vals, sp, _ in spread(runs, {}, grid=grid):
+        print(f"| {ca:.3g} | {' '.join(sorted(vals))} | {statistics.mean(vals.values()):.3g} | {sp:.0%} |")
 
     print("\n### 2. Flow regimes: local slope and effective viscosity between consecutive rates\n")
     print("| run | wall rates (1/s) | gamma_foam (1/s) | tau (Pa) | d ln tau / d ln gamma_foam | tau/gamma_foam (Pa s) |")

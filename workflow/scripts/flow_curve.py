@@ -67,20 +67,21 @@ def interp_loglog(xs, ys, x):
     return None
 
 
-def spread(runs, transitions, per_decade=4):
+def spread(runs, transitions, per_decade=4, grid=None):
     """The spread of tau <d>/sigma across runs at equal Ca, on a grid of `per_decade` points per
-    decade: rows (Ca, {run: value}, max/min - 1, where) for every Ca at least two runs cover, where
-    `where` is "below" (under every covering run's transition Ca), "above" (over every one's) or
-    "across". runs: {name: rows}; transitions: {name: by_slope(...)}."""
-    cas = [_f(r, "capillary_number") for rs in runs.values() for r in rs if _f(r, "capillary_number") > 0]
-    if not cas:
-        return []
-    lo, hi = min(cas), max(cas)
+    decade (at the powers of ten and between), or at the Ca values of `grid`: rows
+    (Ca, {run: value}, max/min - 1, where) for every Ca at least two runs cover, where `where` is
+    "below" (under every covering run's transition Ca), "above" (over every one's) or "across"
+    ("" without transitions). runs: {name: rows}; transitions: {name: by_slope(...)}."""
+    if grid is None:
+        cas = [_f(r, "capillary_number") for rs in runs.values() for r in rs if _f(r, "capillary_number") > 0]
+        if not cas:
+            return []
+        lo, hi = min(cas), max(cas)
+        k0, k1 = math.floor(math.log10(lo) * per_decade), math.floor(math.log10(hi) * per_decade)
+        grid = [10 ** (k / per_decade) for k in range(k0, k1 + 2) if 10 ** (k / per_decade) <= hi]
     out = []
-    k = math.floor(math.log10(lo) * per_decade)
-    while 10 ** (k / per_decade) <= hi:
-        ca = 10 ** (k / per_decade)
-        k += 1
+    for ca in grid:
         vals = {}
         for name, rs in runs.items():
             v = interp_loglog([_f(r, "capillary_number") for r in rs], [_f(r, "stress_dimless") for r in rs], ca)
@@ -89,7 +90,7 @@ def spread(runs, transitions, per_decade=4):
         if len(vals) < 2:
             continue
         cat = [transitions[n]["capillary_number"] for n in vals if transitions.get(n)]
-        where = ("below" if cat and all(ca < c for c in cat) else
-                 "above" if cat and all(ca > c for c in cat) else "across")
+        where = ("" if not cat else "below" if all(ca < c for c in cat) else
+                 "above" if all(ca > c for c in cat) else "across")
         out.append((ca, vals, max(vals.values()) / min(vals.values()) - 1, where))
     return out
