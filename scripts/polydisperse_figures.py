@@ -10,9 +10,19 @@ panels against the foams' measured polydispersity (std/mean of the nominal radii
 Each run's folder may be finished (summary.csv) or not: the holds it has finished are used, and
 the table says how many each run has. A measure's seed spread is the two seeds' half difference.
 
+Whether a hold was long enough for the swirl measures (docs/polydisperse.md, "Holds"): each
+hold's averaging window (from the previous hold's end, summary.csv's hold_end_time, plus the
+protocol's transient fraction of the hold, to its own end) is cut into 8 blocks of swirl.csv's
+samples; for each measure the means of the first and the second four blocks are compared with
+the standard error of their difference, s / sqrt(2) for s the standard deviation of the 8 block
+means (blocks taken as independent). The table's "halves" column gives |m2 - m1| over that error
+for the four measures (speed, vorticity, correlation length, D2min) and says "ok" where all four
+are at most 2, "longer" where one is not: that hold should be lengthened.
+
   polydisperse_figures.py [--results workflow/results/polydisperse] [--out DIR]
 """
 import argparse
+import json
 import math
 import os
 import statistics
@@ -53,6 +63,48 @@ def contrast_by_rate(run_dir):
     return out
 
 
+SWIRL = ["nonaffine_speed", "nonaffine_vorticity", "correlation_length", "d2min"]
+
+
+def halves(samples):
+    """|m2 - m1| / (s / sqrt(2)) for the 8 blocks of one window's samples (module docstring); 0
+    where the series is constant, None with fewer than 8 samples."""
+    if len(samples) < 8:
+        return None
+    n = len(samples) // 8
+    blocks = [statistics.mean(samples[k * n:(k + 1) * n]) for k in range(8)]
+    diff = abs(statistics.mean(blocks[4:]) - statistics.mean(blocks[:4]))
+    err = statistics.stdev(blocks) / math.sqrt(2)
+    return 0.0 if diff == 0 else (diff / err if err > 0 else float("inf"))
+
+
+def convergence(run_dir, rows):
+    """Per summary row, the halves ratios of the swirl measures over its hold's window, or {}."""
+    path = os.path.join(run_dir, "swirl.csv")
+    if not os.path.exists(path):
+        return [{} for _ in rows]
+    transient = 0.25
+    pj = os.path.join(run_dir, "pipeline.json")
+    if os.path.exists(pj):
+        transient = json.load(open(pj)).get("protocol", {}).get("transient", transient)
+    series = read_csv(path)
+    out, start = [], 0.0
+    for r in rows:
+        end = f(r, "hold_end_time")
+        lo = start + transient * (end - start)
+        window = [x for x in series if lo <= f(x, "time") <= end]
+        out.append({k: halves([f(x, k) for x in window]) for k in SWIRL})
+        start = end
+    return out
+
+
+def halves_cell(ratios):
+    got = [ratios.get(k) for k in SWIRL]
+    if not ratios or any(v is None for v in got):
+        return "-"
+    return ("ok " if all(v <= 2 for v in got) else "longer ") + "/".join(f"{v:.1f}" for v in got)
+
+
 def load(results, run):
     d = os.path.join(results, f"run_{run}")
     path = os.path.join(d, "summary.csv")
@@ -60,8 +112,9 @@ def load(results, run):
         return None
     rows = read_csv(path)
     contrast = contrast_by_rate(d)
-    for r in rows:
+    for r, c in zip(rows, convergence(d, rows)):
         r["layering_contrast"] = contrast.get(round(f(r, "wall_shear_rate"), 6), float("nan"))
+        r["halves"] = halves_cell(c)
     # the relaxed foam's sizes: the relaxation folder has bubble_sizes.csv; the sweep's own may too
     p = polydispersity(d)
     if math.isnan(p):
@@ -90,13 +143,14 @@ def main():
                 data[run] = got
     if not data:
         sys.exit(f"polydisperse_figures.py: error: no run of {a.results} has a summary.csv yet")
-    print("| run | polydispersity | holds | wall rate (1/s) | " + " | ".join(c[1] for c in COLUMNS) + " |")
-    print("|---|---|---|---|" + "---|" * len(COLUMNS))
+    print("| run | polydispersity | holds | wall rate (1/s) | " + " | ".join(c[1] for c in COLUMNS)
+          + " | halves (speed/vorticity/length/D2min) |")
+    print("|---|---|---|---|" + "---|" * (len(COLUMNS) + 1))
     for run, d in data.items():
         for r in d["rows"]:
             cells = [fmt.format(f(r, k)) for k, _, fmt in COLUMNS]
             print(f"| {run} | {d['polydispersity']:.3f} | {len(d['rows'])} | {f(r, 'wall_shear_rate'):.3g} | "
-                  + " | ".join(cells) + " |")
+                  + " | ".join(cells) + f" | {r['halves']} |")
 
     import matplotlib
     matplotlib.use("Agg")

@@ -3,7 +3,11 @@
 a foam of radii 1, 1, 2 and 2 mm (polydispersity std/mean = 0.5 / 1.5 = 0.333) and a layering
 histogram of bin fractions 0, 0.5, 0 and 0.5 (contrast std/mean = 0.25 / 0.25 = 1.00) at one
 rate and 0.25 in every bin at the other (contrast 0.00); a second seed's run is found by its
-"_s2" name.
+"_s2" name. The halves check of the swirl measures: holds ending at 1 and 3 s with a transient of
+a quarter (windows 0.25-1 s and 1.5-3 s), every measure constant (ratio 0) but the vorticity,
+which ramps linearly in the first window; for 8 blocks of a linear series the halves differ by 4
+block steps against s / sqrt(2) = stdev(0..7) / sqrt(2) = 1.732 steps, a ratio of 2.31 > 2: the
+first hold "longer 0.0/2.3/0.0/0.0", the second "ok 0.0/0.0/0.0/0.0"; a run without swirl.csv "-".
   polydisperse_figures_check.py WORKDIR"""
 import os
 import re
@@ -28,8 +32,14 @@ def main():
                   [(11.6, y, f) for y, f in zip((1, 2, 3, 4), (0, 0.5, 0, 0.5))] +
                   [(2.5, y, 0.25) for y in (1, 2, 3, 4)])
         write_csv(os.path.join(d, "summary.csv"),
-                  ["wall_shear_rate", "shear_stress", "nonaffine_speed", "swirl_length", "d2min"],
-                  [(11.6, 2.0, 0.01, 1.5, 0.02), (2.5, 1.0, 0.005, 2.5, 0.01)])
+                  ["wall_shear_rate", "shear_stress", "nonaffine_speed", "swirl_length", "d2min", "hold_end_time"],
+                  [(11.6, 2.0, 0.01, 1.5, 0.02, 1.0), (2.5, 1.0, 0.005, 2.5, 0.01, 3.0)])
+        if run.endswith("_s2"):
+            continue
+        open(os.path.join(d, "pipeline.json"), "w").write('{"protocol": {"transient": 0.25}}')
+        write_csv(os.path.join(d, "swirl.csv"),
+                  ["step", "time", "nonaffine_speed", "nonaffine_vorticity", "correlation_length", "d2min"],
+                  [(k, k / 100, 0.01, (k / 100 if k <= 100 else 7.0), 0.002, 0.03) for k in range(301)])
     out = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts/polydisperse_figures.py"),
                           "--results", work, "--out", os.path.join(work, "fig")], capture_output=True, text=True)
     failures = []
@@ -49,13 +59,18 @@ def main():
         if row.get("layering contrast") != want:
             failures.append(f"{row.get('run')} at {row.get('wall rate (1/s)')}: contrast "
                             f"{row.get('layering contrast')}, want {want}")
+        want = ("-" if row.get("run", "").endswith("_s2") else
+                "longer 0.0/2.3/0.0/0.0" if row.get("wall rate (1/s)") == "11.6" else "ok 0.0/0.0/0.0/0.0")
+        got = row.get("halves (speed/vorticity/length/D2min)")
+        if got != want:
+            failures.append(f"{row.get('run')} at {row.get('wall rate (1/s)')}: halves {got}, want {want}")
     if not os.path.exists(os.path.join(work, "fig", "polydisperse.png")):
         failures.append("no figure")
     for f in failures:
         print("FAIL:", f)
     if failures:
         sys.exit(1)
-    print("ok: polydispersity and layering contrast as computed by hand, both seeds found")
+    print("ok: polydispersity, layering contrast and the swirl halves check as computed by hand, both seeds found")
     shutil.rmtree(work)
 
 
