@@ -8,7 +8,7 @@ summary and layering files (prints Markdown tables; nothing here is fitted by ha
   4. layering per rate (run V by default): the contrast of the centroid histogram, the standard
      deviation of the bin fractions over their mean (0 for a uniform gap; larger for layers);
   5. deformation and nematic order against tau<d>/sigma: a least-squares line of a/b - 1 on
-     tau<d>/sigma per run, and S per rate;
+     tau<d>/sigma per run, and S per rate; then its slope below and at/above each run's transition;
   6. the transition per run, located two ways (flow_curve.py: the flow curve's largest change of
      log-log slope, and the nematic order's largest rise as the rate falls), with tau<d>/sigma,
      Ca, the slopes and the effective viscosity there; then the spread of tau<d>/sigma across
@@ -27,6 +27,17 @@ from study_csv import read_csv
 
 def f(r, k):
     return float(r[k])
+
+
+def fit_slope(rs):
+    """The least-squares slope of a/b - 1 on tau<d>/sigma over rows rs, with their count."""
+    if len(rs) < 2:
+        return f"- ({len(rs)})"
+    x = [f(r, "stress_dimless") for r in rs]
+    y = [f(r, "deformation") for r in rs]
+    mx, my = statistics.mean(x), statistics.mean(y)
+    sxx = sum((u - mx) ** 2 for u in x)
+    return f"{sum((u - mx) * (v - my) for u, v in zip(x, y)) / sxx:.2f} ({len(rs)})" if sxx > 0 else f"- ({len(rs)})"
 
 
 def main():
@@ -90,6 +101,16 @@ def main():
         c0 = my - c1 * mx
         s = " ".join(f"{f(r, 'nematic_order'):.2f}" for r in rs)
         print(f"| {name} | {min(x):.3g} - {max(x):.3g} | {min(y):.3f} - {max(y):.3f} | {c0:.3f} + {c1:.3f} x | {s} |")
+
+    print("\n| run | d(a/b-1)/d(tau<d>/sigma) below the transition (points) | at and above it (points) |")
+    print("|---|---|---|")
+    for name, rs in runs.items():
+        t = by_slope(rs)
+        if not t:
+            continue
+        below = [r for r in rs if 0 < f(r, "foam_shear_rate") < t["foam_shear_rate"]]
+        above = [r for r in rs if f(r, "foam_shear_rate") >= t["foam_shear_rate"]]
+        print(f"| {name} | {fit_slope(below)} | {fit_slope(above)} |")
 
     print("\n### 6. The transition, located two ways, and the spread of the curves either side\n")
     print("| run | flow curve: wall rate (1/s) | tau<d>/sigma | Ca | slope below / above | "
