@@ -8,14 +8,18 @@
     larger, with the faster rate's tau<d>/sigma;
   - two runs with the same tau<d>/sigma(Ca) = Ca^0.3 below Ca = 0.02 and one 10 % higher above
     (ln-ln interpolation is exact for a power law): the spread must be 0 (to 1e-9) at every Ca up
-    to the last point under both transitions, and 10 % from the first point over them.
+    to the last point under both transitions, and 10 % from the first point over them;
+  - the flow pattern's alternation index on 20 bins (19 increments, 3 left out at each wall: 13):
+    0 for a straight profile; for a staircase of rows two bins wide the 13 increments alternate
+    1, 0, ..., 1 (mean 7/13) and every neighbouring difference is 1, so 13/7 = 1.857 (2 in the
+    limit of many rows); None for a flat profile.
   flow_curve_check.py"""
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
-from flow_curve import by_order, by_slope, spread  # noqa: E402
+from flow_curve import alternation, by_order, by_slope, spread  # noqa: E402
 
 
 def row(wall, foam, tau, s=0.9, dimless=None, ca=None):
@@ -67,6 +71,12 @@ def main():
     first_above = min(c for c in cas if c > 0.02)
     exact = [sp for ca, sp in above if ca >= first_above]
     check(exact and all(abs(sp - 0.1) < 1e-9 for sp in exact), f"10 % above the transitions ({len(exact)} points)")
+
+    straight = [0.1 * k for k in range(20)]
+    check(abs(alternation(straight)) < 1e-9, "alternation 0 for a uniform shear")
+    stairs = [float(k // 2) for k in range(20)]
+    check(abs(alternation(stairs) - 13 / 7) < 1e-12, f"alternation 13/7 for rows two bins wide ({alternation(stairs)})")
+    check(alternation([1.0] * 20) is None, "no alternation for a profile that does not increase")
 
 
 if __name__ == "__main__":

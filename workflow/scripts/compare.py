@@ -12,16 +12,21 @@ summary and layering files (prints Markdown tables; nothing here is fitted by ha
   6. the transition per run, located two ways (flow_curve.py: the flow curve's largest change of
      log-log slope, and the nematic order's largest rise as the rate falls), with tau<d>/sigma,
      Ca, the slopes and the effective viscosity there; then the spread of tau<d>/sigma across
-     runs at equal Ca below, across and above the runs' transitions.
+     runs at equal Ca below, across and above the runs' transitions;
+  7. the flow pattern per run and rate: the foam rate over the wall rate (above 1: the rows at
+     the walls move with them and the interior shears faster; below: the foam slips at the walls)
+     and the velocity profile's alternation index (flow_curve.alternation: 0 for a straight
+     profile, about 2 for rows that slide over each other as wholes; not given where the foam rate
+     is under a quarter of the wall rate, a plug whose increments are noise).
 
-  compare.py --results workflow/results/reduced [--layering-run V]
+  compare.py --results workflow/results/reduced [--summary CSV] [--layering-run V]
 """
 import argparse
 import math
 import os
 import statistics
 
-from flow_curve import by_order, by_slope, spread
+from flow_curve import alternation, by_order, by_slope, spread
 from study_csv import read_csv
 
 
@@ -43,9 +48,10 @@ def fit_slope(rs):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", required=True)
+    ap.add_argument("--summary", default=None, help="the study summary (default RESULTS/study_summary.csv)")
     ap.add_argument("--layering-run", default="V")
     a = ap.parse_args()
-    rows = read_csv(os.path.join(a.results, "study_summary.csv"))
+    rows = read_csv(a.summary or os.path.join(a.results, "study_summary.csv"))
     runs = {}
     for r in rows:
         runs.setdefault(r["run"], []).append(r)
@@ -131,6 +137,28 @@ def main():
     print("|---|---|---|---|---|")
     for ca, vals, sp, where in spread(runs, transitions):
         print(f"| {ca:.3g} | {where} | {' '.join(sorted(vals))} | {statistics.mean(vals.values()):.3g} | {sp:.0%} |")
+
+    print("\n### 7. Flow pattern: foam rate / wall rate, and the velocity profile's alternation index\n")
+    rates = sorted({round(f(r, "wall_shear_rate"), 6) for r in rows}, reverse=True)
+    print("| run | " + " | ".join(f"{x:.3g}" for x in rates) + " |")
+    print("|---|" + "---|" * len(rates))
+    for name, rs in runs.items():
+        ratio = {round(f(r, "wall_shear_rate"), 6): f(r, "foam_shear_rate") / f(r, "wall_shear_rate") for r in rs}
+        alt = {}
+        path = os.path.join(a.results, f"run_{name}", "velocity_profile.csv")
+        if os.path.exists(path):
+            prof = {}
+            for r in read_csv(path):
+                prof.setdefault(round(f(r, "wall_shear_rate"), 6), []).append((f(r, "y"), f(r, "vx_mean")))
+            alt = {rate: alternation([v for _, v in sorted(p)]) for rate, p in prof.items()}
+        cells = []
+        for x in rates:
+            q, al = ratio.get(x), alt.get(x)
+            # where the interior hardly shears (a plug sliding at the walls) the increments are
+            # noise and the index means nothing: left out below a quarter of the wall rate
+            cells.append("-" if q is None else f"{q:.2f} / {al:.2f}" if al is not None and q >= 0.25
+                         else f"{q:.2f} / -")
+        print(f"| {name} | " + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":

@@ -94,3 +94,22 @@ def spread(runs, transitions, per_decade=4, grid=None):
                  "above" if all(ca > c for c in cat) else "across")
         out.append((ca, vals, max(vals.values()) / min(vals.values()) - 1, where))
     return out
+
+
+def alternation(velocities, skip=3):
+    """The flow pattern of one velocity profile (a hold's binned mean vx, bins in order across the
+    gap): the mean |dv_k - dv_(k+1)| of neighbouring bin-to-bin increments over their mean, the
+    `skip` increments at each wall left out. 0 for a uniform shear (a straight profile); near 2
+    (13/7 over the 13 increments of 20 bins) for a staircase of rows that each move as a whole and
+    fill two bins (rows sliding over each other,
+    the seed's layered flow with 20 bins across its 10 rows; a row spread over other numbers of
+    bins gives less, so the bins should be about half a row wide). None where the profile does
+    not increase on average."""
+    d = [b - a for a, b in zip(velocities, velocities[1:])]
+    d = d[skip:len(d) - skip] if skip else d
+    if len(d) < 2:
+        return None
+    m = sum(d) / len(d)
+    if not m > 0:
+        return None
+    return sum(abs(a - b) for a, b in zip(d, d[1:])) / (len(d) - 1) / m
