@@ -3,8 +3,9 @@
 its command lines and stops as told (exit 3 with a last valid state, as the engine does at a
 blow-up; 0 with a final state; or 75 on SIGTERM):
   - a break-up pipeline that blows up twice, then runs: three tries, the second and third with
-    --perturb 1 and --perturb 2, from the checkpoint where there is one and from the start where
-    not; both last valid states kept in retries/, one row each in retries/retries.csv; exit 0;
+    --perturb 1 and --perturb 2, from the previous checkpoint (checkpoint.prev.dat, moved into
+    place) where there is one and from the start where not, every try with
+    --keep-previous-checkpoint; both last valid states kept in retries/, one row each in retries/retries.csv; exit 0;
   - a later call on the same run folder that blows up once more gets seed 3 (no seed repeats);
   - DYSMAL_FOLD_RETRIES=1 and two blow-ups: exit 3 after one retry;
   - a pipeline without break-up: a blow-up is passed on at once (exit 3, one try, no retries/);
@@ -33,6 +34,7 @@ n=$(wc -l < "$FAKE_CALLS")
 what=$(echo $FAKE_PLAN | cut -d' ' -f$n)
 case "$what" in
   fold) echo '{}' > "$dir/last_valid_state.json"; echo '0' > "$dir/checkpoint.dat"
+        echo '{}' > "$dir/checkpoint.prev.dat"
         echo "[error] run stopped at step 4007$n, t = 0.0400$n s: bubble 265 folded"; exit 3 ;;
   fold-nockpt) echo '{}' > "$dir/last_valid_state.json"; rm -f "$dir/checkpoint.dat"
         echo "[error] run stopped at step 123, t = 0.000123 s: bubble 7 folded"; exit 3 ;;
@@ -81,11 +83,16 @@ def main():
           "the second starts over (no checkpoint) with --perturb 1", calls[1])
     check("--resume" in calls[2] and calls[2].endswith("--perturb 2"),
           "the third resumes from the checkpoint with --perturb 2", calls[2])
+    check(all("--keep-previous-checkpoint" in c for c in calls), "every try keeps the previous checkpoint")
+    ck = os.path.join(d, "run")
+    check(open(os.path.join(ck, "checkpoint.dat")).read().strip() == "{}" and not os.path.exists(
+        os.path.join(ck, "checkpoint.prev.dat")), "the retry went back to the previous checkpoint (moved into place)")
     retries = os.path.join(d, "run", "retries")
     kept = sorted(f for f in os.listdir(retries) if f.startswith("last_valid_state"))
     check(kept == ["last_valid_state.1.json", "last_valid_state.2.json"], "both last valid states kept", str(kept))
     rows = open(os.path.join(retries, "retries.csv")).read().splitlines()
-    check(len(rows) == 3 and rows[1].split(",")[1:3] == ["1", "start"] and rows[2].split(",")[1:3] == ["2", "checkpoint"],
+    check(len(rows) == 3 and rows[1].split(",")[1:3] == ["1", "start"]
+          and rows[2].split(",")[1:3] == ["2", "previous checkpoint"],
           "retries.csv has one row per retry, with its seed and where it went back to", str(rows))
     check("step 123 t 0.000123" in rows[1] and "step 40072 t 0.04002" in rows[2],
           "each row names where the stopped try stopped", str(rows))

@@ -465,3 +465,26 @@ TEST_CASE("--perturb starts or resumes a sweep on a neighbouring trajectory and 
   CHECK_FALSE(fs::exists(dir + "/bad/pipeline.json"));
   fs::remove_all(dir);
 }
+
+TEST_CASE(
+    "--keep-previous-checkpoint keeps the checkpoint each new one replaces, and a run resumes from "
+    "it") {
+  const std::string dir = testing::fresh_dir("shear_prev_checkpoint");
+  const std::string config = write_config(dir, tiny_sweep());  // a checkpoint every 1000 steps
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir +
+                               "/straight") == 0);
+  REQUIRE(testing::run_command(shear_exe() + " --config " + config + " --out " + dir +
+                               "/r --stop-at-step 5500 --keep-previous-checkpoint") == 0);
+  REQUIRE(fs::exists(dir + "/r/checkpoint.prev.dat"));
+  const auto last = read_checkpoint(dir + "/r/checkpoint.dat");
+  const auto prev = read_checkpoint(dir + "/r/checkpoint.prev.dat");
+  CHECK(last.at("state").at("step").get<long long>() == 5500);
+  CHECK(prev.at("state").at("step").get<long long>() == 5000);  // the one before: every 1000 steps
+  // Going back to it, as sweep.sh's retry does, resumes there and ends as the straight run.
+  fs::rename(dir + "/r/checkpoint.prev.dat", dir + "/r/checkpoint.dat");
+  REQUIRE(testing::run_command(shear_exe() + " --resume " + dir + "/r") == 0);
+  CHECK(read_text(dir + "/straight/final_state.json") == read_text(dir + "/r/final_state.json"));
+  CHECK(read_text(dir + "/straight/wall_stress.csv") == read_text(dir + "/r/wall_stress.csv"));
+  CHECK(read_text(dir + "/straight/summary.csv") == read_text(dir + "/r/summary.csv"));
+  fs::remove_all(dir);
+}

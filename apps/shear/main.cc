@@ -34,6 +34,9 @@ int main(int argc, char** argv) {
         "trajectory, e.g. after a rare fold (docs/breakup.md)")(
         "perturb-size", po::value(&o.perturb_size),
         "m, the largest displacement of --perturb (default 1e-9)")(
+        "keep-previous-checkpoint",
+        "keep the checkpoint each new one replaces as checkpoint.prev.dat (a retry after a fold "
+        "goes back there; docs/breakup.md)")(
         "list-presets", "print the presets (name, summary, the values each sets) as JSON and exit")(
         "relax-only",
         "relax the foam, write relaxed_state.json and stop (a sweep starts from it with "
@@ -57,6 +60,7 @@ int main(int argc, char** argv) {
                         fmt::format("expected a size in (0, 1e-6] m (a thousandth of a node "
                                     "spacing at most), got {:g}",
                                     o.perturb_size));
+    o.keep_previous_checkpoint = vm.count("keep-previous-checkpoint") > 0;
     o.check = vm.count("check") > 0;
     o.overwrite = vm.count("overwrite") > 0;
     o.relax_only = vm.count("relax-only") > 0;

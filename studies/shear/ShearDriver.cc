@@ -116,6 +116,9 @@ void ShearDriver::save(std::size_t rate_index, long long done) {
   // Files first, then the checkpoint: a kill after it finds every row up to it on disk.
   CsvWriter::flush_all();
   for (const auto& o : sim_.observables) o->flush();
+  if (keep_previous_ && std::filesystem::exists(checkpoint_path()))
+    std::filesystem::copy_file(checkpoint_path(), sim_.output_dir + "/checkpoint.prev.dat",
+                               std::filesystem::copy_options::overwrite_existing);
   write_checkpoint(checkpoint_path(), {{"pipeline_hash", sim_.pipeline_hash},
                                        {"state", state_to_json(sim_.state, true)},
                                        {"driver",

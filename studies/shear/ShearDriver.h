@@ -44,6 +44,11 @@ class ShearDriver {
   void resume(const json& checkpoint);
   // Stops (after writing a checkpoint) once state.step reaches this; for tests and split runs.
   void stop_at_step(long long step) { stop_step_ = step; }
+  // Before each checkpoint replaces checkpoint.dat, keep the one it replaces as
+  // checkpoint.prev.dat (shear --keep-previous-checkpoint): a retry after a fold goes back there,
+  // one to two intervals before the fold, rather than to a checkpoint that may lie inside the
+  // fold's own making (docs/breakup.md, "Retrying a fold").
+  void keep_previous_checkpoint(bool keep) { keep_previous_ = keep; }
   bool stopped_early() const { return stopped_early_; }
   // The signal that stopped the run (engine/StopSignal.h), 0 when none did.
   int stop_signal() const { return stop_signal_; }
@@ -60,6 +65,7 @@ class ShearDriver {
   ShearProtocol protocol_;
   std::vector<std::vector<std::pair<std::string, double>>> summary_;
   long long stop_step_ = -1;
+  bool keep_previous_ = false;
   bool stopped_early_ = false;
   int stop_signal_ = 0;
 };

@@ -19,6 +19,7 @@ struct ShearOptions {
   // direction drawn from this seed (perturb_node_positions), recorded in perturbations.csv.
   long long perturb_seed = 0;
   double perturb_size = 1e-9;
+  bool keep_previous_checkpoint = false;  // checkpoint.prev.dat beside checkpoint.dat
 };
 
 // The observables summary.csv needs; added to a pipeline that does not list them.

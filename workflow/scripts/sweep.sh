@@ -11,7 +11,9 @@
 # when a young daughter folds (about once per 1900 splits; docs/breakup.md, "Retrying a fold"),
 # and a fold is a property of one trajectory: the same run from a state perturbed by 1e-9 m goes
 # on. So on a blow-up (exit 3) this script keeps the stopped try's last valid state and log line
-# in RUN_DIR/retries/, and goes back to the last checkpoint (or the start) with
+# in RUN_DIR/retries/, and goes back to the checkpoint before the last one (the run keeps it as
+# checkpoint.prev.dat, --keep-previous-checkpoint: one to two intervals before the fold, so that
+# the fold is not already under way there), or else the last one, or the start, with
 # `--perturb SEED`, at most DYSMAL_FOLD_RETRIES times (default 3) per call; the seeds count up
 # over every retry the run has had, so no trajectory repeats. Here the run is a child, and a
 # SIGTERM or SIGINT to this script is passed on to it.
@@ -44,7 +46,7 @@ attempt=0
 seed_arg=()
 while :; do
   command_for_try
-  cmd+=("${seed_arg[@]}")
+  cmd+=(--keep-previous-checkpoint "${seed_arg[@]}")
   "${cmd[@]}" &
   pid=$!
   trap 'kill -TERM "$pid" 2>/dev/null || true' TERM
@@ -69,7 +71,12 @@ while :; do
   kept="$dir/retries/last_valid_state.$seed.json"
   [ -f "$dir/last_valid_state.json" ] && mv "$dir/last_valid_state.json" "$kept"
   stopped=$(grep -a "run stopped at step" "$dir/sweep.log" | tail -1 | sed 's/.*run stopped at step \([0-9]*\), t = \([0-9.e+-]*\) s.*/step \1 t \2/' || true)
-  from=$([ -f "$dir/checkpoint.dat" ] && echo checkpoint || echo start)
+  if [ -f "$dir/checkpoint.prev.dat" ]; then
+    mv "$dir/checkpoint.prev.dat" "$dir/checkpoint.dat"
+    from="previous checkpoint"
+  else
+    from=$([ -f "$dir/checkpoint.dat" ] && echo checkpoint || echo start)
+  fi
   echo "$(date -u +%FT%TZ),$seed,$from,$stopped" >> "$log"
   echo "# sweep.sh: blow-up (exit 3; $stopped): retry $attempt of $max_retries from the $from with --perturb $seed (docs/breakup.md, 'Retrying a fold')" >&2
   seed_arg=(--perturb "$seed")
