@@ -16,7 +16,16 @@ from study_csv import read_csv
 
 
 def run_facts(run_dir):
-    with open(os.path.join(run_dir, "final_state.json")) as f:
+    """mu, sigma, the bubble count and <d>, from the run's final state or, for a run still under
+    way (an interim summary), its relaxed state (the same bubbles: nominal radii change only at
+    a break-up)."""
+    path = os.path.join(run_dir, "final_state.json")
+    if not os.path.exists(path):
+        name = os.path.basename(os.path.normpath(run_dir))
+        path = os.path.join(os.path.dirname(os.path.normpath(run_dir)), name.replace("run_", "relax_", 1),
+                            "relaxed_state.json")
+        print(f"summarize.py: {run_dir} has not finished: <d> from {path}, the holds so far", file=sys.stderr)
+    with open(path) as f:
         state = json.load(f)
     with open(os.path.join(run_dir, "pipeline.json")) as f:
         pipeline = json.load(f)
