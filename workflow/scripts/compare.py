@@ -34,15 +34,25 @@ def f(r, k):
     return float(r[k])
 
 
-def fit_slope(rs):
-    """The least-squares slope of a/b - 1 on tau<d>/sigma over rows rs, with their count."""
-    if len(rs) < 2:
-        return f"- ({len(rs)})"
+def line_fit(rs):
+    """The least-squares line a/b - 1 = c0 + c1 tau<d>/sigma over rows rs: (c0, c1), or None with
+    fewer than two distinct tau<d>/sigma."""
     x = [f(r, "stress_dimless") for r in rs]
     y = [f(r, "deformation") for r in rs]
+    if len(rs) < 2:
+        return None
     mx, my = statistics.mean(x), statistics.mean(y)
     sxx = sum((u - mx) ** 2 for u in x)
-    return f"{sum((u - mx) * (v - my) for u, v in zip(x, y)) / sxx:.2f} ({len(rs)})" if sxx > 0 else f"- ({len(rs)})"
+    if not sxx > 0:
+        return None
+    c1 = sum((u - mx) * (v - my) for u, v in zip(x, y)) / sxx
+    return my - c1 * mx, c1
+
+
+def fit_slope(rs):
+    """The slope of line_fit over rows rs, with their count."""
+    fit = line_fit(rs)
+    return f"{fit[1]:.2f} ({len(rs)})" if fit else f"- ({len(rs)})"
 
 
 def main():
@@ -102,9 +112,7 @@ def main():
     for name, rs in runs.items():
         x = [f(r, "stress_dimless") for r in rs]
         y = [f(r, "deformation") for r in rs]
-        mx, my = statistics.mean(x), statistics.mean(y)
-        c1 = sum((u - mx) * (v - my) for u, v in zip(x, y)) / sum((u - mx) ** 2 for u in x)
-        c0 = my - c1 * mx
+        c0, c1 = line_fit(rs)
         s = " ".join(f"{f(r, 'nematic_order'):.2f}" for r in rs)
         print(f"| {name} | {min(x):.3g} - {max(x):.3g} | {min(y):.3f} - {max(y):.3f} | {c0:.3f} + {c1:.3f} x | {s} |")
 
