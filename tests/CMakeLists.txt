@@ -61,6 +61,10 @@ if(DYSMAL_PYTHON3)
   # summaries with a known kink, a known rise of the nematic order and a known spread.
   add_test(NAME "study figures: flow_curve.py locates a known transition and a known spread"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/flow_curve_check.py)
+  # What a study's sweeps cost (issue 20): compute.py on a made-up sweep.log of a killed, a
+  # stopped and a finished piece, with known wall and simulated times.
+  add_test(NAME "study workflow: compute.py sums a study's pieces, wall time and simulated time"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compute_check.py)
   # The sweep's retry of a rare fold in a break-up run (issue 23): sweep.sh with a stand-in for
   # shear that blows up as told; seeds, kept states, the retry limit, signals passed on.
   add_test(NAME "study workflow: sweep.sh retries a break-up run's fold with a fresh perturbation"
