@@ -19,7 +19,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
-from flow_curve import alternation, by_order, by_slope, spread  # noqa: E402
+from flow_curve import alternation, by_order, by_slope, spread, transition  # noqa: E402
 
 
 def row(wall, foam, tau, s=0.9, dimless=None, ca=None):
@@ -71,6 +71,27 @@ def main():
     first_above = min(c for c in cas if c > 0.02)
     exact = [sp for ca, sp in above if ca >= first_above]
     check(exact and all(abs(sp - 0.1) < 1e-9 for sp in exact), f"10 % above the transitions ({len(exact)} points)")
+
+    # the locators together: a flow curve that steepens as the rate rises (n = 0.2 then 1 above
+    # 40 1/s: no flattening) has no by_slope point; a kink and a rise of S at the same step agree;
+    # a kink at 40 1/s with S rising at another step (58 -> 46) is not a transition
+    steep = [row(g, g, g ** 0.2 if g <= 40 else 40 ** 0.2 * (g / 40)) for g in rates]
+    check(by_slope(steep) is None, "no flattening, no by_slope point")
+    walls = [100 * 10 ** (-k / 10) for k in range(12)]
+    kink = 100 * 10 ** (-4 / 10)  # 39.8 1/s, a wall rate of the list
+    order_at = lambda w: 0.82 if w > kink * 1.01 else 0.95 - 0.001 * (kink - w)  # rises across kink
+    rows = [row(w, w, math.sqrt(min(w, kink)), s=order_at(w)) for w in walls]
+    t = transition(rows)
+    check(t is not None and abs(t["wall_shear_rate"] - kink) < 1e-9, f"kink and rise of S at one step agree ({t and t['wall_shear_rate']})")
+    s_else = [0.9 - 0.01 * k + (0.1 if k == 8 else 0.0) for k in range(12)]  # the rise at 25.1 -> 20 1/s
+    rows = [row(w, w, math.sqrt(min(w, kink)), s=sv) for w, sv in zip(walls, s_else)]
+    check(by_slope(rows) is not None and by_order(rows) is not None and transition(rows) is None,
+          "a kink and a rise of S at different steps: no transition")
+    # the same kink with S rising there by 0.03 only (MIN_RISE 0.035): not a transition; by 0.04: one
+    for rise, want in ((0.03, False), (0.04, True)):
+        sv = [0.9 - 0.001 * k + (rise if walls[k] <= kink * 1.000001 else 0.0) for k in range(12)]
+        rows = [row(w, w, math.sqrt(min(w, kink)), s=x) for w, x in zip(walls, sv)]
+        check((transition(rows) is not None) == want, f"a rise of S of {rise} at the kink: transition {want}")
 
     straight = [0.1 * k for k in range(20)]
     check(abs(alternation(straight)) < 1e-9, "alternation 0 for a uniform shear")

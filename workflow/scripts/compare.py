@@ -9,10 +9,11 @@ summary and layering files (prints Markdown tables; nothing here is fitted by ha
      deviation of the bin fractions over their mean (0 for a uniform gap; larger for layers);
   5. deformation and nematic order against tau<d>/sigma: a least-squares line of a/b - 1 on
      tau<d>/sigma per run, and S per rate; then its slope below and at/above each run's transition;
-  6. the transition per run, located two ways (flow_curve.py: the flow curve's largest change of
-     log-log slope, and the nematic order's largest rise as the rate falls), with tau<d>/sigma,
-     Ca, the slopes and the effective viscosity there; then the spread of tau<d>/sigma across
-     runs at equal Ca below, across and above the runs' transitions;
+  6. the transition per run, located two ways (flow_curve.py: where the flow curve's log-log slope
+     falls most as the rate rises, and the nematic order's largest rise as the rate falls), with
+     tau<d>/sigma, Ca, the slopes and the effective viscosity there, and whether the two agree to
+     one rate step (a located transition, flow_curve.transition); then the spread of tau<d>/sigma
+     across runs at equal Ca below, across and above the located transitions;
   7. the flow pattern per run and rate: the foam rate over the wall rate (above 1: the rows at
      the walls move with them and the interior shears faster; below: the foam slips at the walls)
      and the velocity profile's alternation index (flow_curve.alternation: 0 for a straight
@@ -26,7 +27,7 @@ import math
 import os
 import statistics
 
-from flow_curve import alternation, by_order, by_slope, spread
+from flow_curve import alternation, by_order, by_slope, spread, transition
 from study_csv import read_csv
 
 
@@ -119,8 +120,9 @@ def main():
     print("\n| run | d(a/b-1)/d(tau<d>/sigma) below the transition (points) | at and above it (points) |")
     print("|---|---|---|")
     for name, rs in runs.items():
-        t = by_slope(rs)
+        t = transition(rs)
         if not t:
+            print(f"| {name} | no transition located | |")
             continue
         below = [r for r in rs if 0 < f(r, "foam_shear_rate") < t["foam_shear_rate"]]
         above = [r for r in rs if f(r, "foam_shear_rate") >= t["foam_shear_rate"]]
@@ -129,18 +131,18 @@ def main():
     print("\n### 6. The transition, located two ways, and the spread of the curves either side\n")
     print("| run | flow curve: wall rate (1/s) | tau<d>/sigma | Ca | slope below / above | "
           "tau/gamma_foam below / above (Pa s) | nematic order: wall rates (1/s) | S above -> below | "
-          "tau<d>/sigma (last in D) |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "tau<d>/sigma (last in D) | located (both at one step) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     transitions = {}
     for name, rs in runs.items():
         t, o = by_slope(rs), by_order(rs)
-        transitions[name] = t
+        transitions[name] = transition(rs)
         ts = (f"{t['wall_shear_rate']:.4g} | {t['stress_dimless']:.3f} | {t['capillary_number']:.3g} | "
               f"{t['slope_below']:.2f} / {t['slope_above']:.2f} | {t['viscosity_below']:.3g} / {t['viscosity_above']:.3g}"
               if t else "- | - | - | - | -")
         os_ = (f"{o['wall_rate_above']:.4g} -> {o['wall_rate_below']:.4g} | {o['order_above']:.2f} -> "
                f"{o['order_below']:.2f} | {o['stress_dimless']:.3f}" if o else "- | - | -")
-        print(f"| {name} | {ts} | {os_} |")
+        print(f"| {name} | {ts} | {os_} | {'yes' if transitions[name] else 'no'} |")
     print("\n| Ca | where (against the covering runs' transitions) | runs | mean tau<d>/sigma | spread (max/min - 1) |")
     print("|---|---|---|---|---|")
     for ca, vals, sp, where in spread(runs, transitions):

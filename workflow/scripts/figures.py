@@ -8,13 +8,15 @@ as the seed paper's:
                         moderate rate's hold (Fig. 4)
   fig5a_deformation     mean a/b - 1 against tau <d>/sigma (Fig. 5a)
   fig5b_nematic_order   nematic order S against tau <d>/sigma (Fig. 5b)
-  transitions.csv       each run's transition: where the flow curve's log-log slope changes most
+  transitions.csv       each run's two locators of the transition and whether they agree
 
 The transition of a run is located two ways (flow_curve.py): on its flow curve, where the log-log
-slope d ln tau / d ln gamma_foam changes most between neighbouring segments (the seed's abrupt
-change of dtau/dgamma), and on its nematic order, the neighbouring pair of rates across which S
-rises most as the rate falls (the foam ordering). Both go to transitions.csv. With 2-s holds at 10
-rates per decade each resolves the transition to one rate step (a factor 1.26).
+slope d ln tau / d ln gamma_foam falls most between neighbouring segments as the rate rises (the
+seed's abrupt change of dtau/dgamma, with the drop in effective viscosity), and on its nematic
+order, the neighbouring pair of rates across which S rises most as the rate falls (the foam
+ordering). Both go to transitions.csv; a run has a transition where they agree to one rate step
+(flow_curve.transition), and only those are marked and enter the median below. With 2-s holds at
+10 rates per decade each resolves the transition to one rate step (a factor 1.26).
 
 Fig. 2a draws the paper's kind of guide curves, tau = a + b gamma^n for n = 1/2, 1 and 2,
 chosen, not fitted: a is half the study's lowest stress (a yield-like offset), and b puts each
@@ -43,7 +45,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Ellipse  # noqa: E402
 
-from flow_curve import by_order, by_slope  # noqa: E402
+from flow_curve import by_order, by_slope, transition  # noqa: E402
 from study_csv import read_csv  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
@@ -269,23 +271,29 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     rows = read_csv(a.summary)
     runs = by_run(rows)
-    transitions = {run: t for run, t in ((run, by_slope(rs)) for run, rs in runs.items()) if t}
-    orders = {run: by_order(rs) for run, rs in runs.items()}
+    transitions = {run: t for run, t in ((run, transition(rs)) for run, rs in runs.items()) if t}
     with open(os.path.join(a.out, "transitions.csv"), "w") as f:
-        # by_slope's point (the flow curve), then by_order's pair (the nematic order's rise)
-        f.write("run,wall_shear_rate,foam_shear_rate,stress_dimless,capillary_number,slope_below,slope_above,"
-                "viscosity_below,viscosity_above,order_wall_rate_above,order_wall_rate_below,order_rise,"
-                "order_stress_dimless\n")
-        for run, t in transitions.items():
-            o = orders.get(run) or {}
-            f.write(f"{run},{t['wall_shear_rate']:.6g},{t['foam_shear_rate']:.6g},{t['stress_dimless']:.4f},"
-                    f"{t['capillary_number']:.4g},{t['slope_below']:.3f},{t['slope_above']:.3f},"
-                    f"{t['viscosity_below']:.4g},{t['viscosity_above']:.4g},"
-                    f"{o.get('wall_rate_above', float('nan')):.6g},{o.get('wall_rate_below', float('nan')):.6g},"
-                    f"{o.get('rise', float('nan')):.3f},{o.get('stress_dimless', float('nan')):.4f}\n")
-            print(f"figures.py: run {run}: transition at foam rate {t['foam_shear_rate']:.4g} 1/s "
-                  f"(wall {t['wall_shear_rate']:.4g}), tau <d>/sigma {t['stress_dimless']:.3f}, "
-                  f"log-log slope {t['slope_below']:.2f} below, {t['slope_above']:.2f} above")
+        # by_slope's point (the flow curve), by_order's pair (the nematic order's rise), and whether
+        # they agree (a located transition); an empty field where a locator found nothing
+        f.write("run,located,wall_shear_rate,foam_shear_rate,stress_dimless,capillary_number,slope_below,"
+                "slope_above,viscosity_below,viscosity_above,order_wall_rate_above,order_wall_rate_below,"
+                "order_rise,order_stress_dimless\n")
+        for run, rs in runs.items():
+            t, o = by_slope(rs) or {}, by_order(rs) or {}
+            g = lambda d, k, fmt: format(d[k], fmt) if k in d else ""
+            f.write(",".join([run, "yes" if run in transitions else "no", g(t, "wall_shear_rate", ".6g"),
+                              g(t, "foam_shear_rate", ".6g"), g(t, "stress_dimless", ".4f"),
+                              g(t, "capillary_number", ".4g"), g(t, "slope_below", ".3f"), g(t, "slope_above", ".3f"),
+                              g(t, "viscosity_below", ".4g"), g(t, "viscosity_above", ".4g"),
+                              g(o, "wall_rate_above", ".6g"), g(o, "wall_rate_below", ".6g"), g(o, "rise", ".3f"),
+                              g(o, "stress_dimless", ".4f")]) + "\n")
+            if run in transitions:
+                print(f"figures.py: run {run}: transition at foam rate {t['foam_shear_rate']:.4g} 1/s "
+                      f"(wall {t['wall_shear_rate']:.4g}), tau <d>/sigma {t['stress_dimless']:.3f}, "
+                      f"log-log slope {t['slope_below']:.2f} below, {t['slope_above']:.2f} above")
+            else:
+                print(f"figures.py: run {run}: no transition located (the flow curve's kink and the rise of S "
+                      f"are not at one rate step)")
     curves(runs, "foam_shear_rate", "shear_stress", "foam shear rate (1/s)", "wall shear stress (Pa)",
            "Flow curves (cf. the seed's Fig. 2a)", os.path.join(a.out, "fig2a_flow_curves.png"),
            transitions=transitions)

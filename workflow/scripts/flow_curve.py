@@ -3,18 +3,31 @@ study_summary.csv), two ways that do not share data, for figures.py and compare.
 
   by_slope(rows)   on the flow curve (stress against foam shear rate, rates with a positive foam
                    rate only): between each pair of neighbouring segments, the change of the
-                   log-log slope n = dln tau / dln gamma; the point shared by the pair with the
-                   largest change is the transition. This is the seed's definition (an abrupt
-                   change of dtau/dgamma), to one rate step: a factor 1.26 at 10 rates per decade.
+                   log-log slope n = dln tau / dln gamma; the point shared by the pair across which
+                   the curve flattens most as the rate rises (n above smaller than n below: the
+                   seed's abrupt change of dtau/dgamma, with the drop in effective viscosity) is the
+                   candidate. One rate step resolves it: a factor 1.26 at 10 rates per decade.
   by_order(rows)   on the nematic order: the neighbouring pair of rates across which S rises most
                    as the rate falls (the foam ordering into layers; below the transition S falls
                    with the rate, so this is the one rise). Its tau <d>/sigma is the pair's upper
                    point, the last one in region D.
+  transition(rows) by_slope's point where it is one of by_order's pair (the two agree to one rate
+                   step) and S rises there by more than MIN_RISE, else None: a run whose flow curve
+                   and order do not change at the same step (the seed's run I in the top-decade
+                   study, whose largest kink and largest rise of S lie a factor 4 apart in rate,
+                   S staying 0.88-0.98 throughout) has no located transition.
 
-and the spread of the runs' dimensionless curves (tau <d>/sigma at equal Ca, ln-ln interpolated)
-below, across and above the located transitions (spread()).
+MIN_RISE = 0.035 is measured, not derived: in the top-decade study (docs/study.md, 10 rates per
+decade) the rises of S at the five located transitions are 0.041-0.093; the only other rises
+above 0.03 are the next step of two of those transitions (IV 0.053, VI 0.041: S goes on rising
+over two steps), and every rise away from a transition is at most 0.026 (run I as its foam slides
+into a plug). In the reduced study (3 rates per decade, no region D) the rises of S are at most
+0.023 except run I's 0.05 over 25 -> 11.6 1/s, a factor 2.15 in rate, where its flow curve has no
+kink.
 """
 import math
+
+MIN_RISE = 0.035  # see above: between the rises away from a transition (<= 0.026) and at one (>= 0.041)
 
 
 def _f(r, k):
@@ -22,17 +35,19 @@ def _f(r, k):
 
 
 def by_slope(rows):
-    """The point of a run's flow curve where the log-log slope changes most: a dict with the foam
-    and wall rates there, tau <d>/sigma, Ca, the slopes below and above, and the effective
-    viscosity tau/gamma_foam at the neighbouring points; None with fewer than three usable
-    points."""
+    """The point of a run's flow curve where the log-log slope falls most as the rate rises: a dict
+    with the foam and wall rates there, tau <d>/sigma, Ca, the slopes below and above, and the
+    effective viscosity tau/gamma_foam at the neighbouring points; None with fewer than three
+    usable points or where the slope never falls."""
     pts = sorted((_f(r, "foam_shear_rate"), _f(r, "shear_stress"), i) for i, r in enumerate(rows)
                  if _f(r, "foam_shear_rate") > 0 and _f(r, "shear_stress") > 0)
     if len(pts) < 3:
         return None
     slope = [(math.log(pts[k + 1][1]) - math.log(pts[k][1])) / (math.log(pts[k + 1][0]) - math.log(pts[k][0]))
              if pts[k + 1][0] != pts[k][0] else 0.0 for k in range(len(pts) - 1)]
-    k = max(range(len(slope) - 1), key=lambda i: abs(slope[i + 1] - slope[i]))
+    k = max(range(len(slope) - 1), key=lambda i: slope[i] - slope[i + 1])
+    if not slope[k] - slope[k + 1] > 1e-9:  # (rounding of a straight stretch is not a fall)
+        return None
     r = rows[pts[k + 1][2]]
     return {"foam_shear_rate": pts[k + 1][0], "wall_shear_rate": _f(r, "wall_shear_rate"),
             "stress_dimless": _f(r, "stress_dimless"), "capillary_number": _f(r, "capillary_number"),
@@ -54,6 +69,17 @@ def by_order(rows):
                     "order_above": _f(hi, "nematic_order"), "order_below": _f(lo, "nematic_order"), "rise": rise,
                     "stress_dimless": _f(hi, "stress_dimless"), "capillary_number": _f(hi, "capillary_number")}
     return best
+
+
+def transition(rows, min_rise=MIN_RISE):
+    """by_slope's point where by_order's pair contains its wall rate (the two locators agree to one
+    rate step) and S rises there by more than min_rise, else None."""
+    t, o = by_slope(rows), by_order(rows)
+    if not t or not o or not o["rise"] > min_rise:
+        return None
+    w = t["wall_shear_rate"]
+    close = [x for x in (o["wall_rate_above"], o["wall_rate_below"]) if abs(x - w) <= 1e-9 * max(abs(w), 1.0)]
+    return t if close else None
 
 
 def interp_loglog(xs, ys, x):
