@@ -93,7 +93,7 @@ def main():
     logs = sorted(glob.glob(os.path.join(a.results, "run_*", "sweep.log")))
     if not logs:
         sys.exit(f"compute.py: no run_*/sweep.log under {a.results}")
-    print("| run | pieces | wall time (h) | core-hours at most | simulated (s) | finished |")
+    print("| run | calls | wall time (h) | core-hours at most | simulated (s) | finished |")
     print("|---|---|---|---|---|---|")
     tw = tc = ts = 0.0
     days = set()
