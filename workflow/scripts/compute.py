@@ -37,7 +37,9 @@ def pieces(lines):
     the driver's progress interval), and keeps, in simulated time, what the next call resumes
     from."""
     out, cur = [], None
-    total = 0.0  # the schedule's length, summed from the hold lines of every call
+
+    def new_piece():
+        return {"start": None, "end": None, "t0": 0.0, "t1": None, "threads": 1, "finished": False}
 
     def close():
         if cur and cur["start"] is not None:
@@ -47,10 +49,10 @@ def pieces(lines):
     for line in lines:
         if line.startswith("# sweep.sh "):
             close()
-            cur = {"start": None, "end": None, "t0": 0.0, "t1": None, "threads": 1, "finished": False}
+            cur = new_piece()
             continue
         if cur is None:  # a log that does not start with sweep.sh's line: one call
-            cur = {"start": None, "end": None, "t0": 0.0, "t1": None, "threads": 1, "finished": False}
+            cur = new_piece()
         if (g := PROGRESS.match(line)):
             step, rate = int(g.group(1)), float(g.group(3))
             prev = cur.get("pstep")
@@ -76,7 +78,7 @@ def pieces(lines):
         if PERF.search(line):
             cur["finished"] = True
     close()
-    total = sum(holds.values())
+    total = sum(holds.values())  # the schedule's length, from the hold lines of every call
     for i, p in enumerate(out):
         if p["t1"] is None:
             nxt = out[i + 1]["t0"] if i + 1 < len(out) else p["t0"]
