@@ -63,6 +63,7 @@ def reference_rows(ref_dir, window, transient):
     ws = read_csv(os.path.join(ref_dir, "wall_stress.csv"))
     fr = read_csv(os.path.join(ref_dir, "foam_shear_rate.csv"))
     de = read_csv(os.path.join(ref_dir, "deformation.csv"))
+    lay = read_csv(os.path.join(ref_dir, "layering_series.csv"))
     rows = []
     for rate, start, hold in schedule(pipe):
         t0, t1 = start + transient * window, start + min(window, hold)
@@ -71,8 +72,22 @@ def reference_rows(ref_dir, window, transient):
         rows.append({"wall_shear_rate": rate, "shear_stress": tau, "foam_shear_rate": g,
                      "stress_dimless": tau * d / sigma, "capillary_number": mu * g * d / sigma,
                      "deformation": mean_in(de, "deformation", t0, t1),
-                     "nematic_order": mean_in(de, "nematic_order", t0, t1)})
+                     "nematic_order": mean_in(de, "nematic_order", t0, t1),
+                     "layering_contrast": contrast([r for r in lay if t0 < f(r, "time") <= t1 + 1e-9])})
     return rows
+
+
+def contrast(rows):
+    """The layering contrast of a centroid histogram (as compare.py's section 4 and docs/study.md):
+    the standard deviation of the bin fractions over their mean, 0 for a uniform gap, about 0.7-0.9
+    in the seed's region D and 1.4-1.7 for the layered foam (docs/study.md). `rows` are y, fraction
+    rows of one or more histograms; those with the same y are summed (each histogram of the series
+    already averages the samples of its stretch, and the stretches are equally long)."""
+    by_y = {}
+    for r in rows:
+        by_y[round(f(r, "y"), 9)] = by_y.get(round(f(r, "y"), 9), 0.0) + f(r, "fraction")
+    xs = list(by_y.values())
+    return statistics.pstdev(xs) / statistics.mean(xs) if xs and statistics.mean(xs) > 0 else float("nan")
 
 
 def breakup_rows(run_dir):
@@ -81,10 +96,13 @@ def breakup_rows(run_dir):
     with open(os.path.join(run_dir, "pipeline.json")) as fh:
         pipe = json.load(fh)
     health = read_csv(os.path.join(run_dir, "health.csv"))
+    lay_path = os.path.join(run_dir, "layering.csv")
+    lay = read_csv(lay_path) if os.path.exists(lay_path) else []
     sched = schedule(pipe)
     for r, (rate, start, hold) in zip(rows, sched):
         end = [h for h in health if f(h, "time") <= start + hold + 1e-9]
         r["bubbles"] = f(end[-1], "bubbles") if end else float("nan")
+        r["layering_contrast"] = contrast([x for x in lay if abs(f(x, "wall_shear_rate") - rate) < 1e-6 * rate])
     series = [(f(h, "time"), f(h, "bubbles")) for h in health]
     return rows, series, pipe
 
@@ -98,8 +116,9 @@ def main():
     a = ap.parse_args()
     keys = [("shear_stress", "tau (Pa)", "{:.3g}"), ("foam_shear_rate", "foam rate (1/s)", "{:.3g}"),
             ("stress_dimless", "tau<d>/sigma", "{:.3f}"), ("capillary_number", "Ca", "{:.3g}"),
-            ("deformation", "a/b-1", "{:.3f}"), ("nematic_order", "S", "{:.2f}")]
-    curves = {}
+            ("deformation", "a/b-1", "{:.3f}"), ("nematic_order", "S", "{:.2f}"),
+            ("layering_contrast", "layering contrast", "{:.2f}")]
+    curves, profiles = {}, {}
     for run in a.runs:
         ref_dir = os.path.join(a.reference, f"run_{run}")
         found = [(os.path.basename(os.path.normpath(b)), os.path.join(b, f"run_{run}")) for b in a.breakup]
@@ -113,6 +132,7 @@ def main():
             window, transient = p["holds"][0], p.get("transient", 0.25)
             ref = reference_rows(ref_dir, window, transient)
             curves[(run, name)] = (ref, rows, series)
+            profiles[(run, name)] = (ref_dir, d, pipe)
             print(f"\n### Run {run}, {name} ({len(rows)} of {len(p['rates'])} holds; without break-up: the top-decade "
                   f"run over each hold's {transient * window:.3g}-{window:.3g} s)\n")
             print("| wall rate (1/s) | " + " | ".join(f"{k[1]} without / with" for k in keys) + " | bubbles |")
@@ -126,7 +146,7 @@ def main():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(2, 3, figsize=(13, 7.5))
+    fig, axes = plt.subplots(3, 3, figsize=(13, 11))
     panels = [("foam_shear_rate", "shear_stress", "foam shear rate (1/s)", "stress (Pa)", True),
               ("capillary_number", "stress_dimless", "Ca", "tau<d>/sigma", True),
               ("stress_dimless", "deformation", "tau<d>/sigma", "a/b - 1", False),
@@ -158,6 +178,39 @@ def main():
                         radii = [1e3 * x["nominal_radius"] for x in json.load(fh)["bubbles"]]
                     ax.hist(radii, bins=30, range=(0.3, 1.2), histtype="step", label=f"{label} ({len(radii)})")
     ax.set_xlabel("nominal radius at the end (mm)"), ax.set_ylabel("bubbles"), ax.legend(fontsize=7)
+    ax = axes.flat[6]
+    for (run, name), (ref, rows, _) in curves.items():
+        for rs, style, lab in ((ref[:len(rows)], "o-", f"{run} without"), (rows, "s--", f"{run} {name}")):
+            ax.plot([f(r, "wall_shear_rate") for r in rs], [f(r, "layering_contrast") for r in rs], style, ms=4,
+                    label=lab)
+    ax.set_xscale("log"), ax.set_xlabel("wall shear rate (1/s)"), ax.set_ylabel("layering contrast")
+    ax.legend(fontsize=7)
+    # The centroid histograms across the gap at the lowest rate each break-up run has finished
+    for ax, run in zip(axes.flat[7:], a.runs):
+        for (r_, name), (ref_dir, d, pipe) in profiles.items():
+            if r_ != run or not curves[(r_, name)][1]:
+                continue
+            rows = curves[(r_, name)][1]
+            rate = f(rows[-1], "wall_shear_rate")
+            start, hold = schedule(pipe)[len(rows) - 1][1:]
+            p = pipe["protocol"]
+            t0, t1 = start + p.get("transient", 0.25) * hold, start + hold
+            ref_sched = schedule(json.load(open(os.path.join(ref_dir, "pipeline.json"))))
+            rs0 = [x for x in ref_sched if abs(x[0] - rate) < 1e-6 * rate]
+            if rs0:
+                s0 = rs0[0][1]
+                lay = [x for x in read_csv(os.path.join(ref_dir, "layering_series.csv"))
+                       if s0 + (t0 - start) < f(x, "time") <= s0 + (t1 - start) + 1e-9]
+                prof = {}
+                for x in lay:
+                    prof[round(f(x, "y"), 9)] = prof.get(round(f(x, "y"), 9), 0.0) + f(x, "fraction")
+                tot = sum(prof.values())
+                ax.plot([1e3 * y for y in prof], [v / tot for v in prof.values()], "-", label=f"{run} without")
+            lay = [x for x in read_csv(os.path.join(d, "layering.csv"))
+                   if abs(f(x, "wall_shear_rate") - rate) < 1e-6 * rate]
+            ax.plot([1e3 * f(x, "y") for x in lay], [f(x, "fraction") for x in lay], "--", label=f"{run} {name}")
+            ax.set_title(f"run {run}: centroids across the gap at {rate:.3g} 1/s", fontsize=9)
+        ax.set_xlabel("y (mm)"), ax.set_ylabel("fraction of centroids"), ax.legend(fontsize=7)
     fig.suptitle("Break-up (issue 23): the same runs with and without bubbles that break")
     fig.tight_layout()
     out = a.out or os.path.join(a.breakup[0], "figures", "breakup.png")
