@@ -25,6 +25,7 @@ import statistics
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
+from flow_curve import by_order, by_slope, transition  # noqa: E402
 from study_csv import read_csv  # noqa: E402
 
 
@@ -142,6 +143,23 @@ def main():
                 print(f"| {f(r1, 'wall_shear_rate'):.4g} | " + " | ".join(cells) + f" | {f(r1, 'bubbles'):.0f} |")
     if not curves:
         sys.exit("breakup_compare.py: error: nothing to compare yet")
+
+    # The transition out of region D, located as docs/study.md locates it (flow_curve.transition:
+    # the flow curve's largest slope fall and S's largest rise as the rate falls, agreeing to one
+    # rate step, with a rise above MIN_RISE), with and without break-up over the same holds.
+    print("\n### The transition, located as in docs/study.md (flow_curve.transition)\n")
+    print("| run | | located at wall rate (1/s) | tau<d>/sigma there | largest slope fall: wall rate, slopes "
+          "below / above | largest rise of S: wall rates, rise |")
+    print("|---|---|---|---|---|---|")
+    for (run, name), (ref, rows, _) in curves.items():
+        for label, rs in (("without", ref[:len(rows)]), (name, rows)):
+            rs = [r for r in rs if not math.isnan(f(r, "shear_stress"))]
+            t, sl, o = transition(rs), by_slope(rs), by_order(rs)
+            at = f"{t['wall_shear_rate']:.4g}" if t else "none"
+            dl = f"{t['stress_dimless']:.3f}" if t else "-"
+            s1 = (f"{sl['wall_shear_rate']:.4g}, {sl['slope_below']:.2f} / {sl['slope_above']:.2f}" if sl else "-")
+            s2 = (f"{o['wall_rate_above']:.4g} -> {o['wall_rate_below']:.4g}, {o['rise']:+.3f}" if o else "-")
+            print(f"| {run} | {label} | {at} | {dl} | {s1} | {s2} |")
 
     import matplotlib
     matplotlib.use("Agg")
