@@ -108,6 +108,30 @@ def breakup_rows(run_dir):
     return rows, series, pipe
 
 
+def shoelace(xs, ys):
+    """The area of a closed polygon (a bubble's outline in a state file)."""
+    n = len(xs)
+    return abs(sum(xs[i] * ys[(i + 1) % n] - xs[(i + 1) % n] * ys[i] for i in range(n))) / 2
+
+
+def snapshot_radii(run_dir):
+    """(time, area-equivalent radii in mm) of each snapshot of a run (its .vtp files, listed in
+    snapshots.pvd: the bubbles' areas are the `area` cell array, the two walls' zero)."""
+    pvd = os.path.join(run_dir, "snapshots.pvd")
+    if not os.path.exists(pvd):
+        return []
+    out = []
+    for line in open(pvd):
+        if "<DataSet" not in line:
+            continue
+        t = float(line.split('timestep="')[1].split('"')[0])
+        vtp = os.path.join(run_dir, line.split('file="')[1].split('"')[0])
+        text = open(vtp).read()
+        block = text.split('Name="area" format="ascii">', 1)[1].split("</DataArray>", 1)[0]
+        out.append((t, [1e3 * math.sqrt(float(x) / math.pi) for x in block.split() if float(x) > 0]))
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--breakup", nargs="+", required=True, help="break-up study results folders")
@@ -183,19 +207,21 @@ def main():
     for (run, name), (_, _, series) in curves.items():
         ax.plot([s[0] for s in series], [s[1] for s in series], label=f"{run} {name}")
     ax.set_xlabel("time (s)"), ax.set_ylabel("bubbles"), ax.legend(fontsize=7)
-    ax = axes.flat[5]  # the size distribution at the end (final_state.json) against the start
+    ax = axes.flat[5]  # the size distribution: at the start, the end of the first hold and the end
     drawn = set()
+    for run in a.runs:
+        path = os.path.join(a.reference, f"run_{run}", "final_state.json")
+        if os.path.exists(path):
+            with open(path) as fh:
+                radii = [1e3 * math.sqrt(shoelace(x["x"], x["y"]) / math.pi) for x in json.load(fh)["bubbles"]]
+            ax.hist(radii, bins=45, range=(0.3, 1.2), histtype="step", label=f"{run} without ({len(radii)})")
     for b in a.breakup:
+        name = os.path.basename(os.path.normpath(b))
         for run in a.runs:
-            for label, path in ((f"{run} without", os.path.join(a.reference, f"run_{run}", "final_state.json")),
-                                (f"{run} {os.path.basename(os.path.normpath(b))}",
-                                 os.path.join(b, f"run_{run}", "final_state.json"))):
-                if os.path.exists(path) and label not in drawn:
-                    drawn.add(label)
-                    with open(path) as fh:
-                        radii = [1e3 * x["nominal_radius"] for x in json.load(fh)["bubbles"]]
-                    ax.hist(radii, bins=30, range=(0.3, 1.2), histtype="step", label=f"{label} ({len(radii)})")
-    ax.set_xlabel("nominal radius at the end (mm)"), ax.set_ylabel("bubbles"), ax.legend(fontsize=7)
+            for t, radii in snapshot_radii(os.path.join(b, f"run_{run}")):
+                ax.hist(radii, bins=45, range=(0.3, 1.2), histtype="step", ls="--" if t < 1 else "-",
+                        label=f"{run} {name} t = {t:.3g} s ({len(radii)})")
+    ax.set_xlabel("area-equivalent radius (mm)"), ax.set_ylabel("bubbles"), ax.legend(fontsize=6)
     ax = axes.flat[6]
     for (run, name), (ref, rows, _) in curves.items():
         for rs, style, lab in ((ref[:len(rows)], "o-", f"{run} without"), (rows, "s--", f"{run} {name}")):
