@@ -114,6 +114,67 @@ def shoelace(xs, ys):
     return abs(sum(xs[i] * ys[(i + 1) % n] - xs[(i + 1) % n] * ys[i] for i in range(n))) / 2
 
 
+def outline_capillary(xs, ys, radius, sigma):
+    """A bubble's break-up measure, tau_b R_b / sigma (docs/breakup.md, "The criterion";
+    poststep/Breakup.cc computes the same for the engine): tau_b the shear magnitude of
+    T = (sigma / A) sum_k d_k d_k^T / l_k over the outline's segments d_k. Checked by hand against
+    the documented ellipses: aspects 1.2, 1.5, 2, 3 at R = 1 mm, sigma = 14 mN/m give 1.92, 4.27,
+    7.32 and 11.73 Pa against 1.9, 4.3, 7.3 and 11.7."""
+    n, area, txx, tyy, txy = len(xs), 0.0, 0.0, 0.0, 0.0
+    for i in range(n):
+        j = (i + 1) % n
+        dx, dy = xs[j] - xs[i], ys[j] - ys[i]
+        l = math.hypot(dx, dy)
+        area += xs[i] * ys[j] - xs[j] * ys[i]
+        txx, tyy, txy = txx + dx * dx / l, tyy + dy * dy / l, txy + dx * dy / l
+    return sigma / (abs(area) / 2) * math.hypot((txx - tyy) / 2, txy) * radius / sigma
+
+
+def vtp_outlines(path):
+    """The bubbles' outlines (x list, y list) of a snapshot .vtp, in bubble order."""
+    text = open(path).read()
+    arr = lambda block, name: block.split(f'Name="{name}" format="ascii">', 1)[1].split("</DataArray>", 1)[0].split()
+    pts = text.split("<Points>", 1)[1].split('format="ascii">', 1)[1].split("</DataArray>", 1)[0].split()
+    polys = text.split("<Polys>", 1)[1]
+    conn, offs = [int(x) for x in arr(polys, "connectivity")], [int(x) for x in arr(polys, "offsets")]
+    out, s0 = [], 0
+    for o in offs:
+        out.append(([float(pts[3 * k]) for k in conn[s0:o]], [float(pts[3 * k + 1]) for k in conn[s0:o]]))
+        s0 = o
+    return out
+
+
+def onset_table(ref_root, runs):
+    """The runs without break-up at their hold-end snapshots: how many bubbles pass each of the
+    study's criteria there (the snapshot's shapes with the bubbles' nominal radii)."""
+    print("\n### Without break-up: tau_b R / sigma at the hold-end snapshots\n")
+    print("| run | t (s) | wall rate (1/s) | hold's tau R / sigma | median | 99th percentile | largest | "
+          "above 0.4 | above 0.6 |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for run in runs:
+        d = os.path.join(ref_root, f"run_{run}")
+        if not os.path.exists(os.path.join(d, "final_state.json")):
+            continue
+        with open(os.path.join(d, "final_state.json")) as fh:
+            radii = [b["nominal_radius"] for b in json.load(fh)["bubbles"]]
+        with open(os.path.join(d, "pipeline.json")) as fh:
+            pipe = json.load(fh)
+        sigma = pipe["materials"]["surface_tension"]
+        summary = read_csv(os.path.join(d, "summary.csv"))
+        for line in open(os.path.join(d, "snapshots.pvd")):
+            if "<DataSet" not in line:
+                continue
+            t = float(line.split('timestep="')[1].split('"')[0])
+            hold = [h for h in schedule(pipe) if h[1] < t <= h[1] + h[2] + 1e-9]
+            rate = hold[0][0] if hold else float("nan")
+            tau = [f(r, "shear_stress") for r in summary if abs(f(r, "wall_shear_rate") - rate) < 1e-6 * rate]
+            outl = vtp_outlines(os.path.join(d, line.split('file="')[1].split('"')[0]))
+            c = sorted(outline_capillary(x, y, r, sigma) for (x, y), r in zip(outl, radii))
+            tr = tau[0] * statistics.mean(radii) / sigma if tau else float("nan")
+            print(f"| {run} | {t:.4g} | {rate:.4g} | {tr:.3f} | {c[len(c) // 2]:.3f} | {c[int(0.99 * len(c))]:.3f} | "
+                  f"{c[-1]:.3f} | {sum(x > 0.4 for x in c)} | {sum(x > 0.6 for x in c)} |")
+
+
 def snapshot_radii(run_dir):
     """(time, area-equivalent radii in mm) of each snapshot of a run (its .vtp files, listed in
     snapshots.pvd: the bubbles' areas are the `area` cell array, the two walls' zero)."""
@@ -167,6 +228,7 @@ def main():
                 print(f"| {f(r1, 'wall_shear_rate'):.4g} | " + " | ".join(cells) + f" | {f(r1, 'bubbles'):.0f} |")
     if not curves:
         sys.exit("breakup_compare.py: error: nothing to compare yet")
+    onset_table(a.reference, a.runs)
 
     # The transition out of region D, located as docs/study.md locates it (flow_curve.transition:
     # the flow curve's largest slope fall and S's largest rise as the rate falls, agreeing to one
