@@ -108,6 +108,22 @@ def breakup_rows(run_dir):
     return rows, series, pipe
 
 
+def generations(ref_state, state):
+    """At the end of a finished break-up run: how many bubbles are of the original size and how
+    many are daughters of one or two splits, by nominal radius over the unbroken foam's mean
+    (a split shares the area, so a daughter of an even split has 1/sqrt(2) = 0.71 of its
+    parent's radius: classes above 0.85, 0.6-0.85 and below 0.6)."""
+    if not os.path.exists(state):
+        return
+    with open(ref_state) as fh:
+        r0 = statistics.mean(b["nominal_radius"] for b in json.load(fh)["bubbles"])
+    with open(state) as fh:
+        q = [b["nominal_radius"] / r0 for b in json.load(fh)["bubbles"]]
+    print(f"\nAt the end: {len(q)} bubbles, {sum(x > 0.85 for x in q)} of the original size (R/R0 > 0.85), "
+          f"{sum(0.6 <= x <= 0.85 for x in q)} of one split (0.6-0.85), {sum(x < 0.6 for x in q)} of two or more "
+          f"(< 0.6); mean R/R0 {statistics.mean(q):.3f}.")
+
+
 def shoelace(xs, ys):
     """The area of a closed polygon (a bubble's outline in a state file)."""
     n = len(xs)
@@ -226,6 +242,7 @@ def main():
             for r0, r1 in zip(ref, rows):
                 cells = [f"{fmt.format(f(r0, k))} / {fmt.format(f(r1, k))}" for k, _, fmt in keys]
                 print(f"| {f(r1, 'wall_shear_rate'):.4g} | " + " | ".join(cells) + f" | {f(r1, 'bubbles'):.0f} |")
+            generations(os.path.join(ref_dir, "final_state.json"), os.path.join(d, "final_state.json"))
     if not curves:
         sys.exit("breakup_compare.py: error: nothing to compare yet")
     onset_table(a.reference, a.runs)
