@@ -64,7 +64,8 @@ def reference_rows(ref_dir, window, transient):
     ws = read_csv(os.path.join(ref_dir, "wall_stress.csv"))
     fr = read_csv(os.path.join(ref_dir, "foam_shear_rate.csv"))
     de = read_csv(os.path.join(ref_dir, "deformation.csv"))
-    lay = read_csv(os.path.join(ref_dir, "layering_series.csv"))
+    lay_path = os.path.join(ref_dir, "layering_series.csv")  # (a run without series_every has none)
+    lay = read_csv(lay_path) if os.path.exists(lay_path) else []
     rows = []
     for rate, start, hold in schedule(pipe):
         t0, t1 = start + transient * window, start + min(window, hold)
@@ -176,6 +177,8 @@ def onset_table(ref_root, runs):
         with open(os.path.join(d, "pipeline.json")) as fh:
             pipe = json.load(fh)
         sigma = pipe["materials"]["surface_tension"]
+        if not all(os.path.exists(os.path.join(d, x)) for x in ("summary.csv", "snapshots.pvd")):
+            continue
         summary = read_csv(os.path.join(d, "summary.csv"))
         for line in open(os.path.join(d, "snapshots.pvd")):
             if "<DataSet" not in line:
@@ -292,7 +295,8 @@ def main():
         path = os.path.join(a.reference, f"run_{run}", "final_state.json")
         if os.path.exists(path):
             with open(path) as fh:
-                radii = [1e3 * math.sqrt(shoelace(x["x"], x["y"]) / math.pi) for x in json.load(fh)["bubbles"]]
+                radii = [1e3 * (math.sqrt(shoelace(x["x"], x["y"]) / math.pi) if "x" in x else x["nominal_radius"])
+                         for x in json.load(fh)["bubbles"]]
             ax.hist(radii, bins=45, range=(0.3, 1.2), histtype="step", label=f"{run} without ({len(radii)})")
     for b in a.breakup:
         name = os.path.basename(os.path.normpath(b))
@@ -320,7 +324,7 @@ def main():
             t0, t1 = start + p.get("transient", 0.25) * hold, start + hold
             ref_sched = schedule(json.load(open(os.path.join(ref_dir, "pipeline.json"))))
             rs0 = [x for x in ref_sched if abs(x[0] - rate) < 1e-6 * rate]
-            if rs0:
+            if rs0 and os.path.exists(os.path.join(ref_dir, "layering_series.csv")):
                 s0 = rs0[0][1]
                 lay = [x for x in read_csv(os.path.join(ref_dir, "layering_series.csv"))
                        if s0 + (t0 - start) < f(x, "time") <= s0 + (t1 - start) + 1e-9]
@@ -329,7 +333,7 @@ def main():
                     prof[round(f(x, "y"), 9)] = prof.get(round(f(x, "y"), 9), 0.0) + f(x, "fraction")
                 tot = sum(prof.values())
                 ax.plot([1e3 * y for y in prof], [v / tot for v in prof.values()], "-", label=f"{run} without")
-            lay = [x for x in read_csv(os.path.join(d, "layering.csv"))
+            lay = [x for x in (read_csv(os.path.join(d, "layering.csv")) if os.path.exists(os.path.join(d, "layering.csv")) else [])
                    if abs(f(x, "wall_shear_rate") - rate) < 1e-6 * rate]
             ax.plot([1e3 * f(x, "y") for x in lay], [f(x, "fraction") for x in lay], "--", label=f"{run} {name}")
             ax.set_title(f"run {run}: centroids across the gap at {rate:.3g} 1/s", fontsize=9)

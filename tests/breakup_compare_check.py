@@ -35,6 +35,18 @@ def main():
               [(i, t, 90.0 if t < 2 else 45.0) for i, t in enumerate(times)])
     write_csv(os.path.join(ref, "deformation.csv"), ["step", "time", "deformation", "nematic_order"],
               [(i, t, 0.4, 0.8) for i, t in enumerate(times)])
+    # Layering: the run without break-up's series of 4-bin histograms. The first hold's window
+    # (0.125-0.5 s) holds four stretches of [0.5, 0.5, 0, 0] (contrast, std/mean of the bins,
+    # 1.00); the stretch ending at 0.1 s, outside it, is [1, 0, 0, 0] and would make it 1.04; the
+    # second hold's are even (0.00). The break-up run's per-hold histograms: even (0.00), and
+    # [0.4, 0.1, 0.4, 0.1] (0.60).
+    ys = [0.5e-3, 1.5e-3, 2.5e-3, 3.5e-3]
+    series = [(0, 0.1, y, fr) for y, fr in zip(ys, (1, 0, 0, 0))]
+    series += [(0, t, y, fr) for t in (0.2, 0.3, 0.4, 0.5) for y, fr in zip(ys, (0.5, 0.5, 0, 0))]
+    series += [(0, t, y, 0.25) for t in (2.2, 2.3, 2.4, 2.5) for y in ys]
+    write_csv(os.path.join(ref, "layering_series.csv"), ["step", "time", "y", "fraction"], series)
+    write_csv(os.path.join(brk, "layering.csv"), ["wall_shear_rate", "y", "fraction"],
+              [(100.0, y, 0.25) for y in ys] + [(50.0, y, fr) for y, fr in zip(ys, (0.4, 0.1, 0.4, 0.1))])
     json.dump({"materials": materials,
                "protocol": {"rates": [100.0, 50.0], "holds": [0.5, 0.5], "transient": 0.25}},
               open(os.path.join(brk, "pipeline.json"), "w"))
@@ -54,6 +66,7 @@ def main():
     rows = [line for line in out.stdout.splitlines() if re.match(r"\| (100|50) \|", line)]
     d = 2 * (1e-3 + 1.5e-3) / 2  # the foam's mean diameter
     want = {"100": (1.3125, 90.0, 4), "50": (3.3125, 45.0, 5)}
+    contrast_want = {"100": (1.0, 0.0), "50": (0.0, 0.6)}
     for line in rows:
         cells = [c.strip() for c in line.strip("|").split("|")]
         tau0 = float(cells[1].split("/")[0])
@@ -71,6 +84,9 @@ def main():
             failures.append(f"rate {cells[0]}: tau<d>/sigma {dimless0}, want {tau_w * d / 0.014}")
         if abs(ca0 - 0.0036 * g_w * d / 0.014) > 2e-3 * ca0:
             failures.append(f"rate {cells[0]}: Ca {ca0}, want {0.0036 * g_w * d / 0.014}")
+        c0, c1 = (float(x) for x in cells[-2].split("/"))
+        if abs(c0 - contrast_want[cells[0]][0]) > 0.006 or abs(c1 - contrast_want[cells[0]][1]) > 0.006:
+            failures.append(f"rate {cells[0]}: layering contrast {cells[-2]}, want {contrast_want[cells[0]]}")
         if float(cells[-1]) != bubbles_w:
             failures.append(f"rate {cells[0]}: {cells[-1]} bubbles at the hold's end, want {bubbles_w}")
     if len(rows) != 2:
@@ -81,7 +97,8 @@ def main():
         print("FAIL:", f)
     if failures:
         sys.exit(1)
-    print("ok: the run without break-up averaged over the break-up holds' windows; counts at the holds' ends")
+    print("ok: the run without break-up averaged over the break-up holds' windows; layering contrasts; counts at "
+          "the holds' ends")
     shutil.rmtree(work)
 
 
