@@ -4,9 +4,14 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/Geometry.h"
+#include "engine/Output.h"
 #include "engine/Registry.h"
 
 namespace dysmal {
@@ -52,12 +57,36 @@ void relax_foam(Simulation& sim, const FoamRelaxation& r) {
     surface += s.materials.surface_tension * s.box.depth * bubble_perimeter(s, int(b));
   double settled = 0;
   while (kinetic_energy(s) > r.kinetic_fraction * surface) {
-    if (settled >= r.settle)
-      throw std::runtime_error(
-          fmt::format("foam relaxation did not settle: kinetic energy {:.3g} J after {:g} s "
-                      "(threshold {:.3g} J); "
-                      "raise foam_relaxation.settle or damping",
-                      kinetic_energy(s), settled, r.kinetic_fraction * surface));
+    if (settled >= r.settle) {
+      // Where the motion is: the bubble holding most of the kinetic energy, and how much the
+      // five largest hold, so that one rattling bubble is told from a foam-wide drift; and the
+      // state reached, to look at.
+      std::vector<std::pair<double, int>> per;
+      for (std::size_t b = 0; b < s.bubble_count(); ++b) {
+        double e = 0;
+        for (int k = s.bubbles.first[b]; k < s.bubbles.first[b] + s.bubbles.count[b]; ++k)
+          e += 0.5 * s.nodes.mass[k] *
+               (s.nodes.vx[k] * s.nodes.vx[k] + s.nodes.vy[k] * s.nodes.vy[k]);
+        per.emplace_back(e, int(b));
+      }
+      std::sort(per.rbegin(), per.rend());
+      const double total = kinetic_energy(s);
+      double top5 = 0;
+      for (std::size_t k = 0; k < std::min<std::size_t>(5, per.size()); ++k) top5 += per[k].first;
+      std::string where;
+      if (!sim.output_dir.empty()) {
+        write_state_file(s, sim.output_dir + "/unsettled_state.json");
+        where = fmt::format("; the state reached is in {}/unsettled_state.json", sim.output_dir);
+      }
+      const int b = per.empty() ? 0 : per[0].second;
+      throw std::runtime_error(fmt::format(
+          "foam relaxation did not settle: kinetic energy {:.3g} J after {:g} s "
+          "(threshold {:.3g} J); bubble {} (nominal radius {:.4g} mm, {} nodes) holds {:.0f} % "
+          "of it and the five largest {:.0f} %{}; raise foam_relaxation.settle or damping",
+          total, settled, r.kinetic_fraction * surface, b, 1e3 * s.bubbles.nominal_radius[b],
+          s.bubbles.count[b], total > 0 ? 100 * per[0].first / total : 0.0,
+          total > 0 ? 100 * top5 / total : 0.0, where));
+    }
     sim.run_steps(settle_block, "settle");
     settled += settle_block * sim.dt();
   }

@@ -34,8 +34,9 @@ void prepare_output_dir(const std::string& dir, bool overwrite) {
     // anything else there, a user's pipeline included, is kept.
     if (overwrite && fs::exists(fs::path(dir) / "pipeline.json")) {
       static const std::vector<std::string> kinds = {".csv", ".dat", ".tmp", ".pvd", ".png"};
-      static const std::vector<std::string> own_json = {"pipeline.json", "final_state.json", "last_valid_state.json",
-                                                        "relaxed_state.json"};
+      static const std::vector<std::string> own_json = {
+          "pipeline.json", "final_state.json", "last_valid_state.json", "relaxed_state.json",
+          "unsettled_state.json"};
       int removed = 0;
       for (const auto& entry : fs::directory_iterator(dir)) {
         if (!entry.is_regular_file()) continue;

@@ -194,9 +194,9 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   {
     // Output names: unique across observables and never one of the engine's own files.
     static const std::set<std::string> engine_files = {
-        "pipeline.json",      "final_state.json",  "last_valid_state.json",
-        "summary.csv",        "checkpoint.dat",    "relaxed_state.json",
-        "checkpoint.dat.tmp", "perturbations.csv", "checkpoint.prev.dat"};
+        "pipeline.json",       "final_state.json",    "last_valid_state.json", "summary.csv",
+        "checkpoint.dat",      "relaxed_state.json",  "checkpoint.dat.tmp",    "perturbations.csv",
+        "checkpoint.prev.dat", "unsettled_state.json"};
     std::map<std::string, std::size_t> owner;
     auto list = root.objects("observables");
     for (std::size_t i = 0; i < list.size(); ++i) {

@@ -488,3 +488,30 @@ TEST_CASE(
   CHECK(read_text(dir + "/straight/summary.csv") == read_text(dir + "/r/summary.csv"));
   fs::remove_all(dir);
 }
+
+TEST_CASE(
+    "a relaxation that does not settle says where the motion is and writes the state it reached") {
+  const std::string dir = testing::fresh_dir("shear_unsettled");
+  json c = tiny_sweep();
+  // 1 ms of settling cannot bring the kinetic energy under 1e-15 of the surface energy
+  c["foam_relaxation"] = {{"ramp", 0.01}, {"settle", 0.001}, {"kinetic_fraction", 1e-15}};
+  const std::string config = write_config(dir, c);
+  const std::string err = dir + "/stderr.txt";
+  const int rc = testing::run_command("sh -c '" + shear_exe() + " --config " + config + " --out " +
+                                      dir + "/run --relax-only 2> " + err + "'");
+  CHECK(rc != 0);
+  const std::string text = read_text(err);
+  CHECK(text.find("foam relaxation did not settle") != std::string::npos);
+  CHECK(text.find("% of it and the five largest") != std::string::npos);
+  CHECK(text.find("unsettled_state.json") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir + "/run/relaxed_state.json"));
+  REQUIRE(fs::exists(dir + "/run/unsettled_state.json"));
+  // the velocities are kept (a relaxed state's are zeroed): the state shows the motion
+  const json state = json::parse(read_text(dir + "/run/unsettled_state.json"));
+  double fastest = 0;
+  for (const auto& b : state["bubbles"])
+    for (std::size_t k = 0; k < b["vx"].size(); ++k)
+      fastest = std::max(fastest, std::hypot(b["vx"][k].get<double>(), b["vy"][k].get<double>()));
+  CHECK(fastest > 0);
+  fs::remove_all(dir);
+}
