@@ -35,6 +35,39 @@ def run_facts(run_dir):
             "bubbles": len(radii), "mean_diameter": 2 * sum(radii) / len(radii)}
 
 
+def breaks(run_dir):
+    """Whether the run's pipeline has the breakup post-step (its bubbles, and so <d>, change)."""
+    with open(os.path.join(run_dir, "pipeline.json")) as f:
+        return any(p.get("type") == "breakup" for p in json.load(f).get("post_step", []))
+
+
+def per_hold(run, run_dir, facts, rows):
+    """A run with break-up: each hold's summary measures <d> over the bubbles present at its
+    window's last sample (docs/breakup.md), which the final state gives only for the last hold.
+    Each row gets that hold's <d>, read back from its stress_dimless, and its bubble count at the
+    hold's end (health.csv). Checked: the same <d> from capillary_number (mu gamma <d> / sigma),
+    <d> never growing from hold to hold (a split only shrinks it), and the last hold's equal to the
+    final state's."""
+    health = read_csv(os.path.join(run_dir, "health.csv"))
+    prev = math.inf
+    for r in rows:
+        tau, sigma, mu = float(r["shear_stress"]), r["surface_tension"], r["viscosity"]
+        d = float(r["stress_dimless"]) * sigma / tau
+        g, ca = float(r["foam_shear_rate"]), float(r["capillary_number"])
+        if not math.isclose(mu * g * d / sigma, ca, rel_tol=1e-6):
+            sys.exit(f"summarize.py: error: run {run} rate {r['wall_shear_rate']}: capillary_number {ca} is not "
+                     f"mu gamma <d> / sigma = {mu * g * d / sigma:.6g} with the <d> of its stress_dimless")
+        if d > prev * (1 + 1e-8):  # (summary.csv writes 10 digits, so read back <d> carries 1e-10)
+            sys.exit(f"summarize.py: error: run {run} rate {r['wall_shear_rate']}: <d> {d:.6g} grew from {prev:.6g}")
+        prev = d
+        end = float(r["hold_end_time"])
+        at = [h for h in health if float(h["time"]) <= end + 1e-9]
+        r["mean_diameter"], r["bubbles"] = d, int(float(at[-1]["bubbles"])) if at else facts["bubbles"]
+    if rows and not math.isclose(rows[-1]["mean_diameter"], facts["mean_diameter"], rel_tol=1e-6):
+        sys.exit(f"summarize.py: error: run {run}: the last hold's <d> {rows[-1]['mean_diameter']:.6g} is not the "
+                 f"final state's {facts['mean_diameter']:.6g}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", required=True)
@@ -57,6 +90,8 @@ def main():
                          f"{sorted(set(r.keys()) ^ set(columns[5:]))}")
             row = {"run": run, **facts, **r}
             rows.append(row)
+        if breaks(run_dir):
+            per_hold(run, run_dir, facts, [x for x in rows if x["run"] == run])
     # Check the dimensionless columns against the facts (an independent recomputation).
     for r in rows:
         tau, d, sigma = float(r["shear_stress"]), r["mean_diameter"], r["surface_tension"]
