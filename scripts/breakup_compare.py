@@ -257,8 +257,12 @@ def main():
     print("| run | | located at wall rate (1/s) | tau<d>/sigma there | largest slope fall: wall rate, slopes "
           "below / above | largest rise of S: wall rates, rise |")
     print("|---|---|---|---|---|---|")
+    seen = set()
     for (run, name), (ref, rows, _) in curves.items():
         for label, rs in (("without", ref[:len(rows)]), (name, rows)):
+            if (run, label, len(rs)) in seen:  # the run without break-up once per run (and window)
+                continue
+            seen.add((run, label, len(rs)))
             rs = [r for r in rs if not math.isnan(f(r, "shear_stress"))]
             t, sl, o = transition(rs), by_slope(rs), by_order(rs)
             at = f"{t['wall_shear_rate']:.4g}" if t else "none"
@@ -271,23 +275,36 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(3, 3, figsize=(13, 11))
+    colours = {}
+
+    def colour(label):
+        return colours.setdefault(label, f"C{len(colours) % 10}")
+
+    def draw(ax, xs, ys, style, label, drawn):
+        """One curve, in its label's colour, once per panel (the run without break-up is the
+        same against every break-up folder)."""
+        if label in drawn:
+            return
+        drawn.add(label)
+        ax.plot(xs, ys, style, ms=4, color=colour(label), label=label)
     panels = [("foam_shear_rate", "shear_stress", "foam shear rate (1/s)", "stress (Pa)", True),
               ("capillary_number", "stress_dimless", "Ca", "tau<d>/sigma", True),
               ("stress_dimless", "deformation", "tau<d>/sigma", "a/b - 1", False),
               ("stress_dimless", "nematic_order", "tau<d>/sigma", "S", False)]
     for ax, (kx, ky, lx, ly, log) in zip(axes.flat, panels):
+        drawn = set()
         for (run, name), (ref, rows, _) in curves.items():
             for rs, style, lab in ((ref[:len(rows)], "o-", f"{run} without"), (rows, "s--", f"{run} {name}")):
                 pts = [(f(r, kx), f(r, ky)) for r in rs if f(r, kx) > 0 and not math.isnan(f(r, ky))]
                 if pts:
-                    ax.plot([p[0] for p in pts], [p[1] for p in pts], style, ms=4, label=lab)
+                    draw(ax, [p[0] for p in pts], [p[1] for p in pts], style, lab, drawn)
         if log:
             ax.set_xscale("log"), ax.set_yscale("log")
         ax.set_xlabel(lx), ax.set_ylabel(ly)
     axes.flat[0].legend(fontsize=7)
     ax = axes.flat[4]
     for (run, name), (_, _, series) in curves.items():
-        ax.plot([s[0] for s in series], [s[1] for s in series], label=f"{run} {name}")
+        ax.plot([s[0] for s in series], [s[1] for s in series], color=colour(f"{run} {name}"), label=f"{run} {name}")
     ax.set_xlabel("time (s)"), ax.set_ylabel("bubbles"), ax.legend(fontsize=7)
     ax = axes.flat[5]  # the size distribution: at the start, the end of the first hold and the end
     drawn = set()
@@ -305,15 +322,16 @@ def main():
                 ax.hist(radii, bins=45, range=(0.3, 1.2), histtype="step", ls="--" if t < 1 else "-",
                         label=f"{run} {name} t = {t:.3g} s ({len(radii)})")
     ax.set_xlabel("area-equivalent radius (mm)"), ax.set_ylabel("bubbles"), ax.legend(fontsize=6)
-    ax = axes.flat[6]
+    ax, drawn = axes.flat[6], set()
     for (run, name), (ref, rows, _) in curves.items():
         for rs, style, lab in ((ref[:len(rows)], "o-", f"{run} without"), (rows, "s--", f"{run} {name}")):
-            ax.plot([f(r, "wall_shear_rate") for r in rs], [f(r, "layering_contrast") for r in rs], style, ms=4,
-                    label=lab)
+            draw(ax, [f(r, "wall_shear_rate") for r in rs], [f(r, "layering_contrast") for r in rs], style, lab,
+                 drawn)
     ax.set_xscale("log"), ax.set_xlabel("wall shear rate (1/s)"), ax.set_ylabel("layering contrast")
     ax.legend(fontsize=7)
     # The centroid histograms across the gap at the lowest rate each break-up run has finished
     for ax, run in zip(axes.flat[7:], a.runs):
+        drawn = set()
         for (r_, name), (ref_dir, d, pipe) in profiles.items():
             if r_ != run or not curves[(r_, name)][1]:
                 continue
@@ -332,10 +350,10 @@ def main():
                 for x in lay:
                     prof[round(f(x, "y"), 9)] = prof.get(round(f(x, "y"), 9), 0.0) + f(x, "fraction")
                 tot = sum(prof.values())
-                ax.plot([1e3 * y for y in prof], [v / tot for v in prof.values()], "-", label=f"{run} without")
+                draw(ax, [1e3 * y for y in prof], [v / tot for v in prof.values()], "-", f"{run} without", drawn)
             lay = [x for x in (read_csv(os.path.join(d, "layering.csv")) if os.path.exists(os.path.join(d, "layering.csv")) else [])
                    if abs(f(x, "wall_shear_rate") - rate) < 1e-6 * rate]
-            ax.plot([1e3 * f(x, "y") for x in lay], [f(x, "fraction") for x in lay], "--", label=f"{run} {name}")
+            draw(ax, [1e3 * f(x, "y") for x in lay], [f(x, "fraction") for x in lay], "--", f"{run} {name}", drawn)
             ax.set_title(f"run {run}: centroids across the gap at {rate:.3g} 1/s", fontsize=9)
         ax.set_xlabel("y (mm)"), ax.set_ylabel("fraction of centroids"), ax.legend(fontsize=7)
     fig.suptitle("Break-up (issue 23): the same runs with and without bubbles that break")
