@@ -83,11 +83,40 @@ def main():
             dt = resolved["integrator"]["dt"]
             k_e = [f_["k_e"] for f_ in resolved["forces"] if f_["type"] == "segment_contact"][0]
             check((dt, k_e) == ((1e-6, 1e5) if run == "II" else (2e-6, 1e4)), f"{run}: resolved dt {dt}, k_e {k_e}")
+    # relax_dt: the relaxation's time step, the sweep's left as the run's (a study without a
+    # preset); refused beside a preset.
+    study2 = {"name": "p", "threads": 1, "relax_dt": 5e-7,
+              "protocol": {"rates": [11.6], "hold_strain": 2}}
+    with open(os.path.join(work, "study2.json"), "w") as f:
+        json.dump(study2, f)
+    run_file = os.path.join(ROOT, "examples/polydisperse/lognormal_035.json")
+    relax, sweep = os.path.join(work, "p_relax.json"), os.path.join(work, "p_sweep.json")
+    cmd = ["/usr/bin/python3", os.path.join(ROOT, "workflow/scripts/make_pipeline.py"), "--run", run_file,
+           "--study", os.path.join(work, "study2.json"), "--shear", shear, "--relax", relax, "--sweep", sweep,
+           "--state", "../relax_p/relaxed_state.json", "--name", "p"]
+    subprocess.run(cmd, check=True)
+    with open(relax) as f:
+        r = json.load(f)
+    with open(sweep) as f:
+        s = json.load(f)
+    with open(run_file) as f:
+        base_dt = json.load(f)["integrator"]["dt"]
+    check(r["integrator"]["dt"] == 5e-7, f"relax_dt: the relaxation's dt is {r['integrator'].get('dt')}, want 5e-7")
+    check(s["integrator"]["dt"] == base_dt, f"relax_dt: the sweep's dt is {s['integrator'].get('dt')}, want {base_dt}")
+    out = subprocess.run([shear, "--config", relax, "--check"], capture_output=True, text=True)
+    check(out.returncode == 0, f"relax_dt: shear --check refused the relaxation: {out.stderr.strip()}")
+    study2["preset"] = "seed"
+    with open(os.path.join(work, "study2.json"), "w") as f:
+        json.dump(study2, f)
+    out = subprocess.run(cmd, capture_output=True, text=True)
+    check(out.returncode != 0 and "relax_dt with a preset" in out.stderr,
+          f"relax_dt beside a preset was not refused: rc {out.returncode}, {out.stderr.strip()}")
     for what in failures:
         print("FAIL:", what)
     if failures:
         sys.exit(1)
-    print("ok: presets in place of the runs' values, per-run preset and protocol, sweeps from the relaxed state")
+    print("ok: presets in place of the runs' values, per-run preset and protocol, sweeps from the relaxed state, "
+          "relax_dt")
     shutil.rmtree(work)
 
 

@@ -22,6 +22,11 @@ foam_for: {uniform_005_s2: {seed: 2}, lognormal_020_s2: {seed: 2},
            lognormal_035_s2: {seed: 2}, bidisperse_14_s2: {seed: 2}}
 figures: none
 threads: 1            # two runs side by side on 2 cores (docs/performance.md: the faster way)
+# The relaxation at half the sweep's time step: at 1e-6 s the lognormal and bidisperse foams do not
+# settle (a pair of nodes facing each other across a film keeps oscillating at 0.2 m/s); at
+# 5e-7 s lognormal 0.35 settles in about 0.1 s (docs/polydisperse.md, "Relaxing a polydisperse
+# foam"). The sweeps keep 1e-6 s.
+relax_dt: 5.0e-7
 protocol:
   rates: [11.6, 5.384243046990824, 2.4991442404369844]
   hold_strain: 20

@@ -97,6 +97,16 @@ def main():
 
     relax = copy.deepcopy(base)
     relax["description"] = f"{base.get('description', '')} [study {study['name']}: relaxation only]"
+    # The relaxation's own time step (relax_dt), the sweep keeping the run's: the polydisperse
+    # foams do not settle at 1e-6 s, where two nodes facing each other across a film sit at the
+    # explicit limit and keep a pair oscillating, and do at 5e-7 s (docs/polydisperse.md,
+    # "Relaxing a polydisperse foam"). The relaxed state has no velocities, step or time, so the
+    # sweep does not see which step made it.
+    if "relax_dt" in study:
+        if preset:
+            sys.exit(f"make_pipeline.py: error: {a.study}: relax_dt with a preset ({preset}), which sets the time "
+                     "step itself; give the run's integrator a dt instead")
+        relax.setdefault("integrator", {})["dt"] = float(study["relax_dt"])
     sweep = copy.deepcopy(base)
     sweep["description"] = f"{base.get('description', '')} [study {study['name']}: sweep from the relaxed state]"
     del sweep["scene"]["foam"]
