@@ -285,7 +285,7 @@ TEST_CASE("a corrupted or truncated checkpoint is refused with a clear message")
 
 TEST_CASE("every example pipeline passes --check") {
   int checked = 0;
-  for (const std::string sub : {"", "/runs", "/breakup", "/polydisperse"}) {
+  for (const std::string sub : {"", "/runs", "/breakup", "/breakup_control", "/polydisperse"}) {
     const std::string folder = std::string(DYSMAL_SOURCE_DIR) + "/examples" + sub;
     if (!fs::exists(folder)) continue;
     for (const auto& e : fs::directory_iterator(folder)) {

@@ -1,0 +1,28 @@
+# The control of the break-up study (issue 23, docs/breakup.md, "The answer"): runs II and V at
+# the break-up study's protocol (116 -> 11.6 1/s at 10 per decade, 0.5-s holds) with a foam of the
+# sizes the low criterion's broken foam ends with, which never breaks (no breakup module):
+# examples/breakup_control/ (712 bubbles, bidisperse, radius ratio 1.42, 35 % large, 23 nodes at
+# the mean radius). If this foam layers below a transition as the unbroken seed foams do, the
+# break-up study's missing transition comes from the breaking; if it does not, from the sizes.
+# Not run yet: about 1.5 h per run on one thread (the broken foam's speed, 700-1000 steps/s).
+name: breakup_control
+results: workflow/results/breakup_control
+runs: [II, V]
+run_configs: examples/breakup_control
+preset: seed
+threads: 1            # two runs side by side on 2 cores
+protocol:
+  rates: [116.0, 92.14207522801665, 73.19105195970242, 58.13771910076358, 46.18043178420567, 36.682420857953204, 29.13788260551113, 23.145042853639005, 18.384761032548916, 14.60353477681234, 11.6]
+  holds: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5]
+  transient: 0.25
+  checkpoint_every: 0.1   # (no break-up, so no fold retries: the top-decade study's interval)
+observables:
+  wall_stress: {every: 250}
+  velocity_profile: {every: 1000}
+  deformation: {every: 1000}
+  layering: {every: 1000, series_every: 10000}
+  health: {every: 1000}
+  snapshots: {every: 0, at_hold_ends: [116.0, 11.6]}
+resources:
+  sweep: {mem_mb: 2000, runtime: 360}
+  relax: {mem_mb: 2000, runtime: 10}
