@@ -62,15 +62,16 @@ void relax_foam(Simulation& sim, const FoamRelaxation& r) {
       // five largest hold, so that one rattling bubble is told from a foam-wide drift; and the
       // state reached, to look at.
       std::vector<std::pair<double, int>> per;
+      double total = 0;
       for (std::size_t b = 0; b < s.bubble_count(); ++b) {
         double e = 0;
         for (int k = s.bubbles.first[b]; k < s.bubbles.first[b] + s.bubbles.count[b]; ++k)
           e += 0.5 * s.nodes.mass[k] *
                (s.nodes.vx[k] * s.nodes.vx[k] + s.nodes.vy[k] * s.nodes.vy[k]);
         per.emplace_back(e, int(b));
+        total += e;
       }
       std::sort(per.rbegin(), per.rend());
-      const double total = kinetic_energy(s);
       double top5 = 0;
       for (std::size_t k = 0; k < std::min<std::size_t>(5, per.size()); ++k) top5 += per[k].first;
       std::string where;
