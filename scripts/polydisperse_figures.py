@@ -17,7 +17,17 @@ samples; for each measure the means of the first and the second four blocks are 
 the standard error of their difference, s / sqrt(2) for s the standard deviation of the 8 block
 means (blocks taken as independent). The table's "halves" column gives |m2 - m1| over that error
 for the four measures (speed, vorticity, correlation length, D2min) and says "ok" where all four
-are at most 2, "longer" where one is not: that hold should be lengthened.
+are at most 2, "longer" where one is not: that hold should be lengthened. How often a stationary
+series fails by chance: with independent normal blocks the ratio r is sqrt(7 t^2 / (6 + t^2)) for
+t Student's with 6 degrees of freedom (the total sum of squares is the within-halves one plus
+2 (m2 - m1)^2), so r > 2 where |t| > sqrt(8): 3.0 % of the time for one measure, 12 % for any of
+four independent ones; r never exceeds sqrt(7) = 2.65 (tests/polydisperse_figures_check.py
+checks the 3.0 % by drawing). The "drift" column gives, for the measure with the largest ratio,
+(m2 - m1) over the window's mean: how much a failed hold's numbers move, beside how much the
+foams differ.
+
+A second table gives, per foam and rate where both seeds have the hold, each measure's two-seed
+mean and half difference (the seed spread).
 
   polydisperse_figures.py [--results workflow/results/polydisperse] [--out DIR]
 """
@@ -69,13 +79,21 @@ SWIRL = ["nonaffine_speed", "nonaffine_vorticity", "correlation_length", "d2min"
 def halves(samples):
     """|m2 - m1| / (s / sqrt(2)) for the 8 blocks of one window's samples (module docstring); 0
     where the series is constant, None with fewer than 8 samples."""
+    got = halves_drift(samples)
+    return None if got is None else got[0]
+
+
+def halves_drift(samples):
+    """(the halves ratio, (m2 - m1) / mean of the blocks) of one window's samples, or None."""
     if len(samples) < 8:
         return None
     n = len(samples) // 8
     blocks = [statistics.mean(samples[k * n:(k + 1) * n]) for k in range(8)]
-    diff = abs(statistics.mean(blocks[4:]) - statistics.mean(blocks[:4]))
+    d = statistics.mean(blocks[4:]) - statistics.mean(blocks[:4])
     err = statistics.stdev(blocks) / math.sqrt(2)
-    return 0.0 if diff == 0 else (diff / err if err > 0 else float("inf"))
+    m = statistics.mean(blocks)
+    ratio = 0.0 if d == 0 else (abs(d) / err if err > 0 else float("inf"))
+    return ratio, (d / m if m != 0 else float("nan"))
 
 
 def convergence(run_dir, rows):
@@ -93,7 +111,7 @@ def convergence(run_dir, rows):
         end = f(r, "hold_end_time")
         lo = start + transient * (end - start)
         window = [x for x in series if lo <= f(x, "time") <= end]
-        out.append({k: halves([f(x, k) for x in window]) for k in SWIRL})
+        out.append({k: halves_drift([f(x, k) for x in window]) for k in SWIRL})
         start = end
     return out
 
@@ -102,7 +120,21 @@ def halves_cell(ratios):
     got = [ratios.get(k) for k in SWIRL]
     if not ratios or any(v is None for v in got):
         return "-"
+    got = [v[0] for v in got]
     return ("ok " if all(v <= 2 for v in got) else "longer ") + "/".join(f"{v:.1f}" for v in got)
+
+
+def drift_cell(ratios):
+    """The measure with the largest halves ratio: its name and (m2 - m1) / mean in percent."""
+    got = {k: ratios.get(k) for k in SWIRL}
+    if not ratios or any(v is None for v in got.values()):
+        return "-"
+    k = max(SWIRL, key=lambda k: got[k][0])
+    return f"{SHORT[k]} {100 * got[k][1]:+.0f} %"
+
+
+SHORT = {"nonaffine_speed": "speed", "nonaffine_vorticity": "vorticity", "correlation_length": "length",
+         "d2min": "D2min"}
 
 
 def load(results, run):
@@ -115,6 +147,7 @@ def load(results, run):
     for r, c in zip(rows, convergence(d, rows)):
         r["layering_contrast"] = contrast.get(round(f(r, "wall_shear_rate"), 6), float("nan"))
         r["halves"] = halves_cell(c)
+        r["drift"] = drift_cell(c)
     # the relaxed foam's sizes: the relaxation folder has bubble_sizes.csv; the sweep's own may too
     p = polydispersity(d)
     if math.isnan(p):
@@ -128,6 +161,26 @@ COLUMNS = [("shear_stress", "tau (Pa)", "{:.3g}"), ("stress_dimless", "tau<d>/si
            ("nonaffine_speed", "non-affine rms (m/s)", "{:.3g}"),
            ("nonaffine_vorticity", "vorticity (1/s)", "{:.3g}"), ("swirl_length", "swirl length / <d>", "{:.3g}"),
            ("d2min", "D2min / <d>^2", "{:.3g}")]
+
+
+def seed_table(data):
+    """(foam, mean polydispersity, rate, cells) for every foam and rate that both seeds have."""
+    out = []
+    for foam in FOAMS:
+        a, b = data.get(foam), data.get(foam + "_s2")
+        if not a or not b:
+            continue
+        rb = {round(f(r, "wall_shear_rate"), 6): r for r in b["rows"]}
+        for ra in a["rows"]:
+            rate = round(f(ra, "wall_shear_rate"), 6)
+            if rate not in rb:
+                continue
+            cells = []
+            for k, _, fmt in COLUMNS:
+                x, y = f(ra, k), f(rb[rate], k)
+                cells.append(fmt.format((x + y) / 2) + " +- " + fmt.format(abs(x - y) / 2))
+            out.append((foam, (a["polydispersity"] + b["polydispersity"]) / 2, rate, cells))
+    return out
 
 
 def main():
@@ -144,13 +197,20 @@ def main():
     if not data:
         sys.exit(f"polydisperse_figures.py: error: no run of {a.results} has a summary.csv yet")
     print("| run | polydispersity | holds | wall rate (1/s) | " + " | ".join(c[1] for c in COLUMNS)
-          + " | halves (speed/vorticity/length/D2min) |")
-    print("|---|---|---|---|" + "---|" * (len(COLUMNS) + 1))
+          + " | halves (speed/vorticity/length/D2min) | drift |")
+    print("|---|---|---|---|" + "---|" * (len(COLUMNS) + 2))
     for run, d in data.items():
         for r in d["rows"]:
             cells = [fmt.format(f(r, k)) for k, _, fmt in COLUMNS]
             print(f"| {run} | {d['polydispersity']:.3f} | {len(d['rows'])} | {f(r, 'wall_shear_rate'):.3g} | "
-                  + " | ".join(cells) + f" | {r['halves']} |")
+                  + " | ".join(cells) + f" | {r['halves']} | {r['drift']} |")
+    seeds = seed_table(data)
+    if seeds:
+        print("\nTwo seeds: mean +- half difference\n")
+        print("| foam | polydispersity | wall rate (1/s) | " + " | ".join(c[1] for c in COLUMNS) + " |")
+        print("|---|---|---|" + "---|" * len(COLUMNS))
+        for foam, p, rate, cells in seeds:
+            print(f"| {foam} | {p:.3f} | {rate:.3g} | " + " | ".join(cells) + " |")
 
     import matplotlib
     matplotlib.use("Agg")

@@ -8,8 +8,18 @@ a quarter (windows 0.25-1 s and 1.5-3 s), every measure constant (ratio 0) but t
 which ramps linearly in the first window; for 8 blocks of a linear series the halves differ by 4
 block steps against s / sqrt(2) = stdev(0..7) / sqrt(2) = 1.732 steps, a ratio of 2.31 > 2: the
 first hold "longer 0.0/2.3/0.0/0.0", the second "ok 0.0/0.0/0.0/0.0"; a run without swirl.csv "-".
+The first hold's drift: its window holds samples k = 25..100 (9 per block, k = 25..96 used), so
+the halves' means are 0.425 and 0.785 against a mean of 0.605, "vorticity +60 %" (59.5 %). The
+two seeds' table: two rows (both rates), the seeds equal, so the stress is "2 +- 0" and "1 +- 0".
+How often a stationary series fails the halves check by chance (the script's docstring): for 8
+independent normal blocks, the ratio exceeds 2 where Student's t with 6 degrees of freedom exceeds
+sqrt(8), P = 1 - sin(a) (1 + cos^2(a) / 2 + 3 cos^4(a) / 8) with tan(a) = sqrt(8 / 6): 0.0300.
+20000 seeded draws through the script's own halves() give it within 4 binomial standard errors
+(0.0048).
   polydisperse_figures_check.py WORKDIR"""
+import math
 import os
+import random
 import re
 import shutil
 import subprocess
@@ -18,6 +28,20 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from csv_fixture import write_csv  # noqa: E402
+
+
+def chance_rate(failures):
+    sys.path.insert(0, os.path.join(ROOT, "scripts"))
+    from polydisperse_figures import halves
+    a = math.atan(math.sqrt(8 / 6))
+    want = 1 - math.sin(a) * (1 + math.cos(a) ** 2 / 2 + 3 * math.cos(a) ** 4 / 8)
+    rng = random.Random(22)
+    n = 20000
+    got = sum(halves([rng.gauss(0, 1) for _ in range(8)]) > 2 for _ in range(n)) / n
+    err = math.sqrt(want * (1 - want) / n)
+    if abs(got - want) > 4 * err:
+        failures.append(f"chance failure rate {got:.4f}, want {want:.4f} +- {4 * err:.4f}")
+    return got, want
 
 
 def main():
@@ -43,12 +67,14 @@ def main():
     out = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts/polydisperse_figures.py"),
                           "--results", work, "--out", os.path.join(work, "fig")], capture_output=True, text=True)
     failures = []
+    chance, chance_want = chance_rate(failures)
     if out.returncode != 0:
         failures.append(f"rc {out.returncode}: {out.stderr}")
     lines = out.stdout.splitlines()
     header = next((line for line in lines if line.startswith("| run |")), "")
     names = [c.strip() for c in header.strip("|").split("|")]
-    rows = [[c.strip() for c in line.strip("|").split("|")] for line in lines if re.match(r"\| lognormal_020", line)]
+    first = lines[:next((i for i, line in enumerate(lines) if line.startswith("Two seeds")), len(lines))]
+    rows = [[c.strip() for c in line.strip("|").split("|")] for line in first if re.match(r"\| lognormal_020", line)]
     if len(rows) != 4:
         failures.append(f"{len(rows)} rows, want 4 (two runs, two rates):\n{out.stdout}")
     for r in rows:
@@ -64,13 +90,21 @@ def main():
         got = row.get("halves (speed/vorticity/length/D2min)")
         if got != want:
             failures.append(f"{row.get('run')} at {row.get('wall rate (1/s)')}: halves {got}, want {want}")
+        want = ("-" if row.get("run", "").endswith("_s2") else
+                "vorticity +60 %" if row.get("wall rate (1/s)") == "11.6" else "speed +0 %")
+        if row.get("drift") != want:
+            failures.append(f"{row.get('run')} at {row.get('wall rate (1/s)')}: drift {row.get('drift')}, want {want}")
+    seeds = [line for line in lines if re.match(r"\| lognormal_020 \| 0.333 \| (11.6 \| 2|2.5 \| 1) \+- 0 \|", line)]
+    if len(seeds) != 2:
+        failures.append(f"two seeds' table: {len(seeds)} rows of stress 2 +- 0 and 1 +- 0, want 2:\n{out.stdout}")
     if not os.path.exists(os.path.join(work, "fig", "polydisperse.png")):
         failures.append("no figure")
     for f in failures:
         print("FAIL:", f)
     if failures:
         sys.exit(1)
-    print("ok: polydispersity, layering contrast and the swirl halves check as computed by hand, both seeds found")
+    print("ok: polydispersity, layering contrast, the swirl halves check and drift as computed by hand, both "
+          f"seeds found and averaged; chance failure rate {chance:.4f} against {chance_want:.4f}")
     shutil.rmtree(work)
 
 
