@@ -48,6 +48,11 @@ if(DYSMAL_PYTHON3)
   add_test(NAME "swirl picture: plot_nonaffine.py reads the engine's non-affine speed from snapshots"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/nonaffine_picture.py $<TARGET_FILE:shear>
                    ${CMAKE_CURRENT_BINARY_DIR}/nonaffine_picture)
+  # The swirl film (issue 22): scripts/swirl_frames.py's non-affine trajectories on a constructed
+  # shear across the periodic boundary, and its continuation of the tiny sweep's final state.
+  add_test(NAME "swirl film: swirl_frames.py takes out a pure shear and films a continued state"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/swirl_frames_check.py $<TARGET_FILE:shear>
+                   ${CMAKE_CURRENT_BINARY_DIR}/swirl_frames_check)
   # The break-up study's comparison (issue 23): the runs without break-up averaged over the
   # break-up holds' windows, checked on made-up folders with answers known by hand.
   add_test(NAME "break-up comparison: breakup_compare.py averages the runs without break-up over the same windows"

@@ -185,6 +185,8 @@ int run_shear_study(const ShearOptions& o) {
       }
     }
     apply_perturbation(sim, o);
+    // A scene from a state file starts at that state's step: count this run's steps only.
+    first_step = sim.state.step;
     // The relaxation has no checkpoint: a signal before this point ends the process as usual.
     install_stop_handlers();
     sim.stop_flag = stop_flag();

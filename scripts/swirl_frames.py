@@ -1,0 +1,230 @@
+#!/usr/bin/python3
+"""A film of the non-affine motion (issue 22's pictures): continue a study's foam from one of its
+states for a short wall strain with snapshots, then draw every snapshot's bubbles coloured by
+their non-affine speed, the frames as a GIF, and the bubbles' non-affine trajectories.
+
+  /usr/bin/python3 scripts/swirl_frames.py SOURCE --pipeline SWEEP.json --rate R --out DIR
+      [--strain 1] [--frames 20] [--threads 1] [--magnify 5] [--shear build/shear]
+
+SOURCE is a sweep's `checkpoint.dat` or a state JSON (`final_state.json`, `relaxed_state.json`):
+its positions, velocities, forces, masses and outline weights are the continuation's start (the
+checkpoint's `state`, written out as DIR/state.json). SWEEP.json is the run's sweep pipeline
+(materials, forces, redistribution, integrator), whose protocol is replaced by one hold at the
+wall rate R (1/s) for the wall strain asked and whose observables by `snapshots` (FRAMES + 1 of
+them, evenly spaced) and `swirl`. DIR must not exist. It gets the pipeline, the run
+(DIR/run/, with swirl.csv and the snapshots), frames/frame_NN.png, swirl.gif and
+trajectories.png.
+
+The non-affine velocity of a bubble is plot_nonaffine.py's (the `swirl` observable's): its
+nodes' mean velocity minus the binned mean flow at its height. Its non-affine trajectory is the
+sum, frame to frame, of its centroid's displacement minus the binned mean displacement at its
+height (the same construction, applied to displacements, with x unwrapped across the periodic
+boundary): what is left when the mean shear's own advection is taken out. trajectories.png draws
+each bubble's, magnified (--magnify), from its centroid in the first frame; a collective swirl
+shows as neighbouring trajectories curling together, a cage rattle as short tangles.
+"""
+import argparse
+import copy
+import glob
+import json
+import math
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_nonaffine as pn  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def fail(msg):
+    sys.exit(f"swirl_frames.py: error: {msg}")
+
+
+def read_state(path):
+    with open(path, "rb") as f:
+        head = f.read(19)
+        f.seek(0)
+        if head.startswith(b"dysmal-checkpoint-"):
+            f.readline()
+            doc = json.loads(f.read())
+            if "state" not in doc:
+                fail(f"{path}: a checkpoint without a state")
+            return doc["state"]
+        doc = json.loads(f.read())
+    if doc.get("format") != "dysmal-state-1":
+        fail(f"{path}: not a dysmal state (format {doc.get('format')!r}) nor a checkpoint")
+    return doc
+
+
+def make_pipeline(sweep, state_path, rate, strain, frames, threads):
+    p = copy.deepcopy(sweep)
+    dt = p["integrator"]["dt"]
+    hold = strain / rate
+    steps = round(hold / dt)
+    every = steps // frames
+    if every < 1:
+        fail(f"{frames} frames over {steps} steps")
+    p["scene"] = {"box": sweep["scene"]["box"], "state": os.path.abspath(state_path)}
+    p["protocol"] = {"rates": [rate], "hold": every * frames * dt, "transient": 0.0,
+                     "checkpoint_every": every * frames * dt}
+    swirl = next((o for o in sweep.get("observables", []) if o.get("type") == "swirl"), {"type": "swirl"})
+    p["observables"] = [swirl, {"type": "snapshots", "every": every}]
+    p["threads"] = threads
+    p.pop("output", None)
+    p["description"] = (f"swirl_frames.py: {strain:g} wall strain at {rate:g} 1/s from {state_path}, "
+                        f"a snapshot every {every} steps")
+    for key in ("preset", "preset_applied", "foam_relaxation"):
+        p.pop(key, None)
+    return p
+
+
+def bubbles(snapshot):
+    points, velocity, rings, (y0, y1), (xmin, xmax) = pn.read(snapshot)
+    centres, vels, polys = [], [], []
+    for ring in rings:
+        poly = [points[i] for i in ring]
+        polys.append(poly)
+        centres.append(pn.centroid(poly))
+        vs = [velocity[i] for i in ring]
+        vels.append((sum(v[0] for v in vs) / len(vs), sum(v[1] for v in vs) / len(vs)))
+    return {"centres": centres, "vels": vels, "polys": polys, "walls": (y0, y1), "x": (xmin, xmax)}
+
+
+def trajectories(frames, bins):
+    """Per bubble, the cumulative non-affine displacement at every frame (module docstring)."""
+    period = frames[0]["x"][1] - frames[0]["x"][0]
+    n = len(frames[0]["centres"])
+    paths = [[(0.0, 0.0)] for _ in range(n)]
+    for a, b in zip(frames, frames[1:]):
+        if len(b["centres"]) != n:
+            fail("the bubble count changed between snapshots")
+        d = []
+        for (xa, ya), (xb, yb) in zip(a["centres"], b["centres"]):
+            dx = xb - xa
+            dx -= period * round(dx / period)
+            d.append((dx, yb - ya))
+        mid = [(xa, (ya + yb) / 2) for (xa, ya), (_, yb) in zip(a["centres"], b["centres"])]
+        u = pn.nonaffine(mid, d, *a["walls"], bins)
+        for i in range(n):
+            px, py = paths[i][-1]
+            paths[i].append((px + u[i][0], py + u[i][1]))
+    return paths
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("source")
+    ap.add_argument("--pipeline", required=True, help="the run's sweep pipeline JSON")
+    ap.add_argument("--rate", type=float, required=True, help="wall shear rate (1/s)")
+    ap.add_argument("--strain", type=float, default=1.0, help="wall strain to run (1)")
+    ap.add_argument("--frames", type=int, default=20)
+    ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--bins", type=int, default=20)
+    ap.add_argument("--magnify", type=float, default=5.0, help="scale of the drawn trajectories (5)")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--shear", default=os.path.join(ROOT, "build", "shear"))
+    a = ap.parse_args()
+    if not (a.rate > 0 and a.strain > 0 and a.frames >= 2 and a.magnify > 0):
+        fail("--rate and --strain must be positive, --frames at least 2, --magnify positive")
+    if os.path.exists(a.out):
+        fail(f"{a.out} exists; remove it or give another --out")
+    if not os.path.exists(a.shear):
+        fail(f"{a.shear} not found: build first (scripts/build.sh)")
+    state = read_state(a.source)
+    sweep = json.load(open(a.pipeline))
+    os.makedirs(os.path.join(a.out, "frames"))
+    state_path = os.path.join(a.out, "state.json")
+    json.dump(state, open(state_path, "w"))
+    pipe = make_pipeline(sweep, state_path, a.rate, a.strain, a.frames, a.threads)
+    pipe_path = os.path.join(a.out, "pipeline.json")
+    json.dump(pipe, open(pipe_path, "w"), indent=2)
+    run = os.path.join(a.out, "run")
+    print(f"swirl_frames.py: {a.strain:g} wall strain at {a.rate:g} 1/s from t = {state.get('time', 0):.4g} s "
+          f"into {run}", file=sys.stderr)
+    rc = subprocess.run([a.shear, "--config", pipe_path, "--out", run, "--threads", str(a.threads)]).returncode
+    if rc != 0:
+        fail(f"shear exited {rc}")
+    snaps = sorted(glob.glob(os.path.join(run, "snapshots", "*.vtp")))
+    if len(snaps) < 2:
+        fail(f"{len(snaps)} snapshots in {run}/snapshots")
+    frames = [bubbles(s) for s in snaps]
+    times = [float(os.path.basename(s).split("_")[1].split(".")[0]) * pipe["integrator"]["dt"] for s in snaps]
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import PillowWriter
+    from matplotlib.collections import PolyCollection
+
+    y0, y1 = frames[0]["walls"]
+    xmin, xmax = frames[0]["x"]
+    wall_speed = a.rate * (y1 - y0)
+    fig, ax = plt.subplots(figsize=(10, 10 * (y1 - y0) / (xmax - xmin) + 1.0))
+    writer = PillowWriter(fps=5)
+    rms_all = []
+    with writer.saving(fig, os.path.join(a.out, "swirl.gif"), dpi=70):
+        for k, (fr, t) in enumerate(zip(frames, times)):
+            ax.clear()
+            u = pn.nonaffine(fr["centres"], fr["vels"], y0, y1, a.bins)
+            speed = [math.hypot(*w) for w in u]
+            rms = math.sqrt(sum(s * s for s in speed) / len(speed))
+            rms_all.append(rms)
+            coll = PolyCollection([[(x * 1e3, y * 1e3) for x, y in p] for p in fr["polys"]],
+                                  array=[s / wall_speed for s in speed], cmap="viridis", edgecolors="0.3",
+                                  linewidths=0.3)
+            coll.set_clim(0, 0.3)
+            ax.add_collection(coll)
+            ax.quiver([c[0] * 1e3 for c in fr["centres"]], [c[1] * 1e3 for c in fr["centres"]],
+                      [w[0] for w in u], [w[1] for w in u], color="tab:red", width=0.0015,
+                      scale=2 * wall_speed, scale_units="width")
+            for y in (y0, y1):
+                ax.axhline(y * 1e3, color="k", lw=1)
+            ax.set_xlim(xmin * 1e3, xmax * 1e3)
+            ax.set_ylim(y0 * 1e3 - 0.2, y1 * 1e3 + 0.2)
+            ax.set_aspect("equal")
+            ax.set_xlabel("x (mm)")
+            ax.set_ylabel("y (mm)")
+            ax.set_title(f"t = {t:.3f} s, wall strain {a.rate * (t - times[0]):.2f} at {a.rate:.3g} 1/s: "
+                         f"non-affine speed over the walls' {wall_speed:.3g} m/s (colour 0-0.3), rms {rms:.3g} m/s",
+                         fontsize=8)
+            fig.savefig(os.path.join(a.out, "frames", f"frame_{k:02d}.png"), dpi=110)
+            writer.grab_frame()
+    plt.close(fig)
+
+    paths = trajectories(frames, a.bins)
+    fig, ax = plt.subplots(figsize=(10, 10 * (y1 - y0) / (xmax - xmin) + 1.0))
+    coll = PolyCollection([[(x * 1e3, y * 1e3) for x, y in p] for p in frames[0]["polys"]], facecolors="0.93",
+                          edgecolors="0.6", linewidths=0.3)
+    ax.add_collection(coll)
+    ends = []
+    for (cx, cy), path in zip(frames[0]["centres"], paths):
+        ax.plot([(cx + a.magnify * px) * 1e3 for px, py in path], [(cy + a.magnify * py) * 1e3 for px, py in path],
+                lw=0.8, color="tab:blue")
+        ends.append(math.hypot(*path[-1]))
+    mean_d = 2 * sum(math.sqrt(abs(pn_area(p)) / math.pi) for p in frames[0]["polys"]) / len(frames[0]["polys"])
+    rms_end = math.sqrt(sum(e * e for e in ends) / len(ends))
+    for y in (y0, y1):
+        ax.axhline(y * 1e3, color="k", lw=1)
+    ax.set_xlim(xmin * 1e3, xmax * 1e3)
+    ax.set_ylim(y0 * 1e3 - 0.2, y1 * 1e3 + 0.2)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.set_title(f"non-affine trajectories over wall strain {a.rate * (times[-1] - times[0]):.2f} at {a.rate:.3g} 1/s, "
+                 f"x{a.magnify:g}, from {len(frames)} snapshots; rms end displacement {rms_end / mean_d:.3f} <d>",
+                 fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, "trajectories.png"), dpi=130)
+    print(f"frames: {len(frames)}, rms non-affine speed {min(rms_all):.3g}-{max(rms_all):.3g} m/s; "
+          f"rms non-affine displacement at the end {rms_end / mean_d:.3f} <d> (<d> = {mean_d * 1e3:.3f} mm)")
+    print(f"figures: {a.out}/frames/, {a.out}/swirl.gif, {a.out}/trajectories.png")
+
+
+def pn_area(poly):
+    return 0.5 * sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in zip(poly, poly[1:] + poly[:1]))
+
+
+if __name__ == "__main__":
+    main()
