@@ -12,8 +12,10 @@ checkpoint's `state`, written out as DIR/state.json). SWEEP.json is the run's sw
 (materials, forces, redistribution, integrator), whose protocol is replaced by one hold at the
 wall rate R (1/s) for the wall strain asked and whose observables by `snapshots` (FRAMES + 1 of
 them, evenly spaced) and `swirl`. DIR must not exist. It gets the pipeline, the run
-(DIR/run/, with swirl.csv and the snapshots), frames/frame_NN.png, swirl.gif and
-trajectories.png.
+(DIR/run/, with swirl.csv and the snapshots), frames/frame_NN.png, swirl.gif,
+trajectories.png and frames.csv: per snapshot the rms non-affine speed and the correlation
+length of the non-affine velocity (the `swirl` observable's, so both equal swirl.csv's where a
+sample falls on a snapshot's step), and the correlation lengths of its x and y components alone.
 
 The non-affine velocity of a bubble is plot_nonaffine.py's (the `swirl` observable's): its
 nodes' mean velocity minus the binned mean flow at its height. Its non-affine trajectory is the
@@ -113,6 +115,44 @@ def trajectories(frames, bins):
     return paths
 
 
+def correlation_length(centres, u, period, dr, r_max, component=None):
+    """The `swirl` observable's correlation length (observables/Swirl.cc, correlation_length):
+    C(r) = <u_i . u_j> / <u . u> over pairs in bins of dr up to r_max (minimum image in x), the
+    first r where C falls below 1/e, interpolated linearly between bin centres from C(0) = 1;
+    r_max when it never does, 0 for a zero field. With component 0 or 1, the same for u_x u_x or
+    u_y u_y alone: a layer sliding past the mean flow correlates u_x along the layers and leaves
+    u_y alone, a swirl correlates both."""
+    n = len(centres)
+    dot = ((lambda a, b: a[0] * b[0] + a[1] * b[1]) if component is None
+           else (lambda a, b: a[component] * b[component]))
+    self = sum(dot(v, v) for v in u) / n
+    if not self > 0:
+        return 0.0
+    bins = max(1, math.ceil(r_max / dr))
+    total, count = [0.0] * bins, [0] * bins
+    for i in range(n):
+        xi, yi = centres[i]
+        for j in range(i + 1, n):
+            dx = centres[j][0] - xi
+            if period > 0:
+                dx -= period * round(dx / period)
+            r = math.hypot(dx, centres[j][1] - yi)
+            if r >= r_max:
+                continue
+            k = min(bins - 1, int(r / dr))
+            total[k] += dot(u[i], u[j])
+            count[k] += 1
+    r_prev, c_prev, target = 0.0, 1.0, math.exp(-1.0)
+    for k in range(bins):
+        if count[k] == 0:
+            continue
+        r, c = (k + 0.5) * dr, total[k] / count[k] / self
+        if c < target:
+            return r_prev + (c_prev - target) / (c_prev - c) * (r - r_prev)
+        r_prev, c_prev = r, c
+    return r_max
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("source")
@@ -123,6 +163,8 @@ def main():
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--bins", type=int, default=20)
     ap.add_argument("--magnify", type=float, default=5.0, help="scale of the drawn trajectories (5)")
+    ap.add_argument("--correlation-bin", type=float, default=None,
+                    help="bin of C(r) over <d> (default: the pipeline's swirl observable's, 0.25)")
     ap.add_argument("--out", required=True)
     ap.add_argument("--shear", default=os.path.join(ROOT, "build", "shear"))
     a = ap.parse_args()
@@ -161,6 +203,12 @@ def main():
     y0, y1 = frames[0]["walls"]
     xmin, xmax = frames[0]["x"]
     wall_speed = a.rate * (y1 - y0)
+    swirl = next(o for o in pipe["observables"] if o["type"] == "swirl")
+    d_mean = 2 * sum(b["nominal_radius"] for b in state["bubbles"]) / len(state["bubbles"])
+    dr = (a.correlation_bin or swirl.get("correlation_bin", 0.25)) * d_mean
+    period = xmax - xmin if pipe["scene"]["box"].get("periodic_x") else 0.0
+    r_max = 0.5 * min(period if period > 0 else math.inf, y1 - y0)
+    lengths = []
     fig, ax = plt.subplots(figsize=(10, 10 * (y1 - y0) / (xmax - xmin) + 1.0))
     writer = PillowWriter(fps=5)
     rms_all = []
@@ -171,6 +219,7 @@ def main():
             speed = [math.hypot(*w) for w in u]
             rms = math.sqrt(sum(s * s for s in speed) / len(speed))
             rms_all.append(rms)
+            lengths.append([correlation_length(fr["centres"], u, period, dr, r_max, c) for c in (None, 0, 1)])
             coll = PolyCollection([[(x * 1e3, y * 1e3) for x, y in p] for p in fr["polys"]],
                                   array=[s / wall_speed for s in speed], cmap="viridis", edgecolors="0.3",
                                   linewidths=0.3)
@@ -219,7 +268,15 @@ def main():
     fig.savefig(os.path.join(a.out, "trajectories.png"), dpi=130)
     print(f"frames: {len(frames)}, rms non-affine speed {min(rms_all):.3g}-{max(rms_all):.3g} m/s; "
           f"rms non-affine displacement at the end {rms_end / mean_d:.3f} <d> (<d> = {mean_d * 1e3:.3f} mm)")
-    print(f"figures: {a.out}/frames/, {a.out}/swirl.gif, {a.out}/trajectories.png")
+    with open(os.path.join(a.out, "frames.csv"), "w") as f:
+        f.write("step,time,nonaffine_speed,correlation_length,correlation_length_x,correlation_length_y\n")
+        for s_, t, rms, ls in zip(snaps, times, rms_all, lengths):
+            step = int(os.path.basename(s_).split("_")[1].split(".")[0])
+            f.write(f"{step},{t:.12g},{rms:.10g}," + ",".join(f"{v:.10g}" for v in ls) + "\n")
+    mean = [sum(ls[c] for ls in lengths) / len(lengths) / d_mean for c in range(3)]
+    print(f"correlation length over <d> (nominal {d_mean * 1e3:.4g} mm), mean of the frames: {mean[0]:.3g} "
+          f"(u), {mean[1]:.3g} (u_x alone), {mean[2]:.3g} (u_y alone)")
+    print(f"figures: {a.out}/frames/, {a.out}/swirl.gif, {a.out}/trajectories.png; per frame: {a.out}/frames.csv")
 
 
 def pn_area(poly):

@@ -9,8 +9,10 @@
    0.05 between frames 2 and 3: it ends with a y-trajectory of exactly 0.05 (only x is corrected).
 2. End to end on the tiny sweep (12 bubbles): swirl_frames.py continues its final state for
    wall strain 0.2 at 200 1/s with 4 frames: 5 snapshots, 5 frame PNGs, the GIF and the
-   trajectory figure; the continuation's first snapshot is at the state's own step; it refuses
-   an --out that exists.
+   trajectory figure; the continuation's first snapshot is at the state's own step; frames.csv's
+   rms speed and correlation length (the script's own Python, from the snapshots) equal the
+   engine's swirl.csv at the steps both have, to 1e-6 of the value (the snapshots' and CSVs'
+   printing keeps more digits); it refuses an --out that exists.
 
   tests/swirl_frames_check.py SHEAR_BINARY WORKDIR
 """
@@ -86,6 +88,18 @@ def end_to_end(shear, work, failures):
         failures.append(f"first snapshot {os.path.basename(snaps[0])}, want the state's step {state['step']}")
     if len(glob.glob(os.path.join(out, "frames", "frame_*.png"))) != 5:
         failures.append("want 5 frame PNGs")
+    sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
+    from study_csv import read_csv
+    mine = {int(r["step"]): r for r in read_csv(os.path.join(out, "frames.csv"))}
+    engine = {int(r["step"]): r for r in read_csv(os.path.join(out, "run", "swirl.csv"))}
+    common = sorted(set(mine) & set(engine))
+    if len(common) < 2:
+        failures.append(f"frames.csv and swirl.csv share {len(common)} steps, want 2 or more")
+    for step in common:
+        for a, b in (("nonaffine_speed", "nonaffine_speed"), ("correlation_length", "correlation_length")):
+            x, y = float(mine[step][a]), float(engine[step][b])
+            if not abs(x - y) <= 1e-6 * abs(y):
+                failures.append(f"step {step}: {a} {x:.10g} (script) against {y:.10g} (swirl.csv)")
     for f in ("swirl.gif", "trajectories.png"):
         if not os.path.exists(os.path.join(out, f)):
             failures.append(f"no {f}")
