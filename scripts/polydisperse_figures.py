@@ -4,8 +4,10 @@ workflow/config/polydisperse.yaml (and its second seed where it has run), per wa
 flow curve, tau<d>/sigma against Ca, deformation and nematic order, the layering contrast (the
 seed's Fig. 3 measure: std/mean of the centroid histogram's bin fractions, layering.csv) and the
 swirl measures (summary.csv: rms non-affine speed (m/s), vorticity (1/s),
-correlation length over <d>, D2min). Prints one markdown table and draws one figure of six
-panels against the foams' measured polydispersity (std/mean of the nominal radii).
+correlation length over <d>, D2min). Prints one markdown table and draws two figures:
+polydisperse.png, six panels against the foams' measured polydispersity (std/mean of the
+nominal radii), and polydisperse_flow.png, the flow curve, tau<d>/sigma against Ca and the
+deformation per foam.
 
 Each run's folder may be finished (summary.csv) or not: the holds it has finished are used, and
 the table says how many each run has. A measure's seed spread is the two seeds' half difference.
@@ -212,38 +214,97 @@ def main():
         for foam, p, rate, cells in seeds:
             print(f"| {foam} | {p:.3f} | {rate:.3g} | " + " | ".join(cells) + " |")
 
+    out = a.out or os.path.join(a.results, "figures")
+    os.makedirs(out, exist_ok=True)
+    for path in draw(data, out):
+        print(f"figure: {path}")
+
+
+def positive(values):
+    """Whether a log axis can show these: some finite value above zero."""
+    return any(v > 0 and math.isfinite(v) for v in values)
+
+
+MARK = {"uniform_005": "o", "lognormal_020": "o", "lognormal_035": "o", "bidisperse_14": "D"}
+
+
+def draw(data, out):
+    """polydisperse.png: the structure and swirl measures against polydispersity, one colour per
+    rate, the uniform and lognormal foams joined, the bidisperse foam a diamond, seed 2 open;
+    polydisperse_flow.png: per foam, the flow curve, tau<d>/sigma against Ca, and the deformation
+    and non-affine speed (over the walls' relative speed) against the wall rate."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    panels = [("shear_stress", "stress (Pa)"), ("layering_contrast", "layering contrast"),
-              ("nonaffine_speed", "non-affine rms speed (m/s)"), ("swirl_length", "swirl length / <d>"),
-              ("d2min", "D2min / <d>^2"), ("nematic_order", "nematic order S")]
+    import matplotlib.ticker  # noqa: F401
+    panels = [("layering_contrast", "layering contrast"), ("nematic_order", "nematic order S"),
+              ("deformation", "deformation a/b - 1"), ("nonaffine_speed", "non-affine rms speed (m/s)"),
+              ("swirl_length", "swirl length / <d>"), ("d2min", "D2min / <d>^2")]
     rates = sorted({round(f(r, "wall_shear_rate"), 6) for d in data.values() for r in d["rows"]}, reverse=True)
     fig, axes = plt.subplots(2, 3, figsize=(12, 7))
     for ax, (key, label) in zip(axes.flat, panels):
-        for rate in rates:
+        for ci, rate in enumerate(rates):
+            colour = f"C{ci}"
             pts = []
             for run, d in data.items():
                 for r in d["rows"]:
                     if round(f(r, "wall_shear_rate"), 6) == rate and not math.isnan(f(r, key)):
-                        pts.append((d["polydispersity"], f(r, key), run.endswith("_s2")))
-            if not pts:
-                continue
-            pts.sort()
-            line, = ax.plot([p[0] for p in pts if not p[2]], [p[1] for p in pts if not p[2]], "o-",
-                            label=f"{rate:.3g} 1/s")
-            ax.plot([p[0] for p in pts if p[2]], [p[1] for p in pts if p[2]], "s", mfc="none",
-                    color=line.get_color())
+                        pts.append((d["polydispersity"], f(r, key), run))
+            joined = sorted((p, v) for p, v, run in pts if not run.endswith("_s2") and MARK.get(run) == "o")
+            ax.plot([p for p, v in joined], [v for p, v in joined], "-", color=colour,
+                    label=f"{rate:.3g} 1/s")
+            for p, v, run in pts:
+                foam = run[:-3] if run.endswith("_s2") else run
+                ax.plot([p], [v], MARK.get(foam, "o"), color=colour,
+                        mfc="none" if run.endswith("_s2") else colour)
         ax.set_xlabel("polydispersity (std/mean of R)")
         ax.set_ylabel(label)
-    axes.flat[0].legend(fontsize=8, title="wall rate (open: seed 2)")
-    fig.suptitle("Polydisperse foams (issue 22): bidisperse foam at its measured polydispersity")
+    axes.flat[0].legend(fontsize=8, title="wall rate; diamond: bidisperse\nopen: seed 2", title_fontsize=8)
+    fig.suptitle("Polydisperse foams (issue 22), 240 bubbles, run II's parameters")
     fig.tight_layout()
-    out = a.out or os.path.join(a.results, "figures")
-    os.makedirs(out, exist_ok=True)
-    path = os.path.join(out, "polydisperse.png")
-    fig.savefig(path, dpi=120)
-    print(f"\nfigure: {path}")
+    paths = [os.path.join(out, "polydisperse.png")]
+    fig.savefig(paths[0], dpi=120)
+    plt.close(fig)
+
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    for fi, foam in enumerate(FOAMS):
+        for run in (foam, foam + "_s2"):
+            d = data.get(run)
+            if not d:
+                continue
+            rows = d["rows"]
+            style = dict(color=f"C{fi}", marker=MARK[foam], mfc="none" if run.endswith("_s2") else f"C{fi}")
+            lab = None if run.endswith("_s2") else f"{foam} ({d['polydispersity']:.2f})"
+            rate = [f(r, "wall_shear_rate") for r in rows]
+            axes[0].plot(rate, [f(r, "shear_stress") for r in rows], "-", label=lab, **style)
+            axes[1].plot([f(r, "capillary_number") for r in rows], [f(r, "stress_dimless") for r in rows], "-",
+                         **style)
+            axes[2].plot(rate, [f(r, "deformation") for r in rows], "-", **style)
+    for ax in axes[:2]:
+        if any(positive(line.get_xdata()) and positive(line.get_ydata()) for line in ax.get_lines()):
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+    axes[0].set_xlabel("wall shear rate (1/s)")
+    axes[0].set_ylabel("wall stress (Pa)")
+    axes[1].set_xlabel("Ca = mu gamma_foam <d> / sigma")
+    axes[1].set_ylabel("tau <d> / sigma")
+    if any(positive(line.get_xdata()) for line in axes[2].get_lines()):
+        axes[2].set_xscale("log")
+    axes[2].set_xlabel("wall shear rate (1/s)")
+    axes[2].set_ylabel("deformation a/b - 1")
+    plain = matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:g}")
+    for ax in axes:
+        for axis, scale, lim in ((ax.xaxis, ax.get_xscale(), ax.get_xlim()), (ax.yaxis, ax.get_yscale(), ax.get_ylim())):
+            if scale == "log":
+                axis.set_major_formatter(plain)
+                # minor ticks labelled only within a decade, where there is no major tick to read
+                axis.set_minor_formatter(plain if lim[1] < 10 * lim[0] else matplotlib.ticker.NullFormatter())
+    axes[0].legend(fontsize=8, title="foam (polydispersity); open: seed 2", title_fontsize=8)
+    fig.tight_layout()
+    paths.append(os.path.join(out, "polydisperse_flow.png"))
+    fig.savefig(paths[1], dpi=120)
+    plt.close(fig)
+    return paths
 
 
 if __name__ == "__main__":

@@ -97,8 +97,9 @@ def main():
     seeds = [line for line in lines if re.match(r"\| lognormal_020 \| 0.333 \| (11.6 \| 2|2.5 \| 1) \+- 0 \|", line)]
     if len(seeds) != 2:
         failures.append(f"two seeds' table: {len(seeds)} rows of stress 2 +- 0 and 1 +- 0, want 2:\n{out.stdout}")
-    if not os.path.exists(os.path.join(work, "fig", "polydisperse.png")):
-        failures.append("no figure")
+    for fig in ("polydisperse.png", "polydisperse_flow.png"):
+        if not os.path.exists(os.path.join(work, "fig", fig)):
+            failures.append(f"no {fig}")
     for f in failures:
         print("FAIL:", f)
     if failures:
