@@ -46,6 +46,22 @@ from study_csv import read_csv  # noqa: E402
 FOAMS = ["uniform_005", "lognormal_020", "lognormal_035", "bidisperse_14"]
 
 
+def foams_in(results):
+    """The main study's foams in their order, then any other run_NAME folder's NAME (a scan's),
+    second seeds (NAME_s2) left to their foam."""
+    names = sorted(d[4:] for d in os.listdir(results) if d.startswith("run_")) if os.path.isdir(results) else []
+    others = [n for n in names if n not in FOAMS and not (n.endswith("_s2") and n[:-3] in names)]
+    return FOAMS + [n for n in others if n not in FOAMS]
+
+
+def foam_of(run):
+    return run[:-3] if run.endswith("_s2") else run
+
+
+def mark(run):
+    return "D" if foam_of(run).startswith("bidisperse") else "o"
+
+
 def f(r, k):
     try:
         return float(r[k])
@@ -168,7 +184,7 @@ COLUMNS = [("shear_stress", "tau (Pa)", "{:.3g}"), ("stress_dimless", "tau<d>/si
 def seed_table(data):
     """(foam, mean polydispersity, rate, cells) for every foam and rate that both seeds have."""
     out = []
-    for foam in FOAMS:
+    for foam in sorted({foam_of(run) for run in data}):
         a, b = data.get(foam), data.get(foam + "_s2")
         if not a or not b:
             continue
@@ -187,17 +203,23 @@ def seed_table(data):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--results", default="workflow/results/polydisperse")
-    ap.add_argument("--out", default=None, help="folder for polydisperse.png (default RESULTS/figures)")
+    ap.add_argument("--results", action="append", default=None,
+                    help="a study's results folder; repeat to add another's foams, e.g. the scan's "
+                         "(default workflow/results/polydisperse)")
+    ap.add_argument("--out", default=None, help="folder for the figures (default: the first RESULTS/figures)")
     a = ap.parse_args()
     data = {}
-    for foam in FOAMS:
-        for run in (foam, foam + "_s2"):
-            got = load(a.results, run)
-            if got:
-                data[run] = got
+    a.results = a.results or ["workflow/results/polydisperse"]
+    for results in a.results:
+        for foam in foams_in(results):
+            for run in (foam, foam + "_s2"):
+                got = load(results, run)
+                if got:
+                    if run in data:
+                        sys.exit(f"polydisperse_figures.py: error: run {run} is in two results folders")
+                    data[run] = got
     if not data:
-        sys.exit(f"polydisperse_figures.py: error: no run of {a.results} has a summary.csv yet")
+        sys.exit(f"polydisperse_figures.py: error: no run of {', '.join(a.results)} has a summary.csv yet")
     print("| run | polydispersity | holds | wall rate (1/s) | " + " | ".join(c[1] for c in COLUMNS)
           + " | halves (speed/vorticity/length/D2min) | drift |")
     print("|---|---|---|---|" + "---|" * (len(COLUMNS) + 2))
@@ -214,7 +236,7 @@ def main():
         for foam, p, rate, cells in seeds:
             print(f"| {foam} | {p:.3f} | {rate:.3g} | " + " | ".join(cells) + " |")
 
-    out = a.out or os.path.join(a.results, "figures")
+    out = a.out or os.path.join(a.results[0], "figures")
     os.makedirs(out, exist_ok=True)
     for path in draw(data, out):
         print(f"figure: {path}")
@@ -223,9 +245,6 @@ def main():
 def positive(values):
     """Whether a log axis can show these: some finite value above zero."""
     return any(v > 0 and math.isfinite(v) for v in values)
-
-
-MARK = {"uniform_005": "o", "lognormal_020": "o", "lognormal_035": "o", "bidisperse_14": "D"}
 
 
 def draw(data, out):
@@ -250,12 +269,11 @@ def draw(data, out):
                 for r in d["rows"]:
                     if round(f(r, "wall_shear_rate"), 6) == rate and not math.isnan(f(r, key)):
                         pts.append((d["polydispersity"], f(r, key), run))
-            joined = sorted((p, v) for p, v, run in pts if not run.endswith("_s2") and MARK.get(run) == "o")
+            joined = sorted((p, v) for p, v, run in pts if not run.endswith("_s2") and mark(run) == "o")
             ax.plot([p for p, v in joined], [v for p, v in joined], "-", color=colour,
                     label=f"{rate:.3g} 1/s")
             for p, v, run in pts:
-                foam = run[:-3] if run.endswith("_s2") else run
-                ax.plot([p], [v], MARK.get(foam, "o"), color=colour,
+                ax.plot([p], [v], mark(run), color=colour,
                         mfc="none" if run.endswith("_s2") else colour)
         ax.set_xlabel("polydispersity (std/mean of R)")
         ax.set_ylabel(label)
@@ -267,13 +285,14 @@ def draw(data, out):
     plt.close(fig)
 
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
-    for fi, foam in enumerate(FOAMS):
+    foams = sorted({foam_of(run) for run in data}, key=lambda n: data.get(n, data.get(n + "_s2"))["polydispersity"])
+    for fi, foam in enumerate(foams):
         for run in (foam, foam + "_s2"):
             d = data.get(run)
             if not d:
                 continue
             rows = d["rows"]
-            style = dict(color=f"C{fi}", marker=MARK[foam], mfc="none" if run.endswith("_s2") else f"C{fi}")
+            style = dict(color=f"C{fi}", marker=mark(foam), mfc="none" if run.endswith("_s2") else f"C{fi}")
             lab = None if run.endswith("_s2") else f"{foam} ({d['polydispersity']:.2f})"
             rate = [f(r, "wall_shear_rate") for r in rows]
             axes[0].plot(rate, [f(r, "shear_stress") for r in rows], "-", label=lab, **style)

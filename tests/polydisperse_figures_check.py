@@ -11,6 +11,7 @@ first hold "longer 0.0/2.3/0.0/0.0", the second "ok 0.0/0.0/0.0/0.0"; a run with
 The first hold's drift: its window holds samples k = 25..100 (9 per block, k = 25..96 used), so
 the halves' means are 0.425 and 0.785 against a mean of 0.605, "vorticity +60 %" (59.5 %). The
 two seeds' table: two rows (both rates), the seeds equal, so the stress is "2 +- 0" and "1 +- 0".
+A second --results folder (a scan's) with a run_lognormal_010 adds its two rows.
 How often a stationary series fails the halves check by chance (the script's docstring): for 8
 independent normal blocks, the ratio exceeds 2 where Student's t with 6 degrees of freedom exceeds
 sqrt(8), P = 1 - sin(a) (1 + cos^2(a) / 2 + 3 cos^4(a) / 8) with tan(a) = sqrt(8 / 6): 0.0300.
@@ -100,6 +101,17 @@ def main():
     for fig in ("polydisperse.png", "polydisperse_flow.png"):
         if not os.path.exists(os.path.join(work, "fig", fig)):
             failures.append(f"no {fig}")
+    # A second results folder (a scan's) adds its own foams: its run_lognormal_010 is found.
+    scan = os.path.join(work, "scan")
+    os.makedirs(scan)
+    shutil.copytree(os.path.join(work, "run_lognormal_020"), os.path.join(scan, "run_lognormal_010"))
+    both = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts/polydisperse_figures.py"),
+                           "--results", work, "--results", scan, "--out", os.path.join(work, "fig2")],
+                          capture_output=True, text=True)
+    added = [line for line in both.stdout.splitlines() if line.startswith("| lognormal_010 | 0.333 | 2 |")]
+    if both.returncode != 0 or len(added) != 2:
+        failures.append(f"with a second --results: rc {both.returncode}, {len(added)} lognormal_010 rows, want 2:\n"
+                        f"{both.stdout}{both.stderr}")
     for f in failures:
         print("FAIL:", f)
     if failures:
