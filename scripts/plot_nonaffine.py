@@ -93,6 +93,17 @@ def nonaffine(centres, vels, y0, y1, bins):
     return out
 
 
+def box_axes(ax, y0, y1, xmin, xmax):
+    """The walls as lines and the periodic box's extent, in mm, at equal scale."""
+    for y in (y0, y1):
+        ax.axhline(y * 1e3, color="k", lw=1)
+    ax.set_xlim(xmin * 1e3, xmax * 1e3)
+    ax.set_ylim(y0 * 1e3 - 0.2, y1 * 1e3 + 0.2)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("snapshot")
@@ -124,13 +135,7 @@ def main():
     ax.add_collection(coll)
     ax.quiver([c[0] * 1e3 for c in centres], [c[1] * 1e3 for c in centres], [w[0] for w in u], [w[1] for w in u],
               color="tab:red", width=0.0015)
-    ax.axhline(y0 * 1e3, color="k", lw=1)
-    ax.axhline(y1 * 1e3, color="k", lw=1)
-    ax.set_xlim(xmin * 1e3, xmax * 1e3)
-    ax.set_ylim(y0 * 1e3 - 0.2, y1 * 1e3 + 0.2)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (mm)")
-    ax.set_ylabel("y (mm)")
+    box_axes(ax, y0, y1, xmin, xmax)
     what = f"the walls' relative speed {scale:.3g} m/s" if a.wall_speed else f"the largest, {scale:.3g} m/s"
     ax.set_title(f"{os.path.basename(a.snapshot)}: non-affine speed over {what}; rms {rms:.3g} m/s "
                  f"({len(rings)} bubbles, {a.bins} bins)", fontsize=9)

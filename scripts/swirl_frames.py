@@ -228,13 +228,7 @@ def main():
             ax.quiver([c[0] * 1e3 for c in fr["centres"]], [c[1] * 1e3 for c in fr["centres"]],
                       [w[0] for w in u], [w[1] for w in u], color="tab:red", width=0.0015,
                       scale=2 * wall_speed, scale_units="width")
-            for y in (y0, y1):
-                ax.axhline(y * 1e3, color="k", lw=1)
-            ax.set_xlim(xmin * 1e3, xmax * 1e3)
-            ax.set_ylim(y0 * 1e3 - 0.2, y1 * 1e3 + 0.2)
-            ax.set_aspect("equal")
-            ax.set_xlabel("x (mm)")
-            ax.set_ylabel("y (mm)")
+            pn.box_axes(ax, y0, y1, xmin, xmax)
             ax.set_title(f"t = {t:.3f} s, wall strain {a.rate * (t - times[0]):.2f} at {a.rate:.3g} 1/s: "
                          f"non-affine speed over the walls' {wall_speed:.3g} m/s (colour 0-0.3), rms {rms:.3g} m/s",
                          fontsize=8)
@@ -252,22 +246,16 @@ def main():
         ax.plot([(cx + a.magnify * px) * 1e3 for px, py in path], [(cy + a.magnify * py) * 1e3 for px, py in path],
                 lw=0.8, color="tab:blue")
         ends.append(math.hypot(*path[-1]))
-    mean_d = 2 * sum(math.sqrt(abs(pn_area(p)) / math.pi) for p in frames[0]["polys"]) / len(frames[0]["polys"])
+    mean_d = d_mean
     rms_end = math.sqrt(sum(e * e for e in ends) / len(ends))
-    for y in (y0, y1):
-        ax.axhline(y * 1e3, color="k", lw=1)
-    ax.set_xlim(xmin * 1e3, xmax * 1e3)
-    ax.set_ylim(y0 * 1e3 - 0.2, y1 * 1e3 + 0.2)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (mm)")
-    ax.set_ylabel("y (mm)")
+    pn.box_axes(ax, y0, y1, xmin, xmax)
     ax.set_title(f"non-affine trajectories over wall strain {a.rate * (times[-1] - times[0]):.2f} at {a.rate:.3g} 1/s, "
                  f"x{a.magnify:g}, from {len(frames)} snapshots; rms end displacement {rms_end / mean_d:.3f} <d>",
                  fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "trajectories.png"), dpi=130)
     print(f"frames: {len(frames)}, rms non-affine speed {min(rms_all):.3g}-{max(rms_all):.3g} m/s; "
-          f"rms non-affine displacement at the end {rms_end / mean_d:.3f} <d> (<d> = {mean_d * 1e3:.3f} mm)")
+          f"rms non-affine displacement at the end {rms_end / mean_d:.3f} <d> (nominal <d> = {mean_d * 1e3:.4g} mm)")
     with open(os.path.join(a.out, "frames.csv"), "w") as f:
         f.write("step,time,nonaffine_speed,correlation_length,correlation_length_x,correlation_length_y\n")
         for s_, t, rms, ls in zip(snaps, times, rms_all, lengths):
@@ -277,10 +265,6 @@ def main():
     print(f"correlation length over <d> (nominal {d_mean * 1e3:.4g} mm), mean of the frames: {mean[0]:.3g} "
           f"(u), {mean[1]:.3g} (u_x alone), {mean[2]:.3g} (u_y alone)")
     print(f"figures: {a.out}/frames/, {a.out}/swirl.gif, {a.out}/trajectories.png; per frame: {a.out}/frames.csv")
-
-
-def pn_area(poly):
-    return 0.5 * sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in zip(poly, poly[1:] + poly[:1]))
 
 
 if __name__ == "__main__":
