@@ -7,7 +7,10 @@ swirl measures (summary.csv: rms non-affine speed (m/s), vorticity (1/s),
 correlation length over <d>, D2min). Prints one markdown table and draws two figures:
 polydisperse.png, six panels against the foams' measured polydispersity (std/mean of the
 nominal radii), and polydisperse_flow.png, the flow curve, tau<d>/sigma against Ca and the
-deformation per foam.
+deformation per foam, and polydisperse_profiles.png, the mean velocity profiles per rate
+(velocity_profile.csv over the walls' speed). The table's "foam/wall rate" is summary.csv's
+foam_shear_rate (the bulk's, fitted to the profile) over the wall rate: 1 for an affine shear, 0
+for a plug that slips at the walls.
 
 Each run's folder may be finished (summary.csv) or not: the holds it has finished are used, and
 the table says how many each run has. A measure's seed spread is the two seeds' half difference.
@@ -166,16 +169,35 @@ def load(results, run):
         r["layering_contrast"] = contrast.get(round(f(r, "wall_shear_rate"), 6), float("nan"))
         r["halves"] = halves_cell(c)
         r["drift"] = drift_cell(c)
+        r["bulk_fraction"] = f(r, "foam_shear_rate") / f(r, "wall_shear_rate")
     # the relaxed foam's sizes: the relaxation folder has bubble_sizes.csv; the sweep's own may too
     p = polydispersity(d)
     if math.isnan(p):
         p = polydispersity(os.path.join(results, f"relax_{run}"))
-    return {"rows": rows, "polydispersity": p}
+    return {"rows": rows, "polydispersity": p, "profile": profile(d)}
+
+
+def profile(run_dir):
+    """velocity_profile.csv as {rate: [(y / H, vx / (rate H / 2))]} over the gap H between the
+    walls (pipeline.json's scene.box.height_y): -1 and +1 move with the walls; {} without it."""
+    vp, pj = os.path.join(run_dir, "velocity_profile.csv"), os.path.join(run_dir, "pipeline.json")
+    if not (os.path.exists(vp) and os.path.exists(pj)):
+        return {}
+    h = json.load(open(pj)).get("scene", {}).get("box", {}).get("height_y")
+    if not h:
+        return {}
+    out = {}
+    for r in read_csv(vp):
+        rate, v = f(r, "wall_shear_rate"), f(r, "vx_mean")
+        if not math.isnan(v):
+            out.setdefault(round(rate, 6), []).append((f(r, "y") / h, v / (rate * h / 2)))
+    return out
 
 
 COLUMNS = [("shear_stress", "tau (Pa)", "{:.3g}"), ("stress_dimless", "tau<d>/sigma", "{:.3f}"),
            ("capillary_number", "Ca", "{:.2g}"), ("deformation", "a/b-1", "{:.3f}"),
            ("nematic_order", "S", "{:.2f}"), ("layering_contrast", "layering contrast", "{:.2f}"),
+           ("bulk_fraction", "foam/wall rate", "{:.2f}"),
            ("nonaffine_speed", "non-affine rms (m/s)", "{:.3g}"),
            ("nonaffine_vorticity", "vorticity (1/s)", "{:.3g}"), ("swirl_length", "swirl length / <d>", "{:.3g}"),
            ("d2min", "D2min / <d>^2", "{:.3g}")]
@@ -322,6 +344,27 @@ def draw(data, out):
     fig.tight_layout()
     paths.append(os.path.join(out, "polydisperse_flow.png"))
     fig.savefig(paths[1], dpi=120)
+    plt.close(fig)
+
+    fig, axes = plt.subplots(1, len(rates), figsize=(4 * len(rates), 4.2), squeeze=False)
+    for ax, rate in zip(axes[0], rates):
+        for fi, foam in enumerate(foams):
+            for run in (foam, foam + "_s2"):
+                pts = data.get(run, {}).get("profile", {}).get(rate)
+                if pts:
+                    ax.plot([v for y, v in pts], [y for y, v in pts], "-", marker=mark(foam), ms=3, color=f"C{fi}",
+                            mfc="none" if run.endswith("_s2") else f"C{fi}",
+                            label=None if run.endswith("_s2") else f"{foam} ({data[run]['polydispersity']:.2f})")
+        ax.plot([-1, 1], [0, 1], ":", color="0.5", label="affine")
+        ax.set_xlim(-1.05, 1.05)
+        ax.set_xlabel("vx / (rate H / 2)")
+        ax.set_ylabel("y / H")
+        ax.set_title(f"{rate:.3g} 1/s", fontsize=10)
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle("Mean velocity profiles: the walls move at -1 and +1", fontsize=10)
+    fig.tight_layout()
+    paths.append(os.path.join(out, "polydisperse_profiles.png"))
+    fig.savefig(paths[2], dpi=120)
     plt.close(fig)
     return paths
 

@@ -98,7 +98,18 @@ def main():
     seeds = [line for line in lines if re.match(r"\| lognormal_020 \| 0.333 \| (11.6 \| 2|2.5 \| 1) \+- 0 \|", line)]
     if len(seeds) != 2:
         failures.append(f"two seeds' table: {len(seeds)} rows of stress 2 +- 0 and 1 +- 0, want 2:\n{out.stdout}")
-    for fig in ("polydisperse.png", "polydisperse_flow.png"):
+    # The profile figure's scaling: a row moving with the top wall (vx = rate H / 2 at y = H) is at
+    # (1, 1), one at the middle at rest (0.5, 0); the bulk fraction is foam_shear_rate / rate.
+    from polydisperse_figures import profile
+    pdir = os.path.join(work, "profile")
+    os.makedirs(pdir)
+    open(os.path.join(pdir, "pipeline.json"), "w").write('{"scene": {"box": {"height_y": 0.01}}}')
+    write_csv(os.path.join(pdir, "velocity_profile.csv"), ["wall_shear_rate", "y", "vx_mean", "samples"],
+              [(11.6, 0.01, 11.6 * 0.005, 3), (11.6, 0.005, 0.0, 3), (11.6, 0.0025, "nan", 0)])
+    got = profile(pdir)
+    if list(got) != [11.6] or [tuple(round(v, 12) for v in p) for p in got[11.6]] != [(1.0, 1.0), (0.5, 0.0)]:
+        failures.append(f"profile: {got}, want {{11.6: [(1, 1), (0.5, 0)]}} (the nan row left out)")
+    for fig in ("polydisperse.png", "polydisperse_flow.png", "polydisperse_profiles.png"):
         if not os.path.exists(os.path.join(work, "fig", fig)):
             failures.append(f"no {fig}")
     # A second results folder (a scan's) adds its own foams: its run_lognormal_010 is found.
