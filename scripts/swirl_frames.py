@@ -10,8 +10,10 @@ SOURCE is a sweep's `checkpoint.dat` or a state JSON (`final_state.json`, `relax
 its positions, velocities, forces, masses and outline weights are the continuation's start (the
 checkpoint's `state`, written out as DIR/state.json). SWEEP.json is the run's sweep pipeline
 (materials, forces, redistribution, integrator), whose protocol is replaced by one hold at the
-wall rate R (1/s) for the wall strain asked and whose observables by `snapshots` (FRAMES + 1 of
-them, evenly spaced) and `swirl`. DIR must not exist. It gets the pipeline, the run
+wall rate R (1/s) for the wall strain asked and whose observables by `snapshots` and `swirl`.
+The snapshots come every hold/FRAMES steps, at the multiples of that interval (the engine counts
+steps from the run's start, so a state at step S gets its first snapshot at the first multiple
+at or after S): FRAMES of them, or FRAMES + 1 where S is a multiple. DIR must not exist. It gets the pipeline, the run
 (DIR/run/, with swirl.csv and the snapshots), frames/frame_NN.png, swirl.gif,
 trajectories.png and frames.csv: per snapshot the rms non-affine speed and the correlation
 length of the non-affine velocity (the `swirl` observable's, so both equal swirl.csv's where a

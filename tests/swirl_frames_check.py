@@ -9,7 +9,8 @@
    0.05 between frames 2 and 3: it ends with a y-trajectory of exactly 0.05 (only x is corrected).
 2. End to end on the tiny sweep (12 bubbles): swirl_frames.py continues its final state for
    wall strain 0.2 at 200 1/s with 4 frames: 5 snapshots, 5 frame PNGs, the GIF and the
-   trajectory figure; the continuation's first snapshot is at the state's own step; frames.csv's
+   trajectory figure; the continuation's first snapshot is at the state's own step (2000, a multiple
+   of the 250-step interval); frames.csv's
    rms speed and correlation length (the script's own Python, from the snapshots) equal the
    engine's swirl.csv at the steps both have, to 1e-6 of the value (the snapshots' and CSVs'
    printing keeps more digits); it refuses an --out that exists.
