@@ -5,6 +5,7 @@ their non-affine speed, the frames as a GIF, and the bubbles' non-affine traject
 
   /usr/bin/python3 scripts/swirl_frames.py SOURCE --pipeline SWEEP.json --rate R --out DIR
       [--strain 1] [--frames 20] [--threads 1] [--magnify 5] [--shear build/shear]
+  /usr/bin/python3 scripts/swirl_frames.py --redraw --out DIR [--magnify M]   (draw DIR's film again)
 
 SOURCE is a sweep's `checkpoint.dat` or a state JSON (`final_state.json`, `relaxed_state.json`):
 its positions, velocities, forces, masses and outline weights are the continuation's start (the
@@ -25,7 +26,10 @@ sum, frame to frame, of its centroid's displacement minus the binned mean displa
 height (the same construction, applied to displacements, with x unwrapped across the periodic
 boundary): what is left when the mean shear's own advection is taken out. trajectories.png draws
 each bubble's, magnified (--magnify), from its centroid in the first frame; a collective swirl
-shows as neighbouring trajectories curling together, a cage rattle as short tangles.
+shows as neighbouring trajectories curling together, a cage rattle as short tangles. The script
+also prints the correlation length of these displacements at the film's end (the velocities'
+construction, from the first frame's centres): a swirl that drifts slowly correlates them over
+its size even where fast local rearrangements set the instantaneous velocity's.
 """
 import argparse
 import copy
@@ -157,9 +161,9 @@ def correlation_length(centres, u, period, dr, r_max, component=None):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("source")
-    ap.add_argument("--pipeline", required=True, help="the run's sweep pipeline JSON")
-    ap.add_argument("--rate", type=float, required=True, help="wall shear rate (1/s)")
+    ap.add_argument("source", nargs="?")
+    ap.add_argument("--pipeline", help="the run's sweep pipeline JSON")
+    ap.add_argument("--rate", type=float, help="wall shear rate (1/s)")
     ap.add_argument("--strain", type=float, default=1.0, help="wall strain to run (1)")
     ap.add_argument("--frames", type=int, default=20)
     ap.add_argument("--threads", type=int, default=1)
@@ -168,28 +172,45 @@ def main():
     ap.add_argument("--correlation-bin", type=float, default=None,
                     help="bin of C(r) over <d> (default: the pipeline's swirl observable's, 0.25)")
     ap.add_argument("--out", required=True)
+    ap.add_argument("--redraw", action="store_true",
+                    help="draw OUT's film again (e.g. with another --magnify), without running the engine")
     ap.add_argument("--shear", default=os.path.join(ROOT, "build", "shear"))
     a = ap.parse_args()
-    if not (a.rate > 0 and a.strain > 0 and a.frames >= 2 and a.magnify > 0):
-        fail("--rate and --strain must be positive, --frames at least 2, --magnify positive")
-    if os.path.exists(a.out):
-        fail(f"{a.out} exists; remove it or give another --out")
-    if not os.path.exists(a.shear):
-        fail(f"{a.shear} not found: build first (scripts/build.sh)")
-    state = read_state(a.source)
-    sweep = json.load(open(a.pipeline))
-    os.makedirs(os.path.join(a.out, "frames"))
-    state_path = os.path.join(a.out, "state.json")
-    json.dump(state, open(state_path, "w"))
-    pipe = make_pipeline(sweep, state_path, a.rate, a.strain, a.frames, a.threads)
-    pipe_path = os.path.join(a.out, "pipeline.json")
-    json.dump(pipe, open(pipe_path, "w"), indent=2)
+    if not a.magnify > 0:
+        fail("--magnify must be positive")
     run = os.path.join(a.out, "run")
-    print(f"swirl_frames.py: {a.strain:g} wall strain at {a.rate:g} 1/s from t = {state.get('time', 0):.4g} s "
-          f"into {run}", file=sys.stderr)
-    rc = subprocess.run([a.shear, "--config", pipe_path, "--out", run, "--threads", str(a.threads)]).returncode
-    if rc != 0:
-        fail(f"shear exited {rc}")
+    state_path, pipe_path = os.path.join(a.out, "state.json"), os.path.join(a.out, "pipeline.json")
+    if a.redraw:
+        # the film made before: its pipeline, state and snapshots; the drawings are made again
+        for path in (state_path, pipe_path, os.path.join(run, "snapshots")):
+            if not os.path.exists(path):
+                fail(f"--redraw: {path} does not exist (make the film first, without --redraw)")
+        state = read_state(state_path)
+        pipe = json.load(open(pipe_path))
+        a.rate = pipe["protocol"]["rates"][0]
+        for old in glob.glob(os.path.join(a.out, "frames", "frame_*.png")):
+            os.remove(old)
+        os.makedirs(os.path.join(a.out, "frames"), exist_ok=True)
+    else:
+        if a.source is None or a.pipeline is None or a.rate is None:
+            fail("SOURCE, --pipeline and --rate are needed (or --redraw DIR's film)")
+        if not (a.rate > 0 and a.strain > 0 and a.frames >= 2):
+            fail("--rate and --strain must be positive, --frames at least 2")
+        if os.path.exists(a.out):
+            fail(f"{a.out} exists; remove it, give another --out, or --redraw its film")
+        if not os.path.exists(a.shear):
+            fail(f"{a.shear} not found: build first (scripts/build.sh)")
+        state = read_state(a.source)
+        sweep = json.load(open(a.pipeline))
+        os.makedirs(os.path.join(a.out, "frames"))
+        json.dump(state, open(state_path, "w"))
+        pipe = make_pipeline(sweep, state_path, a.rate, a.strain, a.frames, a.threads)
+        json.dump(pipe, open(pipe_path, "w"), indent=2)
+        print(f"swirl_frames.py: {a.strain:g} wall strain at {a.rate:g} 1/s from t = {state.get('time', 0):.4g} s "
+              f"into {run}", file=sys.stderr)
+        rc = subprocess.run([a.shear, "--config", pipe_path, "--out", run, "--threads", str(a.threads)]).returncode
+        if rc != 0:
+            fail(f"shear exited {rc}")
     snaps = sorted(glob.glob(os.path.join(run, "snapshots", "*.vtp")))
     if len(snaps) < 2:
         fail(f"{len(snaps)} snapshots in {run}/snapshots")
@@ -229,7 +250,7 @@ def main():
             ax.add_collection(coll)
             ax.quiver([c[0] * 1e3 for c in fr["centres"]], [c[1] * 1e3 for c in fr["centres"]],
                       [w[0] for w in u], [w[1] for w in u], color="tab:red", width=0.0015,
-                      scale=2 * wall_speed, scale_units="width")
+                      scale=5 * wall_speed, scale_units="width")
             pn.box_axes(ax, y0, y1, xmin, xmax)
             ax.set_title(f"t = {t:.3f} s, wall strain {a.rate * (t - times[0]):.2f} at {a.rate:.3g} 1/s: "
                          f"non-affine speed over the walls' {wall_speed:.3g} m/s (colour 0-0.3), rms {rms:.3g} m/s",
@@ -258,6 +279,13 @@ def main():
     fig.savefig(os.path.join(a.out, "trajectories.png"), dpi=130)
     print(f"frames: {len(frames)}, rms non-affine speed {min(rms_all):.3g}-{max(rms_all):.3g} m/s; "
           f"rms non-affine displacement at the end {rms_end / mean_d:.3f} <d> (nominal <d> = {mean_d * 1e3:.4g} mm)")
+    # The same correlation length of the whole film's non-affine displacements, from the first
+    # frame's centres: slow collective drifts (swirls) correlate here even where fast local
+    # rearrangements dominate the instantaneous velocity.
+    ends_v = [path[-1] for path in paths]
+    disp = [correlation_length(frames[0]["centres"], ends_v, period, dr, r_max, c) / d_mean for c in (None, 0, 1)]
+    print(f"correlation length over <d> of the non-affine displacements over the film: {disp[0]:.3g} (all), "
+          f"{disp[1]:.3g} (x alone), {disp[2]:.3g} (y alone)")
     with open(os.path.join(a.out, "frames.csv"), "w") as f:
         f.write("step,time,nonaffine_speed,correlation_length,correlation_length_x,correlation_length_y\n")
         for s_, t, rms, ls in zip(snaps, times, rms_all, lengths):

@@ -13,7 +13,8 @@
    of the 250-step interval); frames.csv's
    rms speed and correlation length (the script's own Python, from the snapshots) equal the
    engine's swirl.csv at the steps both have, to 1e-6 of the value (the snapshots' and CSVs'
-   printing keeps more digits); it refuses an --out that exists.
+   printing keeps more digits); --redraw draws the film again without the engine; it refuses an
+   --out that exists.
 
   tests/swirl_frames_check.py SHEAR_BINARY WORKDIR
 """
@@ -104,6 +105,12 @@ def end_to_end(shear, work, failures):
     for f in ("swirl.gif", "trajectories.png"):
         if not os.path.exists(os.path.join(out, f)):
             failures.append(f"no {f}")
+    redraw = ["/usr/bin/python3", os.path.join(ROOT, "scripts", "swirl_frames.py"), "--redraw", "--out", out,
+              "--magnify", "2"]
+    r = subprocess.run(redraw, capture_output=True, text=True)
+    if r.returncode != 0 or len(glob.glob(os.path.join(out, "frames", "frame_*.png"))) != 5 \
+            or "non-affine displacements over the film" not in r.stdout:
+        failures.append(f"--redraw: rc {r.returncode}: {r.stdout[-500:]} {r.stderr[-1000:]}")
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode == 0 or "exists" not in r.stderr:
         failures.append(f"a second run into the same --out: rc {r.returncode}, stderr {r.stderr!r}")
