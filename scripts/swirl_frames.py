@@ -88,6 +88,11 @@ def make_pipeline(sweep, state_path, rate, strain, frames, threads):
     return p
 
 
+def snapshot_step(path):
+    """The step a snapshot was written at, from its name (snap_NNNNNNNNNN.vtp)."""
+    return int(os.path.basename(path).split("_")[1].split(".")[0])
+
+
 def bubbles(snapshot):
     points, velocity, rings, (y0, y1), (xmin, xmax) = pn.read(snapshot)
     centres, vels, polys = [], [], []
@@ -215,7 +220,8 @@ def main():
     if len(snaps) < 2:
         fail(f"{len(snaps)} snapshots in {run}/snapshots")
     frames = [bubbles(s) for s in snaps]
-    times = [float(os.path.basename(s).split("_")[1].split(".")[0]) * pipe["integrator"]["dt"] for s in snaps]
+    steps = [snapshot_step(s) for s in snaps]
+    times = [step * pipe["integrator"]["dt"] for step in steps]
 
     import matplotlib
     matplotlib.use("Agg")
@@ -264,32 +270,28 @@ def main():
     coll = PolyCollection([[(x * 1e3, y * 1e3) for x, y in p] for p in frames[0]["polys"]], facecolors="0.93",
                           edgecolors="0.6", linewidths=0.3)
     ax.add_collection(coll)
-    ends = []
     for (cx, cy), path in zip(frames[0]["centres"], paths):
         ax.plot([(cx + a.magnify * px) * 1e3 for px, py in path], [(cy + a.magnify * py) * 1e3 for px, py in path],
                 lw=0.8, color="tab:blue")
-        ends.append(math.hypot(*path[-1]))
-    mean_d = d_mean
-    rms_end = math.sqrt(sum(e * e for e in ends) / len(ends))
+    ends = [path[-1] for path in paths]
+    rms_end = math.sqrt(sum(x * x + y * y for x, y in ends) / len(ends))
     pn.box_axes(ax, y0, y1, xmin, xmax)
     ax.set_title(f"non-affine trajectories over wall strain {a.rate * (times[-1] - times[0]):.2f} at {a.rate:.3g} 1/s, "
-                 f"x{a.magnify:g}, from {len(frames)} snapshots; rms end displacement {rms_end / mean_d:.3f} <d>",
+                 f"x{a.magnify:g}, from {len(frames)} snapshots; rms end displacement {rms_end / d_mean:.3f} <d>",
                  fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "trajectories.png"), dpi=130)
     print(f"frames: {len(frames)}, rms non-affine speed {min(rms_all):.3g}-{max(rms_all):.3g} m/s; "
-          f"rms non-affine displacement at the end {rms_end / mean_d:.3f} <d> (nominal <d> = {mean_d * 1e3:.4g} mm)")
+          f"rms non-affine displacement at the end {rms_end / d_mean:.3f} <d> (nominal <d> = {d_mean * 1e3:.4g} mm)")
     # The same correlation length of the whole film's non-affine displacements, from the first
     # frame's centres: slow collective drifts (swirls) correlate here even where fast local
     # rearrangements dominate the instantaneous velocity.
-    ends_v = [path[-1] for path in paths]
-    disp = [correlation_length(frames[0]["centres"], ends_v, period, dr, r_max, c) / d_mean for c in (None, 0, 1)]
+    disp = [correlation_length(frames[0]["centres"], ends, period, dr, r_max, c) / d_mean for c in (None, 0, 1)]
     print(f"correlation length over <d> of the non-affine displacements over the film: {disp[0]:.3g} (all), "
           f"{disp[1]:.3g} (x alone), {disp[2]:.3g} (y alone)")
     with open(os.path.join(a.out, "frames.csv"), "w") as f:
         f.write("step,time,nonaffine_speed,correlation_length,correlation_length_x,correlation_length_y\n")
-        for s_, t, rms, ls in zip(snaps, times, rms_all, lengths):
-            step = int(os.path.basename(s_).split("_")[1].split(".")[0])
+        for step, t, rms, ls in zip(steps, times, rms_all, lengths):
             f.write(f"{step},{t:.12g},{rms:.10g}," + ",".join(f"{v:.10g}" for v in ls) + "\n")
     mean = [sum(ls[c] for ls in lengths) / len(lengths) / d_mean for c in range(3)]
     print(f"correlation length over <d> (nominal {d_mean * 1e3:.4g} mm), mean of the frames: {mean[0]:.3g} "

@@ -86,7 +86,7 @@ def end_to_end(shear, work, failures):
     snaps = sorted(glob.glob(os.path.join(out, "run", "snapshots", "*.vtp")))
     if len(snaps) != 5:
         failures.append(f"{len(snaps)} snapshots, want 5")
-    elif int(os.path.basename(snaps[0])[5:-4]) != state["step"]:
+    elif swirl_frames.snapshot_step(snaps[0]) != state["step"]:
         failures.append(f"first snapshot {os.path.basename(snaps[0])}, want the state's step {state['step']}")
     if len(glob.glob(os.path.join(out, "frames", "frame_*.png"))) != 5:
         failures.append("want 5 frame PNGs")
