@@ -333,13 +333,26 @@ def draw(data, out):
         axes[2].set_xscale("log")
     axes[2].set_xlabel("wall shear rate (1/s)")
     axes[2].set_ylabel("deformation a/b - 1")
+    # A hold whose bulk does not flow (the seed's foam at 2.5 1/s) has Ca <= 0, which a log axis
+    # cannot show: say so on the panel rather than drop it silently.
+    hidden = [f"{run} {f(r, 'wall_shear_rate'):.3g} 1/s" for run, d in data.items() for r in d["rows"]
+              if axes[1].get_xscale() == "log" and not f(r, "capillary_number") > 0]
+    if hidden:
+        axes[1].text(0.02, 0.98, "not drawn, Ca <= 0 (bulk at rest):\n" + "\n".join(hidden),
+                     transform=axes[1].transAxes, fontsize=8, va="top")
     plain = matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:g}")
     for ax in axes:
         for axis, scale, lim in ((ax.xaxis, ax.get_xscale(), ax.get_xlim()), (ax.yaxis, ax.get_yscale(), ax.get_ylim())):
             if scale == "log":
                 axis.set_major_formatter(plain)
-                # minor ticks labelled only within a decade, where there is no major tick to read
-                axis.set_minor_formatter(plain if lim[1] < 10 * lim[0] else matplotlib.ticker.NullFormatter())
+                # minor ticks labelled only within a decade, where there is no major tick to read;
+                # there, finer ones than 2..9, so that a span such as 0.8-1.8 has labels above 1
+                if lim[1] < 10 * lim[0]:
+                    axis.set_minor_locator(matplotlib.ticker.LogLocator(
+                        subs=(1.2, 1.4, 1.6, 1.8, 2, 2.5, 3, 4, 5, 6, 7, 8, 9)))
+                    axis.set_minor_formatter(plain)
+                else:
+                    axis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     axes[0].legend(fontsize=8, title="foam (polydispersity); open: seed 2", title_fontsize=8)
     fig.tight_layout()
     paths.append(os.path.join(out, "polydisperse_flow.png"))
