@@ -336,7 +336,7 @@ def draw(data, out):
     # A hold whose bulk does not flow (the seed's foam at 2.5 1/s) has Ca <= 0, which a log axis
     # cannot show: say so on the panel rather than drop it silently.
     hidden = [f"{run} {f(r, 'wall_shear_rate'):.3g} 1/s" for run, d in data.items() for r in d["rows"]
-              if axes[1].get_xscale() == "log" and not f(r, "capillary_number") > 0]
+              if not f(r, "capillary_number") > 0] if axes[1].get_xscale() == "log" else []
     if hidden:
         axes[1].text(0.02, 0.98, "not drawn, Ca <= 0 (bulk at rest):\n" + "\n".join(hidden),
                      transform=axes[1].transAxes, fontsize=8, va="top")
