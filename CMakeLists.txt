@@ -33,6 +33,7 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)  # compressed series (output.compress; README, "Dependencies")
 
 # The engine and every module as one OBJECT library: the modules register themselves from
 # static initialisers, which a static library would let the linker drop.
@@ -42,7 +43,13 @@ file(GLOB DYSMAL_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/integrators/*.cc
   ${CMAKE_SOURCE_DIR}/poststep/*.cc
   ${CMAKE_SOURCE_DIR}/observables/*.cc)
-add_library(dysmal_core OBJECT ${DYSMAL_SOURCES})
+# The engine's commit, refreshed at every build (cmake/BuildInfo.cmake).
+set(DYSMAL_BUILD_INFO ${CMAKE_BINARY_DIR}/generated/BuildInfo.cc)
+add_custom_target(dysmal_build_info
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${DYSMAL_BUILD_INFO} -P ${CMAKE_SOURCE_DIR}/cmake/BuildInfo.cmake
+  BYPRODUCTS ${DYSMAL_BUILD_INFO} COMMENT "" VERBATIM)
+add_library(dysmal_core OBJECT ${DYSMAL_SOURCES} ${DYSMAL_BUILD_INFO})
+add_dependencies(dysmal_core dysmal_build_info)
 # The film law's candidate pass and the ring loops, vectorised per instruction set
 # (forces/FilmKernel.cc says why each flag).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/forces/FilmKernel.cc
@@ -51,7 +58,7 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/forces/FilmKernel.cc
 target_include_directories(dysmal_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(dysmal_core PRIVATE DYSMAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
 target_link_libraries(dysmal_core PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json
-  Threads::Threads ${CMAKE_DL_LIBS})
+  Threads::Threads ZLIB::ZLIB ${CMAKE_DL_LIBS})
 
 # What the command-line programs share and the engine does not need (application policy):
 # config loading with --set, logging, exit codes, the named presets (apps/common/).

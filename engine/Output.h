@@ -19,11 +19,24 @@ void prepare_output_dir(const std::string& dir, bool overwrite);
 // 64-bit FNV-1a of text, as 16 hex digits: the pipeline hash written into every output header.
 std::string fnv1a_hex(const std::string& text);
 
+// How the process's CSV series are written (the pipeline's output.compress and
+// output.precision; docs/pipeline.md): compressed, a time series (a file whose first column is
+// "step"; the per-hold tables stay plain) goes to "<file>.gz" (gzip, read by
+// pandas, zcat and the project's scripts as it is); precision is the significant digits of each
+// value, except the step and time columns, which keep 12 (a step is an integer, exact either way).
+struct CsvFormat {
+  bool compress = false;
+  int precision = 12;
+};
+
 // A CSV file: first line "# dysmal <what> pipeline_hash=<hash>", then the column header.
 class CsvWriter {
  public:
   // When set (a resumed run), open() appends to an existing file instead of replacing it.
   static void set_append_existing(bool append);
+  // Process-wide, like the append flag: set by the pipeline loader before any file is opened.
+  static void set_format(const CsvFormat& format);
+  static const CsvFormat& format();
   CsvWriter();
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;  // registered by address (flush_all)
@@ -33,13 +46,19 @@ class CsvWriter {
   static void flush_all();
   void open(const std::string& path, const std::string& what, const std::string& hash,
             const std::vector<std::string>& columns);
-  bool is_open() const { return out_.is_open(); }
+  bool is_open() const { return out_.is_open() || gz_ != nullptr; }
   void row(const std::vector<double>& values);
-  void flush() { out_.flush(); }
+  // A compressed file is flushed to a point a reader can decode (a gzip sync flush).
+  void flush();
+  void close();
 
  private:
+  void write(const std::string& text);
   std::ofstream out_;
+  void* gz_ = nullptr;  // a zlib gzFile while writing a compressed series
+  std::string gz_path_;
   std::size_t columns_ = 0;
+  std::vector<int> digits_;  // per column
 };
 
 // Whole state (nodes, bubbles, walls, box, time) as JSON with round-trip precision.
@@ -52,7 +71,12 @@ void state_from_json(const json& j, State& s, const std::string& path, bool wall
 // Writes text to path through a temporary file and a rename, so a reader never sees half a file.
 void write_file_atomic(const std::string& path, const std::string& text);
 void write_state_file(const State& s, const std::string& path);
-// Keeps the header lines of a CSV file and the rows for which keep(first column) is true.
+// Keeps the header lines of a CSV file and the rows for which keep(first column) is true. A
+// series written compressed (path + ".gz" exists) is filtered there and written compressed
+// again: what a kill left after its last sync flush (a cut line, a cut gzip block) is dropped.
 void filter_csv_rows(const std::string& path, const std::function<bool(double)>& keep);
+// The text of a CSV file or of its compressed copy (path + ".gz", or path itself when it ends in
+// ".gz"), decoded as far as it is readable; empty if neither exists.
+std::string read_csv_text(const std::string& path);
 
 }  // namespace dysmal

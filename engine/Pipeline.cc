@@ -223,7 +223,11 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   Params output = root.object("output");
   sim.output_dir = output.text("dir", "out/run");
   out.overwrite = output.flag("overwrite", false);
+  CsvFormat csv_format;
+  csv_format.compress = output.flag("compress", false);
+  csv_format.precision = int(output.integer("precision", 12, Bound::closed(4, 17)));
   output.finish();
+  CsvWriter::set_format(csv_format);
 
   Params guard = root.object("guard");
   sim.guard.every = guard.integer("every", 10, Bound::at_least(1));

@@ -8,6 +8,7 @@
 
 #include "apps/common/AppSupport.h"
 #include "apps/common/CommandLine.h"
+#include "engine/BuildInfo.h"
 #include "engine/Params.h"
 #include "engine/Registry.h"
 
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
     finish_loading(root, resolved, lp, vm.count("check") > 0, vm.count("overwrite") > 0);
     if (vm.count("check")) return int(kOk);
     Simulation& sim = *lp.sim;
+    spdlog::info("engine: dysmal {}", engine_commit());
     spdlog::info("{}: {} bubbles, {} nodes, {} steps of {:g} s; output in {}", config,
                  sim.state.bubble_count(), sim.state.node_count(), lp.steps, sim.dt(), sim.output_dir);
     spdlog::info("stability: {}", sim.stability_hint());

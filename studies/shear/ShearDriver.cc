@@ -225,7 +225,9 @@ void trim_outputs_for_resume(const std::string& dir, long long step,
   for (const auto& o : observables)
     for (const auto& name : o->files) {
       const fs::path path = fs::path(dir) / name;
-      if (path.extension() != ".csv" || !fs::is_regular_file(path)) continue;
+      if (path.extension() != ".csv" ||
+          (!fs::is_regular_file(path) && !fs::is_regular_file(path.string() + ".gz")))
+        continue;
       const bool per_window =
           std::find(o->window_files.begin(), o->window_files.end(), name) != o->window_files.end();
       if (per_window)

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "apps/common/AppSupport.h"
+#include "engine/BuildInfo.h"
 #include "engine/Checkpoint.h"
 #include "engine/Output.h"
 #include "engine/StopSignal.h"
@@ -120,6 +121,7 @@ int run_shear_study(const ShearOptions& o) {
   ShearDriver driver(sim, protocol);
   driver.stop_at_step(o.stop_at_step);
   driver.keep_previous_checkpoint(o.keep_previous_checkpoint);
+  spdlog::info("engine: dysmal {}", engine_commit());
   spdlog::info("{} bubbles, {} nodes, dt {:g} s, {} threads; output in {}",
                sim.state.bubble_count(), sim.state.node_count(), sim.dt(), sim.pool.size(),
                sim.output_dir);
