@@ -26,7 +26,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
 from flow_curve import by_order, by_slope, transition  # noqa: E402
-from study_csv import read_csv  # noqa: E402
+from study_csv import MissingSeries, derived, read_csv  # noqa: E402
 
 
 def f(r, k):
@@ -61,22 +61,46 @@ def reference_rows(ref_dir, window, transient):
         state = json.load(fh)
     d = 2 * statistics.mean(b["nominal_radius"] for b in state["bubbles"])
     sigma, mu = pipe["materials"]["surface_tension"], pipe["materials"]["viscosity"]
-    ws = read_csv(os.path.join(ref_dir, "wall_stress.csv"))
-    fr = read_csv(os.path.join(ref_dir, "foam_shear_rate.csv"))
-    de = read_csv(os.path.join(ref_dir, "deformation.csv"))
-    lay_path = os.path.join(ref_dir, "layering_series.csv")  # (a run without series_every has none)
-    lay = read_csv(lay_path) if os.path.exists(lay_path) else []
-    rows = []
-    for rate, start, hold in schedule(pipe):
-        t0, t1 = start + transient * window, start + min(window, hold)
-        tau = mean_in(ws, "stress_mean", t0, t1)
-        g = mean_in(fr, "foam_shear_rate", t0, t1)
-        rows.append({"wall_shear_rate": rate, "shear_stress": tau, "foam_shear_rate": g,
-                     "stress_dimless": tau * d / sigma, "capillary_number": mu * g * d / sigma,
-                     "deformation": mean_in(de, "deformation", t0, t1),
-                     "nematic_order": mean_in(de, "nematic_order", t0, t1),
-                     "layering_contrast": contrast([r for r in lay if t0 < f(r, "time") <= t1 + 1e-9])})
-    return rows
+
+    def compute():
+        ws = read_csv(os.path.join(ref_dir, "wall_stress.csv"))
+        fr = read_csv(os.path.join(ref_dir, "foam_shear_rate.csv"))
+        de = read_csv(os.path.join(ref_dir, "deformation.csv"))
+        lay = read_csv(os.path.join(ref_dir, "layering_series.csv")) if has_layers else []
+        rows = []
+        for rate, start, hold in schedule(pipe):
+            t0, t1 = start + transient * window, start + min(window, hold)
+            tau = mean_in(ws, "stress_mean", t0, t1)
+            g = mean_in(fr, "foam_shear_rate", t0, t1)
+            rows.append({"wall_shear_rate": rate, "shear_stress": tau, "foam_shear_rate": g,
+                         "stress_dimless": tau * d / sigma, "capillary_number": mu * g * d / sigma,
+                         "deformation": mean_in(de, "deformation", t0, t1),
+                         "nematic_order": mean_in(de, "nematic_order", t0, t1),
+                         "layering_contrast": contrast([r for r in lay if t0 < f(r, "time") <= t1 + 1e-9])})
+        return rows
+
+    # (a run without series_every has no layering series; a finished study keeps neither, and
+    # derived.json.gz says which it was)
+    has_layers = os.path.exists(os.path.join(ref_dir, "layering_series.csv")) or \
+        os.path.exists(os.path.join(ref_dir, "layering_series.csv.gz"))
+    needs = ["wall_stress.csv", "foam_shear_rate.csv", "deformation.csv"] + (["layering_series.csv"] if has_layers else [])
+    return derived(ref_dir, f"breakup_compare.reference_rows window={window!r} transient={transient!r}", needs, compute)
+
+
+def reference_profile(ref_dir, t0, t1):
+    """The run without break-up's centroid histogram across the gap, summed over (t0, t1]: [y, sum]
+    pairs, or None without a layering series."""
+    def compute():
+        prof = {}
+        for x in read_csv(os.path.join(ref_dir, "layering_series.csv")):
+            if t0 < f(x, "time") <= t1 + 1e-9:
+                prof[round(f(x, "y"), 9)] = prof.get(round(f(x, "y"), 9), 0.0) + f(x, "fraction")
+        return [[y, v] for y, v in prof.items()]
+    try:
+        return derived(ref_dir, f"breakup_compare.profile t0={t0!r} t1={t1!r}", ["layering_series.csv"], compute)
+    except MissingSeries as e:
+        print(f"breakup_compare.py: warning: no profile without break-up drawn: {e}", file=sys.stderr)
+        return None
 
 
 def contrast(rows):
@@ -97,15 +121,23 @@ def breakup_rows(run_dir):
         os.path.join(run_dir, "summary.csv")) else []
     with open(os.path.join(run_dir, "pipeline.json")) as fh:
         pipe = json.load(fh)
-    health = read_csv(os.path.join(run_dir, "health.csv"))
     lay_path = os.path.join(run_dir, "layering.csv")
     lay = read_csv(lay_path) if os.path.exists(lay_path) else []
     sched = schedule(pipe)
-    for r, (rate, start, hold) in zip(rows, sched):
-        end = [h for h in health if f(h, "time") <= start + hold + 1e-9]
-        r["bubbles"] = f(end[-1], "bubbles") if end else float("nan")
+
+    def compute():
+        health = read_csv(os.path.join(run_dir, "health.csv"))
+        ends = []
+        for rate, start, hold in sched:
+            end = [h for h in health if f(h, "time") <= start + hold + 1e-9]
+            ends.append(f(end[-1], "bubbles") if end else float("nan"))
+        return {"hold_end_bubbles": ends, "series": [[f(h, "time"), f(h, "bubbles")] for h in health]}
+
+    counts = derived(run_dir, "breakup_compare.bubbles", ["health.csv"], compute)
+    for r, (rate, start, hold), n in zip(rows, sched, counts["hold_end_bubbles"]):
+        r["bubbles"] = n
         r["layering_contrast"] = contrast([x for x in lay if abs(f(x, "wall_shear_rate") - rate) < 1e-6 * rate])
-    series = [(f(h, "time"), f(h, "bubbles")) for h in health]
+    series = [tuple(x) for x in counts["series"]]
     return rows, series, pipe
 
 
@@ -342,15 +374,10 @@ def main():
             t0, t1 = start + p.get("transient", 0.25) * hold, start + hold
             ref_sched = schedule(json.load(open(os.path.join(ref_dir, "pipeline.json"))))
             rs0 = [x for x in ref_sched if abs(x[0] - rate) < 1e-6 * rate]
-            if rs0 and os.path.exists(os.path.join(ref_dir, "layering_series.csv")):
-                s0 = rs0[0][1]
-                lay = [x for x in read_csv(os.path.join(ref_dir, "layering_series.csv"))
-                       if s0 + (t0 - start) < f(x, "time") <= s0 + (t1 - start) + 1e-9]
-                prof = {}
-                for x in lay:
-                    prof[round(f(x, "y"), 9)] = prof.get(round(f(x, "y"), 9), 0.0) + f(x, "fraction")
-                tot = sum(prof.values())
-                draw(ax, [1e3 * y for y in prof], [v / tot for v in prof.values()], "-", f"{run} without", drawn)
+            prof = reference_profile(ref_dir, rs0[0][1] + (t0 - start), rs0[0][1] + (t1 - start)) if rs0 else None
+            if prof:
+                tot = sum(v for _, v in prof)
+                draw(ax, [1e3 * y for y, _ in prof], [v / tot for _, v in prof], "-", f"{run} without", drawn)
             lay = [x for x in (read_csv(os.path.join(d, "layering.csv")) if os.path.exists(os.path.join(d, "layering.csv")) else [])
                    if abs(f(x, "wall_shear_rate") - rate) < 1e-6 * rate]
             draw(ax, [1e3 * f(x, "y") for x in lay], [f(x, "fraction") for x in lay], "--", f"{run} {name}", drawn)

@@ -13,18 +13,21 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
 from flow_curve import alternation  # noqa: E402
-from study_csv import read_csv  # noqa: E402
+from study_csv import derived, read_csv  # noqa: E402
 
 
 def onset(run_dir, t_end, window=50, level=0.9):
     """The first time in (0.02 s, t_end] where the mean of S over the next `window` samples falls
     below `level`; None if it never does."""
-    s = [(float(x["time"]), float(x["nematic_order"])) for x in read_csv(os.path.join(run_dir, "deformation.csv"))
-         if 0.02 <= float(x["time"]) <= t_end]
-    for i in range(len(s) - window + 1):
-        if sum(v for _, v in s[i:i + window]) / window < level:
-            return s[i][0]
-    return None
+    def compute():
+        s = [(float(x["time"]), float(x["nematic_order"])) for x in read_csv(os.path.join(run_dir, "deformation.csv"))
+             if 0.02 <= float(x["time"]) <= t_end]
+        for i in range(len(s) - window + 1):
+            if sum(v for _, v in s[i:i + window]) / window < level:
+                return s[i][0]
+        return None
+    return derived(run_dir, f"d_onset.onset t_end={t_end!r} window={window!r} level={level!r}",
+                   ["deformation.csv"], compute)
 
 
 def main():

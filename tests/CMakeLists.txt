@@ -79,6 +79,14 @@ if(DYSMAL_PYTHON3)
   add_test(NAME "study workflow: make_pipeline.py puts a study's preset and protocol into a run's pipeline"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/workflow_pipelines.py $<TARGET_FILE:shear>
                    ${CMAKE_CURRENT_BINARY_DIR}/workflow_pipelines)
+  # The results policy (docs/study.md, "What is kept"): finish_runs.py's manifest and removal and
+  # reproduce_run.py's reruns on a tiny study, plain and compressed; then the policy's check, first
+  # on planted breaches (each must fail), then on the repository's own results and size.
+  add_test(NAME "results policy: finish_runs.py removes the raw series and reproduce_run.py remakes them bit for bit"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/finish_reproduce.py $<TARGET_FILE:shear>
+                   ${CMAKE_CURRENT_BINARY_DIR}/finish_reproduce)
+  add_test(NAME "results policy: no raw series or checkpoint in a finished study and a tracked tree under 60 MB"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/results_policy.py ${CMAKE_SOURCE_DIR})
   # The study workflow through a single-node SLURM (issue 10): skipped (77) where slurm-wlm,
   # munge or snakemake is missing; scripts/ci-checks.sh slurm installs them and runs it.
   add_test(NAME "study workflow: tiny study through a single-node SLURM, a sweep killed and resumed"

@@ -121,7 +121,7 @@ for _ in $(seq 600); do
   sleep 0.1
 done
 [ -n "$victim" ] || { echo "never saw run V's sweep running with a checkpoint" >&2; exit 1; }
-echo "cancelling job $victim (run V's sweep) at $(grep -c . "$T/res/run_V/wall_stress.csv") wall_stress rows"
+echo "cancelling job $victim (run V's sweep) at $(zcat -f "$T"/res/run_V/wall_stress.csv* | grep -c .) wall_stress rows"
 scancel "$victim"
 wait $smk || { echo "snakemake through SLURM failed" >&2; exit 1; }
 

@@ -11,6 +11,9 @@ runs: [II, V]
 run_configs: examples/breakup_control
 preset: seed
 threads: 1            # two runs side by side on 2 cores
+# The series compressed (.csv.gz) at 9 digits (docs/pipeline.md "output"; docs/study.md "What is
+# kept": a finished study keeps none of them in git, only their digests in its manifest).
+output: {compress: true, precision: 9}
 protocol:
   rates: [116.0, 92.14207522801665, 73.19105195970242, 58.13771910076358, 46.18043178420567, 36.682420857953204, 29.13788260551113, 23.145042853639005, 18.384761032548916, 14.60353477681234, 11.6]
   holds: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5]

@@ -10,6 +10,9 @@ runs: [I, II, III, IV, V, VI]
 run_configs: examples/runs
 preset: seed
 threads: 2
+# The series compressed (.csv.gz) at 9 digits (docs/pipeline.md "output"; docs/study.md "What is
+# kept": a finished study keeps none of them in git, only their digests in its manifest).
+output: {compress: true, precision: 9}
 protocol:
   rates: {from: 116, to: 1.16, per_decade: 10}
   hold: 2.0

@@ -9,6 +9,9 @@ preset: fast
 threads: 1
 foam: {count: 12, nodes: 24, packing_fraction: 0.85, radius_spread: 0.05}
 box: {length_x: 0.008, height_y: 0.006}
+# The series compressed (.csv.gz) at 9 digits (docs/pipeline.md "output"; docs/study.md "What is
+# kept": a finished study keeps none of them in git, only their digests in its manifest).
+output: {compress: true, precision: 9}
 protocol:
   rates: [40, 10]
   hold: 0.3

@@ -46,7 +46,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Ellipse  # noqa: E402
 
 from flow_curve import by_order, by_slope, transition  # noqa: E402
-from study_csv import read_csv  # noqa: E402
+from study_csv import DERIVED, derived, read_csv, series_path  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
 from shape import ellipse_of  # noqa: E402  (the engine's ellipse fit, one for every script)
@@ -145,28 +145,33 @@ def curves(runs, x, y, xlabel, ylabel, title, path, xlog=True, ylog=True, transi
 
 def fig3(results, run, summary_rows, path):
     d = os.path.join(results, f"run_{run}")
-    series = os.path.join(d, "layering_series.csv")
-    if not os.path.exists(series):
-        sys.exit(f"figures.py: error: {series} is missing: Fig. 3 needs the layering observable's series_every")
-    rows = read_csv(series)
-    times = sorted({float(r["time"]) for r in rows})
-    ys = sorted({float(r["y"]) for r in rows})
-    ti = {t: i for i, t in enumerate(times)}
-    yi = {y: i for i, y in enumerate(ys)}
-    grid = [[0.0] * len(times) for _ in ys]
-    for r in rows:
-        grid[yi[float(r["y"])]][ti[float(r["time"])]] = float(r["fraction"])
-    stress = read_csv(os.path.join(d, "wall_stress.csv"))
-    st = [float(r["time"]) for r in stress]
-    sv = [float(r["stress_mean"]) for r in stress]
-    # a running mean over 10 ms, so the stress below the map reads at the map's resolution
-    window = max(1, int(round(0.01 / max(st[1] - st[0], 1e-12)))) if len(st) > 1 else 1
-    smooth, acc = [], 0.0
-    for i, v in enumerate(sv):
-        acc += v
-        if i >= window:
-            acc -= sv[i - window]
-        smooth.append(acc / min(i + 1, window))
+
+    def compute():
+        rows = read_csv(os.path.join(d, "layering_series.csv"))
+        times = sorted({float(r["time"]) for r in rows})
+        ys = sorted({float(r["y"]) for r in rows})
+        ti = {t: i for i, t in enumerate(times)}
+        yi = {y: i for i, y in enumerate(ys)}
+        grid = [[0.0] * len(times) for _ in ys]
+        for r in rows:
+            grid[yi[float(r["y"])]][ti[float(r["time"])]] = float(r["fraction"])
+        stress = read_csv(os.path.join(d, "wall_stress.csv"))
+        st = [float(r["time"]) for r in stress]
+        sv = [float(r["stress_mean"]) for r in stress]
+        # a running mean over 10 ms, so the stress below the map reads at the map's resolution
+        window = max(1, int(round(0.01 / max(st[1] - st[0], 1e-12)))) if len(st) > 1 else 1
+        smooth, acc = [], 0.0
+        for i, v in enumerate(sv):
+            acc += v
+            if i >= window:
+                acc -= sv[i - window]
+            smooth.append(acc / min(i + 1, window))
+        return {"times": times, "ys": ys, "grid": grid, "stress_time": st, "stress_10ms": smooth}
+
+    if not series_path(os.path.join(d, "layering_series.csv")) and not os.path.exists(os.path.join(d, DERIVED)):
+        sys.exit(f"figures.py: error: {d}/layering_series.csv is missing: Fig. 3 needs the layering observable's series_every")
+    m = derived(d, "figures.fig3", ["layering_series.csv", "wall_stress.csv"], compute)
+    times, ys, grid, st, smooth = m["times"], m["ys"], m["grid"], m["stress_time"], m["stress_10ms"]
     rates = [(float(r["hold_end_time"]), float(r["wall_shear_rate"])) for r in summary_rows]
     fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True, gridspec_kw={"height_ratios": [3, 1, 1]})
     dt = times[1] - times[0] if len(times) > 1 else 0.01

@@ -112,6 +112,14 @@ def main():
     del sweep["scene"]["foam"]
     sweep["scene"]["state"] = a.state
     sweep.pop("foam_relaxation", None)
+    # How the sweep writes its series (output.compress, output.precision; docs/pipeline.md): the
+    # workflow names the folder itself, so only these two keys are taken from the study.
+    out = {k: v for k, v in (study.get("output") or {}).items() if k in ("compress", "precision")}
+    if set(study.get("output") or {}) - set(out):
+        sys.exit(f"make_pipeline.py: error: {a.study}: output takes compress and precision only "
+                 f"(got {sorted(study['output'])})")
+    if out:
+        sweep["output"] = out
     # Post-step modules the study adds to the sweep only (e.g. break-up, docs/breakup.md): the
     # relaxation stays the run's own, so its relaxed state is the same as in any other study.
     sweep["post_step"] = sweep.get("post_step", []) + copy.deepcopy(study.get("post_step_add") or [])

@@ -12,7 +12,7 @@ import math
 import os
 import sys
 
-from study_csv import read_csv
+from study_csv import derived, read_csv
 
 
 def run_facts(run_dir):
@@ -48,9 +48,19 @@ def per_hold(run, run_dir, facts, rows):
     hold's end (health.csv). Checked: the same <d> from capillary_number (mu gamma <d> / sigma),
     <d> never growing from hold to hold (a split only shrinks it), and the last hold's equal to the
     final state's."""
-    health = read_csv(os.path.join(run_dir, "health.csv"))
+    ends = [float(r["hold_end_time"]) for r in rows]
+
+    def compute():
+        health = read_csv(os.path.join(run_dir, "health.csv"))
+        out = []
+        for end in ends:
+            at = [h for h in health if float(h["time"]) <= end + 1e-9]
+            out.append(int(float(at[-1]["bubbles"])) if at else None)
+        return out
+
+    counts = derived(run_dir, f"summarize.hold_end_bubbles ends={ends!r}", ["health.csv"], compute)
     prev = math.inf
-    for r in rows:
+    for r, n in zip(rows, counts):
         tau, sigma, mu = float(r["shear_stress"]), r["surface_tension"], r["viscosity"]
         d = float(r["stress_dimless"]) * sigma / tau
         g, ca = float(r["foam_shear_rate"]), float(r["capillary_number"])
@@ -60,9 +70,7 @@ def per_hold(run, run_dir, facts, rows):
         if d > prev * (1 + 1e-8):  # (summary.csv writes 10 digits, so read back <d> carries 1e-10)
             sys.exit(f"summarize.py: error: run {run} rate {r['wall_shear_rate']}: <d> {d:.6g} grew from {prev:.6g}")
         prev = d
-        end = float(r["hold_end_time"])
-        at = [h for h in health if float(h["time"]) <= end + 1e-9]
-        r["mean_diameter"], r["bubbles"] = d, int(float(at[-1]["bubbles"])) if at else facts["bubbles"]
+        r["mean_diameter"], r["bubbles"] = d, n if n is not None else facts["bubbles"]
     if rows and not math.isclose(rows[-1]["mean_diameter"], facts["mean_diameter"], rel_tol=1e-6):
         sys.exit(f"summarize.py: error: run {run}: the last hold's <d> {rows[-1]['mean_diameter']:.6g} is not the "
                  f"final state's {facts['mean_diameter']:.6g}")

@@ -1,0 +1,124 @@
+#!/usr/bin/python3
+"""The results policy's two scripts on a tiny study (docs/study.md, "What is kept"):
+workflow/scripts/finish_runs.py writes the manifest and removes the raw series and checkpoints of
+a finished study, and workflow/scripts/reproduce_run.py reruns holds of a run and finds the same
+sha256 for every series, at the run's thread count, for a run written plainly and one written
+compressed at 9 digits; a digest changed in the manifest is reported as a difference (exit 1);
+finish_runs.py run again keeps the records of the files that are gone.
+
+  finish_reproduce.py SHEAR WORKDIR
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.join(HERE, "..")
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
+from results_policy import study_breaches  # noqa: E402
+from tiny_sweep import tiny_sweep  # noqa: E402
+
+FAILURES = []
+
+
+def check(ok, what):
+    print(f"{'ok' if ok else 'FAIL'}: {what}")
+    if not ok:
+        FAILURES.append(what)
+
+
+def run(cmd, **kw):
+    return subprocess.run([str(c) for c in cmd], capture_output=True, text=True, **kw)
+
+
+def main():
+    shear, work = sys.argv[1], os.path.abspath(sys.argv[2])
+    shutil.rmtree(work, ignore_errors=True)
+    res = os.path.join(work, "res")
+    os.makedirs(os.path.join(res, "pipelines"))
+    observables = [{"type": "wall_stress", "every": 100}, {"type": "health", "every": 500},
+                   {"type": "deformation", "every": 500}, {"type": "velocity_profile", "every": 1000}]
+    for name, output in (("A", None), ("B", {"compress": True, "precision": 9})):
+        relax = tiny_sweep(observables=[])
+        relax_path = os.path.join(res, "pipelines", f"run_{name}_relax.json")
+        json.dump(relax, open(relax_path, "w"))
+        p = run([shear, "--config", relax_path, "--out", os.path.join(res, f"relax_{name}"), "--relax-only",
+                 "--threads", 1])
+        check(p.returncode == 0, f"run {name} relaxed ({p.stderr[-300:] if p.returncode else 'exit 0'})")
+        sweep = tiny_sweep(protocol={"checkpoint_every": 0.002}, observables=observables)
+        del sweep["scene"]["foam"]
+        sweep.pop("foam_relaxation")
+        sweep["scene"]["state"] = f"../relax_{name}/relaxed_state.json"
+        if output:
+            sweep["output"] = output
+        sweep_path = os.path.join(res, "pipelines", f"run_{name}_sweep.json")
+        json.dump(sweep, open(sweep_path, "w"))
+        p = run([shear, "--config", sweep_path, "--out", os.path.join(res, f"run_{name}"), "--threads", 1])
+        check(p.returncode == 0, f"run {name} swept ({p.stderr[-300:] if p.returncode else 'exit 0'})")
+        with open(os.path.join(res, f"run_{name}", "sweep.log"), "w") as f:  # as sweep.sh keeps it
+            f.write(p.stdout + p.stderr)
+    # the relaxed state of B is left out, as the workflow's temp() does: reproduce relaxes anew
+    os.remove(os.path.join(res, "relax_B", "relaxed_state.json"))
+    with open(os.path.join(res, "study_summary.csv"), "w") as f:
+        f.write("run,wall_shear_rate\nA,20\n")
+    names_b = sorted(os.listdir(os.path.join(res, "run_B")))
+    check("wall_stress.csv.gz" in names_b and "wall_stress.csv" not in names_b and "summary.csv" in names_b
+          and "velocity_profile.csv" in names_b,
+          f"output.compress writes the series compressed, the per-hold tables plain "
+          f"({', '.join(n for n in names_b if 'csv' in n)})")
+    check(bool(study_breaches(res)), "before finishing, the policy check finds a finished study without a manifest")
+
+    fin = [sys.executable, os.path.join(ROOT, "workflow", "scripts", "finish_runs.py"), "--results", res,
+           "--raw-last-in", "test"]
+    p = run(fin)
+    check(p.returncode == 0, f"finish_runs.py: {p.stdout.strip() or p.stderr.strip()}")
+    left = sorted(os.listdir(os.path.join(res, "run_A")))
+    check(not any(n.endswith(".dat") for n in left) and "wall_stress.csv" not in left and "health.csv" not in left
+          and "summary.csv" in left and "final_state.json" in left and "velocity_profile.csv" in left,
+          f"run_A keeps {', '.join(left)}")
+    check(study_breaches(res) == [], f"the policy check passes the finished study ({study_breaches(res)[:1]})")
+    manifest_path = os.path.join(res, "manifest.json")
+    manifest = json.load(open(manifest_path))
+    a = next(r for r in manifest["runs"] if r["run"] == "run_A")
+    series = [f["path"] for f in a["files"] if "prefixes" in f]
+    check(sorted(series) == ["deformation.csv", "foam_shear_rate.csv", "health.csv", "wall_stress.csv"],
+          f"the manifest holds run_A's series' digests: {series}")
+    check(a["threads"] == [1] and len(a["holds"]) == 2 and a["holds"][0]["end_step"] == 4000,
+          f"threads {a['threads']}, hold ends {[h['end_step'] for h in a['holds']]}")
+    check(a["engine_commits"] and a["engine_commits"][0] != "", f"the engine commit from the log: {a['engine_commits']}")
+
+    rep = [sys.executable, os.path.join(ROOT, "workflow", "scripts", "reproduce_run.py"), "--manifest",
+           manifest_path, "--shear", shear]
+    for run_name, cut in (("A", ["--holds", "2"]), ("B", ["--holds", "1"]), ("B", ["--probe"])):
+        p = run(rep + ["--run", run_name] + cut)
+        same = p.stdout.count("same ")
+        check(p.returncode == 0 and same == 4, f"rerun of {run_name} {' '.join(cut)}: exit {p.returncode}, "
+              f"{same} of 4 series the same sha256{(' ' + p.stdout + p.stderr) if p.returncode else ''}")
+
+    # a changed digest must be found
+    bad = json.load(open(manifest_path))
+    rec = next(f for f in next(r for r in bad["runs"] if r["run"] == "run_A")["files"] if f["path"] == "health.csv")
+    rec["prefixes"]["hold_1"]["sha256"] = "0" * 64
+    bad_path = os.path.join(res, "manifest_tampered.json")
+    json.dump(bad, open(bad_path, "w"))
+    p = run([sys.executable, os.path.join(ROOT, "workflow", "scripts", "reproduce_run.py"), "--manifest", bad_path,
+             "--shear", shear, "--run", "A", "--holds", "1"])
+    check(p.returncode == 1 and "DIFFERS  health.csv" in p.stdout and p.stdout.count("same ") == 3,
+          f"a changed digest is reported: exit {p.returncode}")
+    os.remove(bad_path)
+
+    # finishing again keeps the records of what is gone
+    p = run(fin)
+    again = json.load(open(manifest_path))
+    a2 = next(r for r in again["runs"] if r["run"] == "run_A")
+    check(p.returncode == 0 and a2["files"] == a["files"], "finish_runs.py run again keeps every record as it was")
+    if FAILURES:
+        sys.exit(f"{len(FAILURES)} check(s) failed")
+    shutil.rmtree(work)
+
+
+if __name__ == "__main__":
+    main()

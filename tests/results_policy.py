@@ -1,0 +1,175 @@
+#!/usr/bin/python3
+"""The results policy (docs/study.md, "What is kept"), checked on the repository's tree.
+
+A study folder under workflow/results/ is finished when every run_* in it has its final_state.json
+and the folder has study_summary.csv. A finished study must have a manifest.json (written by
+workflow/scripts/finish_runs.py) and no raw time series (an engine CSV whose first column is
+`step`, plain or .csv.gz) nor checkpoint (*.dat) in its run folders; every file its manifest says
+is kept must be there. A study in progress keeps what it needs to resume. The files git tracks
+outside .git must add up to at most 60 MB, not counting the studies named in PENDING (finished
+before the policy and not yet brought under it, each with its reason): each session may submit
+at most 256 MiB of diffs, and bringing every committed study under the policy removes more text
+than that, so it is done in two submissions (docs/study.md).
+
+First the check is run on planted trees, where it must fail for each kind of breach and pass on
+a clean one; then on the repository.
+
+  results_policy.py [REPO_ROOT]
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+LIMIT_MB = 60.0
+PENDING = {
+    "workflow/results/polydisperse": "two second seeds unfinished (docs/polydisperse.md, 'Where the study stands')",
+    "workflow/results/polydisperse_scan": "read by scripts/polydisperse_figures.py together with polydisperse: "
+                                          "brought under the policy with it",
+    "workflow/results/breakup_low": "the second submission's share of the removal (docs/study.md, 'What is kept')",
+    "workflow/results/breakup_high": "the second submission's share of the removal (docs/study.md, 'What is kept')",
+}
+
+
+def is_series(path):
+    if not (path.endswith(".csv") or path.endswith(".csv.gz")):
+        return False
+    import gzip
+    opener = gzip.open if path.endswith(".gz") else open
+    try:
+        with opener(path, "rt") as f:
+            for line in f:
+                if not line.startswith("#"):
+                    return line.split(",", 1)[0].strip() == "step"
+    except (OSError, EOFError, UnicodeDecodeError):
+        return True  # an unreadable CSV is no summary: count it as a series
+    return False
+
+
+def study_breaches(study):
+    """What breaks the policy in one study folder (an empty list when nothing does)."""
+    runs = sorted(d for d in os.listdir(study) if d.startswith("run_") and os.path.isdir(os.path.join(study, d)))
+    finished = bool(runs) and os.path.exists(os.path.join(study, "study_summary.csv")) and all(
+        os.path.exists(os.path.join(study, r, "final_state.json")) for r in runs)
+    if not finished:
+        return []
+    out = []
+    manifest_path = os.path.join(study, "manifest.json")
+    if not os.path.exists(manifest_path):
+        return [f"{study}: finished (every run has its final state) but has no manifest.json: "
+                f"run workflow/scripts/finish_runs.py --results {study}"]
+    with open(manifest_path) as f:
+        manifest = json.load(f)
+    listed = {r["run"]: r for r in manifest.get("runs", [])}
+    for r in runs:
+        rd = os.path.join(study, r)
+        for root, _, names in os.walk(rd):
+            for n in names:
+                p = os.path.join(root, n)
+                if n.endswith(".dat"):
+                    out.append(f"{p}: a checkpoint in a finished study")
+                elif is_series(p):
+                    out.append(f"{p}: a raw time series in a finished study")
+        entry = listed.get(r)
+        if entry is None:
+            out.append(f"{manifest_path}: no entry for {r}")
+            continue
+        for rec in entry["files"]:
+            if rec["kept"] and not os.path.exists(os.path.join(rd, rec["path"])):
+                out.append(f"{rd}/{rec['path']}: the manifest says it is kept, and it is not there")
+        if not any(not rec["kept"] for rec in entry["files"]):
+            out.append(f"{manifest_path}: {r} records no raw series (their digests are what reproduces them)")
+    return out
+
+
+def tracked_mb(root, exclude):
+    try:
+        names = subprocess.run(["git", "-C", root, "ls-files", "-z"], capture_output=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return None, {}
+    total, by_excluded = 0, {k: 0 for k in exclude}
+    for n in names.decode().split("\0"):
+        if not n:
+            continue
+        p = os.path.join(root, n)
+        if not os.path.isfile(p):
+            continue
+        size = os.path.getsize(p)
+        hit = next((k for k in exclude if n == k or n.startswith(k + "/")), None)
+        if hit:
+            by_excluded[hit] += size
+        else:
+            total += size
+    return total / 1e6, {k: v / 1e6 for k, v in by_excluded.items()}
+
+
+def check_tree(root, limit_mb=LIMIT_MB, pending=PENDING):
+    breaches = []
+    results = os.path.join(root, "workflow", "results")
+    if os.path.isdir(results):
+        for d in sorted(os.listdir(results)):
+            rel = f"workflow/results/{d}"
+            if os.path.isdir(os.path.join(results, d)) and rel not in pending:
+                breaches += study_breaches(os.path.join(results, d))
+    mb, excluded = tracked_mb(root, pending)
+    if mb is not None and mb > limit_mb:
+        breaches.append(f"{root}: the files git tracks add up to {mb:.1f} MB outside the pending studies, "
+                        f"over the policy's {limit_mb:g} MB")
+    return breaches, mb, excluded
+
+
+def write(path, text):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def planted(tmp, kind):
+    """A small repository with one finished study, clean or with one breach of `kind`."""
+    root = os.path.join(tmp, kind)
+    study = os.path.join(root, "workflow", "results", "s")
+    run = os.path.join(study, "run_A")
+    write(os.path.join(study, "study_summary.csv"), "run,wall_shear_rate\nA,1\n")
+    write(os.path.join(run, "final_state.json"), "{}\n")
+    write(os.path.join(run, "summary.csv"), "# dysmal summary pipeline_hash=0\nwall_shear_rate,hold_end_time\n1,1\n")
+    files = [{"path": "final_state.json", "kept": True}, {"path": "summary.csv", "kept": True},
+             {"path": "wall_stress.csv", "kept": False}]
+    if kind != "no_manifest":
+        write(os.path.join(study, "manifest.json"), json.dumps({"runs": [{"run": "run_A", "files": files}]}))
+    if kind == "checkpoint":
+        write(os.path.join(run, "checkpoint.dat"), "x")
+    if kind == "series":
+        write(os.path.join(run, "wall_stress.csv"), "# dysmal wall_stress pipeline_hash=0\nstep,time,stress_mean\n0,0,0\n")
+    if kind == "kept_missing":
+        os.remove(os.path.join(run, "summary.csv"))
+    if kind == "big":
+        write(os.path.join(root, "big.bin"), "x" * 2_000_000)
+    subprocess.run(["git", "init", "-q", root], check=True)
+    subprocess.run(["git", "-C", root, "add", "-A"], check=True)
+    return root
+
+
+def main():
+    repo = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), ".."))
+    failures = 0
+    with tempfile.TemporaryDirectory() as tmp:
+        for kind in ["clean", "checkpoint", "series", "no_manifest", "kept_missing", "big"]:
+            breaches, _, _ = check_tree(planted(tmp, kind), limit_mb=1.0, pending={})
+            ok = (not breaches) if kind == "clean" else bool(breaches)
+            failures += not ok
+            print(f"{'ok' if ok else 'FAIL'}: planted {kind}: {breaches[0] if breaches else 'passes'}")
+    breaches, mb, excluded = check_tree(repo)
+    for b in breaches:
+        print(f"FAIL: {b}")
+    failures += len(breaches)
+    if mb is not None:
+        print(f"tracked tree: {mb:.1f} MB outside the pending studies (limit {LIMIT_MB:g} MB); pending: " +
+              ", ".join(f"{k} {v:.1f} MB" for k, v in excluded.items()))
+    else:
+        print("tracked tree: not a git checkout, size not measured")
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()
