@@ -68,8 +68,12 @@ bool csv_append_existing = false;
 CsvFormat csv_format;
 }  // namespace
 void CsvWriter::set_append_existing(bool append) { csv_append_existing = append; }
-void CsvWriter::set_format(const CsvFormat& format) { csv_format = format; }
-const CsvFormat& CsvWriter::format() { return csv_format; }
+void CsvWriter::set_format(const CsvFormat& format) {
+  csv_format = format;
+}
+const CsvFormat& CsvWriter::format() {
+  return csv_format;
+}
 
 namespace {
 std::vector<CsvWriter*>& open_writers() {
@@ -90,7 +94,9 @@ void CsvWriter::close() {
   if (gz_) {
     const int rc = gzclose(static_cast<gzFile>(gz_));
     gz_ = nullptr;
-    if (rc != Z_OK) throw std::runtime_error(fmt::format("cannot finish writing {} (zlib error {})", gz_path_, rc));
+    if (rc != Z_OK)
+      throw std::runtime_error(
+          fmt::format("cannot finish writing {} (zlib error {})", gz_path_, rc));
   }
   if (out_.is_open()) out_.close();
 }
@@ -132,7 +138,8 @@ void CsvWriter::open(const std::string& path, const std::string& what, const std
   if (compress) {
     // Appending starts a new gzip member; readers (zlib, Python's gzip, pandas) read them as one.
     gzFile g = gzopen(file.c_str(), append ? "ab6" : "wb6");
-    if (!g) throw std::runtime_error(fmt::format("cannot {} {}", append ? "append to" : "write", file));
+    if (!g)
+      throw std::runtime_error(fmt::format("cannot {} {}", append ? "append to" : "write", file));
     gz_ = g;
     gz_path_ = file;
     if (append) return;
@@ -364,14 +371,16 @@ void write_gz_atomic(const std::string& file, const std::string& text) {
   const std::string tmp = file + ".tmp";
   gzFile g = gzopen(tmp.c_str(), "wb6");
   if (!g) throw std::runtime_error(fmt::format("cannot write {}", tmp));
-  const bool ok = text.empty() || gzwrite(g, text.data(), unsigned(text.size())) == int(text.size());
+  const bool ok =
+      text.empty() || gzwrite(g, text.data(), unsigned(text.size())) == int(text.size());
   if (gzclose(g) != Z_OK || !ok) {
     std::remove(tmp.c_str());
     throw std::runtime_error(fmt::format("cannot write {}: {}", tmp, std::strerror(errno)));
   }
   std::error_code ec;
   fs::rename(tmp, file, ec);
-  if (ec) throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", tmp, file, ec.message()));
+  if (ec)
+    throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", tmp, file, ec.message()));
 }
 }  // namespace
 

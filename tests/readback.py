@@ -45,6 +45,45 @@ class ErrorCatcher:
         self.errors.append(event)
 
 
+def compressed_readback(shear, work, plain):
+    """The same run written compressed at 9 digits (output.compress, output.precision), stopped
+    half-way and resumed, so that each series is two gzip members: pandas reads every .csv.gz as it
+    is, and it holds the plain run's rows, step and time equal, the rest to 9 digits."""
+    cfg = dict(CONFIG, output={"compress": True, "precision": 9})
+    path = os.path.join(work, "tiny_gz.json")
+    with open(path, "w") as f:
+        json.dump(cfg, f)
+    out = os.path.join(work, "run_gz")
+    half = int(sum(CONFIG["protocol"].get("holds", [CONFIG["protocol"]["hold"]] * len(CONFIG["protocol"]["rates"])))
+               / CONFIG["integrator"]["dt"] * 0.4)  # inside the first hold
+    r1 = subprocess.run([shear, "--config", path, "--out", out, "--threads", "1", "--stop-at-step", str(half)],
+                        capture_output=True, text=True)
+    r2 = subprocess.run([shear, "--resume", out, "--threads", "1"], capture_output=True, text=True)
+    if r1.returncode not in (0, 75) or r2.returncode != 0:
+        return [f"the compressed run failed: {r1.stderr[-300:]} {r2.stderr[-300:]}"]
+    bad, seen = [], 0
+    for name in sorted(os.listdir(out)):
+        if not name.endswith(".csv.gz"):
+            continue
+        seen += 1
+        gz = pd.read_csv(os.path.join(out, name), comment="#")
+        ref = pd.read_csv(os.path.join(plain, name[:-3]), comment="#")
+        if list(gz.columns) != list(ref.columns) or len(gz) != len(ref):
+            bad.append(f"{name}: {len(gz)} rows of {list(gz.columns)[:3]}..., the plain run's {len(ref)}")
+            continue
+        for col in gz.columns:
+            a, b = gz[col].to_numpy(), ref[col].to_numpy()
+            exact = col in ("step", "time")
+            # 9 significant digits: a relative difference of at most 5e-9 (and 1e-300 for zeros)
+            off = abs(a - b) > (0 if exact else 5.000001e-9 * abs(b) + 1e-300)
+            if off.any():
+                bad.append(f"{name}: column {col} differs from the plain run's beyond "
+                           f"{'nothing' if exact else '9 digits'} in {int(off.sum())} rows")
+    if seen < 4:
+        bad.append(f"{out}: only {seen} .csv.gz series")
+    return bad
+
+
 def main():
     shear, work = sys.argv[1], sys.argv[2]
     shutil.rmtree(work, ignore_errors=True)
@@ -84,6 +123,8 @@ def main():
                 bad.append(f"{name}: {col} not increasing")
         if name == "summary.csv" and len(df) != len(CONFIG["protocol"]["rates"]):
             bad.append(f"summary.csv: {len(df)} rows for {len(CONFIG['protocol']['rates'])} rates")
+
+    bad += compressed_readback(shear, work, out)
 
     with open(os.path.join(out, "final_state.json")) as f:
         final = json.load(f)

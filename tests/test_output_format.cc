@@ -34,7 +34,8 @@ std::string write_series(const std::string& dir, const CsvFormat& format) {
 }
 }  // namespace
 
-TEST_CASE("a compressed series reads back as the plain one and the precision spares step and time") {
+TEST_CASE(
+    "a compressed series reads back as the plain one and the precision spares step and time") {
   const std::string plain_dir = tmp_dir("plain"), gz_dir = tmp_dir("gz");
   const std::string plain = write_series(plain_dir, CsvFormat{false, 12});
   const std::string gz = write_series(gz_dir, CsvFormat{true, 12});
@@ -44,7 +45,8 @@ TEST_CASE("a compressed series reads back as the plain one and the precision spa
   CHECK(plain.find("\n1000,0.001,4.33333333333\n") != std::string::npos);  // %.12g, as before
   const std::string short_dir = tmp_dir("short");
   const std::string p6 = write_series(short_dir, CsvFormat{false, 6});
-  CHECK(p6.find("\n1000,0.001,4.33333\n") != std::string::npos);  // values at 6 digits, step and time exact
+  CHECK(p6.find("\n1000,0.001,4.33333\n") !=
+        std::string::npos);  // values at 6 digits, step and time exact
   // a table whose first column is not the step stays plain even when compressing
   CsvWriter::set_format(CsvFormat{true, 12});
   {
@@ -72,8 +74,9 @@ TEST_CASE("a resume's trim works on a compressed series and drops a block a kill
   }
   filter_csv_rows(dir + "/s.csv", [](double step) { return step <= 500; });
   const std::string text = read_csv_text(dir + "/s.csv");
-  CHECK(text == "# dysmal s pipeline_hash=abc\nstep,time,value\n0,0,0.333333333333\n"
-                "250,0.00025,1.33333333333\n500,0.0005,2.33333333333\n");
+  CHECK(text ==
+        "# dysmal s pipeline_hash=abc\nstep,time,value\n0,0,0.333333333333\n"
+        "250,0.00025,1.33333333333\n500,0.0005,2.33333333333\n");
   CHECK_FALSE(fs::exists(dir + "/s.csv"));  // still compressed
 }
 

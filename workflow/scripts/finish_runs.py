@@ -19,7 +19,7 @@ series is digested as its decoded text (a gzip file's bytes depend on the zlib b
 Run again on a study already finished, it keeps the records of the files that are gone and
 checks those that are still there: nothing is lost, and a file that changed is reported.
 
-  finish_runs.py --results workflow/results/top_decade [--dry-run] [--raw-last-in COMMIT]
+  finish_runs.py --results workflow/results/top_decade [--dry-run] [--raw-last-in COMMIT] [--note TEXT]
 """
 import argparse
 import gzip
@@ -179,6 +179,7 @@ def main():
     ap.add_argument("--dry-run", action="store_true", help="write nothing, list what would go")
     ap.add_argument("--raw-last-in", help="the git commit whose tree last holds the raw series "
                     "(default: HEAD, when the series are tracked and unchanged there)")
+    ap.add_argument("--note", help="what a reader of the manifest must know (kept when run again)")
     a = ap.parse_args()
     results = a.results.rstrip("/")
     if not os.path.isdir(results):
@@ -213,6 +214,7 @@ def main():
         "results": results,
         "policy": "docs/study.md, 'What is kept'",
         "raw_series_last_in": raw_last,
+        "note": a.note or old.get("note"),
         "reproduce": f"workflow/scripts/reproduce_run.py --manifest {manifest_path} --run RUN [--holds N | --probe]",
         "runs": entries,
     }

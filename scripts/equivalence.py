@@ -1,0 +1,302 @@
+#!/usr/bin/python3
+"""The equivalence protocol (docs/performance.md, "Round 4"): is a build or a setting the same
+physics as the seed's, judged by the spread between trajectories rather than by bits?
+
+Two trajectories of one foam's physics: the top-decade study's runs III and IV (the same
+materials and protocol, foams of seeds 1 and 2), each from its relaxed state (kept, or relaxed
+anew with the study's own relax pipeline, which gives the same state), swept over
+116 (2 s), 92.1 (2 s), 36.7 (1 s) and 11.6 1/s (1 s) by default. 116 and 92.1 1/s are the study's
+first two holds, so the `seed` variant's first two rows must equal the study's summary digit for
+digit (checked, when the study's summary is there), and run IV's transition out of region D lies
+between them (S rises by 0.064 from 116 to 92.1 1/s in the study).
+
+Each variant (VARIANTS below: its --set overrides) runs both trajectories. For each rate and
+quantity (wall stress, foam shear rate, S, a/b - 1, layering contrast) the table gives the
+variant's mean over the two trajectories against the seed's, and the bound: the larger of the two
+trajectory spreads |III - IV| (the seed's and the variant's own). A variant passes where
+|mean difference| <= bound, and where run IV still shows the transition (S rises by more than
+flow_curve.MIN_RISE from 116 to 92.1 1/s). With two trajectories this detects a shift as large
+as the trajectories' own difference, not a smaller one; docs/performance.md says what that is.
+
+  equivalence.py --out DIR [--variant seed --variant fast ...] [--jobs 2] [--shear build/shear]
+                 [--holds 2,2,1,1] [--table-only]
+
+Each run is DIR/run_VARIANT_RUN (its log DIR/logs/sweep_VARIANT_RUN.log), a study folder that
+workflow/scripts/finish_runs.py can bring under the results policy once every run has finished.
+Runs are resumable: a finished run (final_state.json) is kept, a stopped one resumed from its
+checkpoint; SIGTERM or SIGINT stops every run at a checkpoint (exit 75). Writes DIR/table.csv
+and DIR/table.md and prints the table; exits 1 where a variant fails, 0 otherwise (a variant not
+yet run is listed as such). Compute: the seed variant is 6 s of simulated time per trajectory,
+about 35 min of one core at 2900 steps/s.
+"""
+import argparse
+import csv
+import json
+import os
+import signal
+import statistics
+import subprocess
+import sys
+import time
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
+from flow_curve import MIN_RISE  # noqa: E402
+from study_csv import read_csv  # noqa: E402
+
+STUDY = os.path.join(ROOT, "workflow", "results", "top_decade")
+RUNS = ["III", "IV"]
+RATES = [116.0, 92.14207522801665, 36.682420857953204, 11.6]  # the study's own rates, to the digit
+VARIANTS = {
+    "seed": [],
+    "fast": ["forces.2.k_e=1e4", "forces.3.k_e=1e4", "integrator.dt=2e-6"],
+    "every2": ["post_step.0.every=2", "post_step.0.max_step=1e-5"],
+    "soft8": ["forces.2.k_e=1e3", "forces.3.k_e=1e3", "integrator.dt=8e-6"],
+}
+QUANTITIES = [("shear_stress", "stress"), ("foam_shear_rate", "foam rate"), ("nematic_order", "S"),
+              ("deformation", "a/b - 1"), ("layering_contrast", "contrast")]
+
+
+CHILDREN = []  # the running shear processes, which a SIGTERM or SIGINT is passed on to
+STOPPING = []
+
+
+def on_signal(signum, frame):
+    STOPPING.append(signum)
+    for p in CHILDREN:
+        if p.poll() is None:
+            p.send_signal(signal.SIGTERM)
+
+
+def say(msg):
+    print(f"equivalence.py: {msg}", file=sys.stderr, flush=True)
+
+
+def prepare(out, shear, threads, holds):
+    """The relaxed states and each variant's pipeline files (resolved by shear --check)."""
+    os.makedirs(os.path.join(out, "pipelines"), exist_ok=True)
+    os.makedirs(os.path.join(out, "logs"), exist_ok=True)
+    for run in RUNS:
+        state = os.path.join(out, f"relax_{run}", "relaxed_state.json")
+        if os.path.exists(state):
+            continue
+        kept = os.path.join(STUDY, f"relax_{run}", "relaxed_state.json")
+        os.makedirs(os.path.dirname(state), exist_ok=True)
+        if os.path.exists(kept):
+            with open(kept) as f, open(state, "w") as g:
+                g.write(f.read())
+            say(f"run {run}: the study's relaxed state")
+            continue
+        relax = os.path.join(STUDY, "pipelines", f"run_{run}_relax.json")
+        say(f"run {run}: relaxing with {os.path.relpath(relax, ROOT)}")
+        with open(os.path.join(out, "logs", f"relax_{run}.log"), "w") as log:
+            p = subprocess.Popen([shear, "--config", relax, "--out", os.path.dirname(state), "--overwrite",
+                                  "--relax-only", "--threads", str(threads)], stdout=log, stderr=subprocess.STDOUT)
+            CHILDREN.append(p)
+            rc = p.wait()
+            CHILDREN.remove(p)
+        if STOPPING:
+            say(f"stopped during run {run}'s relaxation (it starts over on the next call)")
+            sys.exit(75)
+        if rc != 0:
+            sys.exit(f"equivalence.py: error: the relaxation of run {run} failed (exit {rc}; logs/relax_{run}.log)")
+    for run in RUNS:
+        for variant, sets in VARIANTS.items():
+            with open(os.path.join(STUDY, f"run_{run}", "pipeline.json")) as f:
+                pipe = json.load(f)
+            pipe["scene"]["state"] = f"../relax_{run}/relaxed_state.json"
+            pipe["protocol"] = {"rates": RATES, "holds": holds, "transient": 0.25, "checkpoint_every": 0.1}
+            pipe["output"] = {"compress": True, "precision": 9}
+            pipe["description"] = (f"equivalence protocol, variant {variant} ({', '.join(sets) or 'the seed settings'}): "
+                                   f"the top-decade run {run}'s pipeline, rates {RATES}, holds {holds}")
+            for s in sets:
+                apply_set(pipe, s)
+            if any(s.startswith("integrator.") for s in sets):
+                # the study's pipelines name the seed preset, which fixes the integrator's values
+                pipe.pop("preset", None)
+                pipe.pop("preset_applied", None)
+            with open(os.path.join(out, "pipelines", f"{variant}_{run}.json"), "w") as f:
+                json.dump(pipe, f, indent=1)
+
+
+def apply_set(pipe, assignment):
+    """KEY.PATH=VALUE into the pipeline (list indices as numbers), VALUE as JSON or else text."""
+    path, value = assignment.split("=", 1)
+    keys = path.split(".")
+    node = pipe
+    for k in keys[:-1]:
+        node = node[int(k)] if isinstance(node, list) else node[k]
+    last = keys[-1]
+    if isinstance(node, list):
+        last = int(last)
+    elif last not in node:
+        sys.exit(f"equivalence.py: error: {assignment}: the pipeline has no {path}")
+    try:
+        node[last] = json.loads(value)
+    except json.JSONDecodeError:
+        node[last] = value
+
+
+def command(out, shear, threads, variant, run):
+    d = os.path.join(out, f"run_{variant}_{run}")
+    if os.path.exists(os.path.join(d, "final_state.json")):
+        return None
+    if os.path.exists(os.path.join(d, "checkpoint.dat")):
+        return [shear, "--resume", d, "--threads", str(threads)]
+    return [shear, "--config", os.path.join(out, "pipelines", f"{variant}_{run}.json"), "--out", d, "--overwrite",
+            "--threads", str(threads)]
+
+
+def run_all(out, shear, threads, variants, jobs):
+    todo = [(v, r) for v in variants for r in RUNS]
+    todo = [(v, r, c) for v, r in todo if (c := command(out, shear, threads, v, r))]
+    running, failed = [], []
+    while (todo and not STOPPING) or running:
+        while todo and not STOPPING and len(running) < jobs:
+            v, r, cmd = todo.pop(0)
+            log = open(os.path.join(out, "logs", f"sweep_{v}_{r}.log"), "a")
+            log.write(f"# {time.strftime('%Y-%m-%dT%H:%M:%SZ', time.gmtime())}: {' '.join(cmd)}\n")
+            log.flush()
+            p = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
+            CHILDREN.append(p)
+            running.append((p, v, r, log, time.time()))
+            say(f"started {v} {r} ({len(todo)} waiting)")
+        time.sleep(2)
+        for item in list(running):
+            p, v, r, log, t0 = item
+            if p.poll() is None:
+                continue
+            running.remove(item)
+            CHILDREN.remove(p)
+            log.close()
+            say(f"{v} {r}: exit {p.returncode} after {(time.time() - t0) / 60:.1f} min")
+            if p.returncode not in (0, 75):
+                failed.append((v, r, p.returncode))
+    if STOPPING:
+        say("stopped: every run left a checkpoint; run the same command again to resume")
+        sys.exit(75)
+    return failed
+
+
+def contrast(run_dir, rate):
+    fr = [float(r["fraction"]) for r in read_csv(os.path.join(run_dir, "layering.csv"))
+          if abs(float(r["wall_shear_rate"]) - rate) <= 1e-9 * rate]
+    return statistics.pstdev(fr) / statistics.mean(fr) if fr and statistics.mean(fr) > 0 else float("nan")
+
+
+def rows_of(out, variant, run):
+    d = os.path.join(out, f"run_{variant}_{run}")
+    if not os.path.exists(os.path.join(d, "final_state.json")):
+        return None
+    rows = read_csv(os.path.join(d, "summary.csv"))
+    for r in rows:
+        r["layering_contrast"] = contrast(d, float(r["wall_shear_rate"]))
+    return rows
+
+
+def speed(out, variant, run):
+    """Simulated seconds per wall hour of the run's last progress lines (its log)."""
+    path = os.path.join(out, "logs", f"sweep_{variant}_{run}.log")
+    rates = []
+    if os.path.exists(path):
+        with open(path, errors="replace") as f:
+            for line in f:
+                if line.startswith("progress:") and "steps/s" in line:
+                    rates.append(float(line.split("steps/s")[0].split()[-1]))
+    with open(os.path.join(out, "pipelines", f"{variant}_{run}.json")) as f:
+        dt = json.load(f)["integrator"]["dt"]
+    return statistics.median(rates) * dt * 3600 if rates else float("nan")
+
+
+def table(out, variants):
+    seed = {r: rows_of(out, "seed", r) for r in RUNS}
+    lines, csv_rows, fails = [], [], []
+    if any(v is None for v in seed.values()):
+        return ["the seed variant has not finished: no table yet"], [], []
+    # the seed's first two rows against the study's own summary
+    for run in RUNS:
+        ref_path = os.path.join(STUDY, f"run_{run}", "summary.csv")
+        if os.path.exists(ref_path):
+            ref = read_csv(ref_path)[:2]
+            same = all(a[k] == b[k] for a, b in zip(ref, seed[run][:2]) for k in ("shear_stress", "nematic_order", "deformation"))
+            lines.append(f"seed {run}: first two holds {'equal' if same else 'DIFFER FROM'} the top-decade study's "
+                         f"summary ({seed[run][0]['shear_stress']} / {ref[0]['shear_stress']} Pa at 116 1/s)")
+    head = "| variant | wall rate (1/s) | " + " | ".join(f"{lab}: diff (bound)" for _, lab in QUANTITIES) + " | passes |"
+    lines += ["", head, "|" + "---|" * (len(QUANTITIES) + 3)]
+    for v in variants:
+        rows = {r: rows_of(out, v, r) for r in RUNS}
+        if any(x is None for x in rows.values()):
+            lines.append(f"| {v} | not run yet | " + " | ".join("" for _ in QUANTITIES) + " | |")
+            continue
+        for i, rate in enumerate(RATES):
+            cells, ok = [], True
+            rec = {"variant": v, "wall_shear_rate": rate}
+            for key, lab in QUANTITIES:
+                s = [float(seed[r][i][key]) for r in RUNS]
+                x = [float(rows[r][i][key]) for r in RUNS]
+                ms, mx = statistics.mean(s), statistics.mean(x)
+                diff = mx - ms
+                bound = max(abs(s[0] - s[1]), abs(x[0] - x[1]))
+                good = abs(diff) <= bound or bound != bound  # (a quantity a hold cannot give: n/a)
+                ok &= good or v == "seed"
+                rel = diff / ms * 100 if ms else float("nan")
+                cells.append(f"{rel:+.1f} % ({bound / abs(ms) * 100 if ms else float('nan'):.1f} %){'' if good else ' **out**'}")
+                rec.update({f"{key}_seed": ms, f"{key}_variant": mx, f"{key}_diff": diff, f"{key}_bound": bound})
+            if i == 1:  # run IV's transition: S rises from 116 to 92.1 1/s
+                rise = float(rows["IV"][1]["nematic_order"]) - float(rows["IV"][0]["nematic_order"])
+                rec["transition_rise_IV"] = rise
+                ok &= rise > MIN_RISE
+                cells[2] += f"; IV's rise {rise:+.3f}"
+            rec["passes"] = ok
+            rec["sim_s_per_wall_hour"] = statistics.mean(speed(out, v, r) for r in RUNS)
+            csv_rows.append(rec)
+            if not ok:
+                fails.append((v, rate))
+            lines.append(f"| {v} | {rate:.4g} | " + " | ".join(cells) + f" | {'yes' if ok else 'NO'} |")
+        lines.append(f"| {v} | speed | {csv_rows[-1]['sim_s_per_wall_hour']:.2f} simulated s per wall hour per run "
+                     f"(median of the logs' progress lines) | | | | | |")
+    return lines, csv_rows, fails
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--variant", action="append", choices=sorted(VARIANTS), help="default: all, seed first")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--threads", type=int, default=1, help="threads per run")
+    ap.add_argument("--shear", default=os.path.join(ROOT, "build", "shear"))
+    ap.add_argument("--holds", default="2,2,1,1", help="seconds at 116, 92.1, 36.7 and 11.6 1/s")
+    ap.add_argument("--table-only", action="store_true", help="run nothing; the table of what has finished")
+    a = ap.parse_args()
+    variants = a.variant or ["seed", "fast", "soft8", "every2"]
+    if "seed" not in variants:
+        variants = ["seed"] + variants
+    holds = [float(h) for h in a.holds.split(",")]
+    if len(holds) != len(RATES) or min(holds) <= 0:
+        sys.exit(f"equivalence.py: error: --holds {a.holds}: give {len(RATES)} positive holds")
+    out = os.path.abspath(a.out)
+    signal.signal(signal.SIGTERM, on_signal)
+    signal.signal(signal.SIGINT, on_signal)
+    failed = []
+    if not a.table_only:
+        if not os.path.exists(a.shear):
+            sys.exit(f"equivalence.py: error: {a.shear}: no such program (scripts/build.sh)")
+        prepare(out, a.shear, a.threads, holds)
+        failed = run_all(out, a.shear, a.threads, variants, a.jobs)
+    lines, rows, fails = table(out, variants)
+    text = "\n".join(lines)
+    print(text)
+    if rows:
+        with open(os.path.join(out, "table.md"), "w") as f:
+            f.write(text + "\n")
+        with open(os.path.join(out, "table.csv"), "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(dict.fromkeys(k for r in rows for k in r)))
+            w.writeheader()
+            w.writerows(rows)
+    for v, r, rc in failed:
+        print(f"equivalence.py: {v} {r} stopped with exit {rc} (its log: logs/sweep_{v}_{r}.log)", file=sys.stderr)
+    sys.exit(1 if fails or failed else 0)
+
+
+if __name__ == "__main__":
+    main()
