@@ -27,8 +27,6 @@ PENDING = {
     "workflow/results/polydisperse": "two second seeds unfinished (docs/polydisperse.md, 'Where the study stands')",
     "workflow/results/polydisperse_scan": "read by scripts/polydisperse_figures.py together with polydisperse: "
                                           "brought under the policy with it",
-    "workflow/results/breakup_low": "the second submission's share of the removal (docs/study.md, 'What is kept')",
-    "workflow/results/breakup_high": "the second submission's share of the removal (docs/study.md, 'What is kept')",
 }
 
 
@@ -69,7 +67,7 @@ def study_breaches(study):
                 p = os.path.join(root, n)
                 if n.endswith(".dat"):
                     out.append(f"{p}: a checkpoint in a finished study")
-                elif is_series(p):
+                elif is_series(p) and n != "perturbations.csv":  # (a record of retries, kept)
                     out.append(f"{p}: a raw time series in a finished study")
         entry = listed.get(r)
         if entry is None:

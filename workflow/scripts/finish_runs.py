@@ -30,6 +30,9 @@ import re
 import subprocess
 import sys
 
+# Kept although their first column is the step: records of what was done to a run, not series of
+# its physics (perturbations.csv: each --perturb of a retry, docs/breakup.md).
+KEEP_NAMES = {"perturbations.csv"}
 PROBE_STEPS = 10000  # the probe: the first 10^4 steps (seconds of one thread at full size)
 
 
@@ -136,6 +139,20 @@ def finish_run(results, run_dir, old, dry_run):
 
     files = {f["path"]: f for f in (old or {}).get("files", [])}
     remove = []
+    # The states a stopped try left (retries/last_valid_state.N.json, workflow/scripts/sweep.sh),
+    # which no script reads, are kept compressed: gzip -dc gives them back byte for byte.
+    retries = os.path.join(run_dir, "retries")
+    if os.path.isdir(retries) and not dry_run:
+        for n in sorted(os.listdir(retries)):
+            if re.fullmatch(r"last_valid_state\.\d+\.json", n):
+                path = os.path.join(retries, n)
+                rec = {"path": os.path.relpath(path, run_dir), "size": os.path.getsize(path), "sha256": sha256_file(path),
+                       "kept": False, "compressed_to": os.path.relpath(path, run_dir) + ".gz"}
+                with open(path, "rb") as src, open(path + ".gz", "wb") as raw, \
+                        gzip.GzipFile(fileobj=raw, mode="wb", mtime=0, filename="") as dst:
+                    dst.write(src.read())
+                os.remove(path)
+                files[rec["path"]] = rec
     for root, _, names in os.walk(run_dir):
         for n in sorted(names):
             path = os.path.join(root, n)
@@ -143,7 +160,7 @@ def finish_run(results, run_dir, old, dry_run):
             if n.endswith(".tmp"):
                 remove.append(path)
                 continue
-            series = is_series(path)
+            series = is_series(path) and n not in KEEP_NAMES
             kept = not (series or n.endswith(".dat"))
             rec = {"path": rel, "size": os.path.getsize(path), "sha256": sha256_file(path), "kept": kept}
             if rel.endswith(".gz"):
