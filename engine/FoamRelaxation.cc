@@ -51,6 +51,7 @@ void relax_foam(Simulation& sim, const FoamRelaxation& r) {
     for (std::size_t b = 0; b < target.size(); ++b)
       s.bubbles.gas_constant[b] = initial[b] + f * (target[b] - initial[b]);
     sim.run_steps(block, "relax");
+    if (sim.stop_requested()) throw RelaxationStopped(sim.state.step);
   }
   double surface = 0;
   for (std::size_t b = 0; b < s.bubble_count(); ++b)
@@ -89,6 +90,7 @@ void relax_foam(Simulation& sim, const FoamRelaxation& r) {
           total > 0 ? 100 * top5 / total : 0.0, where));
     }
     sim.run_steps(settle_block, "settle");
+    if (sim.stop_requested()) throw RelaxationStopped(sim.state.step);
     settled += settle_block * sim.dt();
   }
   double worst = 0;

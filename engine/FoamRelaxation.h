@@ -3,6 +3,8 @@
 // shear study (studies/shear) and the benchmarks.
 #pragma once
 
+#include <stdexcept>
+
 #include "engine/Params.h"
 #include "engine/Simulation.h"
 
@@ -17,9 +19,17 @@ struct FoamRelaxation {
 };
 FoamRelaxation read_relaxation(Params p, bool default_enabled);
 
+// Thrown by relax_foam when sim.stop_flag is raised (a SIGTERM or SIGINT): the relaxation has no
+// checkpoint, so nothing of it is kept and a new start relaxes again.
+struct RelaxationStopped : std::runtime_error {
+  long long step;
+  explicit RelaxationStopped(long long at)
+      : std::runtime_error("the foam's relaxation was stopped by a signal"), step(at) {}
+};
+
 // Inflates a generated foam into place (the rings start small and touch nothing) and lets it
 // settle; afterwards time and step are zero again. Throws if it does not settle or if a bubble
-// ends more than 0.1 % from its nominal area.
+// ends more than 0.1 % from its nominal area, and RelaxationStopped when sim.stop_requested().
 void relax_foam(Simulation& sim, const FoamRelaxation& r);
 
 }  // namespace dysmal

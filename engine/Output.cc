@@ -2,6 +2,8 @@
 #include "engine/Output.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
@@ -14,18 +16,78 @@
 #include <cstring>
 #include <filesystem>
 #include <iterator>
+#include <map>
 #include <stdexcept>
 
 namespace dysmal {
 
 namespace fs = std::filesystem;
 
+namespace {
+constexpr const char* kLockName = ".dysmal.lock";
+
+// The pid that holds an flock on the file with this inode, from /proc/locks; 0 if not found.
+long lock_holder(ino_t inode) {
+  std::ifstream locks("/proc/locks");
+  std::string line;
+  while (std::getline(locks, line)) {
+    // "1: FLOCK  ADVISORY  WRITE 12345 08:01:1234567 0 EOF"
+    char kind[16] = {}, mode[16] = {}, access[16] = {}, dev_ino[64] = {};
+    long pid = 0;
+    int n = 0;
+    if (std::sscanf(line.c_str(), "%*d: %15s %15s %15s %ld %63s%n", kind, mode, access, &pid,
+                    dev_ino, &n) < 5)
+      continue;
+    const char* last = std::strrchr(dev_ino, ':');
+    if (std::strcmp(kind, "FLOCK") == 0 && last && std::strtoull(last + 1, nullptr, 10) == inode)
+      return pid;
+  }
+  return 0;
+}
+
+bool empty_but_lock(const std::string& dir) {
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().filename() != kLockName) return false;
+  return true;
+}
+}  // namespace
+
+void lock_output_dir(const std::string& dir) {
+  // One lock per folder for the life of the process (held by an open descriptor, which the
+  // kernel releases when the process ends, however it ends: a SIGKILL leaves no stale lock).
+  static std::map<std::string, int> held;
+  std::error_code ec;
+  const std::string key = fs::weakly_canonical(dir, ec).string();
+  if (held.count(key)) return;
+  const std::string path = (fs::path(dir) / kLockName).string();
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw ConfigError("output.dir", fmt::format("cannot create the lock {}: {}", path, std::strerror(errno)));
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    struct stat st {};
+    const long pid = ::fstat(fd, &st) == 0 ? lock_holder(st.st_ino) : 0;
+    ::close(fd);
+    if (err == EWOULDBLOCK)
+      throw ConfigError("output.dir",
+                        fmt::format("\"{}\" is in use by another run{}: one run per folder (its "
+                                    "lock {} goes when that process ends)",
+                                    dir, pid > 0 ? fmt::format(" (pid {})", pid) : "", kLockName));
+    throw ConfigError("output.dir", fmt::format("cannot lock {}: {}", path, std::strerror(err)));
+  }
+  held[key] = fd;
+}
+
 void prepare_output_dir(const std::string& dir, bool overwrite) {
   if (dir.empty()) return;
-  if (fs::exists(dir)) {
-    if (!fs::is_directory(dir))
-      throw ConfigError("output.dir", fmt::format("\"{}\" exists and is not a directory", dir));
-    if (!fs::is_empty(dir) && !overwrite)
+  if (fs::exists(dir) && !fs::is_directory(dir))
+    throw ConfigError("output.dir", fmt::format("\"{}\" exists and is not a directory", dir));
+  fs::create_directories(dir);
+  // Locked before anything is looked at or removed: of two runs started together into one
+  // folder, the second stops here, before it has touched the first one's files.
+  lock_output_dir(dir);
+  {
+    if (!empty_but_lock(dir) && !overwrite)
       throw ConfigError("output.dir",
                         fmt::format("\"{}\" already exists and is not empty; choose another "
                                     "directory or set output.overwrite (--overwrite)",
@@ -51,7 +113,6 @@ void prepare_output_dir(const std::string& dir, bool overwrite) {
       spdlog::info("--overwrite: removed {} files of the previous run in {}", removed, dir);
     }
   }
-  fs::create_directories(dir);
 }
 
 std::string fnv1a_hex(const std::string& text) {

@@ -14,7 +14,12 @@ namespace dysmal {
 
 // Makes dir ready for a run. A directory that exists and is not empty is an error unless
 // overwrite is set (then its files are left and replaced one by one).
+// Every run holds an exclusive lock on its folder (an flock on DIR/.dysmal.lock) from here to the
+// end of the process, so that a second run into the same folder, even one started at the same
+// moment, is refused at once with the holder's pid; the lock dies with its process.
 void prepare_output_dir(const std::string& dir, bool overwrite);
+// The lock alone (a resumed run's folder). Throws ConfigError naming the holder's pid.
+void lock_output_dir(const std::string& dir);
 
 // 64-bit FNV-1a of text, as 16 hex digits: the pipeline hash written into every output header.
 std::string fnv1a_hex(const std::string& text);

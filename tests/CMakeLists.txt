@@ -79,6 +79,11 @@ if(DYSMAL_PYTHON3)
   add_test(NAME "study workflow: make_pipeline.py puts a study's preset and protocol into a run's pipeline"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/workflow_pipelines.py $<TARGET_FILE:shear>
                    ${CMAKE_CURRENT_BINARY_DIR}/workflow_pipelines)
+  # The polite stop in every phase (loading, relaxation, after it) and one run per folder (two
+  # runs started together, a SIGKILL leaving no stale lock).
+  add_test(NAME "SIGTERM in every phase of a run gives exit 75 and one run per folder is enforced by a lock"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/polite_stop.py $<TARGET_FILE:shear>
+                   ${CMAKE_CURRENT_BINARY_DIR}/polite_stop)
   # The results policy (docs/study.md, "What is kept"): finish_runs.py's manifest and removal and
   # reproduce_run.py's reruns on a tiny study, plain and compressed; then the policy's check, first
   # on planted breaches (each must fail), then on the repository's own results and size.

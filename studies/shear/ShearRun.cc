@@ -5,12 +5,16 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include "apps/common/AppSupport.h"
 #include "engine/BuildInfo.h"
 #include "engine/Checkpoint.h"
+#include "engine/FoamRelaxation.h"
 #include "engine/Output.h"
 #include "engine/StopSignal.h"
 #include "studies/shear/ShearDriver.h"
@@ -61,8 +65,29 @@ void apply_perturbation(Simulation& sim, const ShearOptions& o) {
 }
 }  // namespace
 
+namespace {
+// A test hook (tests/polite_stop.py): DYSMAL_TEST_SIGNAL_AT=<phase> raises SIGTERM in the process
+// itself when the run reaches that phase ("load": the pipeline loaded and the foam generated;
+// "relax": the relaxation's first steps; "relaxed": the relaxed state written), so that the stop
+// in each phase is tested without racing a signal against a phase of milliseconds.
+void test_signal_at(const char* phase) {
+  const char* at = std::getenv("DYSMAL_TEST_SIGNAL_AT");
+  if (at && std::strcmp(at, phase) == 0) std::raise(SIGTERM);
+}
+
+int stopped_before_sweep(const std::string& when, const std::string& kept) {
+  spdlog::warn("stopped by {} {}: {}; exit status {}", signal_name(*stop_flag()), when, kept,
+               kStoppedBySignal);
+  return kStoppedBySignal;
+}
+}  // namespace
+
 int run_shear_study(const ShearOptions& o) {
   const bool resuming = !o.resume.empty();
+  // From the start a SIGTERM or SIGINT stops the run politely (exit 75): during loading and the
+  // foam's generation and relaxation nothing is saved but the relaxed state once it is written;
+  // in the sweep, a checkpoint at the step reached.
+  if (!o.check) install_stop_handlers();
   std::string config_path = resuming ? o.resume + "/pipeline.json" : o.config;
   if (config_path.empty()) {
     config_path = std::string(DYSMAL_EXAMPLES_DIR) + "/shear_small.json";
@@ -90,6 +115,7 @@ int run_shear_study(const ShearOptions& o) {
   if (resuming) {
     root.finish();
     sim.pipeline_hash = pipeline_hash(resolved);
+    lock_output_dir(o.resume);
   } else {
     finish_loading(root, resolved, lp, o.check, o.overwrite);
     if (o.check) {
@@ -170,28 +196,44 @@ int run_shear_study(const ShearOptions& o) {
                    sim.state.time, index + 1, protocol.rates.size());
     apply_perturbation(sim, o);
     sim.start(true);
-    install_stop_handlers();  // from here a SIGTERM or SIGINT ends the run with a checkpoint
-    sim.stop_flag = stop_flag();
+    sim.stop_flag = stop_flag();  // from here a SIGTERM or SIGINT ends the run with a checkpoint
     driver.resume(c);
   } else {
     if (o.relax_only && !relax.enabled)
       throw ConfigError("foam_relaxation.enabled",
                         "--relax-only asks for the foam's relaxation, which this pipeline "
                         "does not run (a scene from a state file is not relaxed by default)");
+    test_signal_at("load");
+    sim.stop_flag = stop_flag();
+    if (sim.stop_requested())
+      return stopped_before_sweep("while loading the pipeline and placing the foam",
+                                  "nothing saved; start it again");
     if (relax.enabled) {
-      relax_foam(sim, relax);
+      try {
+        test_signal_at("relax");
+        relax_foam(sim, relax);
+      } catch (const RelaxationStopped& e) {
+        return stopped_before_sweep(fmt::format("during the foam's relaxation (step {})", e.step),
+            "nothing saved (the relaxation has no checkpoint); start it again");
+      }
       write_state_file(sim.state, sim.output_dir + "/relaxed_state.json");
-      if (o.relax_only) {
+      test_signal_at("relaxed");
+      if (o.relax_only) {  // its work is done, even when a signal came after it: exit 0
+        if (sim.stop_requested())
+          spdlog::warn("{} after the relaxation had finished: the relaxed state is complete",
+                       signal_name(*stop_flag()));
         spdlog::info("relaxed state: {}/relaxed_state.json", sim.output_dir);
         return kOk;
       }
+      if (sim.stop_requested())
+        return stopped_before_sweep("after the foam's relaxation, before the sweep",
+            fmt::format("{}/relaxed_state.json is kept (a sweep can start from it with "
+                        "scene.state); start the run again for the whole of it",
+                        sim.output_dir));
     }
     apply_perturbation(sim, o);
     // A scene from a state file starts at that state's step: count this run's steps only.
     first_step = sim.state.step;
-    // The relaxation has no checkpoint: a signal before this point ends the process as usual.
-    install_stop_handlers();
-    sim.stop_flag = stop_flag();
     driver.run();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
