@@ -2,6 +2,13 @@
 #include "engine/Checkpoint.h"
 
 #include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <thread>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -14,9 +21,27 @@ namespace {
 const char* kMagic = "dysmal-checkpoint-1";
 }
 
+namespace {
+// A test hook (tests/soak.py): DYSMAL_TEST_CHECKPOINT_PAUSE="SECONDS:MARKER" makes every checkpoint
+// write stop for SECONDS after its temporary file is complete and before the rename, with the
+// file MARKER present meanwhile, so that a test can kill the run inside a checkpoint write.
+void checkpoint_pause() {
+  const char* spec = std::getenv("DYSMAL_TEST_CHECKPOINT_PAUSE");
+  if (!spec) return;
+  const char* colon = std::strchr(spec, ':');
+  if (!colon) return;
+  const double seconds = std::atof(spec);
+  const std::string marker(colon + 1);
+  std::ofstream(marker) << "in a checkpoint write\n";
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  std::remove(marker.c_str());
+}
+}  // namespace
+
 void write_checkpoint(const std::string& path, const json& payload) {
   const std::string body = payload.dump();
-  write_file_atomic(path, fmt::format("{} {} {}\n{}", kMagic, body.size(), fnv1a_hex(body), body));
+  write_file_atomic(path, fmt::format("{} {} {}\n{}", kMagic, body.size(), fnv1a_hex(body), body),
+                    std::getenv("DYSMAL_TEST_CHECKPOINT_PAUSE") ? checkpoint_pause : std::function<void()>{});
 }
 
 json read_checkpoint(const std::string& path) {

@@ -375,7 +375,8 @@ void state_from_json(const json& j, State& s, const std::string& path, bool wall
   }
 }
 
-void write_file_atomic(const std::string& path, const std::string& text) {
+void write_file_atomic(const std::string& path, const std::string& text,
+                       const std::function<void()>& before_rename) {
   // POSIX calls rather than a stream, so that a failure names the system's reason (errno: "No
   // space left on device", "Permission denied"); the previous file at `path` is kept.
   const std::string tmp = path + ".tmp";
@@ -397,6 +398,7 @@ void write_file_atomic(const std::string& path, const std::string& text) {
     done += static_cast<std::size_t>(n);
   }
   if (::close(fd) != 0) fail("write", errno);
+  if (before_rename) before_rename();
   std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec)

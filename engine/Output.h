@@ -74,7 +74,9 @@ json state_to_json(const State& s, bool with_dynamics = false);
 // run); a new run from a saved state keeps the pipeline's. Throws ConfigError naming path.
 void state_from_json(const json& j, State& s, const std::string& path, bool wall_motion = true);
 // Writes text to path through a temporary file and a rename, so a reader never sees half a file.
-void write_file_atomic(const std::string& path, const std::string& text);
+// before_rename, when given, runs between the two (a test hook's pause, engine/Checkpoint.cc).
+void write_file_atomic(const std::string& path, const std::string& text,
+                       const std::function<void()>& before_rename = {});
 void write_state_file(const State& s, const std::string& path);
 // Keeps the header lines of a CSV file and the rows for which keep(first column) is true. A
 // series written compressed (path + ".gz" exists) is filtered there and written compressed

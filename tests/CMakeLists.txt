@@ -84,6 +84,11 @@ if(DYSMAL_PYTHON3)
   add_test(NAME "SIGTERM in every phase of a run gives exit 75 and one run per folder is enforced by a lock"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/polite_stop.py $<TARGET_FILE:shear>
                    ${CMAKE_CURRENT_BINARY_DIR}/polite_stop)
+  # The soak: one run interrupted 20 times by SIGTERM, SIGKILL, SIGKILL inside a checkpoint write
+  # and a full disk (a tmpfs of its own; root only), resumed each time; then byte-identical.
+  add_test(NAME "soak: 20 interruptions of four kinds and the files of an uninterrupted run"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/soak.py $<TARGET_FILE:shear>
+                   ${CMAKE_CURRENT_BINARY_DIR}/soak)
   # The results policy (docs/study.md, "What is kept"): finish_runs.py's manifest and removal and
   # reproduce_run.py's reruns on a tiny study, plain and compressed; then the policy's check, first
   # on planted breaches (each must fail), then on the repository's own results and size.
