@@ -89,6 +89,11 @@ if(DYSMAL_PYTHON3)
   add_test(NAME "soak: 20 interruptions of four kinds and the files of an uninterrupted run"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/soak.py $<TARGET_FILE:shear>
                    ${CMAKE_CURRENT_BINARY_DIR}/soak)
+  # Memory over a long run: the tiny sweep over 12 rates, its resident size after the first hold
+  # bounded at 1 MB of growth (measured 308 kB: about 14 kB per hold, none per step).
+  add_test(NAME "memory: a 12-rate sweep's resident size grows by at most 1 MB after its first hold"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/memory_growth.py $<TARGET_FILE:shear>
+                   ${CMAKE_CURRENT_BINARY_DIR}/memory_growth)
   # The results policy (docs/study.md, "What is kept"): finish_runs.py's manifest and removal and
   # reproduce_run.py's reruns on a tiny study, plain and compressed; then the policy's check, first
   # on planted breaches (each must fail), then on the repository's own results and size.
