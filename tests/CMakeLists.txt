@@ -94,6 +94,10 @@ if(DYSMAL_PYTHON3)
   add_test(NAME "memory: a 12-rate sweep's resident size grows by at most 1 MB after its first hold"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/memory_growth.py $<TARGET_FILE:shear>
                    ${CMAKE_CURRENT_BINARY_DIR}/memory_growth)
+  # A scene of listed bubbles with velocities: the shear driver starts from them and says so.
+  add_test(NAME "shear driver: a bubbles scene's initial velocities are used and logged"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/initial_velocity.py $<TARGET_FILE:shear>
+                   ${CMAKE_CURRENT_BINARY_DIR}/initial_velocity)
   # The results policy (docs/study.md, "What is kept"): finish_runs.py's manifest and removal and
   # reproduce_run.py's reruns on a tiny study, plain and compressed; then the policy's check, first
   # on planted breaches (each must fail), then on the repository's own results and size.

@@ -203,6 +203,21 @@ int run_shear_study(const ShearOptions& o) {
       throw ConfigError("foam_relaxation.enabled",
                         "--relax-only asks for the foam's relaxation, which this pipeline "
                         "does not run (a scene from a state file is not relaxed by default)");
+    // A scene of listed bubbles may give them velocities (scene.bubbles[i].velocity): the sweep
+    // starts from them as given, unless a relaxation (which ends at rest) runs first.
+    if (raw["scene"].contains("bubbles")) {
+      std::size_t moving = 0;
+      for (std::size_t b = 0; b < sim.state.bubble_count(); ++b) {
+        const int f = sim.state.bubbles.first[b];
+        moving += sim.state.nodes.vx[f] != 0 || sim.state.nodes.vy[f] != 0;
+      }
+      if (moving > 0)
+        spdlog::info(
+            "scene.bubbles: {} of {} bubbles are given a velocity; {}", moving,
+            sim.state.bubble_count(),
+            relax.enabled ? "the relaxation runs first and ends at rest, so they are not used"
+                          : "the sweep starts from them as given");
+    }
     test_signal_at("load");
     sim.stop_flag = stop_flag();
     if (sim.stop_requested())
