@@ -26,8 +26,10 @@ for step in "${steps[@]}"; do
     cmake -S . -B build-san -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDYSMAL_SANITIZE=ON > /dev/null
     cmake --build build-san -j "$jobs" --target dysmal_tests dysmal-run shear harmonic_anchor
     # The test suite dlopens a plugin and forks the apps: both inherit these settings.
+    # The memory test is left out here: ASan's quarantine holds freed memory on purpose, so the
+    # resident size grows by design (tests/memory_growth.py measures the plain build).
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      ctest --test-dir build-san -j "$jobs" --output-on-failure
+      ctest --test-dir build-san -j "$jobs" --output-on-failure -E "^memory:"
     ;;
   fuzz)
     echo "== libFuzzer targets, ${FUZZ_SECONDS:-60} s each"
