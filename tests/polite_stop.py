@@ -35,6 +35,20 @@ def check(ok, what):
         FAILURES.append(what)
 
 
+def start_then_kill(cmd, ready, then=0.0):
+    """Starts cmd, waits for the file `ready` to appear (60 s at most) and `then` seconds more,
+    and kills it with SIGKILL; True if it was still running when killed."""
+    proc = subprocess.Popen(cmd, stderr=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
+    t0 = time.time()
+    while not os.path.exists(ready) and time.time() - t0 < 60:
+        time.sleep(0.05)
+    time.sleep(then)
+    alive = proc.poll() is None
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    return alive
+
+
 def main():
     shear, work = sys.argv[1], os.path.abspath(sys.argv[2])
     shutil.rmtree(work, ignore_errors=True)
@@ -100,13 +114,7 @@ def main():
     slow = copy.deepcopy(tiny_sweep(protocol={"checkpoint_every": 0.001, "hold": 0.2}))
     scfg = os.path.join(work, "slow.json")
     json.dump(slow, open(scfg, "w"))
-    proc = subprocess.Popen([shear, "--config", scfg, "--out", out, "--threads", "1"],
-                            stderr=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
-    t0 = time.time()
-    while not os.path.exists(os.path.join(out, "checkpoint.dat")) and time.time() - t0 < 60:
-        time.sleep(0.05)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    start_then_kill([shear, "--config", scfg, "--out", out, "--threads", "1"], os.path.join(out, "checkpoint.dat"))
     p = subprocess.run([shear, "--resume", out, "--threads", "1", "--stop-at-step", "400000"],
                        capture_output=True, text=True)
     check(p.returncode == 0 and "in use" not in p.stderr,
@@ -114,18 +122,12 @@ def main():
 
     # checkpoint_every 0: no periodic checkpoint, only those at the holds' ends (docs/shear.md)
     out = os.path.join(work, "no_periodic")
-    never = tiny_sweep(protocol={"checkpoint_every": 0, "hold": 0.2})
+    never = tiny_sweep(protocol={"checkpoint_every": 0, "hold": 0.5})
     ncfg = os.path.join(work, "never.json")
     json.dump(never, open(ncfg, "w"))
-    proc = subprocess.Popen([shear, "--config", ncfg, "--out", out, "--threads", "1"],
-                            stderr=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
-    t0 = time.time()
-    while not os.path.exists(os.path.join(out, "wall_stress.csv")) and time.time() - t0 < 60:
-        time.sleep(0.05)
-    time.sleep(0.5)  # well inside the first hold of 2e5 steps
-    alive = proc.poll() is None
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    # 0.5 s after its first rows: well inside the first hold of 5e5 steps (seconds of one core)
+    alive = start_then_kill([shear, "--config", ncfg, "--out", out, "--threads", "1"],
+                            os.path.join(out, "wall_stress.csv"), then=0.5)
     check(alive and not os.path.exists(os.path.join(out, "checkpoint.dat")),
           "checkpoint_every 0: killed inside the first hold, the run has written no checkpoint")
     p = subprocess.run([shear, "--config", ncfg, "--out", out, "--overwrite", "--threads", "1"],
