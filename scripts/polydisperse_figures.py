@@ -44,7 +44,7 @@ import statistics
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
-from study_csv import read_csv  # noqa: E402
+from study_csv import derived, read_csv, series_path  # noqa: E402
 
 FOAMS = ["uniform_005", "lognormal_020", "lognormal_035", "bidisperse_14"]
 
@@ -120,21 +120,28 @@ def halves_drift(samples):
 def convergence(run_dir, rows):
     """Per summary row, the halves ratios of the swirl measures over its hold's window, or {}."""
     path = os.path.join(run_dir, "swirl.csv")
-    if not os.path.exists(path):
+    if not series_path(path) and not os.path.exists(os.path.join(run_dir, "derived.json.gz")):
         return [{} for _ in rows]
     transient = 0.25
     pj = os.path.join(run_dir, "pipeline.json")
     if os.path.exists(pj):
         transient = json.load(open(pj)).get("protocol", {}).get("transient", transient)
-    series = read_csv(path)
-    out, start = [], 0.0
-    for r in rows:
-        end = f(r, "hold_end_time")
-        lo = start + transient * (end - start)
-        window = [x for x in series if lo <= f(x, "time") <= end]
-        out.append({k: halves_drift([f(x, k) for x in window]) for k in SWIRL})
-        start = end
-    return out
+    ends = [f(r, "hold_end_time") for r in rows]
+
+    def compute():
+        series = read_csv(path)
+        out, start = [], 0.0
+        for end in ends:
+            lo = start + transient * (end - start)
+            window = [x for x in series if lo <= f(x, "time") <= end]
+            out.append({k: halves_drift([f(x, k) for x in window]) for k in SWIRL})
+            start = end
+        return out
+
+    # (kept in derived.json.gz for when the series is gone: docs/study.md, "What is kept")
+    got = derived(run_dir, f"polydisperse_figures.convergence ends={ends!r} transient={transient!r}",
+                  ["swirl.csv"], compute)
+    return [{k: (tuple(v) if isinstance(v, list) else v) for k, v in g.items()} for g in got]
 
 
 def halves_cell(ratios):
