@@ -96,6 +96,13 @@ if(DYSMAL_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+# The Python package (python/, docs/python.md); not in the sanitizer and fuzzing builds, whose
+# runtimes a plain python3 cannot load.
+option(DYSMAL_PYTHON "Build the Python package (needs pybind11-dev)" ON)
+if(DYSMAL_PYTHON AND NOT DYSMAL_SANITIZE AND NOT DYSMAL_FUZZ)
+  add_subdirectory(python)
+endif()
+
 option(DYSMAL_BUILD_TESTS "Build the doctest suite" ON)
 if(DYSMAL_BUILD_TESTS)
   enable_testing()

@@ -14,9 +14,9 @@ namespace dysmal {
 
 class CsvObservable : public Observable {
  public:
-  void finish(const Simulation&) override {
-    if (csv_.is_open()) csv_.flush();
-  }
+  // Closed at the run's end: a compressed series gets its end-of-stream marker here, not only
+  // when the process ends (a simulation driven from Python outlives its run).
+  void finish(const Simulation&) override { csv_.close(); }
 
  protected:
   CsvObservable(Params& p, const std::string& what, long long default_every = 100) : what_(what) {

@@ -57,6 +57,10 @@ class Layering : public Observable {
     }
   }
   void begin_window() override { std::fill(counts_.begin(), counts_.end(), 0.0); }
+  void finish(const Simulation&) override {
+    csv_.close();
+    series_csv_.close();
+  }
   void end_window(const Simulation& sim, double label) override {
     if (!csv_.is_open()) return;
     double total = 0;

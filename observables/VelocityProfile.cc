@@ -59,6 +59,10 @@ class VelocityProfile : public Observable {
     for (int k = 0; k < bins_; ++k) sum_[k] += sum[k], count_[k] += count[k];
     last_rate_ = fit(sim.state, sum_, count_);
   }
+  void finish(const Simulation&) override {
+    series_.close();
+    profiles_.close();
+  }
   void begin_window() override {
     std::fill(sum_.begin(), sum_.end(), 0.0);
     std::fill(count_.begin(), count_.end(), 0.0);

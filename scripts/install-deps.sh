@@ -4,7 +4,7 @@
 # scripts/ci-checks.sh). Needs root (or sudo) only when something is missing.
 set -euo pipefail
 packages=(build-essential cmake libeigen3-dev libfmt-dev libspdlog-dev nlohmann-json3-dev
-          libboost-program-options-dev doctest-dev zlib1g-dev python3-matplotlib "$@")
+          libboost-program-options-dev doctest-dev zlib1g-dev python3-matplotlib pybind11-dev python3-pytest "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

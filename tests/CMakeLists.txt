@@ -98,6 +98,14 @@ if(DYSMAL_PYTHON3)
   add_test(NAME "shear driver: a bubbles scene's initial velocities are used and logged"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/initial_velocity.py $<TARGET_FILE:shear>
                    ${CMAKE_CURRENT_BINARY_DIR}/initial_velocity)
+  # The Python package (docs/python.md): pytest on python/tests with the module this build made.
+  if(TARGET _dysmal)
+    add_test(NAME "python: Laplace's law, views of the engine's memory, the loader's errors (pytest)"
+             COMMAND ${DYSMAL_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/python/tests
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties("python: Laplace's law, views of the engine's memory, the loader's errors (pytest)"
+                         PROPERTIES ENVIRONMENT "PYTHONPATH=${DYSMAL_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1")
+  endif()
   # The results policy (docs/study.md, "What is kept"): finish_runs.py's manifest and removal and
   # reproduce_run.py's reruns on a tiny study, plain and compressed; then the policy's check, first
   # on planted breaches (each must fail), then on the repository's own results and size.

@@ -1,0 +1,29 @@
+# The Python package (docs/python.md): the binding _dysmal, built against Debian's python3 with
+# Debian's pybind11, and the pure-Python package beside it, in build/python/dysmal/ (so that
+# PYTHONPATH=build/python /usr/bin/python3 -c "import dysmal" works after scripts/build.sh).
+# A shared module needs position-independent objects: the engine is compiled once more for it,
+# so that the programs keep their own objects (and their measured speed and bits).
+set(Python_EXECUTABLE /usr/bin/python3)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  message(STATUS "pybind11 not found (Debian's pybind11-dev): the Python package is not built")
+  return()
+endif()
+add_library(dysmal_core_pic OBJECT ${DYSMAL_SOURCES} ${DYSMAL_BUILD_INFO})
+add_dependencies(dysmal_core_pic dysmal_build_info)
+set_target_properties(dysmal_core_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(dysmal_core_pic PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(dysmal_core_pic PRIVATE DYSMAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
+target_link_libraries(dysmal_core_pic PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog
+  nlohmann_json::nlohmann_json Threads::Threads ZLIB::ZLIB ${CMAKE_DL_LIBS})
+pybind11_add_module(_dysmal _dysmal.cc)
+target_link_libraries(_dysmal PRIVATE dysmal_core_pic)
+set_target_properties(_dysmal PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/dysmal)
+# the package's Python files, copied beside the module at every build
+add_custom_target(dysmal_python_files ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/dysmal/__init__.py
+          ${CMAKE_BINARY_DIR}/python/dysmal/__init__.py
+  VERBATIM)
+add_dependencies(_dysmal dysmal_python_files)
+set(DYSMAL_PYTHON_DIR ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)

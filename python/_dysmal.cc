@@ -1,0 +1,146 @@
+// The Python binding (docs/python.md): a Simulation built from a pipeline's JSON text with the
+// programs' own loader and validation, stepped from Python, its node arrays handed to NumPy as
+// views of the engine's memory (no copy). The package python/dysmal/ wraps this module.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <string>
+
+#include "engine/BuildInfo.h"
+#include "engine/Geometry.h"
+#include "engine/Output.h"
+#include "engine/Params.h"
+#include "engine/Pipeline.h"
+#include "engine/Simulation.h"
+
+namespace py = pybind11;
+using namespace dysmal;
+
+namespace {
+
+class PySimulation {
+ public:
+  // text: the pipeline as JSON; base_dir: where its relative paths (a state file) are read from.
+  PySimulation(const std::string& text, const std::string& base_dir) {
+    json raw;
+    try {
+      raw = json::parse(text);
+    } catch (const json::parse_error& e) {
+      throw ConfigError("", std::string("not valid JSON: ") + e.what());
+    }
+    if (!raw.is_object()) throw ConfigError("", "a pipeline is a JSON object");
+    // From Python nothing is written unless the pipeline names a folder.
+    if (!raw.contains("output") || !raw["output"].is_object() || !raw["output"].contains("dir"))
+      raw["output"]["dir"] = "";
+    Params root(raw, "", &resolved_);
+    lp_ = load_pipeline(root, {base_dir});
+    root.finish();
+    Simulation& sim = *lp_.sim;
+    sim.pipeline_hash = pipeline_hash(resolved_);
+    if (!sim.output_dir.empty()) {
+      prepare_output_dir(sim.output_dir, lp_.overwrite);
+      write_file_atomic(sim.output_dir + "/pipeline.json", resolved_.dump(2) + "\n");
+    }
+  }
+
+  // Runs n steps; the first call starts the run (the integrator primes, observables open).
+  long long step(long long n) {
+    if (n < 0) throw py::value_error("step(n): n must be >= 0");
+    Simulation& sim = *lp_.sim;
+    if (!started_) {
+      sim.start();
+      started_ = true;
+    }
+    const std::size_t nodes = sim.state.node_count();
+    long long done;
+    {
+      py::gil_scoped_release release;
+      done = sim.run_steps(n);
+    }
+    if (sim.state.node_count() != nodes) ++generation_;  // (a split: views of the old arrays are stale)
+    return done;
+  }
+  void finish() {
+    if (started_) lp_.sim->finish();
+  }
+
+  Simulation& sim() { return *lp_.sim; }
+  long long run_steps() const { return lp_.steps; }
+  std::string resolved() const { return resolved_.dump(); }
+  std::uint64_t generation() const { return generation_; }
+
+ private:
+  json resolved_;
+  LoadedPipeline lp_;
+  bool started_ = false;
+  std::uint64_t generation_ = 0;
+};
+
+// A 1-D NumPy view of one of the engine's arrays; the Simulation object is its base, so it lives
+// as long as any view of it does.
+template <typename T>
+py::array_t<T> view(std::vector<T>& v, py::object owner) {
+  return py::array_t<T>({v.size()}, {sizeof(T)}, v.data(), owner);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_dysmal, m) {
+  m.doc() = "The DySMaL engine's Python binding (docs/python.md); use the dysmal package.";
+  static py::exception<ConfigError> config_error(m, "ConfigError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const ConfigError& e) {
+      config_error(e.what());
+    } catch (const BlowUp& e) {
+      PyErr_SetString(PyExc_FloatingPointError, e.what());
+    }
+  });
+  m.def("engine_commit", [] { return std::string(engine_commit()); });
+
+  py::class_<PySimulation>(m, "Simulation")
+      .def(py::init<const std::string&, const std::string&>(), py::arg("text"), py::arg("base_dir") = "")
+      .def("step", &PySimulation::step, py::arg("n") = 1)
+      .def("finish", &PySimulation::finish)
+      .def_property_readonly("run_steps", &PySimulation::run_steps)
+      .def_property_readonly("resolved_text", &PySimulation::resolved)
+      .def_property_readonly("generation", &PySimulation::generation)
+      .def_property_readonly("time", [](PySimulation& s) { return s.sim().state.time; })
+      .def_property_readonly("step_count", [](PySimulation& s) { return s.sim().state.step; })
+      .def_property_readonly("dt", [](PySimulation& s) { return s.sim().dt(); })
+      .def_property_readonly("node_count", [](PySimulation& s) { return s.sim().state.node_count(); })
+      .def_property_readonly("bubble_count", [](PySimulation& s) { return s.sim().state.bubble_count(); })
+      .def("_view", [](py::object self, const std::string& name) -> py::object {
+        PySimulation& s = self.cast<PySimulation&>();
+        NodeArrays& n = s.sim().state.nodes;
+        BubbleArrays& b = s.sim().state.bubbles;
+        if (name == "x") return view(n.x, self);
+        if (name == "y") return view(n.y, self);
+        if (name == "vx") return view(n.vx, self);
+        if (name == "vy") return view(n.vy, self);
+        if (name == "fx") return view(n.fx, self);
+        if (name == "fy") return view(n.fy, self);
+        if (name == "first") return view(b.first, self);
+        if (name == "count") return view(b.count, self);
+        if (name == "gas_constant") return view(b.gas_constant, self);
+        if (name == "nominal_radius") return view(b.nominal_radius, self);
+        throw py::key_error("no array " + name);
+      })
+      .def("areas", [](PySimulation& s) {
+        const State& st = s.sim().state;
+        std::vector<double> a(st.bubble_count());
+        for (std::size_t k = 0; k < a.size(); ++k) a[k] = bubble_area(st, int(k));
+        return a;
+      })
+      .def("pressures", [](PySimulation& s) {
+        // p = n R T / (A dz) (spec, the ideal gas of each bubble)
+        const State& st = s.sim().state;
+        std::vector<double> p(st.bubble_count());
+        for (std::size_t k = 0; k < p.size(); ++k)
+          p[k] = st.bubbles.gas_constant[k] / (bubble_area(st, int(k)) * st.box.depth);
+        return p;
+      });
+}

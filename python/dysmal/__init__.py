@@ -1,0 +1,113 @@
+"""dysmal: the DySMaL engine for two-dimensional wet foam, from Python (docs/python.md).
+
+    import dysmal
+    sim = dysmal.Simulation({"scene": ..., "forces": [...], "integrator": {...}})
+    sim.step(1000)
+    x, y = sim.nodes("x"), sim.nodes("y")     # NumPy views of the engine's arrays, no copy
+
+A pipeline is given as a dict, a JSON string or a file path; it is validated by the programs'
+own loader, and a bad one raises dysmal.ConfigError with the JSON path in its message. From
+Python nothing is written unless the pipeline names output.dir.
+"""
+import csv
+import gzip
+import json
+import os
+
+import numpy as np
+
+from . import _dysmal
+from ._dysmal import ConfigError  # noqa: F401  (a ValueError naming the JSON path)
+
+__all__ = ["Simulation", "ConfigError", "read_csv", "engine_commit"]
+
+NODE_ARRAYS = ("x", "y", "vx", "vy", "fx", "fy")
+BUBBLE_ARRAYS = ("first", "count", "gas_constant", "nominal_radius")
+
+
+def engine_commit():
+    """The git commit the engine was built from ("-dirty" with uncommitted changes)."""
+    return _dysmal.engine_commit()
+
+
+class Simulation:
+    """One simulation: a pipeline loaded, stepped from Python.
+
+    step(n) runs n steps (the first call starts the run); run() runs the pipeline's "run" length
+    and finishes (flushes the observables' files). time, dt, step_count, node_count and
+    bubble_count read the state; pipeline is the resolved pipeline (every default filled in).
+    """
+
+    def __init__(self, pipeline):
+        if isinstance(pipeline, dict):
+            text, base = json.dumps(pipeline), os.getcwd()
+        elif isinstance(pipeline, os.PathLike) or (isinstance(pipeline, str) and not pipeline.lstrip().startswith("{")):
+            path = os.fspath(pipeline)
+            with open(path) as f:
+                text = f.read()
+            base = os.path.dirname(os.path.abspath(path))
+        elif isinstance(pipeline, str):
+            text, base = pipeline, os.getcwd()
+        else:
+            raise TypeError(f"a pipeline is a dict, a JSON string or a file path, not {type(pipeline).__name__}")
+        self._sim = _dysmal.Simulation(text, base)
+
+    def step(self, n=1):
+        """Runs n steps; returns how many ran (fewer only after SIGINT or SIGTERM)."""
+        return self._sim.step(int(n))
+
+    def run(self):
+        """Runs the pipeline's run length ("run": steps or duration) and finishes the run."""
+        done = self._sim.step(self._sim.run_steps)
+        self._sim.finish()
+        return done
+
+    def finish(self):
+        self._sim.finish()
+
+    time = property(lambda self: self._sim.time, doc="simulated time (s)")
+    dt = property(lambda self: self._sim.dt, doc="time step (s)")
+    step_count = property(lambda self: self._sim.step_count)
+    node_count = property(lambda self: self._sim.node_count)
+    bubble_count = property(lambda self: self._sim.bubble_count)
+
+    @property
+    def pipeline(self):
+        """The resolved pipeline, every default filled in, as a dict."""
+        return json.loads(self._sim.resolved_text)
+
+    def _view(self, name, allowed):
+        if name not in allowed:
+            raise KeyError(f"no array {name!r}: the arrays are {', '.join(allowed)}")
+        return self._sim._view(name)
+
+    def nodes(self, name):
+        """A node array (x, y, vx, vy, fx, fy) as a NumPy view of the engine's memory: writing it
+        between steps changes the state the next step starts from. The view holds while the
+        node count stays the same; a break-up split resizes the arrays, and a view taken before
+        must not be used after (fetch it again: each call gives a view of the current memory)."""
+        return self._view(name, NODE_ARRAYS)
+
+    def bubbles(self, name):
+        """A bubble array (first, count: each bubble's node range; gas_constant, nominal_radius)."""
+        return self._view(name, BUBBLE_ARRAYS)
+
+    def areas(self):
+        """Each bubble's area (m^2), computed now."""
+        return np.array(self._sim.areas())
+
+    def pressures(self):
+        """Each bubble's gas pressure (Pa), the ideal gas's w_b / (A dz)."""
+        return np.array(self._sim.pressures())
+
+
+def read_csv(path):
+    """One of the engine's CSV files (plain or .csv.gz; the '# dysmal ...' line left out) as a
+    dict of NumPy arrays, one per column."""
+    if not os.path.exists(path) and os.path.exists(path + ".gz"):
+        path += ".gz"
+    opener = gzip.open if path.endswith(".gz") else open
+    with opener(path, "rt") as f:
+        rows = list(csv.reader(line for line in f if not line.startswith("#")))
+    head, body = rows[0], rows[1:]
+    return {h: np.array([float(r[k]) for r in body]) for k, h in enumerate(head)}

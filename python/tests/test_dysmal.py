@@ -1,0 +1,98 @@
+"""The Python package against what is known independently (docs/python.md): Laplace's law for a
+relaxed regular polygon, the views aliasing the engine's memory, the loader's errors naming the
+JSON path. Run by ctest: /usr/bin/python3 -m pytest python/tests (PYTHONPATH=build/python)."""
+import json
+import math
+import os
+
+import numpy as np
+import pytest
+
+import dysmal
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SIGMA, P_OUT, DEPTH = 0.014, 1e5, 0.002
+
+
+def one_bubble(nodes=40, radius=0.98e-3, damping=1e5, dt=1e-6):
+    """One bubble of `nodes` nodes, started 2 % smaller than its nominal 1 mm (as the C++ test)."""
+    return {"materials": {"surface_tension": SIGMA, "viscosity": 1.8e-3, "density": 1000, "p_out": P_OUT},
+            "scene": {"box": {"depth": DEPTH},
+                      "bubbles": [{"center": [0, 0], "radius": radius, "nominal_radius": 1e-3, "nodes": nodes}]},
+            "forces": [{"type": "surface_tension"}, {"type": "ideal_gas_pressure"},
+                       {"type": "node_damping", "rate": damping}],
+            "integrator": {"type": "velocity_verlet", "dt": dt},
+            "run": {"steps": 4000}}
+
+
+@pytest.mark.parametrize("n", [10, 40])
+def test_laplace_law_of_the_relaxed_polygon(n):
+    # A regular n-gon of circumradius r under tension sigma balances p_in - p_out =
+    # sigma / (r cos(pi/n)) (the polygon's Laplace law; tests/test_bubble_forces.cc derives it).
+    sim = dysmal.Simulation(one_bubble(nodes=n))
+    sim.run()
+    x, y = sim.nodes("x"), sim.nodes("y")
+    r = np.hypot(x - x.mean(), y - y.mean()).mean()
+    dp = sim.pressures()[0] - P_OUT
+    exact = SIGMA / (r * math.cos(math.pi / n))
+    # the residual after 4 ms of damping is ~1e-12 of the pressure jump in the C++ test; the
+    # centroid here is the nodes' mean, exact for a regular polygon
+    assert dp == pytest.approx(exact, rel=1e-8)
+    assert sim.time == pytest.approx(4000 * 1e-6, rel=1e-12)
+
+
+def test_views_alias_the_engines_memory():
+    sim = dysmal.Simulation(one_bubble(damping=1e5))
+    sim.run()  # at rest in equilibrium: every node's force is ~0
+    fx = sim.nodes("fx")
+    assert np.abs(fx).max() < 1e-9
+    x = sim.nodes("x")
+    assert not x.flags["OWNDATA"]  # a view, not a copy
+    k = int(np.argmax(x))  # the node furthest along +x: moving it outward stretches its segments
+    x[k] += 1e-6
+    assert sim.nodes("x")[k] == x[k]  # a new view sees the write
+    sim.step(1)
+    # the tension pulls the moved node back (inward, -x), far above the equilibrium's residual
+    assert sim.nodes("fx")[k] < -1e-6
+    # a copy is not the engine's memory: changing it changes nothing
+    before = sim.nodes("x").copy()
+    c = sim.nodes("x").copy()
+    c[:] = 0
+    assert np.array_equal(sim.nodes("x"), before)
+
+
+def test_dict_string_and_file_give_the_same_run(tmp_path):
+    p = one_bubble()
+    path = tmp_path / "p.json"
+    path.write_text(json.dumps(p))
+    runs = [dysmal.Simulation(p), dysmal.Simulation(json.dumps(p)), dysmal.Simulation(str(path)),
+            dysmal.Simulation(path)]
+    for s in runs:
+        s.step(500)
+    for s in runs[1:]:
+        assert np.array_equal(s.nodes("x"), runs[0].nodes("x"))
+    assert runs[0].pipeline["integrator"]["dt"] == 1e-6
+
+
+def test_bad_pipeline_names_the_json_path():
+    p = one_bubble()
+    p["integrator"]["dt"] = -1
+    with pytest.raises(dysmal.ConfigError, match=r"integrator\.dt"):
+        dysmal.Simulation(p)
+    p = one_bubble()
+    p["forces"][0]["tension_law"] = "x"  # an unknown key
+    with pytest.raises(dysmal.ConfigError, match=r"forces\[0\]"):
+        dysmal.Simulation(p)
+    with pytest.raises(dysmal.ConfigError, match="not valid JSON"):
+        dysmal.Simulation("{not json")
+
+
+def test_read_csv_reads_plain_and_compressed_series(tmp_path):
+    for compress in (False, True):
+        p = one_bubble()
+        p["observables"] = [{"type": "energy", "every": 100}]
+        p["output"] = {"dir": str(tmp_path / f"run_{compress}"), "compress": compress}
+        sim = dysmal.Simulation(p)
+        sim.run()
+        e = dysmal.read_csv(str(tmp_path / f"run_{compress}" / "energy.csv"))
+        assert e["step"][0] == 0 and e["step"][-1] == 4000 and len(e["step"]) == 41
