@@ -7,11 +7,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <functional>
-#include <thread>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "engine/Output.h"
 
@@ -40,8 +40,9 @@ void checkpoint_pause() {
 
 void write_checkpoint(const std::string& path, const json& payload) {
   const std::string body = payload.dump();
-  write_file_atomic(path, fmt::format("{} {} {}\n{}", kMagic, body.size(), fnv1a_hex(body), body),
-                    std::getenv("DYSMAL_TEST_CHECKPOINT_PAUSE") ? checkpoint_pause : std::function<void()>{});
+  write_file_atomic(
+      path, fmt::format("{} {} {}\n{}", kMagic, body.size(), fnv1a_hex(body), body),
+      std::getenv("DYSMAL_TEST_CHECKPOINT_PAUSE") ? checkpoint_pause : std::function<void()>{});
 }
 
 json read_checkpoint(const std::string& path) {

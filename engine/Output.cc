@@ -2,10 +2,10 @@
 #include "engine/Output.h"
 
 #include <fcntl.h>
-#include <sys/file.h>
-#include <sys/stat.h>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <zlib.h>
 
@@ -62,7 +62,8 @@ void lock_output_dir(const std::string& dir) {
   const std::string path = (fs::path(dir) / kLockName).string();
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0)
-    throw ConfigError("output.dir", fmt::format("cannot create the lock {}: {}", path, std::strerror(errno)));
+    throw ConfigError("output.dir",
+                      fmt::format("cannot create the lock {}: {}", path, std::strerror(errno)));
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     struct stat st {};

@@ -59,7 +59,8 @@ class PySimulation {
       py::gil_scoped_release release;
       done = sim.run_steps(n);
     }
-    if (sim.state.node_count() != nodes) ++generation_;  // (a split: views of the old arrays are stale)
+    if (sim.state.node_count() != nodes)
+      ++generation_;  // (a split: views of the old arrays are stale)
     return done;
   }
   void finish() {
@@ -102,7 +103,8 @@ PYBIND11_MODULE(_dysmal, m) {
   m.def("engine_commit", [] { return std::string(engine_commit()); });
 
   py::class_<PySimulation>(m, "Simulation")
-      .def(py::init<const std::string&, const std::string&>(), py::arg("text"), py::arg("base_dir") = "")
+      .def(py::init<const std::string&, const std::string&>(), py::arg("text"),
+           py::arg("base_dir") = "")
       .def("step", &PySimulation::step, py::arg("n") = 1)
       .def("finish", &PySimulation::finish)
       .def_property_readonly("run_steps", &PySimulation::run_steps)
@@ -111,30 +113,34 @@ PYBIND11_MODULE(_dysmal, m) {
       .def_property_readonly("time", [](PySimulation& s) { return s.sim().state.time; })
       .def_property_readonly("step_count", [](PySimulation& s) { return s.sim().state.step; })
       .def_property_readonly("dt", [](PySimulation& s) { return s.sim().dt(); })
-      .def_property_readonly("node_count", [](PySimulation& s) { return s.sim().state.node_count(); })
-      .def_property_readonly("bubble_count", [](PySimulation& s) { return s.sim().state.bubble_count(); })
-      .def("_view", [](py::object self, const std::string& name) -> py::object {
-        PySimulation& s = self.cast<PySimulation&>();
-        NodeArrays& n = s.sim().state.nodes;
-        BubbleArrays& b = s.sim().state.bubbles;
-        if (name == "x") return view(n.x, self);
-        if (name == "y") return view(n.y, self);
-        if (name == "vx") return view(n.vx, self);
-        if (name == "vy") return view(n.vy, self);
-        if (name == "fx") return view(n.fx, self);
-        if (name == "fy") return view(n.fy, self);
-        if (name == "first") return view(b.first, self);
-        if (name == "count") return view(b.count, self);
-        if (name == "gas_constant") return view(b.gas_constant, self);
-        if (name == "nominal_radius") return view(b.nominal_radius, self);
-        throw py::key_error("no array " + name);
-      })
-      .def("areas", [](PySimulation& s) {
-        const State& st = s.sim().state;
-        std::vector<double> a(st.bubble_count());
-        for (std::size_t k = 0; k < a.size(); ++k) a[k] = bubble_area(st, int(k));
-        return a;
-      })
+      .def_property_readonly("node_count",
+                             [](PySimulation& s) { return s.sim().state.node_count(); })
+      .def_property_readonly("bubble_count",
+                             [](PySimulation& s) { return s.sim().state.bubble_count(); })
+      .def("_view",
+           [](py::object self, const std::string& name) -> py::object {
+             PySimulation& s = self.cast<PySimulation&>();
+             NodeArrays& n = s.sim().state.nodes;
+             BubbleArrays& b = s.sim().state.bubbles;
+             if (name == "x") return view(n.x, self);
+             if (name == "y") return view(n.y, self);
+             if (name == "vx") return view(n.vx, self);
+             if (name == "vy") return view(n.vy, self);
+             if (name == "fx") return view(n.fx, self);
+             if (name == "fy") return view(n.fy, self);
+             if (name == "first") return view(b.first, self);
+             if (name == "count") return view(b.count, self);
+             if (name == "gas_constant") return view(b.gas_constant, self);
+             if (name == "nominal_radius") return view(b.nominal_radius, self);
+             throw py::key_error("no array " + name);
+           })
+      .def("areas",
+           [](PySimulation& s) {
+             const State& st = s.sim().state;
+             std::vector<double> a(st.bubble_count());
+             for (std::size_t k = 0; k < a.size(); ++k) a[k] = bubble_area(st, int(k));
+             return a;
+           })
       .def("pressures", [](PySimulation& s) {
         // p = n R T / (A dz) (spec, the ideal gas of each bubble)
         const State& st = s.sim().state;

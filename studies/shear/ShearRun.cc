@@ -212,11 +212,11 @@ int run_shear_study(const ShearOptions& o) {
         moving += sim.state.nodes.vx[f] != 0 || sim.state.nodes.vy[f] != 0;
       }
       if (moving > 0)
-        spdlog::info(
-            "scene.bubbles: {} of {} bubbles are given a velocity; {}", moving,
-            sim.state.bubble_count(),
-            relax.enabled ? "the relaxation runs first and ends at rest, so they are not used"
-                          : "the sweep starts from them as given");
+        spdlog::info("scene.bubbles: {} of {} bubbles are given a velocity; {}", moving,
+                     sim.state.bubble_count(),
+                     relax.enabled
+                         ? "the relaxation runs first and ends at rest, so they are not used"
+                         : "the sweep starts from them as given");
     }
     test_signal_at("load");
     sim.stop_flag = stop_flag();
@@ -228,7 +228,8 @@ int run_shear_study(const ShearOptions& o) {
         test_signal_at("relax");
         relax_foam(sim, relax);
       } catch (const RelaxationStopped& e) {
-        return stopped_before_sweep(fmt::format("during the foam's relaxation (step {})", e.step),
+        return stopped_before_sweep(
+            fmt::format("during the foam's relaxation (step {})", e.step),
             "nothing saved (the relaxation has no checkpoint); start it again");
       }
       write_state_file(sim.state, sim.output_dir + "/relaxed_state.json");
@@ -241,7 +242,8 @@ int run_shear_study(const ShearOptions& o) {
         return kOk;
       }
       if (sim.stop_requested())
-        return stopped_before_sweep("after the foam's relaxation, before the sweep",
+        return stopped_before_sweep(
+            "after the foam's relaxation, before the sweep",
             fmt::format("{}/relaxed_state.json is kept (a sweep can start from it with "
                         "scene.state); start the run again for the whole of it",
                         sim.output_dir));
