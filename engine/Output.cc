@@ -189,11 +189,13 @@ void CsvWriter::write(const std::string& text) {
 void CsvWriter::open(const std::string& path, const std::string& what, const std::string& hash,
                      const std::vector<std::string>& columns) {
   columns_ = columns.size();
-  digits_.assign(columns.size(), csv_format.precision);
+  // Only a time series (first column "step") is compressed and written at output.precision; the
+  // per-hold tables stay plain text at 12 digits (their rate labels are matched against summary.csv).
+  const bool series = !columns.empty() && columns[0] == "step";
+  const bool compress = csv_format.compress && series;
+  digits_.assign(columns.size(), series ? csv_format.precision : 12);
   for (std::size_t i = 0; i < columns.size(); ++i)
     if (columns[i] == "step" || columns[i] == "time") digits_[i] = 12;
-  // Only a time series (first column "step") is compressed; the per-hold tables stay plain text.
-  const bool compress = csv_format.compress && !columns.empty() && columns[0] == "step";
   const std::string file = compress ? path + ".gz" : path;
   // An existing file that is empty (a run killed before its first flush) gets its header.
   const bool append = csv_append_existing && fs::exists(file) && fs::file_size(file) > 0;

@@ -28,7 +28,8 @@ std::string fnv1a_hex(const std::string& text);
 // output.precision; docs/pipeline.md): compressed, a time series (a file whose first column is
 // "step"; the per-hold tables stay plain) goes to "<file>.gz" (gzip, read by
 // pandas, zcat and the project's scripts as it is); precision is the significant digits of each
-// value, except the step and time columns, which keep 12 (a step is an integer, exact either way).
+// value of a time series, except the step and time columns, which keep 12 (a step is an integer,
+// exact either way); the per-hold tables keep 12 digits.
 struct CsvFormat {
   bool compress = false;
   int precision = 12;

@@ -179,8 +179,10 @@ def run_all(out, shear, threads, variants, jobs):
 
 
 def contrast(run_dir, rate):
+    # (the rate label as written, 9 or 10 digits: 1e-7 of the rate tells the rates apart, which
+    # differ by 26 % at least)
     fr = [float(r["fraction"]) for r in read_csv(os.path.join(run_dir, "layering.csv"))
-          if abs(float(r["wall_shear_rate"]) - rate) <= 1e-9 * rate]
+          if abs(float(r["wall_shear_rate"]) - rate) <= 1e-7 * rate]
     return statistics.pstdev(fr) / statistics.mean(fr) if fr and statistics.mean(fr) > 0 else float("nan")
 
 

@@ -47,14 +47,15 @@ TEST_CASE(
   const std::string p6 = write_series(short_dir, CsvFormat{false, 6});
   CHECK(p6.find("\n1000,0.001,4.33333\n") !=
         std::string::npos);  // values at 6 digits, step and time exact
-  // a table whose first column is not the step stays plain even when compressing
-  CsvWriter::set_format(CsvFormat{true, 12});
+  // a table whose first column is not the step stays plain, at 12 digits, whatever the format
+  CsvWriter::set_format(CsvFormat{true, 6});
   {
     CsvWriter w;
     w.open(gz_dir + "/table.csv", "t", "abc", {"wall_shear_rate", "y"});
-    w.row({116.0, 0.5});
+    w.row({36.682420857953204, 0.5});
   }
   CsvWriter::set_format(CsvFormat{});
+  CHECK(read_csv_text(gz_dir + "/table.csv").find("\n36.682420858,0.5\n") != std::string::npos);
   CHECK(fs::exists(gz_dir + "/table.csv"));
 }
 
