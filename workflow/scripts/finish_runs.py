@@ -20,6 +20,8 @@ Run again on a study already finished, it keeps the records of the files that ar
 checks those that are still there: nothing is lost, and a file that changed is reported.
 
   finish_runs.py --results workflow/results/top_decade [--dry-run] [--raw-last-in COMMIT] [--note TEXT]
+  finish_runs.py --results bench/round4/equivalence --runs run_seed_III run_seed_IV   (finished runs of a
+                 folder whose other runs go on: they keep everything, and the manifest grows run by run)
 """
 import argparse
 import gzip
@@ -197,6 +199,8 @@ def main():
     ap.add_argument("--raw-last-in", help="the git commit whose tree last holds the raw series "
                     "(default: HEAD, when the series are tracked and unchanged there)")
     ap.add_argument("--note", help="what a reader of the manifest must know (kept when run again)")
+    ap.add_argument("--runs", nargs="+", help="only these run folders (run_X), each finished, in a study whose "
+                    "other runs go on (a benchmark's finished variants); the others keep everything")
     a = ap.parse_args()
     results = a.results.rstrip("/")
     if not os.path.isdir(results):
@@ -204,6 +208,11 @@ def main():
     runs = sorted(d for d in os.listdir(results) if d.startswith("run_") and os.path.isdir(os.path.join(results, d)))
     if not runs:
         fail(f"{results}: no run_* folders")
+    if a.runs:
+        unknown = [r for r in a.runs if r not in runs]
+        if unknown:
+            fail(f"{results}: no run folder {', '.join(unknown)}")
+        runs = sorted(a.runs)
     unfinished = [r for r in runs if not (os.path.exists(os.path.join(results, r, "final_state.json"))
                                           and os.path.exists(os.path.join(results, r, "summary.csv")))]
     if unfinished:
@@ -216,6 +225,8 @@ def main():
             old = json.load(f)
     old_runs = {r["run"]: r for r in old.get("runs", [])}
     entries, remove = [], []
+    if a.runs:  # the runs finished before keep their entries
+        entries = [e for name, e in sorted(old_runs.items()) if name not in runs]
     for r in runs:
         e, rm = finish_run(results, os.path.join(results, r), old_runs.get(r), a.dry_run)
         entries.append(e)
@@ -233,7 +244,7 @@ def main():
         "raw_series_last_in": raw_last,
         "note": a.note or old.get("note"),
         "reproduce": f"workflow/scripts/reproduce_run.py --manifest {manifest_path} --run RUN [--holds N | --probe]",
-        "runs": entries,
+        "runs": sorted(entries, key=lambda e: e["run"]),
     }
     gone = sum(os.path.getsize(p) for p in remove)
     if a.dry_run:
