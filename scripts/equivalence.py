@@ -197,14 +197,19 @@ def rows_of(out, variant, run):
 
 
 def speed(out, variant, run):
-    """Simulated seconds per wall hour of the run's last progress lines (its log)."""
+    """Simulated seconds per wall hour of the run as it ran: its log's closing performance line
+    (the whole run; a resumed run's last piece), else the median of its progress lines."""
     path = os.path.join(out, "logs", f"sweep_{variant}_{run}.log")
-    rates = []
+    rates, whole = [], None
     if os.path.exists(path):
         with open(path, errors="replace") as f:
             for line in f:
                 if line.startswith("progress:") and "steps/s" in line:
                     rates.append(float(line.split("steps/s")[0].split()[-1]))
+                if "performance:" in line and "simulated s per wall hour" in line:
+                    whole = float(line.split("simulated s per wall hour")[0].split(",")[-1])
+    if whole is not None:
+        return whole
     with open(os.path.join(out, "pipelines", f"{variant}_{run}.json")) as f:
         dt = json.load(f)["integrator"]["dt"]
     return statistics.median(rates) * dt * 3600 if rates else float("nan")
@@ -255,8 +260,8 @@ def table(out, variants):
             if not ok:
                 fails.append((v, rate))
             lines.append(f"| {v} | {rate:.4g} | " + " | ".join(cells) + f" | {'yes' if ok else 'NO'} |")
-        lines.append(f"| {v} | speed | {csv_rows[-1]['sim_s_per_wall_hour']:.2f} simulated s per wall hour per run "
-                     f"(median of the logs' progress lines) | | | | | |")
+        lines.append(f"| {v} | speed | {csv_rows[-1]['sim_s_per_wall_hour']:.2f} simulated s per wall hour per run, "
+                     f"as run (the logs' performance lines; not a quiet benchmark) | | | | | |")
     return lines, csv_rows, fails
 
 
