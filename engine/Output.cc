@@ -1,4 +1,5 @@
-// Output directory handling, CSV and state files.
+// Output directories (never silently overwritten, one run each by a lock) and state files; the
+// CSV series are in engine/CsvWriter.cc.
 #include "engine/Output.h"
 
 #include <fcntl.h>
@@ -7,7 +8,6 @@
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -15,7 +15,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <iterator>
 #include <map>
 #include <stdexcept>
 
@@ -123,114 +122,6 @@ std::string fnv1a_hex(const std::string& text) {
     h *= 1099511628211ull;
   }
   return fmt::format("{:016x}", h);
-}
-
-namespace {
-bool csv_append_existing = false;
-CsvFormat csv_format;
-}  // namespace
-void CsvWriter::set_append_existing(bool append) { csv_append_existing = append; }
-void CsvWriter::set_format(const CsvFormat& format) {
-  csv_format = format;
-}
-const CsvFormat& CsvWriter::format() {
-  return csv_format;
-}
-
-namespace {
-std::vector<CsvWriter*>& open_writers() {
-  static std::vector<CsvWriter*> writers;
-  return writers;
-}
-}  // namespace
-
-CsvWriter::CsvWriter() { open_writers().push_back(this); }
-
-CsvWriter::~CsvWriter() {
-  auto& w = open_writers();
-  w.erase(std::remove(w.begin(), w.end(), this), w.end());
-  if (gz_) gzclose(static_cast<gzFile>(gz_));  // (no throwing from here; close() reports)
-}
-
-void CsvWriter::close() {
-  if (gz_) {
-    const int rc = gzclose(static_cast<gzFile>(gz_));
-    gz_ = nullptr;
-    if (rc != Z_OK)
-      throw std::runtime_error(
-          fmt::format("cannot finish writing {} (zlib error {})", gz_path_, rc));
-  }
-  if (out_.is_open()) out_.close();
-}
-
-void CsvWriter::flush() {
-  if (gz_) {
-    if (gzflush(static_cast<gzFile>(gz_), Z_SYNC_FLUSH) != Z_OK)
-      throw std::runtime_error(fmt::format("cannot write {}: {}", gz_path_, std::strerror(errno)));
-  } else {
-    out_.flush();
-  }
-}
-
-void CsvWriter::flush_all() {
-  for (CsvWriter* w : open_writers())
-    if (w->is_open()) w->flush();
-}
-
-void CsvWriter::write(const std::string& text) {
-  if (gz_) {
-    if (gzwrite(static_cast<gzFile>(gz_), text.data(), unsigned(text.size())) != int(text.size()))
-      throw std::runtime_error(fmt::format("cannot write {}: {}", gz_path_, std::strerror(errno)));
-  } else {
-    out_ << text;
-  }
-}
-
-void CsvWriter::open(const std::string& path, const std::string& what, const std::string& hash,
-                     const std::vector<std::string>& columns) {
-  columns_ = columns.size();
-  // Only a time series (first column "step") is compressed and written at output.precision; the
-  // per-hold tables stay plain text at 12 digits (their rate labels are matched against summary.csv).
-  const bool series = !columns.empty() && columns[0] == "step";
-  const bool compress = csv_format.compress && series;
-  digits_.assign(columns.size(), series ? csv_format.precision : 12);
-  for (std::size_t i = 0; i < columns.size(); ++i)
-    if (columns[i] == "step" || columns[i] == "time") digits_[i] = 12;
-  const std::string file = compress ? path + ".gz" : path;
-  // An existing file that is empty (a run killed before its first flush) gets its header.
-  const bool append = csv_append_existing && fs::exists(file) && fs::file_size(file) > 0;
-  if (compress) {
-    // Appending starts a new gzip member; readers (zlib, Python's gzip, pandas) read them as one.
-    gzFile g = gzopen(file.c_str(), append ? "ab6" : "wb6");
-    if (!g)
-      throw std::runtime_error(fmt::format("cannot {} {}", append ? "append to" : "write", file));
-    gz_ = g;
-    gz_path_ = file;
-    if (append) return;
-  } else if (append) {
-    out_.open(file, std::ios::app);
-    if (!out_) throw std::runtime_error(fmt::format("cannot append to {}", file));
-    return;
-  } else {
-    out_.open(file);
-    if (!out_) throw std::runtime_error(fmt::format("cannot write {}", file));
-  }
-  std::string head = "# dysmal " + what + " pipeline_hash=" + hash + "\n";
-  for (std::size_t i = 0; i < columns.size(); ++i) head += (i ? "," : "") + columns[i];
-  head += "\n";
-  write(head);
-  flush();  // the header is on disk before the first row, whatever happens later
-}
-
-void CsvWriter::row(const std::vector<double>& values) {
-  std::string line;
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i) line += ',';
-    const int digits = i < digits_.size() ? digits_[i] : csv_format.precision;
-    line += fmt::format("{:.{}g}", values[i], digits);
-  }
-  line += '\n';
-  write(line);
 }
 
 json state_to_json(const State& s, bool with_dynamics) {
@@ -414,79 +305,3 @@ void write_state_file(const State& s, const std::string& path) {
 
 }  // namespace dysmal
 
-namespace dysmal {
-
-namespace {
-bool ends_with_gz(const std::string& path) {
-  return path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
-}
-std::string read_gz(const std::string& file) {
-  gzFile g = gzopen(file.c_str(), "rb");
-  if (!g) return {};
-  std::string text;
-  std::vector<char> buf(1 << 16);
-  for (;;) {  // a stream cut by a kill reads up to its last complete block, then stops
-    const int n = gzread(g, buf.data(), unsigned(buf.size()));
-    if (n <= 0) break;
-    text.append(buf.data(), std::size_t(n));
-  }
-  gzclose(g);
-  return text;
-}
-void write_gz_atomic(const std::string& file, const std::string& text) {
-  const std::string tmp = file + ".tmp";
-  gzFile g = gzopen(tmp.c_str(), "wb6");
-  if (!g) throw std::runtime_error(fmt::format("cannot write {}", tmp));
-  const bool ok =
-      text.empty() || gzwrite(g, text.data(), unsigned(text.size())) == int(text.size());
-  if (gzclose(g) != Z_OK || !ok) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(fmt::format("cannot write {}: {}", tmp, std::strerror(errno)));
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec)
-    throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", tmp, file, ec.message()));
-}
-}  // namespace
-
-std::string read_csv_text(const std::string& path) {
-  if (ends_with_gz(path)) return read_gz(path);
-  if (fs::exists(path)) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  if (fs::exists(path + ".gz")) return read_gz(path + ".gz");
-  return {};
-}
-
-void filter_csv_rows(const std::string& path, const std::function<bool(double)>& keep) {
-  std::string file = path;
-  if (!ends_with_gz(path) && !fs::exists(path) && fs::exists(path + ".gz")) file = path + ".gz";
-  if (!fs::exists(file)) return;
-  const std::string text = read_csv_text(file);
-  std::string kept;
-  bool have_columns = false;
-  std::size_t at = 0;
-  while (at < text.size()) {
-    const std::size_t nl = text.find('\n', at);
-    if (nl == std::string::npos) break;  // a line a kill cut short: never a row to keep
-    const std::string line = text.substr(at, nl - at);
-    at = nl + 1;
-    if (line.empty()) continue;
-    if (line[0] == '#' || !have_columns) {  // provenance comment, then the column header
-      have_columns |= line[0] != '#';
-      kept += line + "\n";
-      continue;
-    }
-    char* end = nullptr;
-    const double first = std::strtod(line.c_str(), &end);
-    if (end != line.c_str() && keep(first)) kept += line + "\n";
-  }
-  if (ends_with_gz(file))
-    write_gz_atomic(file, kept);
-  else
-    write_file_atomic(file, kept);
-}
-
-}  // namespace dysmal

@@ -22,27 +22,15 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
+from finish_runs import KEEP_NAMES, is_series  # noqa: E402  (the policy's own definition of a raw series)
+
 LIMIT_MB = 60.0
 PENDING = {
     "workflow/results/polydisperse": "two second seeds unfinished (docs/polydisperse.md, 'Where the study stands')",
     "workflow/results/polydisperse_scan": "read by scripts/polydisperse_figures.py together with polydisperse: "
                                           "brought under the policy with it",
 }
-
-
-def is_series(path):
-    if not (path.endswith(".csv") or path.endswith(".csv.gz")):
-        return False
-    import gzip
-    opener = gzip.open if path.endswith(".gz") else open
-    try:
-        with opener(path, "rt") as f:
-            for line in f:
-                if not line.startswith("#"):
-                    return line.split(",", 1)[0].strip() == "step"
-    except (OSError, EOFError, UnicodeDecodeError):
-        return True  # an unreadable CSV is no summary: count it as a series
-    return False
 
 
 def study_breaches(study):
@@ -67,7 +55,7 @@ def study_breaches(study):
                 p = os.path.join(root, n)
                 if n.endswith(".dat"):
                     out.append(f"{p}: a checkpoint in a finished study")
-                elif is_series(p) and n != "perturbations.csv":  # (a record of retries, kept)
+                elif is_series(p) and n not in KEEP_NAMES:
                     out.append(f"{p}: a raw time series in a finished study")
         entry = listed.get(r)
         if entry is None:

@@ -16,7 +16,6 @@ exits 1 if any differs, 2 on bad input. The rerun's folder (default: a temporary
 unless --keep or --out is given.
 """
 import argparse
-import gzip
 import hashlib
 import json
 import os
@@ -26,7 +25,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from finish_runs import prefix_digests  # noqa: E402
+from finish_runs import prefix_digests, read_text  # noqa: E402
 
 
 def fail(msg, code=2):
@@ -48,7 +47,7 @@ def column_diff(text, original, stop):
         original = original + ".gz"
     if not os.path.exists(original):
         return f"(no {original} to compare with)"
-    old = gzip.open(original, "rb").read() if original.endswith(".gz") else open(original, "rb").read()
+    old = read_text(original)
     rows = [[x.decode() for x in line.split(b",")] for line in text.split(b"\n") if line and not line.startswith(b"#")]
     orig = [[x.decode() for x in line.split(b",")] for line in old.split(b"\n") if line and not line.startswith(b"#")]
     head, worst = rows[0], {}
@@ -141,7 +140,7 @@ def main():
             print(f"MISSING  {rec['path']}: the rerun wrote no such series")
             bad += 1
             continue
-        text = gzip.open(path, "rb").read() if path.endswith(".gz") else open(path, "rb").read()
+        text = read_text(path)
         got = prefix_digests(text, [(cut, stop)])[cut]
         same = got["sha256"] == want["sha256"] and got["lines"] == want["lines"]
         bad += not same
