@@ -23,7 +23,9 @@ namespace {
 bool csv_append_existing = false;
 CsvFormat csv_format;
 }  // namespace
-void CsvWriter::set_append_existing(bool append) { csv_append_existing = append; }
+void CsvWriter::set_append_existing(bool append) {
+  csv_append_existing = append;
+}
 void CsvWriter::set_format(const CsvFormat& format) {
   csv_format = format;
 }
@@ -38,7 +40,9 @@ std::vector<CsvWriter*>& open_writers() {
 }
 }  // namespace
 
-CsvWriter::CsvWriter() { open_writers().push_back(this); }
+CsvWriter::CsvWriter() {
+  open_writers().push_back(this);
+}
 
 CsvWriter::~CsvWriter() {
   auto& w = open_writers();
@@ -84,7 +88,8 @@ void CsvWriter::open(const std::string& path, const std::string& what, const std
                      const std::vector<std::string>& columns) {
   columns_ = columns.size();
   // Only a time series (first column "step") is compressed and written at output.precision; the
-  // per-hold tables stay plain text at 12 digits (their rate labels are matched against summary.csv).
+  // per-hold tables stay plain text at 12 digits (their rate labels are matched against
+  // summary.csv).
   const bool series = !columns.empty() && columns[0] == "step";
   const bool compress = csv_format.compress && series;
   digits_.assign(columns.size(), series ? csv_format.precision : 12);
@@ -126,7 +131,6 @@ void CsvWriter::row(const std::vector<double>& values) {
   line += '\n';
   write(line);
 }
-
 
 namespace {
 bool ends_with_gz(const std::string& path) {
@@ -200,6 +204,5 @@ void filter_csv_rows(const std::string& path, const std::function<bool(double)>&
   else
     write_file_atomic(file, kept);
 }
-
 
 }  // namespace dysmal

@@ -304,4 +304,3 @@ void write_state_file(const State& s, const std::string& path) {
 }
 
 }  // namespace dysmal
-
