@@ -3,6 +3,7 @@
 #include "engine/JsonFile.h"
 
 #include <fmt/format.h>
+#include <zlib.h>
 
 #include <filesystem>
 #include <fstream>
@@ -114,6 +115,47 @@ std::string plain_json_message(const std::string& what) {
 
 namespace fs = std::filesystem;
 
+namespace {
+bool gzipped(const std::string& path) {
+  return path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
+}
+
+std::string read_plain_text(const std::string& path, const JsonFileKind& kind) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(kind.where, fmt::format("cannot open {} \"{}\"", kind.what, path));
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A gzip-compressed JSON file (a finished study keeps its states so: docs/study.md), decoded
+// whole; the size cap applies to the decoded text, and a damaged or cut stream is an error.
+std::string read_gzip_text(const std::string& path, const JsonFileKind& kind) {
+  gzFile g = gzopen(path.c_str(), "rb");
+  if (!g) throw ConfigError(kind.where, fmt::format("cannot open {} \"{}\"", kind.what, path));
+  std::string text;
+  std::vector<char> buf(1 << 16);
+  int n = 0;
+  while ((n = gzread(g, buf.data(), unsigned(buf.size()))) > 0) {
+    text.append(buf.data(), std::size_t(n));
+    if (text.size() > kind.max_bytes) {
+      gzclose(g);
+      throw ConfigError(kind.where,
+                        fmt::format("{} \"{}\" decodes to more than the limit of {} MiB", kind.what,
+                                    path, kind.max_bytes >> 20));
+    }
+  }
+  int err = Z_OK;
+  const char* msg = n < 0 ? gzerror(g, &err) : nullptr;
+  const std::string why = msg ? msg : "";
+  gzclose(g);
+  if (n < 0)
+    throw ConfigError(
+        kind.where, fmt::format("{} \"{}\" is not a readable gzip file: {}", kind.what, path, why));
+  return text;
+}
+}  // namespace
+
 json read_json_file(const std::string& path, const JsonFileKind& kind) {
   // A regular file under a size cap (not a device or a pipe that never ends).
   std::error_code ec;
@@ -125,17 +167,13 @@ json read_json_file(const std::string& path, const JsonFileKind& kind) {
   if (fs::file_size(path, ec) > kind.max_bytes)
     throw ConfigError(kind.where, fmt::format("{} \"{}\" is larger than the limit of {} MiB", what,
                                               path, kind.max_bytes >> 20));
-  std::ifstream in(path);
-  if (!in) throw ConfigError(kind.where, fmt::format("cannot open {} \"{}\"", what, path));
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string s = gzipped(path) ? read_gzip_text(path, kind) : read_plain_text(path, kind);
   try {
-    json parsed = json::parse(text.str());
-    refuse_duplicate_keys(text.str(), path);
+    json parsed = json::parse(s);
+    refuse_duplicate_keys(s, path);
     return parsed;
   } catch (const json::parse_error& e) {
     // Turn the byte offset into a line and column for the user.
-    const std::string s = text.str();
     std::size_t line = 1, col = 1;
     for (std::size_t i = 0; i + 1 < e.byte && i < s.size(); ++i) {
       if (s[i] == '\n')

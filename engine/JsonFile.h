@@ -25,7 +25,8 @@ struct JsonFileKind {
   std::string where;                   // the JSON path that named the file ("" = top)
   std::uintmax_t max_bytes = std::uintmax_t(64) << 20;
 };
-// Reads a regular file under the size cap as JSON, refusing duplicate keys; every problem is a
+// Reads a regular file under the size cap as JSON, refusing duplicate keys; a name ending in .gz
+// is read as gzip-compressed text (the cap applies to the decoded text). Every problem is a
 // ConfigError at kind.where naming the file.
 json read_json_file(const std::string& path, const JsonFileKind& kind = {});
 

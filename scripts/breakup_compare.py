@@ -26,7 +26,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
 from flow_curve import by_order, by_slope, transition  # noqa: E402
-from study_csv import MissingSeries, derived, read_csv  # noqa: E402
+from study_csv import MissingSeries, derived, open_text, read_csv, series_path  # noqa: E402
 
 
 def f(r, k):
@@ -57,7 +57,7 @@ def reference_rows(ref_dir, window, transient):
     of it, as the break-up sweep's summary averages its own holds."""
     with open(os.path.join(ref_dir, "pipeline.json")) as fh:
         pipe = json.load(fh)
-    with open(os.path.join(ref_dir, "final_state.json")) as fh:
+    with open_text(os.path.join(ref_dir, "final_state.json")) as fh:
         state = json.load(fh)
     d = 2 * statistics.mean(b["nominal_radius"] for b in state["bubbles"])
     sigma, mu = pipe["materials"]["surface_tension"], pipe["materials"]["viscosity"]
@@ -146,11 +146,11 @@ def generations(ref_state, state):
     many are daughters of one or two splits, by nominal radius over the unbroken foam's mean
     (a split shares the area, so a daughter of an even split has 1/sqrt(2) = 0.71 of its
     parent's radius: classes above 0.85, 0.6-0.85 and below 0.6)."""
-    if not os.path.exists(state):
+    if not series_path(state):
         return
-    with open(ref_state) as fh:
+    with open_text(ref_state) as fh:
         r0 = statistics.mean(b["nominal_radius"] for b in json.load(fh)["bubbles"])
-    with open(state) as fh:
+    with open_text(state) as fh:
         q = [b["nominal_radius"] / r0 for b in json.load(fh)["bubbles"]]
     print(f"\nAt the end: {len(q)} bubbles, {sum(x > 0.85 for x in q)} of the original size (R/R0 > 0.85), "
           f"{sum(0.6 <= x <= 0.85 for x in q)} of one split (0.6-0.85), {sum(x < 0.6 for x in q)} of two or more "
@@ -181,7 +181,8 @@ def outline_capillary(xs, ys, radius, sigma):
 
 def vtp_outlines(path):
     """The bubbles' outlines (x list, y list) of a snapshot .vtp, in bubble order."""
-    text = open(path).read()
+    with open_text(path) as fh:
+        text = fh.read()
     arr = lambda block, name: block.split(f'Name="{name}" format="ascii">', 1)[1].split("</DataArray>", 1)[0].split()
     pts = text.split("<Points>", 1)[1].split('format="ascii">', 1)[1].split("</DataArray>", 1)[0].split()
     polys = text.split("<Polys>", 1)[1]
@@ -202,9 +203,9 @@ def onset_table(ref_root, runs):
     print("|---|---|---|---|---|---|---|---|---|")
     for run in runs:
         d = os.path.join(ref_root, f"run_{run}")
-        if not os.path.exists(os.path.join(d, "final_state.json")):
+        if not series_path(os.path.join(d, "final_state.json")):
             continue
-        with open(os.path.join(d, "final_state.json")) as fh:
+        with open_text(os.path.join(d, "final_state.json")) as fh:
             radii = [b["nominal_radius"] for b in json.load(fh)["bubbles"]]
         with open(os.path.join(d, "pipeline.json")) as fh:
             pipe = json.load(fh)
@@ -238,7 +239,8 @@ def snapshot_radii(run_dir):
             continue
         t = float(line.split('timestep="')[1].split('"')[0])
         vtp = os.path.join(run_dir, line.split('file="')[1].split('"')[0])
-        text = open(vtp).read()
+        with open_text(vtp) as fh:
+            text = fh.read()
         block = text.split('Name="area" format="ascii">', 1)[1].split("</DataArray>", 1)[0]
         out.append((t, [1e3 * math.sqrt(float(x) / math.pi) for x in block.split() if float(x) > 0]))
     return out
@@ -260,7 +262,7 @@ def main():
         ref_dir = os.path.join(a.reference, f"run_{run}")
         found = [(os.path.basename(os.path.normpath(b)), os.path.join(b, f"run_{run}")) for b in a.breakup]
         found = [(n, d) for n, d in found if os.path.exists(os.path.join(d, "pipeline.json"))]
-        if not found or not os.path.exists(os.path.join(ref_dir, "final_state.json")):
+        if not found or not series_path(os.path.join(ref_dir, "final_state.json")):
             print(f"run {run}: no break-up run or no finished run without break-up yet", file=sys.stderr)
             continue
         for name, d in found:
@@ -342,8 +344,8 @@ def main():
     drawn = set()
     for run in a.runs:
         path = os.path.join(a.reference, f"run_{run}", "final_state.json")
-        if os.path.exists(path):
-            with open(path) as fh:
+        if series_path(path):
+            with open_text(path) as fh:
                 radii = [1e3 * (math.sqrt(shoelace(x["x"], x["y"]) / math.pi) if "x" in x else x["nominal_radius"])
                          for x in json.load(fh)["bubbles"]]
             ax.hist(radii, bins=45, range=(0.3, 1.2), histtype="step", label=f"{run} without ({len(radii)})")

@@ -42,7 +42,7 @@ import time
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
 from flow_curve import MIN_RISE  # noqa: E402
-from study_csv import read_csv  # noqa: E402
+from study_csv import read_csv, series_path  # noqa: E402
 
 STUDY = os.path.join(ROOT, "workflow", "results", "top_decade")
 RUNS = ["III", "IV"]
@@ -139,7 +139,7 @@ def apply_set(pipe, assignment):
 
 def command(out, shear, threads, variant, run):
     d = os.path.join(out, f"run_{variant}_{run}")
-    if os.path.exists(os.path.join(d, "final_state.json")):
+    if series_path(os.path.join(d, "final_state.json")):
         return None
     if os.path.exists(os.path.join(d, "checkpoint.dat")):
         return [shear, "--resume", d, "--threads", str(threads)]
@@ -188,7 +188,7 @@ def contrast(run_dir, rate):
 
 def rows_of(out, variant, run):
     d = os.path.join(out, f"run_{variant}_{run}")
-    if not os.path.exists(os.path.join(d, "final_state.json")):
+    if not series_path(os.path.join(d, "final_state.json")):
         return None
     rows = read_csv(os.path.join(d, "summary.csv"))
     for r in rows:

@@ -7,7 +7,8 @@ their non-affine speed, the frames as a GIF, and the bubbles' non-affine traject
       [--strain 1] [--frames 20] [--threads 1] [--magnify 5] [--shear build/shear]
   /usr/bin/python3 scripts/swirl_frames.py --redraw --out DIR [--magnify M]   (draw DIR's film again)
 
-SOURCE is a sweep's `checkpoint.dat` or a state JSON (`final_state.json`, `relaxed_state.json`):
+SOURCE is a sweep's `checkpoint.dat` or a state JSON (`final_state.json`, `relaxed_state.json`,
+or a finished study's `final_state.json.gz`):
 its positions, velocities, forces, masses and outline weights are the continuation's start (the
 checkpoint's `state`, written out as DIR/state.json). SWEEP.json is the run's sweep pipeline
 (materials, forces, redistribution, integrator), whose protocol is replaced by one hold at the
@@ -34,6 +35,7 @@ its size even where fast local rearrangements set the instantaneous velocity's.
 import argparse
 import copy
 import glob
+import gzip
 import json
 import math
 import os
@@ -51,7 +53,7 @@ def fail(msg):
 
 
 def read_state(path):
-    with open(path, "rb") as f:
+    with (gzip.open(path, "rb") if path.endswith(".gz") else open(path, "rb")) as f:
         head = f.read(19)
         f.seek(0)
         if head.startswith(b"dysmal-checkpoint-"):

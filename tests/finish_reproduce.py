@@ -8,6 +8,8 @@ finish_runs.py run again keeps the records of the files that are gone.
 
   finish_reproduce.py SHEAR WORKDIR
 """
+import gzip
+import hashlib
 import json
 import os
 import shutil
@@ -40,7 +42,8 @@ def main():
     res = os.path.join(work, "res")
     os.makedirs(os.path.join(res, "pipelines"))
     observables = [{"type": "wall_stress", "every": 100}, {"type": "health", "every": 500},
-                   {"type": "deformation", "every": 500}, {"type": "velocity_profile", "every": 1000}]
+                   {"type": "deformation", "every": 500}, {"type": "velocity_profile", "every": 1000},
+                   {"type": "snapshots", "every": 4000}]
     for name, output in (("A", None), ("B", {"compress": True, "precision": 9})):
         relax = tiny_sweep(observables=[])
         relax_path = os.path.join(res, "pipelines", f"run_{name}_relax.json")
@@ -77,8 +80,10 @@ def main():
     check(p.returncode == 0, f"finish_runs.py: {p.stdout.strip() or p.stderr.strip()}")
     left = sorted(os.listdir(os.path.join(res, "run_A")))
     check(not any(n.endswith(".dat") for n in left) and "wall_stress.csv" not in left and "health.csv" not in left
-          and "summary.csv" in left and "final_state.json" in left and "velocity_profile.csv" in left,
-          f"run_A keeps {', '.join(left)}")
+          and "summary.csv" in left and "final_state.json.gz" in left and "final_state.json" not in left
+          and "velocity_profile.csv" in left, f"run_A keeps {', '.join(left)}")
+    snaps = sorted(os.listdir(os.path.join(res, "run_A", "snapshots")))
+    check(snaps and all(n.endswith(".vtp.gz") for n in snaps), f"run_A keeps its snapshots compressed: {snaps}")
     check(study_breaches(res) == [], f"the policy check passes the finished study ({study_breaches(res)[:1]})")
     manifest_path = os.path.join(res, "manifest.json")
     manifest = json.load(open(manifest_path))
@@ -89,6 +94,21 @@ def main():
     check(a["threads"] == [1] and len(a["holds"]) == 2 and a["holds"][0]["end_step"] == 4000,
           f"threads {a['threads']}, hold ends {[h['end_step'] for h in a['holds']]}")
     check(a["engine_commits"] and a["engine_commits"][0] != "", f"the engine commit from the log: {a['engine_commits']}")
+
+    # the compressed state gives back the text the run wrote (the manifest's sha256 of it), and the
+    # engine starts a run from it as it is
+    rec = next(f for f in a["files"] if f["path"] == "final_state.json")
+    gz = os.path.join(res, "run_A", rec["compressed_to"])
+    check(not rec["kept"] and hashlib.sha256(gzip.open(gz).read()).hexdigest() == rec["sha256"],
+          "final_state.json.gz decodes to the sha256 the manifest records for final_state.json")
+    cont = tiny_sweep(protocol={"rates": [20.0], "hold": 0.0004}, observables=[])
+    del cont["scene"]["foam"]
+    cont.pop("foam_relaxation")
+    cont["scene"]["state"] = gz
+    cont_path = os.path.join(work, "from_gz.json")
+    json.dump(cont, open(cont_path, "w"))
+    p = run([shear, "--config", cont_path, "--out", os.path.join(work, "from_gz"), "--threads", 1])
+    check(p.returncode == 0, f"a run starts from final_state.json.gz ({p.stderr[-300:] if p.returncode else 'exit 0'})")
 
     rep = [sys.executable, os.path.join(ROOT, "workflow", "scripts", "reproduce_run.py"), "--manifest",
            manifest_path, "--shear", shear]

@@ -1,15 +1,15 @@
 #!/usr/bin/python3
 """The results policy (docs/study.md, "What is kept"), checked on the repository's tree.
 
-A study folder under workflow/results/ is finished when every run_* in it has its final_state.json
+A study folder under workflow/results/ is finished when every run_* in it has its final state
 and the folder has study_summary.csv. A finished study must have a manifest.json (written by
-workflow/scripts/finish_runs.py) and no raw time series (an engine CSV whose first column is
-`step`, plain or .csv.gz) nor checkpoint (*.dat) in its run folders; every file its manifest says
-is kept must be there. A study in progress keeps what it needs to resume. The files git tracks
-outside .git must add up to at most 60 MB, not counting the studies named in PENDING (finished
-before the policy and not yet brought under it, each with its reason): each session may submit
-at most 256 MiB of diffs, and bringing every committed study under the policy removes more text
-than that, so it is done in two submissions (docs/study.md).
+workflow/scripts/finish_runs.py) listing every run; a study in progress may have one listing the
+runs finished so far. A run the manifest lists keeps no raw time series (an engine CSV whose
+first column is `step`, plain or .csv.gz) nor checkpoint (*.dat), keeps its states and snapshots
+gzip-compressed, and has every file its manifest says is kept. A run in progress keeps what it
+needs to resume. The files git tracks outside .git must add up to at most 60 MB, not counting the
+studies named in PENDING (finished before the policy and not yet brought under it, each with its
+reason; none is now).
 
 First the check is run on planted trees, where it must fail for each kind of breach and pass on
 a clean one; then on the repository.
@@ -23,44 +23,55 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
-from finish_runs import KEEP_NAMES, is_series  # noqa: E402  (the policy's own definition of a raw series)
+from finish_runs import COMPRESSED_KEPT, KEEP_NAMES, is_series  # noqa: E402  (the policy's own definition of a raw series)
 
 LIMIT_MB = 60.0
-PENDING = {
-    "workflow/results/polydisperse": "two second seeds unfinished (docs/polydisperse.md, 'Where the study stands')",
-    "workflow/results/polydisperse_scan": "read by scripts/polydisperse_figures.py together with polydisperse: "
-                                          "brought under the policy with it",
-}
+# Studies finished before the policy and not yet brought under it, each with its reason (none now:
+# the last two were brought under it on 2026-12-22).
+PENDING = {}
+
+
+def has_final_state(run_dir):
+    return any(os.path.exists(os.path.join(run_dir, n)) for n in ("final_state.json", "final_state.json.gz"))
 
 
 def study_breaches(study):
-    """What breaks the policy in one study folder (an empty list when nothing does)."""
+    """What breaks the policy in one study folder (an empty list when nothing does).
+
+    A finished study (study_summary.csv, and every run has its final state) must have a manifest
+    listing every run. A study in progress may have one too, listing the runs finished so far
+    (finish_runs.py --runs). Every run the manifest lists is held to the finished run's rules: no
+    checkpoint, no raw series, its states and snapshots compressed, every file the manifest says
+    is kept present."""
     runs = sorted(d for d in os.listdir(study) if d.startswith("run_") and os.path.isdir(os.path.join(study, d)))
     finished = bool(runs) and os.path.exists(os.path.join(study, "study_summary.csv")) and all(
-        os.path.exists(os.path.join(study, r, "final_state.json")) for r in runs)
-    if not finished:
-        return []
-    out = []
+        has_final_state(os.path.join(study, r)) for r in runs)
     manifest_path = os.path.join(study, "manifest.json")
     if not os.path.exists(manifest_path):
-        return [f"{study}: finished (every run has its final state) but has no manifest.json: "
-                f"run workflow/scripts/finish_runs.py --results {study}"]
+        if finished:
+            return [f"{study}: finished (every run has its final state) but has no manifest.json: "
+                    f"run workflow/scripts/finish_runs.py --results {study}"]
+        return []
+    out = []
     with open(manifest_path) as f:
         manifest = json.load(f)
     listed = {r["run"]: r for r in manifest.get("runs", [])}
     for r in runs:
         rd = os.path.join(study, r)
+        entry = listed.get(r)
+        if entry is None:
+            if finished:
+                out.append(f"{manifest_path}: no entry for {r}")
+            continue
         for root, _, names in os.walk(rd):
             for n in names:
                 p = os.path.join(root, n)
                 if n.endswith(".dat"):
-                    out.append(f"{p}: a checkpoint in a finished study")
+                    out.append(f"{p}: a checkpoint in a finished run")
                 elif is_series(p) and n not in KEEP_NAMES:
-                    out.append(f"{p}: a raw time series in a finished study")
-        entry = listed.get(r)
-        if entry is None:
-            out.append(f"{manifest_path}: no entry for {r}")
-            continue
+                    out.append(f"{p}: a raw time series in a finished run")
+                elif COMPRESSED_KEPT.fullmatch(n):
+                    out.append(f"{p}: a state or snapshot kept uncompressed in a finished run")
         for rec in entry["files"]:
             if rec["kept"] and not os.path.exists(os.path.join(rd, rec["path"])):
                 out.append(f"{rd}/{rec['path']}: the manifest says it is kept, and it is not there")
@@ -117,9 +128,9 @@ def planted(tmp, kind):
     study = os.path.join(root, "workflow", "results", "s")
     run = os.path.join(study, "run_A")
     write(os.path.join(study, "study_summary.csv"), "run,wall_shear_rate\nA,1\n")
-    write(os.path.join(run, "final_state.json"), "{}\n")
+    write(os.path.join(run, "final_state.json.gz" if kind != "uncompressed" else "final_state.json"), "{}\n")
     write(os.path.join(run, "summary.csv"), "# dysmal summary pipeline_hash=0\nwall_shear_rate,hold_end_time\n1,1\n")
-    files = [{"path": "final_state.json", "kept": True}, {"path": "summary.csv", "kept": True},
+    files = [{"path": "final_state.json.gz", "kept": True}, {"path": "summary.csv", "kept": True},
              {"path": "wall_stress.csv", "kept": False}]
     if kind != "no_manifest":
         write(os.path.join(study, "manifest.json"), json.dumps({"runs": [{"run": "run_A", "files": files}]}))
@@ -129,6 +140,17 @@ def planted(tmp, kind):
         write(os.path.join(run, "wall_stress.csv"), "# dysmal wall_stress pipeline_hash=0\nstep,time,stress_mean\n0,0,0\n")
     if kind == "kept_missing":
         os.remove(os.path.join(run, "summary.csv"))
+    if kind == "uncompressed":
+        files[0]["path"] = "final_state.json"
+        write(os.path.join(study, "manifest.json"), json.dumps({"runs": [{"run": "run_A", "files": files}]}))
+    if kind in ("in_progress", "in_progress_series"):
+        # a second run still going: its checkpoint and series stay; run_A, finished, is listed
+        other = os.path.join(study, "run_B")
+        write(os.path.join(other, "checkpoint.dat"), "x")
+        write(os.path.join(other, "wall_stress.csv"), "# dysmal wall_stress pipeline_hash=0\nstep,time,stress_mean\n0,0,0\n")
+        os.remove(os.path.join(study, "study_summary.csv"))
+        if kind == "in_progress_series":
+            write(os.path.join(run, "wall_stress.csv"), "# dysmal wall_stress pipeline_hash=0\nstep,time,stress_mean\n0,0,0\n")
     if kind == "big":
         write(os.path.join(root, "big.bin"), "x" * 2_000_000)
     subprocess.run(["git", "init", "-q", root], check=True)
@@ -140,9 +162,10 @@ def main():
     repo = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), ".."))
     failures = 0
     with tempfile.TemporaryDirectory() as tmp:
-        for kind in ["clean", "checkpoint", "series", "no_manifest", "kept_missing", "big"]:
+        for kind in ["clean", "in_progress", "checkpoint", "series", "no_manifest", "kept_missing", "uncompressed",
+                     "in_progress_series", "big"]:
             breaches, _, _ = check_tree(planted(tmp, kind), limit_mb=1.0, pending={})
-            ok = (not breaches) if kind == "clean" else bool(breaches)
+            ok = (not breaches) if kind in ("clean", "in_progress") else bool(breaches)
             failures += not ok
             print(f"{'ok' if ok else 'FAIL'}: planted {kind}: {breaches[0] if breaches else 'passes'}")
     breaches, mb, excluded = check_tree(repo)

@@ -1,9 +1,11 @@
 // The blow-up guard (spec section 7): an unstable run stops with a message naming step, time,
 // bubble and dt, writes the last valid state, and the CLI exits non-zero.
 #include <doctest/doctest.h>
+#include <zlib.h>
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "engine/Geometry.h"
 #include "engine/Output.h"
@@ -145,6 +147,36 @@ TEST_CASE("a key given twice in one JSON object is refused naming its path and b
     out << R"({"a": {"k": 1}, "b": {"k": 2}, "c": [{"k": 1}, {"k": 2}]})";
   }
   CHECK_NOTHROW(read_json_file(file));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a gzip-compressed JSON file reads as its text; a cut one is an error naming it") {
+  const std::string dir = testing::fresh_dir("json_gz");
+  std::filesystem::create_directories(dir);
+  const std::string text = R"({"bubbles": [{"x": [1.5, 2.25]}], "time": 0.125})";
+  const std::string file = dir + "/state.json.gz";
+  gzFile g = gzopen(file.c_str(), "wb6");
+  REQUIRE(g);
+  REQUIRE(gzwrite(g, text.data(), unsigned(text.size())) == int(text.size()));
+  REQUIRE(gzclose(g) == Z_OK);
+  const json j = read_json_file(file, {"state file", "scene.state", std::uintmax_t(1) << 30});
+  CHECK(j == json::parse(text));
+  // the cap is on the decoded text: 20 bytes of cap refuse it
+  CHECK_THROWS_AS(read_json_file(file, {"state file", "scene.state", 20}), ConfigError);
+  // a stream cut short (as by a full disk): an error naming the file, not a partial state
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ofstream(dir + "/cut.json.gz", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  try {
+    read_json_file(dir + "/cut.json.gz", {"state file", "scene.state", std::uintmax_t(1) << 30});
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    CHECK(e.path() == "scene.state");
+    CHECK(std::string(e.what()).find("cut.json.gz") != std::string::npos);
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -29,6 +29,7 @@ scaled so that the mean bead spacing is 1 sigma.
 Needs: apt-get install lammps (and mpi-default-bin, which it pulls in).
 """
 import argparse
+import gzip
 import json
 import math
 import os
@@ -55,7 +56,7 @@ def ours(build, threads, steps, study=None):
 
 
 def write_data(state_path, path, length_x):
-    with open(state_path) as f:
+    with (gzip.open(state_path, "rt") if state_path.endswith(".gz") else open(state_path)) as f:
         state = json.load(f)
     rings = [(b["x"], b["y"]) for b in state["bubbles"]]
     spacing = []
@@ -159,7 +160,7 @@ def lammps(workdir, ranks, steps, beads):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
-    ap.add_argument("--state", default=os.path.join(ROOT, "workflow/results/reduced/run_III/final_state.json"))
+    ap.add_argument("--state", default=os.path.join(ROOT, "workflow/results/reduced/run_III/final_state.json.gz"))
     ap.add_argument("--steps", type=int, default=4000, help="steps of each side's timed part")
     ap.add_argument("--length", type=float, default=47e-3, help="the state's period along x (m)")
     ap.add_argument("--study", default=os.path.join(ROOT, "examples/runs/run_V.json"),

@@ -46,7 +46,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Ellipse  # noqa: E402
 
 from flow_curve import by_order, by_slope, transition  # noqa: E402
-from study_csv import DERIVED, derived, read_csv, series_path  # noqa: E402
+from study_csv import DERIVED, derived, open_text, read_csv, series_path  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
 from shape import ellipse_of  # noqa: E402  (the engine's ellipse fit, one for every script)
@@ -199,7 +199,8 @@ def fig3(results, run, summary_rows, path):
 
 def read_vtp(path):
     """Points, the polygons (lists of point indices) and the per-polygon arrays of a snapshot."""
-    root = ET.parse(path).getroot()
+    with open_text(path) as fh:
+        root = ET.parse(fh).getroot()
     piece = root.find("PolyData/Piece")
     pts = [float(v) for v in piece.find("Points/DataArray").text.split()]
     points = [(pts[3 * i], pts[3 * i + 1]) for i in range(len(pts) // 3)]
@@ -220,8 +221,8 @@ def snapshot_near(results, run, time):
     best = None
     for ds in ET.parse(os.path.join(d, "snapshots.pvd")).getroot().iter("DataSet"):
         t = float(ds.get("timestep"))
-        f = os.path.join(d, ds.get("file"))
-        if os.path.exists(f) and (best is None or abs(t - time) < abs(best[0] - time)):
+        f = series_path(os.path.join(d, ds.get("file")))
+        if f and (best is None or abs(t - time) < abs(best[0] - time)):
             best = (t, f)
     return best
 

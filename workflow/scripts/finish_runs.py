@@ -7,7 +7,8 @@ study does not keep in git: its raw time series (every CSV whose first column is
 `.csv.gz`) and its checkpoints (`*.dat`). Everything else stays: pipelines, summaries, the
 per-hold tables (layering.csv, velocity_profile.csv), logs, figures, the final and relaxed states,
 the hold-end snapshots and each run's derived.json.gz (what the study's scripts took from the
-series, docs/study.md).
+series, docs/study.md); a run's states and snapshots stay gzip-compressed (`final_state.json.gz`,
+`snapshots/*.vtp.gz`), which the engine and the study's scripts read as they are.
 
 The manifest records, per run: the engine commit(s) its logs name, the thread count(s), the
 pipeline hash, each hold's rate and end, and the sha256 and size of every file the run folder
@@ -35,6 +36,8 @@ import sys
 # Kept although their first column is the step: records of what was done to a run, not series of
 # its physics (perturbations.csv: each --perturb of a retry, docs/breakup.md).
 KEEP_NAMES = {"perturbations.csv"}
+# Kept compressed in a finished run: its states and its hold-end snapshots.
+COMPRESSED_KEPT = re.compile(r".*_state(\.\d+)?\.json|.*\.vtp")
 PROBE_STEPS = 10000  # the probe: the first 10^4 steps (seconds of one thread at full size)
 
 
@@ -48,6 +51,23 @@ def sha256_file(path):
         for block in iter(lambda: f.read(1 << 20), b""):
             h.update(block)
     return h.hexdigest()
+
+
+def run_finished(run_dir):
+    """A run is finished when it has its summary and its final state (plain, or compressed by an
+    earlier finish)."""
+    return os.path.exists(os.path.join(run_dir, "summary.csv")) and any(
+        os.path.exists(os.path.join(run_dir, n)) for n in ("final_state.json", "final_state.json.gz"))
+
+
+def gzip_file(path):
+    """Replaces `path` with `path.gz` (no name or time in the header, so the bytes depend only on
+    the text and the zlib build)."""
+    with open(path, "rb") as src, open(path + ".gz.tmp", "wb") as raw, \
+            gzip.GzipFile(fileobj=raw, mode="wb", mtime=0, filename="") as dst:
+        dst.write(src.read())
+    os.replace(path + ".gz.tmp", path + ".gz")
+    os.remove(path)
 
 
 def read_text(path):
@@ -141,20 +161,19 @@ def finish_run(results, run_dir, old, dry_run):
 
     files = {f["path"]: f for f in (old or {}).get("files", [])}
     remove = []
-    # The states a stopped try left (retries/last_valid_state.N.json, workflow/scripts/sweep.sh),
-    # which no script reads, are kept compressed: gzip -dc gives them back byte for byte.
-    retries = os.path.join(run_dir, "retries")
-    if os.path.isdir(retries) and not dry_run:
-        for n in sorted(os.listdir(retries)):
-            if re.fullmatch(r"last_valid_state\.\d+\.json", n):
-                path = os.path.join(retries, n)
-                rec = {"path": os.path.relpath(path, run_dir), "size": os.path.getsize(path), "sha256": sha256_file(path),
-                       "kept": False, "compressed_to": os.path.relpath(path, run_dir) + ".gz"}
-                with open(path, "rb") as src, open(path + ".gz", "wb") as raw, \
-                        gzip.GzipFile(fileobj=raw, mode="wb", mtime=0, filename="") as dst:
-                    dst.write(src.read())
-                os.remove(path)
-                files[rec["path"]] = rec
+    # Kept, but compressed (gzip -dc gives each back byte for byte; the study's scripts and the
+    # engine read the .gz): the run's states (final_state.json, the retries' last_valid_state.N.json
+    # of workflow/scripts/sweep.sh) and its hold-end snapshots (snapshots/*.vtp; ParaView opens
+    # them once unzipped).
+    if not dry_run:
+        for root, _, names in os.walk(run_dir):
+            for n in sorted(names):
+                if COMPRESSED_KEPT.fullmatch(n):
+                    path = os.path.join(root, n)
+                    rel = os.path.relpath(path, run_dir)
+                    files[rel] = {"path": rel, "size": os.path.getsize(path), "sha256": sha256_file(path),
+                                  "kept": False, "compressed_to": rel + ".gz"}
+                    gzip_file(path)
     for root, _, names in os.walk(run_dir):
         for n in sorted(names):
             path = os.path.join(root, n)
@@ -213,11 +232,11 @@ def main():
         if unknown:
             fail(f"{results}: no run folder {', '.join(unknown)}")
         runs = sorted(a.runs)
-    unfinished = [r for r in runs if not (os.path.exists(os.path.join(results, r, "final_state.json"))
-                                          and os.path.exists(os.path.join(results, r, "summary.csv")))]
+    unfinished = [r for r in runs if not run_finished(os.path.join(results, r))]
     if unfinished:
         fail(f"{results}: {', '.join(unfinished)} not finished (no final_state.json): a study is finished "
-             f"only when all its runs are (its checkpoints stay until then)")
+             f"only when all its runs are (its checkpoints stay until then); --runs finishes the finished "
+             f"runs of a study that goes on")
     manifest_path = os.path.join(results, "manifest.json")
     old = {}
     if os.path.exists(manifest_path):

@@ -22,7 +22,8 @@ def series_path(path):
 
 
 def open_text(path):
-    """A text stream of an engine CSV file or of its compressed copy."""
+    """A text stream of an engine output file (a CSV file, a state, a snapshot) or of its
+    compressed copy (a finished study keeps its states and snapshots gzipped)."""
     found = series_path(path)
     if found is None:
         raise FileNotFoundError(f"{path}: no such file (nor {path}.gz)")

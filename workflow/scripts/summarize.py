@@ -12,7 +12,7 @@ import math
 import os
 import sys
 
-from study_csv import derived, read_csv
+from study_csv import derived, open_text, read_csv, series_path
 
 
 def run_facts(run_dir):
@@ -20,12 +20,12 @@ def run_facts(run_dir):
     way (an interim summary), its relaxed state (the same bubbles: nominal radii change only at
     a break-up)."""
     path = os.path.join(run_dir, "final_state.json")
-    if not os.path.exists(path):
+    if series_path(path) is None:
         name = os.path.basename(os.path.normpath(run_dir))
         path = os.path.join(os.path.dirname(os.path.normpath(run_dir)), name.replace("run_", "relax_", 1),
                             "relaxed_state.json")
         print(f"summarize.py: {run_dir} has not finished: <d> from {path}, the holds so far", file=sys.stderr)
-    with open(path) as f:
+    with open_text(path) as f:
         state = json.load(f)
     with open(os.path.join(run_dir, "pipeline.json")) as f:
         pipeline = json.load(f)
