@@ -53,14 +53,13 @@ class PySimulation {
       sim.start();
       started_ = true;
     }
-    const std::size_t nodes = sim.state.node_count();
+    const Layout before = layout(sim.state);
     long long done;
     {
       py::gil_scoped_release release;
       done = sim.run_steps(n);
     }
-    if (sim.state.node_count() != nodes)
-      ++generation_;  // (a split: views of the old arrays are stale)
+    if (layout(sim.state) != before) ++generation_;  // (a split: views of the old arrays are stale)
     return done;
   }
   void finish() {
@@ -68,6 +67,23 @@ class PySimulation {
   }
 
   Simulation& sim() { return *lp_.sim; }
+  // Where the arrays a view can see live, and how long they are: a split or any other resize
+  // changes it, and every view taken before is stale.
+  using Layout = std::vector<std::pair<const void*, std::size_t>>;
+  static Layout layout(const State& s) {
+    const NodeArrays& n = s.nodes;
+    const BubbleArrays& b = s.bubbles;
+    return {{n.x.data(), n.x.size()},
+            {n.y.data(), n.y.size()},
+            {n.vx.data(), n.vx.size()},
+            {n.vy.data(), n.vy.size()},
+            {n.fx.data(), n.fx.size()},
+            {n.fy.data(), n.fy.size()},
+            {b.first.data(), b.first.size()},
+            {b.count.data(), b.count.size()},
+            {b.gas_constant.data(), b.gas_constant.size()},
+            {b.nominal_radius.data(), b.nominal_radius.size()}};
+  }
   long long run_steps() const { return lp_.steps; }
   std::string resolved() const { return resolved_.dump(); }
   std::uint64_t generation() const { return generation_; }

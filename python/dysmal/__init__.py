@@ -19,10 +19,75 @@ import numpy as np
 from . import _dysmal
 from ._dysmal import ConfigError  # noqa: F401  (a ValueError naming the JSON path)
 
-__all__ = ["Simulation", "ConfigError", "read_csv", "engine_commit"]
+__all__ = ["Simulation", "ConfigError", "StaleView", "View", "read_csv", "engine_commit"]
 
 NODE_ARRAYS = ("x", "y", "vx", "vy", "fx", "fy")
 BUBBLE_ARRAYS = ("first", "count", "gas_constant", "nominal_radius")
+
+
+class StaleView(RuntimeError):
+    """A view taken before the engine's arrays were resized (a break-up split): its memory is
+    gone, so it refuses to be read or written; take the view again."""
+
+
+class View(np.lib.mixins.NDArrayOperatorsMixin):
+    """A NumPy view of one of the engine's arrays that knows when it goes stale.
+
+    It reads and writes the engine's memory (no copy): indexing, slicing, assignment, NumPy
+    functions and arithmetic all go to the array the engine holds now. A break-up split resizes
+    the arrays; after it, every use of a view taken before raises StaleView instead of touching
+    freed memory. np.asarray(view) gives the plain ndarray (fast, unchecked: do not keep it
+    across a step that may split a bubble)."""
+
+    __slots__ = ("_owner", "_name", "_generation")
+
+    def __init__(self, owner, name):
+        self._owner, self._name, self._generation = owner, name, owner._sim.generation
+
+    def _array(self):
+        sim = self._owner._sim
+        if sim.generation != self._generation:
+            raise StaleView(f"the view of {self._name!r} was taken before the engine's arrays were resized "
+                            f"(a break-up split, now at step {sim.step_count}): take it again, "
+                            f"e.g. sim.nodes({self._name!r})")
+        return sim._view(self._name)
+
+    def __array__(self, dtype=None, copy=None):
+        a = self._array()
+        return a if dtype is None else a.astype(dtype)
+
+    def __array_ufunc__(self, ufunc, method, *inputs, **kwargs):
+        inputs = tuple(x._array() if isinstance(x, View) else x for x in inputs)
+        if "out" in kwargs:
+            kwargs["out"] = tuple(x._array() if isinstance(x, View) else x for x in kwargs["out"])
+        return getattr(ufunc, method)(*inputs, **kwargs)
+
+    def __array_function__(self, func, types, args, kwargs):
+        unwrap = lambda v: v._array() if isinstance(v, View) else v  # noqa: E731
+        args = tuple(unwrap(a) for a in args)
+        kwargs = {k: unwrap(v) for k, v in kwargs.items()}
+        return func(*args, **kwargs)
+
+    def __getitem__(self, key):
+        return self._array()[key]
+
+    def __setitem__(self, key, value):
+        self._array()[key] = value
+
+    def __len__(self):
+        return len(self._array())
+
+    def __iter__(self):
+        return iter(self._array())
+
+    def __getattr__(self, attr):  # shape, dtype, flags, mean(), copy(), ...
+        return getattr(self._array(), attr)
+
+    def __repr__(self):
+        try:
+            return f"dysmal.View({self._name!r}, {self._array()!r})"
+        except StaleView:
+            return f"dysmal.View({self._name!r}, stale)"
 
 
 def engine_commit():
@@ -79,13 +144,15 @@ class Simulation:
     def _view(self, name, allowed):
         if name not in allowed:
             raise KeyError(f"no array {name!r}: the arrays are {', '.join(allowed)}")
-        return self._sim._view(name)
+        return View(self, name)
+
+    generation = property(lambda self: self._sim.generation,
+                          doc="how many times the engine's arrays were resized (a view of an older one is stale)")
 
     def nodes(self, name):
-        """A node array (x, y, vx, vy, fx, fy) as a NumPy view of the engine's memory: writing it
-        between steps changes the state the next step starts from. The view holds while the
-        node count stays the same; a break-up split resizes the arrays, and a view taken before
-        must not be used after (fetch it again: each call gives a view of the current memory)."""
+        """A node array (x, y, vx, vy, fx, fy) as a view of the engine's memory (dysmal.View):
+        writing it between steps changes the state the next step starts from. A break-up split
+        resizes the arrays; a view taken before then raises dysmal.StaleView when used."""
         return self._view(name, NODE_ARRAYS)
 
     def bubbles(self, name):

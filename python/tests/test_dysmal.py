@@ -96,3 +96,34 @@ def test_read_csv_reads_plain_and_compressed_series(tmp_path):
         sim.run()
         e = dysmal.read_csv(str(tmp_path / f"run_{compress}" / "energy.csv"))
         assert e["step"][0] == 0 and e["step"][-1] == 4000 and len(e["step"]) == 41
+
+
+def elongated_bubble_that_splits():
+    """One bubble drawn with aspect 3 and a break-up module whose criterion is an aspect of 2: it
+    splits at the first check (step 10)."""
+    return {"scene": {"box": {"depth": DEPTH},
+                      "bubbles": [{"center": [0, 0], "radius": 1e-3, "aspect": 3.0, "nodes": 60}]},
+            "forces": [{"type": "surface_tension"}, {"type": "ideal_gas_pressure"},
+                       {"type": "node_damping", "rate": 1e4}],
+            "integrator": {"type": "velocity_verlet", "dt": 1e-6},
+            "post_step": [{"type": "breakup", "criterion": "aspect", "critical_aspect": 2.0, "check_every": 10}],
+            "run": {"steps": 100}}
+
+
+def test_a_view_taken_before_a_split_raises_instead_of_reading_freed_memory():
+    sim = dysmal.Simulation(elongated_bubble_that_splits())
+    x, first = sim.nodes("x"), sim.bubbles("first")
+    assert len(x) == 60 and sim.bubble_count == 1
+    sim.step(5)  # no split yet: the view still holds and sees the engine's memory
+    assert x[3] == sim.nodes("x")[3] and sim.generation == 0
+    sim.step(95)
+    assert sim.bubble_count == 2 and sim.generation == 1  # the split resized the arrays
+    for use in (lambda: x[0], lambda: x + 1.0, lambda: np.asarray(x), lambda: x.mean(), lambda: len(first)):
+        with pytest.raises(dysmal.StaleView, match="take it again"):
+            use()
+    with pytest.raises(dysmal.StaleView):
+        x[0] = 0.0
+    assert "stale" in repr(x)
+    fresh = sim.nodes("x")  # a view taken again is of the new arrays
+    assert len(fresh) == sim.node_count and sim.node_count != 60
+    assert int(sim.bubbles("count").sum()) == sim.node_count
