@@ -18,8 +18,13 @@ trajectory spreads |III - IV| (the seed's and the variant's own). A variant pass
 flow_curve.MIN_RISE from 116 to 92.1 1/s). With two trajectories this detects a shift as large
 as the trajectories' own difference, not a smaller one; docs/performance.md says what that is.
 
-  equivalence.py --out DIR [--variant seed --variant fast ...] [--jobs 2] [--shear build/shear]
-                 [--holds 2,2,1,1] [--table-only]
+  equivalence.py --out DIR [--protocol top|low] [--variant seed --variant fast ...] [--jobs 2]
+                 [--shear build/shear] [--holds 2,2,1,1] [--table-only]
+
+--protocol low goes on below the top decade: from the top-decade study's final states (the end of
+its 1.16 1/s hold) over 3.67 (1 s) and 1.16 1/s (2 s), the paper's hold at the lowest rate; no
+transition is checked there, and the seed's rows have no study summary to equal. A protocol
+needs its own DIR.
 
 Each run is DIR/run_VARIANT_RUN (its log DIR/logs/sweep_VARIANT_RUN.log), a study folder that
 workflow/scripts/finish_runs.py can bring under the results policy once every run has finished.
@@ -46,7 +51,16 @@ from study_csv import read_csv, series_path  # noqa: E402
 
 STUDY = os.path.join(ROOT, "workflow", "results", "top_decade")
 RUNS = ["III", "IV"]
-RATES = [116.0, 92.14207522801665, 36.682420857953204, 11.6]  # the study's own rates, to the digit
+# The protocols: "top" sweeps the top decade from each run's relaxed state; "low" goes on below
+# it, from the top-decade study's final states (the end of its 1.16 1/s hold), over 3.67 1/s
+# (1 s) and 1.16 1/s (2 s): the rate the lower-decade study ends at, with the paper's 2-s hold.
+PROTOCOLS = {
+    "top": {"rates": [116.0, 92.14207522801665, 36.682420857953204, 11.6], "holds": "2,2,1,1",
+            "start": "relaxed"},
+    "low": {"rates": [3.6682420857953204, 1.16], "holds": "1,2", "start": "final"},
+}
+RATES = PROTOCOLS["top"]["rates"]  # the study's own rates, to the digit (set by --protocol)
+START = "relaxed"
 VARIANTS = {
     "seed": [],
     "fast": ["forces.2.k_e=1e4", "forces.3.k_e=1e4", "integrator.dt=2e-6"],
@@ -73,10 +87,10 @@ def say(msg):
 
 
 def prepare(out, shear, threads, holds):
-    """The relaxed states and each variant's pipeline files (resolved by shear --check)."""
+    """The starting states and each variant's pipeline files (resolved by shear --check)."""
     os.makedirs(os.path.join(out, "pipelines"), exist_ok=True)
     os.makedirs(os.path.join(out, "logs"), exist_ok=True)
-    for run in RUNS:
+    for run in RUNS if START == "relaxed" else []:
         state = os.path.join(out, f"relax_{run}", "relaxed_state.json")
         if os.path.exists(state):
             continue
@@ -104,13 +118,27 @@ def prepare(out, shear, threads, holds):
         for variant, sets in VARIANTS.items():
             with open(os.path.join(STUDY, f"run_{run}", "pipeline.json")) as f:
                 pipe = json.load(f)
-            pipe["scene"]["state"] = f"../relax_{run}/relaxed_state.json"
+            if START == "relaxed":
+                pipe["scene"]["state"] = f"../relax_{run}/relaxed_state.json"
+            else:  # the study's final state, read where it is (the engine reads the .gz)
+                final = series_path(os.path.join(STUDY, f"run_{run}", "final_state.json"))
+                if final is None:
+                    sys.exit(f"equivalence.py: error: the top-decade study has no final state of run {run}")
+                pipe["scene"]["state"] = os.path.relpath(final, os.path.join(out, "pipelines"))
             pipe["protocol"] = {"rates": RATES, "holds": holds, "transient": 0.25, "checkpoint_every": 0.1}
             pipe["output"] = {"compress": True, "precision": 9}
             pipe["description"] = (f"equivalence protocol, variant {variant} ({', '.join(sets) or 'the seed settings'}): "
-                                   f"the top-decade run {run}'s pipeline, rates {RATES}, holds {holds}")
+                                   f"the top-decade run {run}'s pipeline, from its {START} state, rates {RATES}, "
+                                   f"holds {holds}")
             for s in sets:
                 apply_set(pipe, s)
+            target = os.path.join(out, "pipelines", f"{variant}_{run}.json")
+            if os.path.exists(target):
+                with open(target) as f:
+                    old = json.load(f).get("protocol", {}).get("rates")
+                if old != RATES:
+                    sys.exit(f"equivalence.py: error: {out} holds runs of another protocol (rates {old}); "
+                             f"give this one its own --out")
             if any(s.startswith("integrator.") for s in sets):
                 # the study's pipelines name the seed preset, which fixes the integrator's values
                 pipe.pop("preset", None)
@@ -220,8 +248,8 @@ def table(out, variants):
     lines, csv_rows, fails = [], [], []
     if any(v is None for v in seed.values()):
         return ["the seed variant has not finished: no table yet"], [], []
-    # the seed's first two rows against the study's own summary
-    for run in RUNS:
+    # the seed's first two rows against the study's own summary (the top protocol's holds are its own)
+    for run in RUNS if START == "relaxed" else []:
         ref_path = os.path.join(STUDY, f"run_{run}", "summary.csv")
         if os.path.exists(ref_path):
             ref = read_csv(ref_path)[:2]
@@ -249,7 +277,7 @@ def table(out, variants):
                 rel = diff / ms * 100 if ms else float("nan")
                 cells.append(f"{rel:+.1f} % ({bound / abs(ms) * 100 if ms else float('nan'):.1f} %){'' if good else ' **out**'}")
                 rec.update({f"{key}_seed": ms, f"{key}_variant": mx, f"{key}_diff": diff, f"{key}_bound": bound})
-            if i == 1:  # run IV's transition: S rises from 116 to 92.1 1/s
+            if i == 1 and START == "relaxed":  # run IV's transition: S rises from 116 to 92.1 1/s
                 rise = float(rows["IV"][1]["nematic_order"]) - float(rows["IV"][0]["nematic_order"])
                 rec["transition_rise_IV"] = rise
                 ok &= rise > MIN_RISE
@@ -272,12 +300,19 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--threads", type=int, default=1, help="threads per run")
     ap.add_argument("--shear", default=os.path.join(ROOT, "build", "shear"))
-    ap.add_argument("--holds", default="2,2,1,1", help="seconds at 116, 92.1, 36.7 and 11.6 1/s")
+    ap.add_argument("--protocol", choices=sorted(PROTOCOLS), default="top",
+                    help="top: 116 -> 11.6 1/s from the relaxed states; low: 3.67 and 1.16 1/s from the "
+                    "top-decade study's final states")
+    ap.add_argument("--holds", help="seconds per rate (top: 2,2,1,1 at 116, 92.1, 36.7 and 11.6 1/s; "
+                    "low: 1,2 at 3.67 and 1.16 1/s)")
     ap.add_argument("--table-only", action="store_true", help="run nothing; the table of what has finished")
     a = ap.parse_args()
     variants = a.variant or ["seed", "fast", "soft8", "every2"]
     if "seed" not in variants:
         variants = ["seed"] + variants
+    global RATES, START
+    RATES, START = PROTOCOLS[a.protocol]["rates"], PROTOCOLS[a.protocol]["start"]
+    a.holds = a.holds or PROTOCOLS[a.protocol]["holds"]
     holds = [float(h) for h in a.holds.split(",")]
     if len(holds) != len(RATES) or min(holds) <= 0:
         sys.exit(f"equivalence.py: error: --holds {a.holds}: give {len(RATES)} positive holds")
