@@ -5,8 +5,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <map>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/BuildInfo.h"
 #include "engine/Geometry.h"
@@ -149,6 +152,40 @@ PYBIND11_MODULE(_dysmal, m) {
              if (name == "gas_constant") return view(b.gas_constant, self);
              if (name == "nominal_radius") return view(b.nominal_radius, self);
              throw py::key_error("no array " + name);
+           })
+      .def("budget",
+           [](PySimulation& s) {
+             // The power budget's channels (spec 6), J accumulated since the run started.
+             const EnergyLedger& e = s.sim().state.ledger;
+             return std::map<std::string, double>{{"walls", e.walls},
+                                                  {"films", e.films},
+                                                  {"nonconservative", e.nonconservative},
+                                                  {"post_kinetic", e.post_kinetic},
+                                                  {"post_stored", e.post_stored}};
+           })
+      .def("energy",
+           [](PySimulation& s) {
+             const Simulation& sim = s.sim();
+             return std::map<std::string, double>{{"kinetic", kinetic_energy(sim.state)},
+                                                  {"total", sim.stored_energy()}};
+           })
+      .def_property(
+          "averaging", [](PySimulation& s) { return s.sim().averaging; },
+          [](PySimulation& s, bool on) { s.sim().averaging = on; })
+      .def("begin_window",
+           [](PySimulation& s) {
+             for (auto& o : s.sim().observables) o->begin_window();
+           })
+      .def("window",
+           [](PySimulation& s) {
+             // Each observable's results over the window so far, in the pipeline's order.
+             std::vector<std::pair<std::string, std::map<std::string, double>>> out;
+             for (const auto& o : s.sim().observables) {
+               std::map<std::string, double> values;
+               for (const auto& [k, v] : o->window_results()) values[k] = v;
+               out.emplace_back(o->type, values);
+             }
+             return out;
            })
       .def("areas",
            [](PySimulation& s) {

@@ -159,6 +159,36 @@ class Simulation:
         """A bubble array (first, count: each bubble's node range; gas_constant, nominal_radius)."""
         return self._view(name, BUBBLE_ARRAYS)
 
+    def budget(self):
+        """The power budget's channels (spec 6), J accumulated since the run started: walls (the
+        walls' work on the foam), films (dissipated in the films), nonconservative (the forces'
+        work beyond their stored energies' change), post_kinetic and post_stored (what post-step
+        modules changed). Their sum is the change of energy()["total"], up to the integrator's
+        error (docs/model.md, the budget)."""
+        return dict(self._sim.budget())
+
+    def energy(self):
+        """The energy the budget keeps, J: kinetic, and total (kinetic plus every force's stored
+        energy)."""
+        return dict(self._sim.energy())
+
+    averaging = property(lambda self: self._sim.averaging,
+                         lambda self, on: setattr(self._sim, "averaging", bool(on)),
+                         doc="whether the observables add their samples to the window (the shear driver sets it "
+                             "after each hold's transient)")
+
+    def begin_window(self, averaging=True):
+        """Starts a new averaging window in every observable (the shear driver does it at each hold)
+        and, by default, switches averaging on."""
+        self._sim.begin_window()
+        self.averaging = averaging
+
+    def window(self):
+        """Each observable's results over the window so far, as a list of (type, {name: value}) in
+        the pipeline's order: wall_stress gives shear_stress, shear_stress_std, ...; deformation
+        gives deformation and nematic_order; as the summary's columns (docs/shear.md)."""
+        return [(t, dict(v)) for t, v in self._sim.window()]
+
     def areas(self):
         """Each bubble's area (m^2), computed now."""
         return np.array(self._sim.areas())

@@ -127,3 +127,60 @@ def test_a_view_taken_before_a_split_raises_instead_of_reading_freed_memory():
     fresh = sim.nodes("x")  # a view taken again is of the new arrays
     assert len(fresh) == sim.node_count and sim.node_count != 60
     assert int(sim.bubbles("count").sum()) == sim.node_count
+
+
+def one_bubble_between_walls(dt=1e-6):
+    """One 1-mm bubble in a 2.02-mm gap, 10 um from each wall (the wall films' d_e, inside their
+    viscous range d_int = 20 um), the top wall moving at 0.02 m/s: the walls do work, the wall
+    films dissipate, the outline settles."""
+    return {"scene": {"box": {"depth": DEPTH, "periodic_x": True, "length_x": 0.006, "walls": True,
+                              "height_y": 0.00202, "wall_velocity": [0.0, 0.02]},
+                      "bubbles": [{"center": [0.003, 0.00101], "radius": 1e-3, "nodes": 60}]},
+            "forces": [{"type": "surface_tension"}, {"type": "ideal_gas_pressure"}, {"type": "wall_contact"}],
+            "integrator": {"type": "velocity_verlet", "dt": dt},
+            "observables": [{"type": "wall_stress", "every": 10}],
+            "run": {"steps": 20000}}
+
+
+def books_residual(dt):
+    """The budget's books against the energy measured on the state over 10 ms (after 5 ms):
+    walls + post-step + nonconservative - films - (change of the total energy), over the largest
+    of those terms."""
+    sim = dysmal.Simulation(one_bubble_between_walls(dt))
+    sim.step(round(0.005 / dt))
+    e0, b0 = sim.energy()["total"], sim.budget()
+    sim.step(round(0.01 / dt))
+    e1, b1 = sim.energy()["total"], sim.budget()
+    d = {k: b1[k] - b0[k] for k in b1}
+    assert d["walls"] > 0 and d["films"] > 0  # both channels are at work
+    terms = [d["walls"], d["films"], d["nonconservative"], e1 - e0]
+    res = d["walls"] + d["post_kinetic"] + d["post_stored"] + d["nonconservative"] - d["films"] - (e1 - e0)
+    return abs(res) / max(abs(t) for t in terms)
+
+
+def test_the_budgets_channels_close_on_the_energy_of_the_state():
+    # Measured (2026-12-22): 5.6e-4 of the largest term at dt = 1 us, 1.9e-4 at 0.5 us: the
+    # integrator's error, falling with dt. The bound is 4 times the measured value at 1 us.
+    at_dt, at_half = books_residual(1e-6), books_residual(5e-7)
+    assert at_dt < 2.5e-3
+    assert at_half < at_dt
+
+
+def test_window_means_are_the_means_of_the_series(tmp_path):
+    p = one_bubble_between_walls()
+    p["output"] = {"dir": str(tmp_path / "w")}
+    sim = dysmal.Simulation(p)
+    sim.step(3000)
+    assert sim.averaging is False
+    sim.begin_window()
+    start = sim.step_count
+    sim.step(2000)
+    sim.finish()
+    (kind, values), = sim.window()
+    assert kind == "wall_stress"
+    series = dysmal.read_csv(str(tmp_path / "w" / "wall_stress.csv"))
+    taken = series["step"] > start  # the samples taken while averaging (every 10 steps)
+    assert values["stress_samples"] == taken.sum() == 200
+    # the running mean against numpy's mean of the written rows (12 significant digits)
+    assert values["shear_stress"] == pytest.approx(series["stress_mean"][taken].mean(), rel=1e-10)
+    assert values["stress_bottom"] == pytest.approx(series["stress_bottom"][taken].mean(), rel=1e-10)
