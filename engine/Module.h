@@ -58,6 +58,10 @@ class Force {
     std::string why;
   };
   virtual DtAdvice dt_advice() const { return {}; }
+  // The gap (m) this force keeps between two surfaces at rest, the film it makes (a contact
+  // force's d_e); 0 when it keeps none. The loader bounds a generated foam's packing fraction by
+  // the room these films take.
+  virtual double film_thickness() const { return 0; }
   std::string type;  // the registered name, set by the registry
 };
 

@@ -138,6 +138,37 @@ long long read_run_length(Params run, double dt) {
   run.finish();
   return steps;
 }
+// A generated foam's gas at its nominal areas, plus the films its contact forces keep between
+// the bubbles and along the walls, must fit in the box, or the relaxation cannot settle: the
+// films are taken as d_e thick (the thickest any force keeps) and as long as half the perimeter
+// of each bubble as a regular hexagon of its nominal area (6.598 R), plus both walls. Measured on
+// examples/shear_small.json (docs/validation.md): the bound is 0.9877 there; 0.985 relaxes,
+// 0.987 does not settle in the example's 0.05 s, 0.99 is refused. A necessary condition, then,
+// not a sufficient one.
+void check_room_for_films(const Simulation& sim, const std::string& where) {
+  double h = 0;
+  std::size_t which = 0;
+  for (std::size_t i = 0; i < sim.forces.size(); ++i)
+    if (sim.forces[i]->film_thickness() > h) h = sim.forces[i]->film_thickness(), which = i;
+  const State& s = sim.state;
+  if (h <= 0 || s.walls.size() != 2 || s.bubble_count() == 0) return;
+  const double pi = std::acos(-1.0), hexagon = 2 * std::sqrt(2 * std::sqrt(3.0) * pi);
+  const double lx = s.box.length_x, area = lx * (s.walls[1].y - s.walls[0].y);
+  double gas = 0, film_length = 2 * lx;
+  for (double r : s.bubbles.nominal_radius) gas += pi * r * r, film_length += 0.5 * hexagon * r;
+  const double largest = 1 - film_length * h / area;
+  if (gas / area > largest * (1 + 1e-12))
+    throw ConfigError(
+        where,
+        fmt::format("{:.4g} leaves the films no room: at the film thickness {:g} m of forces[{}] "
+                    "({}), the films between the bubbles and along the walls (about {:.3g} m "
+                    "long) take {:.3g} of the box, so the gas can fill at most {:.4f} of it; the "
+                    "relaxation cannot settle above that, and settles slowly close to it "
+                    "(docs/validation.md)",
+                    gas / area, h, which, sim.forces[which]->type, film_length,
+                    film_length * h / area, largest));
+}
+
 }  // namespace
 
 LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
@@ -177,6 +208,8 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   for (auto& p : force_list) sim.forces.push_back(make_force(p, ctx));
   for (auto& f : sim.forces)
     if (auto* check = dynamic_cast<HealthCheck*>(f.get())) sim.health_checks.push_back(check);
+  if (root.object("scene", true).has("foam"))
+    check_room_for_films(sim, root.path_of("scene") + ".foam.packing_fraction");
 
   Params integrator = root.object("integrator", true);
   sim.integrator = make_integrator(integrator, ctx);

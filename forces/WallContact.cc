@@ -113,6 +113,7 @@ class WallContact : public Force, public HealthCheck {
   // A wall contact is a single-sided spring: omega = sqrt(k_e / (rho d_m d_e)).
   double max_frequency(const State& s) const override { return contact_frequency(c_, s) / std::sqrt(2.0); }
   double dissipated_power() const override { return dissipated_; }
+  double film_thickness() const override { return c_.d_e; }
   // The film energy against the walls (the film law's potential; the other laws store none that
   // their forces conserve, and report none).
   double potential_energy(const State& s) const override {

@@ -277,6 +277,10 @@ shear_case("foam_size_key_of_another_distribution",
                  (["scene", "foam", "radius_spread"], 0.1)), ["scene.foam.radius_spread", "lognormal"])
 shear_case("packing_fraction_above_one", with_(SHEAR, (["scene", "foam", "packing_fraction"], 1.5)),
            ["scene.foam.packing_fraction"])
+# Below one but above what the films leave: 12 bubbles of about 1 mm in 8 mm x 6 mm with films of
+# 10 um take about 1.2 % of the box (the bound is near 0.988).
+shear_case("packing_fraction_no_room_for_films", with_(SHEAR, (["scene", "foam", "packing_fraction"], 0.995)),
+           ["scene.foam.packing_fraction", "films"])
 shear_case("foam_without_walls", with_(SHEAR, (["scene", "box", "walls"], False),
                                        (["scene", "box", "height_y"], DELETE)), ["scene.box.walls"])
 case("resume_missing_dir", "shear", {}, ["--resume", "nothere"], ["nothere"])
