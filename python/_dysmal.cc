@@ -1,6 +1,7 @@
 // The Python binding (docs/python.md): a Simulation built from a pipeline's JSON text with the
 // programs' own loader and validation, stepped from Python, its node arrays handed to NumPy as
 // views of the engine's memory (no copy). The package python/dysmal/ wraps this module.
+#include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "engine/BuildInfo.h"
+#include "engine/Checkpoint.h"
 #include "engine/Geometry.h"
 #include "engine/Output.h"
 #include "engine/Params.h"
@@ -26,7 +28,8 @@ namespace {
 class PySimulation {
  public:
   // text: the pipeline as JSON; base_dir: where its relative paths (a state file) are read from.
-  PySimulation(const std::string& text, const std::string& base_dir) {
+  PySimulation(const std::string& text, const std::string& base_dir,
+               const std::string& checkpoint) {
     json raw;
     try {
       raw = json::parse(text);
@@ -46,6 +49,21 @@ class PySimulation {
       prepare_output_dir(sim.output_dir, lp_.overwrite);
       write_file_atomic(sim.output_dir + "/pipeline.json", resolved_.dump(2) + "\n");
     }
+    if (!checkpoint.empty()) restore(checkpoint);
+  }
+
+  // The state (with forces and masses: the next step continues bit for bit), the observables'
+  // windows and the averaging switch, in the engine's checkpoint format.
+  void checkpoint(const std::string& path) {
+    Simulation& sim = *lp_.sim;
+    json obs = json::array();
+    for (const auto& o : sim.observables) obs.push_back(o->save());
+    CsvWriter::flush_all();
+    for (const auto& o : sim.observables) o->flush();
+    write_checkpoint(path, {{"pipeline_hash", sim.pipeline_hash},
+                            {"state", state_to_json(sim.state, true)},
+                            {"python", {{"averaging", sim.averaging}, {"started", started_}}},
+                            {"observables", obs}});
   }
 
   // Runs n steps; the first call starts the run (the integrator primes, observables open).
@@ -53,7 +71,7 @@ class PySimulation {
     if (n < 0) throw py::value_error("step(n): n must be >= 0");
     Simulation& sim = *lp_.sim;
     if (!started_) {
-      sim.start();
+      sim.start(resumed_);
       started_ = true;
     }
     const Layout before = layout(sim.state);
@@ -70,6 +88,33 @@ class PySimulation {
   }
 
   Simulation& sim() { return *lp_.sim; }
+
+  // From checkpoint(): the same pipeline (by its hash), then the state and the windows; the
+  // first step starts the run as a resumed one (the integrator keeps the saved forces).
+  void restore(const std::string& path) {
+    Simulation& sim = *lp_.sim;
+    json c;
+    try {
+      c = read_checkpoint(path);
+    } catch (const std::exception& e) {
+      throw ConfigError("checkpoint", e.what());
+    }
+    if (!c.contains("python"))
+      throw ConfigError("checkpoint", path +
+                                          " is not a checkpoint written by dysmal.Simulation."
+                                          "checkpoint() (a shear run resumes with shear --resume)");
+    if (c.at("pipeline_hash") != sim.pipeline_hash)
+      throw ConfigError("checkpoint", fmt::format("{} was written by another pipeline (hash {} vs "
+                                                  "this one's {})",
+                                                  path, c.at("pipeline_hash").get<std::string>(),
+                                                  sim.pipeline_hash));
+    state_from_json(c.at("state"), sim.state, path);
+    const auto& saved = c.at("observables");
+    for (std::size_t i = 0; i < sim.observables.size() && i < saved.size(); ++i)
+      sim.observables[i]->restore(saved[i]);
+    sim.averaging = c.at("python").at("averaging").get<bool>();
+    resumed_ = c.at("python").at("started").get<bool>();
+  }
   // Where the arrays a view can see live, and how long they are: a split or any other resize
   // changes it, and every view taken before is stale.
   using Layout = std::vector<std::pair<const void*, std::size_t>>;
@@ -94,7 +139,7 @@ class PySimulation {
  private:
   json resolved_;
   LoadedPipeline lp_;
-  bool started_ = false;
+  bool started_ = false, resumed_ = false;
   std::uint64_t generation_ = 0;
 };
 
@@ -122,8 +167,9 @@ PYBIND11_MODULE(_dysmal, m) {
   m.def("engine_commit", [] { return std::string(engine_commit()); });
 
   py::class_<PySimulation>(m, "Simulation")
-      .def(py::init<const std::string&, const std::string&>(), py::arg("text"),
-           py::arg("base_dir") = "")
+      .def(py::init<const std::string&, const std::string&, const std::string&>(), py::arg("text"),
+           py::arg("base_dir") = "", py::arg("checkpoint") = "")
+      .def("checkpoint", &PySimulation::checkpoint, py::arg("path"))
       .def("step", &PySimulation::step, py::arg("n") = 1)
       .def("finish", &PySimulation::finish)
       .def_property_readonly("run_steps", &PySimulation::run_steps)

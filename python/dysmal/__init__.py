@@ -101,9 +101,11 @@ class Simulation:
     step(n) runs n steps (the first call starts the run); run() runs the pipeline's "run" length
     and finishes (flushes the observables' files). time, dt, step_count, node_count and
     bubble_count read the state; pipeline is the resolved pipeline (every default filled in).
+    Simulation(pipeline, checkpoint=PATH) continues a run that checkpoint(PATH) saved, with the
+    same pipeline (refused, naming both hashes, with another); step(n) goes on from there.
     """
 
-    def __init__(self, pipeline):
+    def __init__(self, pipeline, checkpoint=None):
         if isinstance(pipeline, dict):
             text, base = json.dumps(pipeline), os.getcwd()
         elif isinstance(pipeline, os.PathLike) or (isinstance(pipeline, str) and not pipeline.lstrip().startswith("{")):
@@ -115,7 +117,13 @@ class Simulation:
             text, base = pipeline, os.getcwd()
         else:
             raise TypeError(f"a pipeline is a dict, a JSON string or a file path, not {type(pipeline).__name__}")
-        self._sim = _dysmal.Simulation(text, base)
+        self._sim = _dysmal.Simulation(text, base, os.fspath(checkpoint) if checkpoint else "")
+
+    def checkpoint(self, path):
+        """Writes the state (with its forces and masses), the observables' windows and the
+        averaging switch to path (the engine's checkpoint format: header, length, checksum;
+        written atomically). Simulation(pipeline, checkpoint=path) continues from it bit for bit."""
+        self._sim.checkpoint(os.fspath(path))
 
     def step(self, n=1):
         """Runs n steps; returns how many ran (fewer only after SIGINT or SIGTERM)."""

@@ -184,3 +184,40 @@ def test_window_means_are_the_means_of_the_series(tmp_path):
     # the running mean against numpy's mean of the written rows (12 significant digits)
     assert values["shear_stress"] == pytest.approx(series["stress_mean"][taken].mean(), rel=1e-10)
     assert values["stress_bottom"] == pytest.approx(series["stress_bottom"][taken].mean(), rel=1e-10)
+
+
+def two_bubbles_colliding():
+    """Two bubbles 0.5 mm apart moving at each other at 0.2 m/s: their films engage after about
+    1.25 ms (the contact's neighbour lists, the films' dissipation)."""
+    return {"scene": {"box": {"periodic_x": True, "length_x": 0.01, "walls": True, "height_y": 0.004},
+                      "bubbles": [{"center": [0.0035, 0.002], "radius": 1e-3, "nodes": 40, "velocity": [0.2, 0.0]},
+                                  {"center": [0.0060, 0.002], "radius": 1e-3, "nodes": 40, "velocity": [-0.2, 0.0]}]},
+            "forces": [{"type": "surface_tension"}, {"type": "ideal_gas_pressure"},
+                       {"type": "segment_contact"}, {"type": "wall_contact"}],
+            "integrator": {"type": "euler", "dt": 1e-6},
+            "observables": [{"type": "wall_stress", "every": 10}],
+            "run": {"steps": 3500}}
+
+
+def test_checkpoint_and_restore_continue_bit_for_bit(tmp_path):
+    a = dysmal.Simulation(two_bubbles_colliding())
+    a.step(500)
+    a.begin_window()
+    a.step(500)
+    a.checkpoint(tmp_path / "c.dat")
+    a.step(2500)  # through the collision
+    assert a.budget()["films"] > 0
+    b = dysmal.Simulation(two_bubbles_colliding(), checkpoint=tmp_path / "c.dat")
+    assert b.step_count == 1000 and b.averaging
+    b.step(2500)
+    for k in ("x", "y", "vx", "vy", "fx", "fy"):
+        assert np.array_equal(np.asarray(a.nodes(k)), np.asarray(b.nodes(k))), k
+    assert a.window() == b.window() and a.budget() == b.budget()
+    # another pipeline is refused, naming the hashes
+    other = two_bubbles_colliding()
+    other["integrator"]["dt"] = 5e-7
+    with pytest.raises(dysmal.ConfigError, match="another pipeline"):
+        dysmal.Simulation(other, checkpoint=tmp_path / "c.dat")
+    (tmp_path / "bad.dat").write_text("not a checkpoint")
+    with pytest.raises(dysmal.ConfigError, match="bad.dat"):
+        dysmal.Simulation(two_bubbles_colliding(), checkpoint=tmp_path / "bad.dat")
