@@ -52,9 +52,12 @@ add_library(dysmal_core OBJECT ${DYSMAL_SOURCES} ${DYSMAL_BUILD_INFO})
 add_dependencies(dysmal_core dysmal_build_info)
 # The film law's candidate pass and the ring loops, vectorised per instruction set
 # (forces/FilmKernel.cc says why each flag).
-set_source_files_properties(${CMAKE_SOURCE_DIR}/forces/FilmKernel.cc
-  ${CMAKE_SOURCE_DIR}/forces/RingKernels.cc ${CMAKE_SOURCE_DIR}/poststep/RedistributeKernel.cc PROPERTIES
-  COMPILE_OPTIONS "-O3;-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
+# Source properties belong to a directory: python/CMakeLists.txt sets the same ones for its copy
+# of the engine, which must give the programs' bits.
+set(DYSMAL_KERNEL_SOURCES ${CMAKE_SOURCE_DIR}/forces/FilmKernel.cc
+  ${CMAKE_SOURCE_DIR}/forces/RingKernels.cc ${CMAKE_SOURCE_DIR}/poststep/RedistributeKernel.cc)
+set(DYSMAL_KERNEL_OPTIONS "-O3;-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
+set_source_files_properties(${DYSMAL_KERNEL_SOURCES} PROPERTIES COMPILE_OPTIONS "${DYSMAL_KERNEL_OPTIONS}")
 target_include_directories(dysmal_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(dysmal_core PRIVATE DYSMAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
 target_link_libraries(dysmal_core PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json

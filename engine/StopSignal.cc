@@ -28,6 +28,10 @@ const volatile std::sig_atomic_t* stop_flag() {
   return &g_stop;
 }
 
+void reset_stop_flag() {
+  g_stop = 0;
+}
+
 const char* signal_name(int sig) {
   switch (sig) {
     case SIGTERM:

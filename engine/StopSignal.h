@@ -12,6 +12,8 @@ namespace dysmal {
 void install_stop_handlers();
 // The flag the handlers set: 0, or the number of the signal that asked for the stop.
 const volatile std::sig_atomic_t* stop_flag();
+// Clears the flag (a program that runs several studies in one process: the Python package).
+void reset_stop_flag();
 // The signal's name ("SIGTERM", "SIGINT"; "signal N" otherwise).
 const char* signal_name(int sig);
 

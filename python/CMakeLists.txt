@@ -10,8 +10,15 @@ if(NOT pybind11_FOUND)
   message(STATUS "pybind11 not found (Debian's pybind11-dev): the Python package is not built")
   return()
 endif()
-add_library(dysmal_core_pic OBJECT ${DYSMAL_SOURCES} ${DYSMAL_BUILD_INFO})
+# (with the shear study and the support it shares with the programs: dysmal.shear.run runs the
+# shear program's own code, so its outputs are the program's, byte for byte)
+add_library(dysmal_core_pic OBJECT ${DYSMAL_SOURCES} ${DYSMAL_BUILD_INFO}
+  ${CMAKE_SOURCE_DIR}/apps/common/AppSupport.cc ${CMAKE_SOURCE_DIR}/apps/common/Presets.cc
+  ${CMAKE_SOURCE_DIR}/studies/shear/ShearDriver.cc ${CMAKE_SOURCE_DIR}/studies/shear/ShearRun.cc)
 add_dependencies(dysmal_core_pic dysmal_build_info)
+# the kernels' flags (the top CMakeLists.txt says why): without them here the module's film
+# kernel would fuse multiplies and adds, and its runs would not be the programs' bits
+set_source_files_properties(${DYSMAL_KERNEL_SOURCES} PROPERTIES COMPILE_OPTIONS "${DYSMAL_KERNEL_OPTIONS}")
 set_target_properties(dysmal_core_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(dysmal_core_pic PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(dysmal_core_pic PRIVATE DYSMAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
@@ -24,6 +31,8 @@ set_target_properties(_dysmal PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY
 add_custom_target(dysmal_python_files ALL
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/dysmal/__init__.py
           ${CMAKE_BINARY_DIR}/python/dysmal/__init__.py
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/dysmal/shear.py
+          ${CMAKE_BINARY_DIR}/python/dysmal/shear.py
   VERBATIM)
 add_dependencies(_dysmal dysmal_python_files)
 set(DYSMAL_PYTHON_DIR ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)

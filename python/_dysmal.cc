@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <signal.h>
 
 #include <map>
 #include <memory>
@@ -12,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "apps/common/AppSupport.h"
 #include "engine/BuildInfo.h"
 #include "engine/Checkpoint.h"
 #include "engine/Geometry.h"
@@ -19,6 +21,8 @@
 #include "engine/Params.h"
 #include "engine/Pipeline.h"
 #include "engine/Simulation.h"
+#include "engine/StopSignal.h"
+#include "studies/shear/ShearRun.h"
 
 namespace py = pybind11;
 using namespace dysmal;
@@ -154,6 +158,7 @@ py::array_t<T> view(std::vector<T>& v, py::object owner) {
 
 PYBIND11_MODULE(_dysmal, m) {
   m.doc() = "The DySMaL engine's Python binding (docs/python.md); use the dysmal package.";
+  install_logger();  // as the programs: info lines to stdout, warnings and errors to stderr
   static py::exception<ConfigError> config_error(m, "ConfigError", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
@@ -165,6 +170,37 @@ PYBIND11_MODULE(_dysmal, m) {
     }
   });
   m.def("engine_commit", [] { return std::string(engine_commit()); });
+  m.def(
+      "shear_run",
+      [](const std::string& config, const std::string& out, const std::string& resume, int threads,
+         bool overwrite, bool relax_only, const std::vector<std::string>& sets, bool check) {
+        // The shear program's own run (studies/shear/ShearRun.cc). It installs its SIGTERM and
+        // SIGINT handlers (a polite stop: checkpoint, return 75); Python's come back after it.
+        ShearOptions o;
+        o.config = config, o.out = out, o.resume = resume, o.threads = threads;
+        o.overwrite = overwrite, o.relax_only = relax_only, o.sets = sets, o.check = check;
+        struct sigaction old_term {
+        }, old_int{};
+        sigaction(SIGTERM, nullptr, &old_term);
+        sigaction(SIGINT, nullptr, &old_int);
+        int rc = 0;
+        try {
+          py::gil_scoped_release release;
+          rc = run_shear_study(o);
+        } catch (...) {
+          sigaction(SIGTERM, &old_term, nullptr);
+          sigaction(SIGINT, &old_int, nullptr);
+          reset_stop_flag();
+          throw;
+        }
+        sigaction(SIGTERM, &old_term, nullptr);
+        sigaction(SIGINT, &old_int, nullptr);
+        reset_stop_flag();
+        return rc;
+      },
+      py::arg("config"), py::arg("out") = "", py::arg("resume") = "", py::arg("threads") = 0,
+      py::arg("overwrite") = false, py::arg("relax_only") = false,
+      py::arg("sets") = std::vector<std::string>{}, py::arg("check") = false);
 
   py::class_<PySimulation>(m, "Simulation")
       .def(py::init<const std::string&, const std::string&, const std::string&>(), py::arg("text"),

@@ -100,11 +100,13 @@ if(DYSMAL_PYTHON3)
                    ${CMAKE_CURRENT_BINARY_DIR}/initial_velocity)
   # The Python package (docs/python.md): pytest on python/tests with the module this build made.
   if(TARGET _dysmal)
-    add_test(NAME "python: Laplace's law, views of the engine's memory, the loader's errors (pytest)"
+    set(PYTEST_NAME "python: Laplace's law, views, the budget, checkpoints, the shear run as the program's (pytest)")
+    add_test(NAME "${PYTEST_NAME}"
              COMMAND ${DYSMAL_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/python/tests
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    set_tests_properties("python: Laplace's law, views of the engine's memory, the loader's errors (pytest)"
-                         PROPERTIES ENVIRONMENT "PYTHONPATH=${DYSMAL_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1")
+    # DYSMAL_SHEAR: the program the Python shear run is compared with, byte for byte
+    set_tests_properties("${PYTEST_NAME}" PROPERTIES ENVIRONMENT
+                         "PYTHONPATH=${DYSMAL_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;DYSMAL_SHEAR=$<TARGET_FILE:shear>")
   endif()
   # The results policy (docs/study.md, "What is kept"): finish_runs.py's manifest and removal and
   # reproduce_run.py's reruns on a tiny study, plain and compressed; then the policy's check, first

@@ -221,3 +221,45 @@ def test_checkpoint_and_restore_continue_bit_for_bit(tmp_path):
     (tmp_path / "bad.dat").write_text("not a checkpoint")
     with pytest.raises(dysmal.ConfigError, match="bad.dat"):
         dysmal.Simulation(two_bubbles_colliding(), checkpoint=tmp_path / "bad.dat")
+
+
+SHEAR = os.environ.get("DYSMAL_SHEAR", os.path.join(HERE, "..", "..", "build", "shear"))
+
+
+def tree(d):
+    """Every file under d (the folder lock left out) with its bytes."""
+    out = {}
+    for root, _, names in os.walk(d):
+        for n in names:
+            if n != ".dysmal.lock":
+                p = os.path.join(root, n)
+                out[os.path.relpath(p, d)] = open(p, "rb").read()
+    return out
+
+
+@pytest.mark.skipif(not os.path.exists(SHEAR), reason="the shear program is not built")
+@pytest.mark.parametrize("threads", [1, 2])
+def test_the_python_shear_run_writes_the_programs_files_byte_for_byte(tmp_path, threads):
+    import subprocess
+    import sys
+    import dysmal.shear
+    sys.path.insert(0, os.path.join(HERE, "..", "..", "tests"))
+    from tiny_sweep import tiny_sweep
+    p = tiny_sweep(observables=[{"type": "snapshots", "every": 2000}, {"type": "energy", "every": 500}])
+    path = tmp_path / "tiny.json"
+    path.write_text(json.dumps(p))
+    prog = subprocess.run([SHEAR, "--config", str(path), "--out", str(tmp_path / "program"), "--threads",
+                           str(threads)], capture_output=True, text=True)
+    assert prog.returncode == 0, prog.stderr[-500:]
+    assert dysmal.shear.run(path, out=tmp_path / "python", threads=threads) == 0
+    a, b = tree(tmp_path / "program"), tree(tmp_path / "python")
+    assert sorted(a) == sorted(b) and "summary.csv" in a and "final_state.json" in a
+    # pipeline.json records the output folder it was given; every other byte is the same
+    pa, pb = json.loads(a.pop("pipeline.json")), json.loads(b.pop("pipeline.json"))
+    assert pa["output"].pop("dir").endswith("program") and pb["output"].pop("dir").endswith("python")
+    assert pa == pb
+    differ = [k for k in a if a[k] != b[k]]
+    assert differ == [], f"files that differ: {differ}"
+    # a second run into the same folder is refused as the program refuses it
+    with pytest.raises(dysmal.ConfigError, match="overwrite"):
+        dysmal.shear.run(path, out=tmp_path / "python", threads=threads)
