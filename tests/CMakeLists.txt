@@ -107,6 +107,11 @@ if(DYSMAL_PYTHON3)
     # DYSMAL_SHEAR: the program the Python shear run is compared with, byte for byte
     set_tests_properties("${PYTEST_NAME}" PROPERTIES ENVIRONMENT
                          "PYTHONPATH=${DYSMAL_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;DYSMAL_SHEAR=$<TARGET_FILE:shear>")
+    # The worked example (examples/python/): relax, shear, read back, step from Python, draw.
+    add_test(NAME "python: the worked example examples/python/shear_a_foam.py runs"
+             COMMAND sh -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/python_example' && '${DYSMAL_PYTHON3}' '${CMAKE_SOURCE_DIR}/examples/python/shear_a_foam.py' '${CMAKE_CURRENT_BINARY_DIR}/python_example' && test -s '${CMAKE_CURRENT_BINARY_DIR}/python_example/foam.png'")
+    set_tests_properties("python: the worked example examples/python/shear_a_foam.py runs" PROPERTIES
+                         ENVIRONMENT "PYTHONPATH=${DYSMAL_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1")
   endif()
   # The results policy (docs/study.md, "What is kept"): finish_runs.py's manifest and removal and
   # reproduce_run.py's reruns on a tiny study, plain and compressed; then the policy's check, first
