@@ -25,7 +25,7 @@ void generate_foam(Params p, State& s) {
   FoamSpec f;
   f.count = static_cast<int>(p.integer("count", 240, Bound::closed(1, 100000)));
   f.packing_fraction = p.real("packing_fraction", 0.93, Bound::above_below(0, 1));
-  // The size distribution (issue 22, docs/polydisperse.md): each takes only its own keys.
+  // The size distribution (docs/polydisperse.md): each takes only its own keys.
   const std::string sizes = p.choice("sizes", "uniform", {"uniform", "lognormal", "bidisperse"});
   if (sizes == "uniform") {
     f.sizes = FoamSpec::Sizes::uniform;

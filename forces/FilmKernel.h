@@ -1,4 +1,4 @@
-// The film law's candidate pass (spec 3a, issue 11): the gap between each listed node and
+// The film law's candidate pass (spec 3a): the gap between each listed node and
 // segment, over structure-of-arrays candidate lists, in a loop without branches that the
 // compiler vectorises. Built three times (SSE2, AVX2, AVX-512F) and chosen at run time from
 // what the processor has, or from the environment variable DYSMAL_SIMD (sse2, avx2, avx512;
@@ -60,13 +60,12 @@ void film_contact_forces(const FilmForceInput& in, std::size_t w0, std::size_t w
                          const FilmForceOutput& out);
 
 // One bubble's ring forces, built with the same instruction sets and chosen with the kernels
-// above (issue 11: compiled for SSE2 alone they were a sixth of a step): nodes 0 .. n-1 of the
-// ring at x, y; the forces are added to fx, fy; scratch holds 5 n doubles.
-// Surface tension (spec Eq. 1): segment k pulls its nodes together with tension * l_k / l_av
-// (kStretch; scaled by the segment's material weight, spec 4b), with plain `tension`
-// (kConstant), or with the bounded stretch of spec 4c (kBounded). Where power is not null it
-// receives the ring's non-conservative power sum F.v + tension dP/dt (W; vx, vy are read only
-// then).
+// above (compiled for SSE2 alone they were a sixth of a step: docs/performance.md): nodes 0 .. n-1
+// of the ring at x, y; the forces are added to fx, fy; scratch holds 5 n doubles. Surface tension
+// (spec Eq. 1): segment k pulls its nodes together with tension * l_k / l_av (kStretch; scaled by
+// the segment's material weight, spec 4b), with plain `tension` (kConstant), or with the bounded
+// stretch of spec 4c (kBounded). Where power is not null it receives the ring's non-conservative
+// power sum F.v + tension dP/dt (W; vx, vy are read only then).
 void ring_tension(int n, const double* x, const double* y, const double* vx, const double* vy,
                   const double* weight, double tension, const TensionLaw& law, double* fx,
                   double* fy, double* scratch, double* power);

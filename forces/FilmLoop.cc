@@ -272,7 +272,7 @@ std::string describe_film_crossing(const State& s, std::pair<int, int> p, double
   const int ba = s.nodes.bubble[p.first];
   const std::string where = fmt::format("node {} of bubble {} is inside bubble {}",
                                         p.first - s.bubbles.first[ba], ba, p.second);
-  // Name the cause seen (issue 18): a folded outline on either side, else a squeezed film.
+  // Name the cause seen: a folded outline on either side, else a squeezed film.
   for (int b : {ba, p.second})
     if (const std::string fold = describe_fold(s, b); !fold.empty())
       return fmt::format(

@@ -1,6 +1,6 @@
 // Loops over one bubble's ring (nodes first .. first + n - 1, segment k from node k to node
 // k + 1, the last back to the first) written so that GCC vectorises them while every value
-// keeps the bits of the plain loop "for k: f[k] += g[k]; f[k + 1] +=/-= g[k]" (issue 11).
+// keeps the bits of the plain loop "for k: f[k] += g[k]; f[k + 1] +=/-= g[k]".
 #pragma once
 
 #include <algorithm>
@@ -31,7 +31,7 @@ inline void add_ring_pairs(int n, double* __restrict f, const double* __restrict
 // The sum of v[0 .. n): eight running sums (lane j takes v[j], v[j + 8], ...), then added as
 // ((s0 + s4) + (s1 + s5)) + ((s2 + s6) + (s3 + s7)). A fixed order, so the same bits on every
 // run and thread count, with a dependence chain of n / 8 additions instead of n: the plain
-// "for k: sum += v[k]" was a third of the tension's time (issue 11). It differs from the
+// "for k: sum += v[k]" was a third of the tension's time (docs/performance.md). It differs from the
 // plain sum in the last bits only (relative 1e-16 per term).
 inline double lane_sum(int n, const double* __restrict v) {
   double s[8] = {0, 0, 0, 0, 0, 0, 0, 0};

@@ -159,9 +159,9 @@ class WallContact : public Force, public HealthCheck {
   };
 
   // The nodes near the walls, listed so that the film law does not visit every node on every
-  // step (it cost 6.5 % of the standard scene's step, issue 11): per thread and wall, in node
-  // order, the nodes of the thread's bubbles within range + kWallSkin of the wall. Exact: a node
-  // left out was range + skin away, and the list is remade before any node or wall has moved
+  // step (it cost 6.5 % of the standard scene's step, docs/performance.md): per thread and wall, in
+  // node order, the nodes of the thread's bubbles within range + kWallSkin of the wall. Exact: a
+  // node left out was range + skin away, and the list is remade before any node or wall has moved
   // skin / 2 in y since it was made, so it is still beyond range. The same nodes in the same
   // order as the full scan: the same bits.
   static constexpr double kWallSkin = 1e-4;  // m: 5 ranges of the seed's films

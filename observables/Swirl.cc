@@ -1,4 +1,4 @@
-// The swirl observable (issue 22, docs/polydisperse.md): how far the bubbles' motion departs from
+// The swirl observable (docs/polydisperse.md): how far the bubbles' motion departs from
 // the mean shear flow. Per sample: the rms non-affine speed, the rms vorticity of the non-affine
 // field, its correlation length, and (every `lag` samples) the mean D^2_min over the lag; each
 // averaged per window for the summary.
@@ -239,6 +239,6 @@ class Swirl : public CsvObservable {
 
 DYSMAL_REGISTER_OBSERVABLE(
     "swirl", Swirl,
-    "non-affine motion: rms speed, vorticity, correlation length and D2min (issue 22)")
+    "non-affine motion: rms speed, vorticity, correlation length and D2min (docs/polydisperse.md)")
 
 }  // namespace dysmal

@@ -1,4 +1,4 @@
-// Measures of the swirl (issue 22, docs/polydisperse.md), as functions on bubble centroids and
+// Measures of the swirl (docs/polydisperse.md), as functions on bubble centroids and
 // velocities that the `swirl` observable (observables/Swirl.cc) and its tests share. Bubbles are
 // points here: their centroids and mean node velocities.
 #pragma once

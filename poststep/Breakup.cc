@@ -1,4 +1,4 @@
-// Bubble break-up (issue 23, docs/breakup.md): the post-step module `breakup` splits a bubble
+// Bubble break-up (docs/breakup.md): the post-step module `breakup` splits a bubble
 // whose outline stress (or elongation) passes a critical value into two, along its short axis.
 #include "poststep/Breakup.h"
 
@@ -341,8 +341,9 @@ class Breakup : public PostStep {
 
 }  // namespace
 
-DYSMAL_REGISTER_POST_STEP("breakup", Breakup,
-                          "bubble break-up (issue 23): a bubble past a critical outline stress or "
-                          "elongation splits in two along its short axis")
+DYSMAL_REGISTER_POST_STEP(
+    "breakup", Breakup,
+    "bubble break-up (docs/breakup.md): a bubble past a critical outline stress or "
+    "elongation splits in two along its short axis")
 
 }  // namespace dysmal

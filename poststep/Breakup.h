@@ -1,4 +1,4 @@
-// Bubble break-up (issue 23; docs/breakup.md): the criterion and the split, as functions that the
+// Bubble break-up (docs/breakup.md): the criterion and the split, as functions that the
 // post-step module `breakup` (poststep/Breakup.cc) and its tests share.
 #pragma once
 

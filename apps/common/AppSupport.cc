@@ -96,7 +96,7 @@ std::string finish_loading(Params& root, json& resolved, LoadedPipeline& lp, boo
   }
   prepare_output_dir(lp.sim->output_dir, overwrite || lp.overwrite);
   write_file_atomic(lp.sim->output_dir + "/pipeline.json", resolved.dump(2) + "\n");
-  // A generated foam: its size distribution as placed (issue 22), one row per bubble.
+  // A generated foam: its size distribution as placed (docs/polydisperse.md), one row per bubble.
   if (resolved.contains("scene") && resolved["scene"].contains("foam")) {
     const State& s = lp.sim->state;
     std::string csv =
