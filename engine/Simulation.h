@@ -95,7 +95,6 @@ class Simulation : public ForceEvaluation {
   std::string stability_hint() const;
   const Timing& timing() const { return timing_; }
   std::string performance_line(long long steps, double seconds) const;
-  const State& last_valid() const { return last_valid_; }
   bool started() const { return started_; }
 
  private:

@@ -1,6 +1,6 @@
 // The loop of the film law between bubbles (spec 3a): every node against the nearest segment of
 // each other bubble within range, from node-segment candidates that the segment Verlet list
-// gives. The kernel is forces/FilmLaw.h; this file only finds the nearest segments and adds.
+// gives. The kernel is forces/laws/FilmLaw.h; this file only finds the nearest segments and adds.
 #pragma once
 
 #include <optional>
