@@ -66,6 +66,12 @@ VARIANTS = {
     "fast": ["forces.2.k_e=1e4", "forces.3.k_e=1e4", "integrator.dt=2e-6"],
     "every2": ["post_step.0.every=2", "post_step.0.max_step=1e-5"],
     "soft8": ["forces.2.k_e=1e3", "forces.3.k_e=1e3", "integrator.dt=8e-6"],
+    # for the lower decade, where the surface moves slowly: redistribution every 4 steps (the
+    # same largest node speed, 5 m/s), alone and with fast; the budget measured every 100 steps
+    # (a multiple of 4)
+    "every4": ["post_step.0.every=4", "post_step.0.max_step=2e-5", "budget.every=100"],
+    "fast_every4": ["forces.2.k_e=1e4", "forces.3.k_e=1e4", "integrator.dt=2e-6", "post_step.0.every=4",
+                    "post_step.0.max_step=4e-5", "budget.every=100"],
 }
 QUANTITIES = [("shear_stress", "stress"), ("foam_shear_rate", "foam rate"), ("nematic_order", "S"),
               ("deformation", "a/b - 1"), ("layering_contrast", "contrast")]
