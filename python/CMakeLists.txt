@@ -33,6 +33,8 @@ add_custom_target(dysmal_python_files ALL
           ${CMAKE_BINARY_DIR}/python/dysmal/__init__.py
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/dysmal/shear.py
           ${CMAKE_BINARY_DIR}/python/dysmal/shear.py
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/dysmal/io.py
+          ${CMAKE_BINARY_DIR}/python/dysmal/io.py
   VERBATIM)
 add_dependencies(_dysmal dysmal_python_files)
 set(DYSMAL_PYTHON_DIR ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)

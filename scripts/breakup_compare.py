@@ -27,6 +27,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
 from flow_curve import by_order, by_slope, transition  # noqa: E402
 from study_csv import MissingSeries, derived, open_text, read_csv, series_path  # noqa: E402
+from dysmal.io import read_snapshot  # noqa: E402  (study_csv puts python/ on the path)
 
 
 def f(r, k):
@@ -181,17 +182,9 @@ def outline_capillary(xs, ys, radius, sigma):
 
 def vtp_outlines(path):
     """The bubbles' outlines (x list, y list) of a snapshot .vtp, in bubble order."""
-    with open_text(path) as fh:
-        text = fh.read()
-    arr = lambda block, name: block.split(f'Name="{name}" format="ascii">', 1)[1].split("</DataArray>", 1)[0].split()
-    pts = text.split("<Points>", 1)[1].split('format="ascii">', 1)[1].split("</DataArray>", 1)[0].split()
-    polys = text.split("<Polys>", 1)[1]
-    conn, offs = [int(x) for x in arr(polys, "connectivity")], [int(x) for x in arr(polys, "offsets")]
-    out, s0 = [], 0
-    for o in offs:
-        out.append(([float(pts[3 * k]) for k in conn[s0:o]], [float(pts[3 * k + 1]) for k in conn[s0:o]]))
-        s0 = o
-    return out
+    snap = read_snapshot(path)
+    return [([float(v) for v in snap.points[ring, 0]], [float(v) for v in snap.points[ring, 1]])
+            for ring in snap.polygons]
 
 
 def onset_table(ref_root, runs):
@@ -238,11 +231,8 @@ def snapshot_radii(run_dir):
         if "<DataSet" not in line:
             continue
         t = float(line.split('timestep="')[1].split('"')[0])
-        vtp = os.path.join(run_dir, line.split('file="')[1].split('"')[0])
-        with open_text(vtp) as fh:
-            text = fh.read()
-        block = text.split('Name="area" format="ascii">', 1)[1].split("</DataArray>", 1)[0]
-        out.append((t, [1e3 * math.sqrt(float(x) / math.pi) for x in block.split() if float(x) > 0]))
+        snap = read_snapshot(os.path.join(run_dir, line.split('file="')[1].split('"')[0]))
+        out.append((t, [1e3 * math.sqrt(float(x) / math.pi) for x in snap.cell["area"] if float(x) > 0]))
     return out
 
 

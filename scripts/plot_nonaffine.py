@@ -19,7 +19,6 @@ import bisect
 import math
 import os
 import sys
-import xml.etree.ElementTree as ET
 
 import matplotlib
 
@@ -27,33 +26,23 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import PolyCollection  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from dysmal.io import read_snapshot  # noqa: E402  (pure Python: no build needed)
+
 
 def read(path):
-    root = ET.parse(path).getroot()
-    piece = root.find("PolyData/Piece")
-    if piece is None:
-        sys.exit(f"plot_nonaffine.py: error: {path} is not a VTK PolyData snapshot")
-    nums = lambda e: [float(v) for v in e.text.split()]  # noqa: E731
-    pts = nums(piece.find("Points/DataArray"))
-    points = [(pts[3 * i], pts[3 * i + 1]) for i in range(len(pts) // 3)]
-    vel_array = next((a for a in piece.findall("PointData/DataArray") if a.get("Name") == "velocity"), None)
-    if vel_array is None:
+    """Points, point velocities, the bubbles' polygons, the walls' heights and the walls' x range
+    of a snapshot (.vtp or .vtp.gz; the package's reader, dysmal.io.read_snapshot)."""
+    try:
+        snap = read_snapshot(path)
+    except ValueError as e:
+        sys.exit(f"plot_nonaffine.py: error: {e}")
+    points = [(float(x), float(y)) for x, y in snap.points]
+    if "velocity" not in snap.point:
         sys.exit(f"plot_nonaffine.py: error: {path} has no point velocities")
-    v = nums(vel_array)
-    velocity = [(v[3 * i], v[3 * i + 1]) for i in range(len(v) // 3)]
-
-    def cells(tag):
-        e = piece.find(tag)
-        if e is None:
-            return []
-        arrays = {a.get("Name"): [int(x) for x in a.text.split()] for a in e.findall("DataArray")}
-        out, start = [], 0
-        for end in arrays["offsets"]:
-            out.append(arrays["connectivity"][start:end])
-            start = end
-        return out
-
-    rings, lines = cells("Polys"), cells("Lines")
+    velocity = [(float(v[0]), float(v[1])) for v in snap.point["velocity"]]
+    rings = [[int(i) for i in ring] for ring in snap.polygons]
+    lines = [[int(i) for i in line] for line in snap.lines]
     if len(lines) != 2:
         sys.exit(f"plot_nonaffine.py: error: {path}: {len(lines)} wall lines, the swirl needs two walls")
     walls = sorted(points[line[0]][1] for line in lines)

@@ -9,17 +9,32 @@ A pipeline is given as a dict, a JSON string or a file path; it is validated by 
 own loader, and a bad one raises dysmal.ConfigError with the JSON path in its message. From
 Python nothing is written unless the pipeline names output.dir.
 """
-import csv
-import gzip
 import json
 import os
 
 import numpy as np
 
-from . import _dysmal
-from ._dysmal import ConfigError  # noqa: F401  (a ValueError naming the JSON path)
+from .io import open_text, read_rows, read_snapshot, read_state, series_path  # noqa: F401
+from .io import read_csv  # noqa: F401
 
-__all__ = ["Simulation", "ConfigError", "StaleView", "View", "read_csv", "engine_commit"]
+try:
+    from . import _dysmal
+    from ._dysmal import ConfigError  # noqa: F401  (a ValueError naming the JSON path)
+except ImportError as e:  # the source tree (python/dysmal/) without the build: the readers work
+    _dysmal, _MISSING = None, e
+
+    class ConfigError(ValueError):
+        pass
+
+__all__ = ["Simulation", "ConfigError", "StaleView", "View", "engine_commit", "read_csv", "read_rows", "read_state",
+           "read_snapshot", "open_text", "series_path"]
+
+
+def _module():
+    if _dysmal is None:
+        raise ImportError(f"the engine's module is not built here ({_MISSING}): build with scripts/build.sh and use "
+                          f"PYTHONPATH=build/python; the readers (dysmal.io) work without it")
+    return _dysmal
 
 NODE_ARRAYS = ("x", "y", "vx", "vy", "fx", "fy")
 BUBBLE_ARRAYS = ("first", "count", "gas_constant", "nominal_radius")
@@ -92,7 +107,7 @@ class View(np.lib.mixins.NDArrayOperatorsMixin):
 
 def engine_commit():
     """The git commit the engine was built from ("-dirty" with uncommitted changes)."""
-    return _dysmal.engine_commit()
+    return _module().engine_commit()
 
 
 class Simulation:
@@ -117,7 +132,7 @@ class Simulation:
             text, base = pipeline, os.getcwd()
         else:
             raise TypeError(f"a pipeline is a dict, a JSON string or a file path, not {type(pipeline).__name__}")
-        self._sim = _dysmal.Simulation(text, base, os.fspath(checkpoint) if checkpoint else "")
+        self._sim = _module().Simulation(text, base, os.fspath(checkpoint) if checkpoint else "")
 
     def checkpoint(self, path):
         """Writes the state (with its forces and masses), the observables' windows and the
@@ -204,15 +219,3 @@ class Simulation:
     def pressures(self):
         """Each bubble's gas pressure (Pa), the ideal gas's w_b / (A dz)."""
         return np.array(self._sim.pressures())
-
-
-def read_csv(path):
-    """One of the engine's CSV files (plain or .csv.gz; the '# dysmal ...' line left out) as a
-    dict of NumPy arrays, one per column."""
-    if not os.path.exists(path) and os.path.exists(path + ".gz"):
-        path += ".gz"
-    opener = gzip.open if path.endswith(".gz") else open
-    with opener(path, "rt") as f:
-        rows = list(csv.reader(line for line in f if not line.startswith("#")))
-    head, body = rows[0], rows[1:]
-    return {h: np.array([float(r[k]) for r in body]) for k, h in enumerate(head)}

@@ -263,3 +263,41 @@ def test_the_python_shear_run_writes_the_programs_files_byte_for_byte(tmp_path, 
     # a second run into the same folder is refused as the program refuses it
     with pytest.raises(dysmal.ConfigError, match="overwrite"):
         dysmal.shear.run(path, out=tmp_path / "python", threads=threads)
+
+
+@pytest.mark.skipif(not os.path.exists(SHEAR), reason="the shear program is not built")
+def test_the_readers_read_what_the_run_wrote_plain_and_compressed(tmp_path):
+    import gzip
+    import shutil
+    import subprocess
+    import sys
+    sys.path.insert(0, os.path.join(HERE, "..", "..", "tests"))
+    from tiny_sweep import tiny_sweep
+    p = tiny_sweep(observables=[{"type": "snapshots", "every": 4000}])
+    path = tmp_path / "tiny.json"
+    path.write_text(json.dumps(p))
+    run = tmp_path / "run"
+    assert subprocess.run([SHEAR, "--config", str(path), "--out", str(run), "--threads", "1"],
+                          capture_output=True).returncode == 0
+    state = dysmal.read_state(run / "final_state.json")
+    last = sorted((run / "snapshots").iterdir())[-1]
+    assert last.name == f"snap_{state['step']:010d}.vtp"  # the final step's snapshot
+    for name in ("final_state.json", f"snapshots/{last.name}"):  # compressed as a finished study keeps them
+        with open(run / name, "rb") as src, gzip.open(str(run / name) + ".gz", "wb") as dst:
+            shutil.copyfileobj(src, dst)
+    snap, snap_gz = dysmal.read_snapshot(last), dysmal.read_snapshot(str(last) + ".gz")
+    assert np.array_equal(snap.points, snap_gz.points)
+    assert dysmal.read_state(str(run / "final_state.json") + ".gz") == state
+    x = np.concatenate([b["x"] for b in state["bubbles"]])
+    y = np.concatenate([b["y"] for b in state["bubbles"]])
+    n = len(x)
+    assert len(snap.polygons) == len(state["bubbles"]) == 12 and len(snap.lines) == 2
+    assert sum(len(r) for r in snap.polygons) == n and snap.points.shape == (n + 4, 2)
+    # the snapshot writes 9 significant digits: positions to 1e-9 of the box
+    assert np.abs(snap.points[:n, 0] - x).max() < 1e-8 * 8e-3 and np.abs(snap.points[:n, 1] - y).max() < 1e-8 * 6e-3
+    assert snap.bubble("area").shape == (12,) and (snap.bubble("area") > 0).all()
+    assert (snap.cell["area"][:2] == 0).all()  # the walls' lines come first and have no area
+    # a CSV with empty cells (the velocity profile's empty bins) reads them as NaN
+    rows = dysmal.read_rows(run / "velocity_profile.csv")
+    cols = dysmal.read_csv(run / "velocity_profile.csv")
+    assert len(rows) == len(next(iter(cols.values())))

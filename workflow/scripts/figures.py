@@ -46,7 +46,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Ellipse  # noqa: E402
 
 from flow_curve import by_order, by_slope, transition  # noqa: E402
-from study_csv import DERIVED, derived, open_text, read_csv, series_path  # noqa: E402
+from study_csv import DERIVED, derived, read_csv, series_path  # noqa: E402
+from dysmal.io import read_snapshot  # noqa: E402  (study_csv puts python/ on the path)
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
 from shape import ellipse_of  # noqa: E402  (the engine's ellipse fit, one for every script)
@@ -198,21 +199,12 @@ def fig3(results, run, summary_rows, path):
 
 
 def read_vtp(path):
-    """Points, the polygons (lists of point indices) and the per-polygon arrays of a snapshot."""
-    with open_text(path) as fh:
-        root = ET.parse(fh).getroot()
-    piece = root.find("PolyData/Piece")
-    pts = [float(v) for v in piece.find("Points/DataArray").text.split()]
-    points = [(pts[3 * i], pts[3 * i + 1]) for i in range(len(pts) // 3)]
-    polys = piece.find("Polys")
-    arrays = {a.get("Name"): a.text.split() for a in polys.findall("DataArray")}
-    conn = [int(v) for v in arrays["connectivity"]]
-    offsets = [int(v) for v in arrays["offsets"]]
-    rings, start = [], 0
-    for end in offsets:
-        rings.append(conn[start:end])
-        start = end
-    cell = {a.get("Name"): [float(v) for v in a.text.split()] for a in piece.findall("CellData/DataArray")}
+    """Points, the polygons (lists of point indices) and the per-cell arrays of a snapshot (the
+    package's reader, dysmal.io.read_snapshot; cells in VTK's order, the walls' lines first)."""
+    snap = read_snapshot(path)
+    points = [(float(x), float(y)) for x, y in snap.points]
+    rings = [[int(i) for i in ring] for ring in snap.polygons]
+    cell = {k: [float(v) for v in a] for k, a in snap.cell.items()}
     return points, rings, cell
 
 

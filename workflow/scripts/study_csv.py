@@ -5,35 +5,16 @@ A series may be written compressed (`output.compress`: `<name>.csv.gz`), and a f
 keeps no raw series at all (docs/study.md, "What is kept"): what its figures and tables take from
 them is kept in each run's `derived.json.gz`, written by `derived()` below while the series are there
 and read back from it once they are gone."""
-import csv
 import gzip
 import json
 import math
 import os
+import sys
 
-
-def series_path(path):
-    """`path` if it exists, else its compressed copy `path + ".gz"`; None if neither does."""
-    if os.path.exists(path):
-        return path
-    if not path.endswith(".gz") and os.path.exists(path + ".gz"):
-        return path + ".gz"
-    return None
-
-
-def open_text(path):
-    """A text stream of an engine output file (a CSV file, a state, a snapshot) or of its
-    compressed copy (a finished study keeps its states and snapshots gzipped)."""
-    found = series_path(path)
-    if found is None:
-        raise FileNotFoundError(f"{path}: no such file (nor {path}.gz)")
-    return gzip.open(found, "rt") if found.endswith(".gz") else open(found)
-
-
-def read_csv(path):
-    """The rows of one of the engine's CSV files as dicts, the comment line left out."""
-    with open_text(path) as f:
-        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+# The readers are the package's (python/dysmal/io.py, pure Python: no build needed).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from dysmal.io import open_text, series_path  # noqa: E402,F401
+from dysmal.io import read_rows as read_csv  # noqa: E402,F401  (rows of {column: text})
 
 
 DERIVED = "derived.json.gz"  # gzip-compressed JSON: zcat shows it
