@@ -28,13 +28,10 @@ pybind11_add_module(_dysmal _dysmal.cc)
 target_link_libraries(_dysmal PRIVATE dysmal_core_pic)
 set_target_properties(_dysmal PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/dysmal)
 # the package's Python files, copied beside the module at every build
+file(GLOB DYSMAL_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dysmal/*.py)
 add_custom_target(dysmal_python_files ALL
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/dysmal/__init__.py
-          ${CMAKE_BINARY_DIR}/python/dysmal/__init__.py
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/dysmal/shear.py
-          ${CMAKE_BINARY_DIR}/python/dysmal/shear.py
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/dysmal/io.py
-          ${CMAKE_BINARY_DIR}/python/dysmal/io.py
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/python/dysmal
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${DYSMAL_PYTHON_FILES} ${CMAKE_BINARY_DIR}/python/dysmal/
   VERBATIM)
 add_dependencies(_dysmal dysmal_python_files)
 set(DYSMAL_PYTHON_DIR ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)

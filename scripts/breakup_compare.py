@@ -27,7 +27,8 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
 from flow_curve import by_order, by_slope, transition  # noqa: E402
 from study_csv import MissingSeries, derived, open_text, read_csv, series_path  # noqa: E402
-from dysmal.io import read_snapshot  # noqa: E402  (study_csv puts python/ on the path)
+from dysmal.analysis import layering_contrast  # noqa: E402  (study_csv puts python/ on the path)
+from dysmal.io import read_snapshot  # noqa: E402
 
 
 def f(r, k):
@@ -113,8 +114,7 @@ def contrast(rows):
     by_y = {}
     for r in rows:
         by_y[round(f(r, "y"), 9)] = by_y.get(round(f(r, "y"), 9), 0.0) + f(r, "fraction")
-    xs = list(by_y.values())
-    return statistics.pstdev(xs) / statistics.mean(xs) if xs and statistics.mean(xs) > 0 else float("nan")
+    return layering_contrast(by_y.values())
 
 
 def breakup_rows(run_dir):

@@ -8,12 +8,12 @@ contrast (std/mean of layering.csv's bin fractions) and the velocity profile's a
   d_onset.py NAME=RUN_DIR [NAME=RUN_DIR ...]
 """
 import os
-import statistics
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
 from flow_curve import alternation  # noqa: E402
 from study_csv import derived, read_csv  # noqa: E402
+from dysmal.analysis import layering_contrast  # noqa: E402  (study_csv puts python/ on the path)
 
 
 def onset(run_dir, t_end, window=50, level=0.9):
@@ -45,7 +45,7 @@ def main():
         alt = alternation([v for _, v in prof])
         print(f"| {name} | {f'{on:.2f} s' if on is not None else f'none in {end:g} s'} | "
               f"{float(first['shear_stress']):.2f} | {float(first['stress_dimless']):.3f} | "
-              f"{float(first['nematic_order']):.2f} | {statistics.pstdev(fr) / statistics.mean(fr):.2f} | "
+              f"{float(first['nematic_order']):.2f} | {layering_contrast(fr):.2f} | "
               f"{alt:.2f} |")
 
 

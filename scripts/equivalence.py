@@ -48,6 +48,7 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
 from flow_curve import MIN_RISE  # noqa: E402
 from study_csv import read_csv, series_path  # noqa: E402
+from dysmal.analysis import layering_contrast  # noqa: E402  (study_csv puts python/ on the path)
 
 STUDY = os.path.join(ROOT, "workflow", "results", "top_decade")
 RUNS = ["III", "IV"]
@@ -217,7 +218,7 @@ def contrast(run_dir, rate):
     # differ by 26 % at least)
     fr = [float(r["fraction"]) for r in read_csv(os.path.join(run_dir, "layering.csv"))
           if abs(float(r["wall_shear_rate"]) - rate) <= 1e-7 * rate]
-    return statistics.pstdev(fr) / statistics.mean(fr) if fr and statistics.mean(fr) > 0 else float("nan")
+    return layering_contrast(fr)
 
 
 def rows_of(out, variant, run):

@@ -45,6 +45,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
 from study_csv import derived, read_csv, series_path  # noqa: E402
+from dysmal.analysis import halves, halves_drift, layering_contrast  # noqa: E402,F401  (halves: the check imports it from here)
 
 FOAMS = ["uniform_005", "lognormal_020", "lognormal_035", "bidisperse_14"]
 
@@ -89,32 +90,11 @@ def contrast_by_rate(run_dir):
     for r in read_csv(path):
         by.setdefault(round(f(r, "wall_shear_rate"), 6), []).append(f(r, "fraction"))
     for rate, fr in by.items():
-        m = statistics.mean(fr)
-        out[rate] = statistics.pstdev(fr) / m if m > 0 else float("nan")
+        out[rate] = layering_contrast(fr)
     return out
 
 
 SWIRL = ["nonaffine_speed", "nonaffine_vorticity", "correlation_length", "d2min"]
-
-
-def halves(samples):
-    """|m2 - m1| / (s / sqrt(2)) for the 8 blocks of one window's samples (module docstring); 0
-    where the series is constant, None with fewer than 8 samples."""
-    got = halves_drift(samples)
-    return None if got is None else got[0]
-
-
-def halves_drift(samples):
-    """(the halves ratio, (m2 - m1) / mean of the blocks) of one window's samples, or None."""
-    if len(samples) < 8:
-        return None
-    n = len(samples) // 8
-    blocks = [statistics.mean(samples[k * n:(k + 1) * n]) for k in range(8)]
-    d = statistics.mean(blocks[4:]) - statistics.mean(blocks[:4])
-    err = statistics.stdev(blocks) / math.sqrt(2)
-    m = statistics.mean(blocks)
-    ratio = 0.0 if d == 0 else (abs(d) / err if err > 0 else float("inf"))
-    return ratio, (d / m if m != 0 else float("nan"))
 
 
 def convergence(run_dir, rows):

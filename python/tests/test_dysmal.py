@@ -301,3 +301,22 @@ def test_the_readers_read_what_the_run_wrote_plain_and_compressed(tmp_path):
     rows = dysmal.read_rows(run / "velocity_profile.csv")
     cols = dysmal.read_csv(run / "velocity_profile.csv")
     assert len(rows) == len(next(iter(cols.values())))
+
+
+def test_the_analysis_against_hand_computed_values():
+    from dysmal import analysis
+    assert analysis.layering_contrast([0.25] * 4) == 0  # a uniform gap
+    assert analysis.layering_contrast([0.0, 0.5, 0.0, 0.5]) == pytest.approx(1.0)  # std 0.25 over mean 0.25
+    assert math.isnan(analysis.layering_contrast([])) and math.isnan(analysis.layering_contrast([0, 0]))
+    assert analysis.halves([3.0] * 16) == 0 and analysis.halves([1.0] * 7) is None
+    # blocks 0,0,0,0,1,1,1,1: m2 - m1 = 1, the blocks' std = sqrt(2/7) (n - 1), so the ratio is
+    # 1 / (sqrt(2/7) / sqrt(2)) = sqrt(7); the drift is 1 over the blocks' mean 0.5
+    ratio, drift = analysis.halves_drift([0.0] * 8 + [1.0] * 8)
+    assert ratio == pytest.approx(math.sqrt(7)) and drift == pytest.approx(2.0)
+    # the ellipse of a 400-gon on an ellipse of semi-axes 3 and 1 at 30 degrees
+    t = np.linspace(0, 2 * np.pi, 400, endpoint=False)
+    c, s = math.cos(math.pi / 6), math.sin(math.pi / 6)
+    xs, ys = 5 + 3 * np.cos(t) * c - np.sin(t) * s, -2 + 3 * np.cos(t) * s + np.sin(t) * c
+    (cx, cy), a, b, theta = analysis.ellipse_of(list(xs), list(ys))
+    assert (cx, cy) == (pytest.approx(5), pytest.approx(-2)) and theta == pytest.approx(math.pi / 6)
+    assert a == pytest.approx(3, rel=1e-3) and b == pytest.approx(1, rel=1e-3)  # the polygon's moments

@@ -29,6 +29,7 @@ import statistics
 
 from flow_curve import alternation, by_order, by_slope, spread, transition
 from study_csv import read_csv
+from dysmal.analysis import layering_contrast  # (study_csv puts python/ on the path)
 
 
 def f(r, k):
@@ -104,8 +105,7 @@ def main():
             by_rate.setdefault(f(r, "wall_shear_rate"), []).append(f(r, "fraction"))
         tau = {round(f(r, "wall_shear_rate"), 6): f(r, "shear_stress") for r in runs.get(a.layering_run, [])}
         for rate, fr in by_rate.items():
-            m = statistics.mean(fr)
-            print(f"| {rate:.3g} | {statistics.pstdev(fr) / m:.2f} | {tau.get(round(rate, 6), float('nan')):.3g} |")
+            print(f"| {rate:.3g} | {layering_contrast(fr):.2f} | {tau.get(round(rate, 6), float('nan')):.3g} |")
 
     print("\n### 5. Deformation and nematic order against tau<d>/sigma\n")
     print("| run | tau<d>/sigma range | a/b-1 range | least-squares a/b-1 = c0 + c1 tau<d>/sigma | S from high to low stress |")
