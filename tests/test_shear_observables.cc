@@ -86,6 +86,36 @@ TEST_CASE("a prescribed linear velocity field gives its slope as the foam shear 
   CHECK(result(*o, "foam_shear_rate") == doctest::Approx(rate).epsilon(1e-9));
 }
 
+TEST_CASE("wall slip: the layers next to the walls against the walls' speeds, computed by hand") {
+  // Box 10 mm high; <d> = 0.8 mm, so the default layer takes centroids within 0.8 mm of a wall.
+  // Bottom layer: two bubbles at 0.5 mm moving at 0.01 and 0.03 m/s (mean 0.02); top layer: one
+  // at 9.6 mm (0.4 mm below the top) at 0.05 m/s; one bubble mid-gap at 0.3 m/s, in neither.
+  auto lp = bubbles_at({{{2e-3, 0.5e-3, 0.0, 0.01}},
+                        {{6e-3, 0.5e-3, 0.0, 0.03}},
+                        {{4e-3, 9.6e-3, 0.0, 0.05}},
+                        {{4e-3, 5e-3, 0.0, 0.3}}});
+  Simulation& sim = *lp.sim;
+  sim.state.walls[0].velocity_x = 0.0;
+  sim.state.walls[1].velocity_x = 0.1;
+  auto o = observable("wall_slip", sim.state);
+  o->start(sim, "", "");
+  sim.averaging = true;
+  o->sample(sim);
+  // slip_bottom = 0.02 - 0 = 0.02; slip_top = 0.1 - 0.05 = 0.05; fraction (0.02 + 0.05) / 0.1
+  // (centroids and mean velocities of rigid 60-gons: round-off only)
+  CHECK(result(*o, "slip_bottom") == doctest::Approx(0.02).epsilon(1e-12));
+  CHECK(result(*o, "slip_top") == doctest::Approx(0.05).epsilon(1e-12));
+  CHECK(result(*o, "slip_fraction") == doctest::Approx(0.7).epsilon(1e-12));
+  CHECK(result(*o, "layer_height_bottom") == doctest::Approx(0.5e-3).epsilon(1e-9));
+  CHECK(result(*o, "layer_height_top") == doctest::Approx(0.4e-3).epsilon(1e-9));
+  // a plug at rest against a moving top wall: everything is slip, at the top
+  for (auto& v : sim.state.nodes.vx) v = 0;
+  o->begin_window();
+  o->sample(sim);
+  CHECK(result(*o, "slip_fraction") == doctest::Approx(1.0).epsilon(1e-12));
+  CHECK(result(*o, "slip_bottom") == doctest::Approx(0.0));
+}
+
 TEST_CASE("a known wall force gives its stress F_x / (Lx dz)") {
   auto lp = bubbles_at({{{5e-3, 5e-3, 0.0, 0.0}}});
   Simulation& sim = *lp.sim;
