@@ -13,10 +13,15 @@ between them (S rises by 0.064 from 116 to 92.1 1/s in the study).
 Each variant (VARIANTS below: its --set overrides) runs both trajectories. For each rate and
 quantity (wall stress, foam shear rate, S, a/b - 1, layering contrast) the table gives the
 variant's mean over the two trajectories against the seed's, and the bound: the larger of the two
-trajectory spreads |III - IV| (the seed's and the variant's own). A variant passes where
-|mean difference| <= bound, and where run IV still shows the transition (S rises by more than
-flow_curve.MIN_RISE from 116 to 92.1 1/s). With two trajectories this detects a shift as large
-as the trajectories' own difference, not a smaller one; docs/performance.md says what that is.
+trajectory spreads |III - IV| (the seed's and the variant's own), or, where it is larger, twice
+the standard error of the difference of the two means ("2 SE": each run's window mean has its
+error from 8 blocks of its series, recorded in the run's derived.json.gz while the series are
+there): a spread far below the windows' own noise (two trajectories doing the same thing, as a
+plug sliding on its wall films) cannot tell a variant apart, and would fail any change. A
+variant passes where |mean difference| <= bound, and where run IV still shows the transition (S
+rises by more than flow_curve.MIN_RISE from 116 to 92.1 1/s). With two trajectories this detects
+a shift as large as the trajectories' own difference, not a smaller one; docs/performance.md
+says what that is.
 
   equivalence.py --out DIR [--protocol top|low] [--variant seed --variant fast ...] [--jobs 2]
                  [--shear build/shear] [--holds 2,2,1,1] [--table-only]
@@ -48,7 +53,8 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
 from flow_curve import MIN_RISE  # noqa: E402
 from study_csv import read_csv, series_path  # noqa: E402
-from dysmal.analysis import layering_contrast  # noqa: E402  (study_csv puts python/ on the path)
+from dysmal.analysis import block_standard_error, layering_contrast  # noqa: E402  (study_csv puts python/ on the path)
+from study_csv import MissingSeries, derived  # noqa: E402
 
 STUDY = os.path.join(ROOT, "workflow", "results", "top_decade")
 RUNS = ["III", "IV"]
@@ -231,6 +237,40 @@ def rows_of(out, variant, run):
     return rows
 
 
+# The series a quantity's window mean has a block standard error from (the layering contrast is a
+# per-window histogram: none).
+SERIES = {"shear_stress": ("wall_stress.csv", "stress_mean"), "foam_shear_rate": ("foam_shear_rate.csv", "foam_shear_rate"),
+          "nematic_order": ("deformation.csv", "nematic_order"), "deformation": ("deformation.csv", "deformation")}
+
+
+def block_errors(out, variant, run, rows):
+    """Per quantity, per hold: the block standard error (8 blocks) of the window's mean, from the
+    run's series over each hold's window (after its transient); kept in the run's derived.json.gz
+    for when the series are gone. None where the series were removed before it was recorded (the
+    first table's runs)."""
+    d = os.path.join(out, f"run_{variant}_{run}")
+    with open(os.path.join(d, "pipeline.json")) as f:
+        proto = json.load(f)["protocol"]
+    holds, transient = proto["holds"], proto.get("transient", 0.25)
+    ends = [float(r["hold_end_time"]) for r in rows]
+
+    def compute():
+        got = {}
+        for key, (name, column) in SERIES.items():
+            series = [(float(r["time"]), float(r[column])) for r in read_csv(os.path.join(d, name))]
+            per = []
+            for end, hold in zip(ends, holds):
+                lo = end - hold + transient * hold
+                per.append(block_standard_error([v for t, v in series if lo < t <= end + 1e-12]))
+            got[key] = per
+        return got
+    try:
+        return derived(d, f"equivalence.block_se blocks=8 transient={transient!r}",
+                       sorted({n for n, _ in SERIES.values()}), compute)
+    except MissingSeries:
+        return None
+
+
 def speed(out, variant, run):
     """Simulated seconds per wall hour of the run as it ran: its log's closing performance line
     (the whole run; a resumed run's last piece), else the median of its progress lines."""
@@ -250,6 +290,22 @@ def speed(out, variant, run):
     return statistics.median(rates) * dt * 3600 if rates else float("nan")
 
 
+def noise_floor(seed_se, var_se, key, i):
+    """Twice the standard error of the difference of the two two-trajectory means at hold i:
+    below it a difference is not resolved by these windows, whatever the trajectories' spread
+    (which can be far smaller, where both trajectories do the same thing, as a plug sliding on
+    its wall films). NaN when a run's block errors were not recorded."""
+    try:
+        s = [seed_se[r][key][i] for r in RUNS]
+        x = [var_se[r][key][i] for r in RUNS]
+    except (TypeError, KeyError, IndexError):
+        return float("nan")
+    if any(e is None for e in s + x):
+        return float("nan")
+    mean_se = lambda e: (e[0] ** 2 + e[1] ** 2) ** 0.5 / 2  # noqa: E731  (the mean of two trajectories)
+    return 2 * (mean_se(s) ** 2 + mean_se(x) ** 2) ** 0.5
+
+
 def table(out, variants):
     seed = {r: rows_of(out, "seed", r) for r in RUNS}
     lines, csv_rows, fails = [], [], []
@@ -263,6 +319,7 @@ def table(out, variants):
             same = all(a[k] == b[k] for a, b in zip(ref, seed[run][:2]) for k in ("shear_stress", "nematic_order", "deformation"))
             lines.append(f"seed {run}: first two holds {'equal' if same else 'DIFFER FROM'} the top-decade study's "
                          f"summary ({seed[run][0]['shear_stress']} / {ref[0]['shear_stress']} Pa at 116 1/s)")
+    seed_se = {r: block_errors(out, "seed", r, seed[r]) for r in RUNS}
     head = "| variant | wall rate (1/s) | " + " | ".join(f"{lab}: diff (bound)" for _, lab in QUANTITIES) + " | passes |"
     lines += ["", head, "|" + "---|" * (len(QUANTITIES) + 3)]
     for v in variants:
@@ -270,6 +327,7 @@ def table(out, variants):
         if any(x is None for x in rows.values()):
             lines.append(f"| {v} | not run yet | " + " | ".join("" for _ in QUANTITIES) + " | |")
             continue
+        var_se = {r: block_errors(out, v, r, rows[r]) for r in RUNS}
         for i, rate in enumerate(RATES):
             cells, ok = [], True
             rec = {"variant": v, "wall_shear_rate": rate}
@@ -278,12 +336,17 @@ def table(out, variants):
                 x = [float(rows[r][i][key]) for r in RUNS]
                 ms, mx = statistics.mean(s), statistics.mean(x)
                 diff = mx - ms
-                bound = max(abs(s[0] - s[1]), abs(x[0] - x[1]))
+                spread = max(abs(s[0] - s[1]), abs(x[0] - x[1]))
+                floor = noise_floor(seed_se, var_se, key, i)
+                bound = max(spread, floor) if floor == floor else spread
                 good = abs(diff) <= bound or bound != bound  # (a quantity a hold cannot give: n/a)
                 ok &= good or v == "seed"
                 rel = diff / ms * 100 if ms else float("nan")
-                cells.append(f"{rel:+.1f} % ({bound / abs(ms) * 100 if ms else float('nan'):.1f} %){'' if good else ' **out**'}")
-                rec.update({f"{key}_seed": ms, f"{key}_variant": mx, f"{key}_diff": diff, f"{key}_bound": bound})
+                pct = (lambda q: q / abs(ms) * 100) if ms else (lambda q: float("nan"))
+                noise = f"; 2 SE {pct(floor):.1f} %" if floor == floor else ""
+                cells.append(f"{rel:+.1f} % ({pct(spread):.1f} %{noise}){'' if good else ' **out**'}")
+                rec.update({f"{key}_seed": ms, f"{key}_variant": mx, f"{key}_diff": diff, f"{key}_spread": spread,
+                            f"{key}_noise_floor": floor, f"{key}_bound": bound})
             if i == 1 and START == "relaxed":  # run IV's transition: S rises from 116 to 92.1 1/s
                 rise = float(rows["IV"][1]["nematic_order"]) - float(rows["IV"][0]["nematic_order"])
                 rec["transition_rise_IV"] = rise

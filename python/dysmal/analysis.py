@@ -3,6 +3,7 @@ scripts import it from the source tree (python/) as the package does.
 
     layering_contrast(fractions)   std / mean of a centroid histogram's bin fractions
     halves(samples), halves_drift  the halves test of a window's samples (8 blocks)
+    block_standard_error(samples)  a window mean's standard error from 8 blocks
     ellipse_of(xs, ys)             a bubble outline's second-moment ellipse, as the engine's
     by_slope, by_order, transition, interp_loglog, spread, alternation, MIN_RISE
                                    the flow curve's transition out of region D
@@ -79,6 +80,17 @@ def halves_drift(samples):
     m = statistics.mean(blocks)
     ratio = 0.0 if d == 0 else (abs(d) / err if err > 0 else float("inf"))
     return ratio, (d / m if m != 0 else float("nan"))
+
+
+def block_standard_error(samples, blocks=8):
+    """The standard error of a window's mean from `blocks` equal blocks of its samples (the
+    blocks' standard deviation over sqrt(blocks)): blocks much longer than the correlation time
+    are nearly independent, which single samples are not. None with fewer samples than blocks."""
+    if len(samples) < blocks:
+        return None
+    n = len(samples) // blocks
+    means = [statistics.mean(samples[k * n:(k + 1) * n]) for k in range(blocks)]
+    return statistics.stdev(means) / math.sqrt(blocks)
 
 
 def ellipse_of(xs, ys):
