@@ -313,6 +313,9 @@ def test_the_analysis_against_hand_computed_values():
     # 1 / (sqrt(2/7) / sqrt(2)) = sqrt(7); the drift is 1 over the blocks' mean 0.5
     ratio, drift = analysis.halves_drift([0.0] * 8 + [1.0] * 8)
     assert ratio == pytest.approx(math.sqrt(7)) and drift == pytest.approx(2.0)
+    # the same blocks' standard error of the mean: sqrt(2/7) / sqrt(8)
+    assert analysis.block_standard_error([0.0] * 8 + [1.0] * 8) == pytest.approx(math.sqrt(2 / 7) / math.sqrt(8))
+    assert analysis.block_standard_error([1.0] * 7) is None
     # the ellipse of a 400-gon on an ellipse of semi-axes 3 and 1 at 30 degrees
     t = np.linspace(0, 2 * np.pi, 400, endpoint=False)
     c, s = math.cos(math.pi / 6), math.sin(math.pi / 6)
