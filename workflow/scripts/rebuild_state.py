@@ -1,0 +1,149 @@
+#!/usr/bin/python3
+"""Rebuilds a committed run's state at the end of one of its holds from the git history, exactly.
+
+A finished study keeps no checkpoints (docs/study.md, "What is kept"), but the history keeps
+those it committed on its way. This takes the one at COMMIT, puts it beside the run's pipeline
+and the outputs it had written by then (all from the same commit) in a new folder, resumes it
+with the engine (`shear --resume`) and stops at the end of hold N (`--stop-at-step`), then checks
+that the resumed holds' summary rows are the study's own, digit for digit (the same pipeline
+hash, the same build's bits: a build is bit-identical to itself, docs/performance.md; another
+engine may differ, and then this says so and exits 1). The state there is written as
+OUT/state_hold_N.json (dysmal-state-1, with the forces and masses the run would go on from):
+a new pipeline starts from it with scene.state (the lower decade from the end of 11.6 1/s,
+docs/study.md).
+
+  rebuild_state.py --results workflow/results/top_decade --run IV --commit 850d9d2 --hold 11 --out OUT
+                   [--shear build/shear] [--threads 1] [--dry-run]
+
+--hold counts from 1 (the top-decade study's 11th hold is 11.6 1/s). The checkpoint must lie
+before that hold's end. The pipeline's own starting state (scene.state, e.g. ../relax_IV/...) is
+put where it points from OUT (the study's kept relaxed state, or the checkpoint's state: a
+resume loads it before the checkpoint replaces it), so give OUT a folder of its own, e.g.
+rebuild/run_IV. Compute: the simulated time from the checkpoint to the hold's end, at
+the run's own settings (about 2900 steps/s on one quiet core of this machine for 9600 nodes).
+"""
+import argparse
+import csv
+import io
+import json
+import os
+import subprocess
+import sys
+
+
+def fail(msg):
+    sys.exit(f"rebuild_state.py: error: {msg}")
+
+
+def git_show(commit, path):
+    p = subprocess.run(["git", "show", f"{commit}:{path}"], capture_output=True)
+    if p.returncode != 0:
+        fail(f"{commit}:{path}: {p.stderr.decode().strip()}")
+    return p.stdout
+
+
+def git_files(commit, folder):
+    p = subprocess.run(["git", "ls-tree", "-r", "--name-only", commit, "--", folder + "/"], capture_output=True,
+                       text=True)
+    if p.returncode != 0:
+        fail(f"{commit}: {p.stderr.strip()}")
+    return [n for n in p.stdout.splitlines() if n]
+
+
+def summary_rows(text):
+    return list(csv.DictReader(line for line in io.StringIO(text) if not line.startswith("#")))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--results", required=True, help="the study's results folder, as committed")
+    ap.add_argument("--run", required=True, help="the run's name (run_NAME)")
+    ap.add_argument("--commit", required=True, help="a commit whose tree holds the run's checkpoint")
+    ap.add_argument("--hold", type=int, required=True, help="stop at the end of this hold (from 1)")
+    ap.add_argument("--out", required=True, help="a new folder")
+    ap.add_argument("--shear", default="build/shear")
+    ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--dry-run", action="store_true", help="set the folder up and print the command only")
+    a = ap.parse_args()
+    run_path = f"{a.results.rstrip('/')}/run_{a.run}"
+    if os.path.exists(a.out) and os.listdir(a.out):
+        fail(f"{a.out} exists and is not empty")
+    pipe = json.loads(git_show(a.commit, f"{run_path}/pipeline.json"))
+    with open(f"{run_path}/summary.csv") as f:
+        study_text = f.read()
+    study_rows = summary_rows(study_text)
+    proto = pipe["protocol"]
+    holds = proto.get("holds")
+    if not isinstance(holds, list) or not 1 <= a.hold <= len(holds):
+        fail(f"{run_path}/pipeline.json: --hold {a.hold} is not one of its {len(holds or [])} holds")
+    if a.hold > len(study_rows):
+        fail(f"{run_path}/summary.csv has {len(study_rows)} holds, not {a.hold}")
+    dt = pipe["integrator"]["dt"]
+    end_time = float(study_rows[a.hold - 1]["hold_end_time"])
+    stop = round(end_time / dt)
+    # the run's folder as it was at COMMIT: every file git held there (checkpoint, series, summary)
+    files = git_files(a.commit, run_path)
+    if f"{run_path}/checkpoint.dat" not in files:
+        fail(f"{a.commit} holds no {run_path}/checkpoint.dat")
+    os.makedirs(a.out, exist_ok=True)
+    for name in files:
+        rel = os.path.relpath(name, run_path)
+        dest = os.path.join(a.out, rel)
+        os.makedirs(os.path.dirname(dest), exist_ok=True)
+        with open(dest, "wb") as f:
+            f.write(git_show(a.commit, name))
+    ckpt = open(os.path.join(a.out, "checkpoint.dat"), "rb").read()
+    state = json.loads(ckpt[ckpt.index(b"\n") + 1:])
+    # The pipeline names its starting state (scene.state, relative to the run folder); a resume
+    # loads it before the checkpoint replaces it, so it must be there: the study's kept relaxed
+    # state where it has one, else the checkpoint's own state (the same bubbles and nodes).
+    start = pipe.get("scene", {}).get("state")
+    if start:
+        dest = os.path.normpath(os.path.join(a.out, start))
+        if not os.path.exists(dest):
+            kept = os.path.normpath(os.path.join(run_path, start))
+            os.makedirs(os.path.dirname(dest), exist_ok=True)
+            with open(dest, "w") as f:
+                if os.path.exists(kept):
+                    f.write(open(kept).read())
+                else:
+                    json.dump(state["state"], f)
+            print(f"rebuild_state.py: the pipeline's scene.state {start}: {dest} "
+                  f"({'the study' + chr(39) + 's relaxed state' if os.path.exists(kept) else 'the checkpoint' + chr(39) + 's state'})")
+    if state["pipeline_hash"] not in study_text.splitlines()[0]:
+        fail(f"the checkpoint's pipeline hash {state['pipeline_hash']} is not the study's summary's")
+    at = state["state"]["step"]
+    if at >= stop:
+        fail(f"the checkpoint is at step {at}, not before hold {a.hold}'s end (step {stop})")
+    cmd = [a.shear, "--resume", a.out, "--threads", str(a.threads), "--stop-at-step", str(stop)]
+    print(f"rebuild_state.py: run_{a.run} from step {at} (t = {state['state']['time']:.6g} s, commit {a.commit}) to "
+          f"step {stop} (the end of hold {a.hold}, t = {end_time:.6g} s): {(stop - at) * dt:.4g} s simulated")
+    print(" ".join(cmd))
+    if a.dry_run:
+        return
+    p = subprocess.run(cmd)
+    if p.returncode not in (0, 75):
+        fail(f"shear exited {p.returncode}")
+    with open(os.path.join(a.out, "summary.csv")) as f:
+        got = summary_rows(f.read())
+    if len(got) < a.hold:
+        fail(f"the resumed run's summary has {len(got)} holds, not {a.hold}")
+    differ = [(i + 1, k) for i in range(a.hold) for k in study_rows[i]
+              if k in got[i] and got[i][k] != study_rows[i][k]]
+    if differ:
+        print(f"rebuild_state.py: the resumed summary differs from the study's at (hold, column) {differ[:8]}"
+              f"{' ...' if len(differ) > 8 else ''}: another engine's bits", file=sys.stderr)
+        sys.exit(1)
+    ck = open(os.path.join(a.out, "checkpoint.dat"), "rb").read()
+    saved = json.loads(ck[ck.index(b"\n") + 1:])
+    if saved["state"]["step"] != stop:
+        fail(f"the last checkpoint is at step {saved['state']['step']}, not {stop}")
+    out_state = os.path.join(a.out, f"state_hold_{a.hold}.json")
+    with open(out_state, "w") as f:
+        json.dump(saved["state"], f)
+    print(f"rebuild_state.py: holds 1-{a.hold} of the summary are the study's to the digit; the state at step "
+          f"{stop} is {out_state}")
+
+
+if __name__ == "__main__":
+    main()
