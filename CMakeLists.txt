@@ -88,8 +88,9 @@ target_link_libraries(shear PRIVATE dysmal_shear)
 add_library(harmonic_anchor MODULE examples/plugin/harmonic_anchor.cc)
 target_include_directories(harmonic_anchor PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(harmonic_anchor PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
-# The example post-step module and observable (docs/adding-a-module.md); the tests load them.
-foreach(example zero_momentum centre_of_mass)
+# The example post-step module, observable and integrator (docs/adding-a-module.md); the tests
+# load them.
+foreach(example zero_momentum centre_of_mass heun)
   add_library(${example} MODULE examples/plugin/${example}.cc)
   target_include_directories(${example} PRIVATE ${CMAKE_SOURCE_DIR})
   target_link_libraries(${example} PRIVATE nlohmann_json::nlohmann_json fmt::fmt)

@@ -88,9 +88,11 @@ class Integrator {
   virtual void start(StepContext&) {}
   // Advances the state by dt, calling forces.compute_forces() as the scheme needs.
   virtual void step(StepContext& run) = 0;
-  // The scheme's stability bound on omega*dt (2 for the symplectic schemes, 0 if unconditional
-  // instability on undamped oscillators, as for forward Euler).
-  virtual double stability_bound() const { return 2.0; }
+  // The scheme's stability bound on omega*dt for an undamped oscillator: 2 for the symplectic
+  // schemes (semi-implicit Euler, velocity Verlet), 0 where no omega*dt is stable (forward Euler,
+  // the explicit Runge-Kutta schemes of order 1 and 2). Every scheme states it (no default: a
+  // guessed 2 would let "dt": "auto" pick an unstable step silently).
+  virtual double stability_bound() const = 0;
   // The time step belongs to the run (Simulation::dt(), handed to step() in its StepContext).
   // The integrator's JSON object only asks for one: "dt" in seconds, or "auto", which the loader
   // resolves to safety * stability_bound() / (largest force frequency).

@@ -20,6 +20,8 @@ class VelocityVerlet : public Integrator {
     forces_version_ = run.state.version;
   }
 
+  double stability_bound() const override { return 2.0; }  // symplectic
+
   void step(StepContext& run) override {
     auto& n = run.state.nodes;
     const std::size_t count = n.size();

@@ -9,10 +9,11 @@ target_compile_definitions(dysmal_tests PRIVATE
   DYSMAL_PLUGIN_PATH="$<TARGET_FILE:harmonic_anchor>"
   DYSMAL_ZERO_MOMENTUM_PATH="$<TARGET_FILE:zero_momentum>"
   DYSMAL_CENTRE_OF_MASS_PATH="$<TARGET_FILE:centre_of_mass>"
+  DYSMAL_HEUN_PATH="$<TARGET_FILE:heun>"
   DYSMAL_RUN_PATH="$<TARGET_FILE:dysmal-run>"
   DYSMAL_SHEAR_PATH="$<TARGET_FILE:shear>"
   DYSMAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(dysmal_tests harmonic_anchor zero_momentum centre_of_mass dysmal-run shear)
+add_dependencies(dysmal_tests harmonic_anchor zero_momentum centre_of_mass heun dysmal-run shear)
 # Each test case becomes one ctest entry filtered by name: keep commas, semicolons and glob
 # characters out of TEST_CASE names, or the filter matches nothing and the entry passes empty.
 doctest_discover_tests(dysmal_tests)

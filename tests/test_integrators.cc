@@ -19,6 +19,7 @@ json oscillator(const std::string& integrator, const std::string& variant, doubl
                 double damping, long long steps) {
   json c = testing::single_bubble(12);
   c["plugins"] = {DYSMAL_PLUGIN_PATH};
+  if (integrator == "heun") c["plugins"].push_back(DYSMAL_HEUN_PATH);  // the guide's example scheme
   c["scene"]["bubbles"][0]["velocity"] = {1e-3, 0.0};
   c["forces"] = {{{"type", "harmonic_anchor"}, {"omega", omega}, {"damping", damping}}};
   c["integrator"] = {{"type", integrator}, {"dt", dt}};
@@ -95,6 +96,33 @@ TEST_CASE("forward Euler grows an undamped oscillation by exactly (1 + (omega dt
       CHECK(std::abs(ratio - 1) < omega * dt);
     }
   }
+}
+
+TEST_CASE(
+    "the guide's example integrator (Heun, a plugin): second order, and the exact energy growth of "
+    "RK2") {
+  // The damped oscillator as above: measured 2.00 (printed).
+  CHECK(observed_order("heun", "") == doctest::Approx(2.0).epsilon(0.05));
+  // Undamped: each step is (1 - q/2) I + omega dt J in the energy norm, q = (omega dt)^2, so the
+  // energy grows by exactly 1 + q^2 / 4 per step, at any dt: no stable omega*dt.
+  const double omega = 1e4, dt = 3e-5, q = omega * omega * dt * dt;  // omega dt = 0.3
+  const long long steps = 500;
+  auto lp = testing::load(oscillator("heun", "", dt, omega, 0, steps));
+  const double x0 = lp.sim->state.nodes.x[0], y0 = lp.sim->state.nodes.y[0];
+  auto energy = [&](const State& st) {
+    const double dx = st.nodes.x[0] - x0, dy = st.nodes.y[0] - y0;
+    return 0.5 * (omega * omega * (dx * dx + dy * dy) + st.nodes.vx[0] * st.nodes.vx[0] +
+                  st.nodes.vy[0] * st.nodes.vy[0]);
+  };
+  const double e0 = energy(lp.sim->state);
+  lp.sim->start();
+  lp.sim->run_steps(steps);
+  CHECK(energy(lp.sim->state) / e0 ==
+        doctest::Approx(std::pow(1 + 0.25 * q * q, steps)).epsilon(1e-9));
+  // Its stability bound is 0, so "auto" has no step to choose and says so.
+  json c = oscillator("heun", "", dt, omega, 0, steps);
+  c["integrator"]["dt"] = "auto";
+  CHECK(testing::load_error(c).find("stability limit") != std::string::npos);
 }
 
 TEST_CASE("a freely oscillating bubble converges at first order (semi-implicit) and second (Verlet)") {
