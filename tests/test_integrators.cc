@@ -52,6 +52,22 @@ double observed_order(const std::string& integrator, const std::string& variant)
   return 0.5 * (std::log2(e1 / e2) + std::log2(e2 / e3));
 }
 
+// The undamped oscillator's energy (per unit mass) after `steps` over its start.
+double energy_ratio(const std::string& integrator, const std::string& variant, double dt,
+                    double omega, long long steps) {
+  auto lp = testing::load(oscillator(integrator, variant, dt, omega, 0, steps));
+  const double x0 = lp.sim->state.nodes.x[0], y0 = lp.sim->state.nodes.y[0];
+  auto energy = [&](const State& s) {
+    const double dx = s.nodes.x[0] - x0, dy = s.nodes.y[0] - y0;
+    return 0.5 * (omega * omega * (dx * dx + dy * dy) + s.nodes.vx[0] * s.nodes.vx[0] +
+                  s.nodes.vy[0] * s.nodes.vy[0]);
+  };
+  const double e0 = energy(lp.sim->state);
+  lp.sim->start();
+  lp.sim->run_steps(steps);
+  return energy(lp.sim->state) / e0;
+}
+
 }  // namespace
 
 TEST_CASE("the example plugin loads and its force acts") {
@@ -75,17 +91,7 @@ TEST_CASE("forward Euler grows an undamped oscillation by exactly (1 + (omega dt
   const double omega = 1e4, dt = 1e-5;  // omega dt = 0.1
   const long long steps = 500;
   for (const std::string variant : {"forward", "semi_implicit"}) {
-    auto lp = testing::load(oscillator("euler", variant, dt, omega, 0, steps));
-    const double x0 = lp.sim->state.nodes.x[0], y0 = lp.sim->state.nodes.y[0];
-    auto oscillator_energy = [&](const State& s) {  // per unit mass
-      const double dx = s.nodes.x[0] - x0, dy = s.nodes.y[0] - y0;
-      return 0.5 * (omega * omega * (dx * dx + dy * dy) + s.nodes.vx[0] * s.nodes.vx[0] +
-                    s.nodes.vy[0] * s.nodes.vy[0]);
-    };
-    const double e0 = oscillator_energy(lp.sim->state);
-    lp.sim->start();
-    lp.sim->run_steps(steps);
-    const double ratio = oscillator_energy(lp.sim->state) / e0;
+    const double ratio = energy_ratio("euler", variant, dt, omega, steps);
     if (variant == "forward") {
       // The update matrix [[1, dt], [-w^2 dt, 1]] has determinant 1 + w^2 dt^2 and scales the
       // energy norm by exactly that factor each step.
@@ -107,17 +113,7 @@ TEST_CASE(
   // energy grows by exactly 1 + q^2 / 4 per step, at any dt: no stable omega*dt.
   const double omega = 1e4, dt = 3e-5, q = omega * omega * dt * dt;  // omega dt = 0.3
   const long long steps = 500;
-  auto lp = testing::load(oscillator("heun", "", dt, omega, 0, steps));
-  const double x0 = lp.sim->state.nodes.x[0], y0 = lp.sim->state.nodes.y[0];
-  auto energy = [&](const State& st) {
-    const double dx = st.nodes.x[0] - x0, dy = st.nodes.y[0] - y0;
-    return 0.5 * (omega * omega * (dx * dx + dy * dy) + st.nodes.vx[0] * st.nodes.vx[0] +
-                  st.nodes.vy[0] * st.nodes.vy[0]);
-  };
-  const double e0 = energy(lp.sim->state);
-  lp.sim->start();
-  lp.sim->run_steps(steps);
-  CHECK(energy(lp.sim->state) / e0 ==
+  CHECK(energy_ratio("heun", "", dt, omega, steps) ==
         doctest::Approx(std::pow(1 + 0.25 * q * q, steps)).epsilon(1e-9));
   // Its stability bound is 0, so "auto" has no step to choose and says so.
   json c = oscillator("heun", "", dt, omega, 0, steps);
