@@ -20,6 +20,10 @@ add_dependencies(dysmal_core_pic dysmal_build_info)
 # kernel would fuse multiplies and adds, and its runs would not be the programs' bits
 set_source_files_properties(${DYSMAL_KERNEL_SOURCES} PROPERTIES COMPILE_OPTIONS "${DYSMAL_KERNEL_OPTIONS}")
 set_target_properties(dysmal_core_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# In a shared object GCC assumes any global function may be interposed at load time and so
+# neither inlines nor specialises calls between the engine's files; nothing interposes them here
+# (bench/python_ratio.py measures what this buys).
+target_compile_options(dysmal_core_pic PRIVATE -fno-semantic-interposition)
 target_include_directories(dysmal_core_pic PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(dysmal_core_pic PRIVATE DYSMAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
 target_link_libraries(dysmal_core_pic PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog
