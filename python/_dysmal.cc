@@ -147,6 +147,19 @@ class PySimulation {
   std::uint64_t generation_ = 0;
 };
 
+// Saves Python's SIGTERM and SIGINT handlers and puts them back (and clears the engine's stop
+// flag) when it goes, however the run it spans ends.
+struct HandlersBack {
+  struct sigaction term = {}, intr = {};
+  HandlersBack() { sigaction(SIGTERM, nullptr, &term), sigaction(SIGINT, nullptr, &intr); }
+  ~HandlersBack() {
+    sigaction(SIGTERM, &term, nullptr), sigaction(SIGINT, &intr, nullptr);
+    reset_stop_flag();
+  }
+  HandlersBack(const HandlersBack&) = delete;
+  HandlersBack& operator=(const HandlersBack&) = delete;
+};
+
 // A 1-D NumPy view of one of the engine's arrays; the Simulation object is its base, so it lives
 // as long as any view of it does.
 template <typename T>
@@ -179,24 +192,9 @@ PYBIND11_MODULE(_dysmal, m) {
         ShearOptions o;
         o.config = config, o.out = out, o.resume = resume, o.threads = threads;
         o.overwrite = overwrite, o.relax_only = relax_only, o.sets = sets, o.check = check;
-        struct sigaction old_term {
-        }, old_int{};
-        sigaction(SIGTERM, nullptr, &old_term);
-        sigaction(SIGINT, nullptr, &old_int);
-        int rc = 0;
-        try {
-          py::gil_scoped_release release;
-          rc = run_shear_study(o);
-        } catch (...) {
-          sigaction(SIGTERM, &old_term, nullptr);
-          sigaction(SIGINT, &old_int, nullptr);
-          reset_stop_flag();
-          throw;
-        }
-        sigaction(SIGTERM, &old_term, nullptr);
-        sigaction(SIGINT, &old_int, nullptr);
-        reset_stop_flag();
-        return rc;
+        const HandlersBack handlers_back;
+        py::gil_scoped_release release;
+        return run_shear_study(o);
       },
       py::arg("config"), py::arg("out") = "", py::arg("resume") = "", py::arg("threads") = 0,
       py::arg("overwrite") = false, py::arg("relax_only") = false,

@@ -255,9 +255,10 @@ def block_errors(out, variant, run, rows):
     ends = [float(r["hold_end_time"]) for r in rows]
 
     def compute():
+        files = {name: read_csv(os.path.join(d, name)) for name in {n for n, _ in SERIES.values()}}
         got = {}
         for key, (name, column) in SERIES.items():
-            series = [(float(r["time"]), float(r[column])) for r in read_csv(os.path.join(d, name))]
+            series = [(float(r["time"]), float(r[column])) for r in files[name]]
             per = []
             for end, hold in zip(ends, holds):
                 lo = end - hold + transient * hold

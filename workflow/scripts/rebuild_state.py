@@ -103,13 +103,13 @@ def main():
         if not os.path.exists(dest):
             kept = os.path.normpath(os.path.join(run_path, start))
             os.makedirs(os.path.dirname(dest), exist_ok=True)
+            source = "the study's relaxed state" if os.path.exists(kept) else "the checkpoint's state"
             with open(dest, "w") as f:
                 if os.path.exists(kept):
                     f.write(open(kept).read())
                 else:
                     json.dump(state["state"], f)
-            print(f"rebuild_state.py: the pipeline's scene.state {start}: {dest} "
-                  f"({'the study' + chr(39) + 's relaxed state' if os.path.exists(kept) else 'the checkpoint' + chr(39) + 's state'})")
+            print(f"rebuild_state.py: the pipeline's scene.state {start}: {dest} ({source})")
     if state["pipeline_hash"] not in study_text.splitlines()[0]:
         fail(f"the checkpoint's pipeline hash {state['pipeline_hash']} is not the study's summary's")
     at = state["state"]["step"]
