@@ -33,7 +33,7 @@ needs its own DIR.
 
 Each run is DIR/run_VARIANT_RUN (its log DIR/logs/sweep_VARIANT_RUN.log), a study folder that
 workflow/scripts/finish_runs.py can bring under the results policy once every run has finished.
-Runs are resumable: a finished run (final_state.json) is kept, a stopped one resumed from its
+Runs are resumable: a finished run (its final_state.json, or listed in DIR/manifest.json) is kept, a stopped one resumed from its
 checkpoint; SIGTERM or SIGINT stops every run at a checkpoint (exit 75). Writes DIR/table.csv
 and DIR/table.md and prints the table; exits 1 where a variant fails, 0 otherwise (a variant not
 yet run is listed as such). Compute: the seed variant is 6 s of simulated time per trajectory,
@@ -79,6 +79,12 @@ VARIANTS = {
     "every4": ["post_step.0.every=4", "post_step.0.max_step=2e-5", "budget.every=100"],
     "fast_every4": ["forces.2.k_e=1e4", "forces.3.k_e=1e4", "integrator.dt=2e-6", "post_step.0.every=4",
                     "post_step.0.max_step=4e-5", "budget.every=100"],
+    # the seed's physics with its bits perturbed: a time step 1 ppm longer. It measures how far
+    # one trajectory goes from itself over the protocol when only its round-off changes, the
+    # bound a paired protocol (every variant from the same state) has to hold a variant to
+    "jitter": ["integrator.dt=1.000001e-6"],
+    # the softest films at half soft8's step, the redistribution's largest node speed kept at 5 m/s
+    "soft4": ["forces.2.k_e=1e3", "forces.3.k_e=1e3", "integrator.dt=4e-6", "post_step.0.max_step=2e-5"],
 }
 QUANTITIES = [("shear_stress", "stress"), ("foam_shear_rate", "foam rate"), ("nematic_order", "S"),
               ("deformation", "a/b - 1"), ("layering_contrast", "contrast")]
@@ -178,9 +184,22 @@ def apply_set(pipe, assignment):
         node[last] = value
 
 
+def finished(out, d):
+    """A run that has finished: its final state is there, or the folder's manifest lists it (a run
+    brought under the results policy keeps neither its state nor its series)."""
+    if series_path(os.path.join(d, "final_state.json")):
+        return True
+    manifest = os.path.join(out, "manifest.json")
+    if not os.path.exists(manifest):
+        return False
+    with open(manifest) as f:
+        listed = {r["run"] for r in json.load(f).get("runs", [])}
+    return os.path.basename(d) in listed
+
+
 def command(out, shear, threads, variant, run):
     d = os.path.join(out, f"run_{variant}_{run}")
-    if series_path(os.path.join(d, "final_state.json")):
+    if finished(out, d):
         return None
     if os.path.exists(os.path.join(d, "checkpoint.dat")):
         return [shear, "--resume", d, "--threads", str(threads)]
@@ -229,7 +248,7 @@ def contrast(run_dir, rate):
 
 def rows_of(out, variant, run):
     d = os.path.join(out, f"run_{variant}_{run}")
-    if not series_path(os.path.join(d, "final_state.json")):
+    if not finished(out, d):
         return None
     rows = read_csv(os.path.join(d, "summary.csv"))
     for r in rows:

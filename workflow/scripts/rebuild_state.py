@@ -13,7 +13,10 @@ a new pipeline starts from it with scene.state (the lower decade from the end of
 docs/study.md).
 
   rebuild_state.py --results workflow/results/top_decade --run IV --commit 850d9d2 --hold 11 --out OUT
-                   [--shear build/shear] [--threads 1] [--dry-run]
+                   [--shear build/shear] [--threads 1] [--dry-run] [--continue]
+
+A rebuild stopped by a signal (exit 75) or by the end of a session keeps its checkpoint in OUT;
+the same command with --continue goes on from it (OUT as it was left: its series, its summary).
 
 --hold counts from 1 (the top-decade study's 11th hold is 11.6 1/s). The checkpoint must lie
 before that hold's end. The pipeline's own starting state (scene.state, e.g. ../relax_IV/...) is
@@ -64,10 +67,15 @@ def main():
     ap.add_argument("--shear", default="build/shear")
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--dry-run", action="store_true", help="set the folder up and print the command only")
+    ap.add_argument("--continue", dest="cont", action="store_true",
+                    help="go on with a rebuild that stopped (OUT holds its checkpoint, from this script)")
     a = ap.parse_args()
     run_path = f"{a.results.rstrip('/')}/run_{a.run}"
-    if os.path.exists(a.out) and os.listdir(a.out):
-        fail(f"{a.out} exists and is not empty")
+    if a.cont:
+        if not os.path.exists(os.path.join(a.out, "checkpoint.dat")):
+            fail(f"--continue: {a.out} holds no checkpoint.dat")
+    elif os.path.exists(a.out) and os.listdir(a.out):
+        fail(f"{a.out} exists and is not empty (a rebuild that stopped goes on with --continue)")
     pipe = json.loads(git_show(a.commit, f"{run_path}/pipeline.json"))
     with open(f"{run_path}/summary.csv") as f:
         study_text = f.read()
@@ -86,7 +94,7 @@ def main():
     if f"{run_path}/checkpoint.dat" not in files:
         fail(f"{a.commit} holds no {run_path}/checkpoint.dat")
     os.makedirs(a.out, exist_ok=True)
-    for name in files:
+    for name in [] if a.cont else files:
         rel = os.path.relpath(name, run_path)
         dest = os.path.join(a.out, rel)
         os.makedirs(os.path.dirname(dest), exist_ok=True)
@@ -116,7 +124,8 @@ def main():
     if at >= stop:
         fail(f"the checkpoint is at step {at}, not before hold {a.hold}'s end (step {stop})")
     cmd = [a.shear, "--resume", a.out, "--threads", str(a.threads), "--stop-at-step", str(stop)]
-    print(f"rebuild_state.py: run_{a.run} from step {at} (t = {state['state']['time']:.6g} s, commit {a.commit}) to "
+    origin = f"its checkpoint in {a.out}" if a.cont else f"commit {a.commit}"
+    print(f"rebuild_state.py: run_{a.run} from step {at} (t = {state['state']['time']:.6g} s, {origin}) to "
           f"step {stop} (the end of hold {a.hold}, t = {end_time:.6g} s): {(stop - at) * dt:.4g} s simulated")
     print(" ".join(cmd))
     if a.dry_run:
