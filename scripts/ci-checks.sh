@@ -106,6 +106,8 @@ for step in "${steps[@]}"; do
       exit 1
     fi
     [ $rc -eq 0 ] || exit $rc
+    echo "== a study that goes on from other runs' states (start_state), through snakemake"
+    /usr/bin/python3 tests/start_state_study.py build/shear "$(mktemp -d)/start_state"
     ;;
   *)
     echo "unknown step $step (sanitize, fuzz, format, readback, slurm)" >&2
