@@ -67,6 +67,10 @@ if(DYSMAL_PYTHON3)
   # summaries with a known kink, a known rise of the nematic order and a known spread.
   add_test(NAME "study figures: flow_curve.py locates a known transition and a known spread"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/flow_curve_check.py)
+  # Every hold's steadiness in a study's summary: a ramp and a constant with known halves.
+  add_test(NAME "study summary: summarize.py gives each hold's halves test and drift as by hand"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/summarize_check.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/summarize_check)
   # What a study's sweeps cost (issue 20): compute.py on a made-up sweep.log of a killed, a
   # stopped and a finished piece, with known wall and simulated times.
   add_test(NAME "study workflow: compute.py sums a study's pieces, wall time and simulated time"
