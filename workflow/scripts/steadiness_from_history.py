@@ -1,0 +1,83 @@
+#!/usr/bin/python3
+"""Gives a study finished before summarize.py's steadiness columns (each hold's halves test and
+drift, docs/study.md "Steady holds") those columns, from the raw series the git history keeps.
+
+A finished study keeps no raw series in git (docs/study.md, "What is kept"); its manifest names
+the commit whose tree last holds them (raw_series_last_in). This puts the series the rule needs
+(summarize.STEADY's files) back into each run folder from that commit, writes the study summary
+again with summarize.py (which records the halves in each run's derived.json.gz), removes the
+series again and checks that every column the summary had before is unchanged, digit for digit.
+Then run workflow/scripts/finish_runs.py --results DIR to record the new derived.json.gz files.
+
+  steadiness_from_history.py --results workflow/results/top_decade
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from summarize import STEADY, STEADY_COLUMNS  # noqa: E402
+
+
+def fail(msg):
+    sys.exit(f"steadiness_from_history.py: error: {msg}")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--results", required=True)
+    a = ap.parse_args()
+    results = a.results.rstrip("/")
+    with open(os.path.join(results, "manifest.json")) as f:
+        manifest = json.load(f)
+    commit = manifest.get("raw_series_last_in")
+    if not commit or commit == "none":
+        fail(f"{results}/manifest.json names no commit that holds the raw series")
+    runs = [r["run"] for r in manifest["runs"]]
+    summary_path = os.path.join(results, "study_summary.csv")
+    with open(summary_path) as f:
+        before = list(csv.DictReader(f))
+    names = sorted({n for n, _ in STEADY.values()})
+    placed = []
+    try:
+        for run in runs:
+            for name in names:
+                dest = os.path.join(results, run, name)
+                if os.path.exists(dest) or os.path.exists(dest + ".gz"):
+                    continue
+                for candidate in (name, name + ".gz"):
+                    p = subprocess.run(["git", "show", f"{commit}:{results}/{run}/{candidate}"], capture_output=True)
+                    if p.returncode == 0:
+                        target = os.path.join(results, run, candidate)
+                        with open(target, "wb") as f:
+                            f.write(p.stdout)
+                        placed.append(target)
+                        break
+                else:
+                    fail(f"{commit} holds neither {results}/{run}/{name} nor its .gz")
+        order = [r["run"] for r in before]
+        names_in_order = list(dict.fromkeys(order))
+        subprocess.run(["/usr/bin/python3", os.path.join(os.path.dirname(os.path.abspath(__file__)), "summarize.py"),
+                        "--results", results, "--runs", *[n for n in names_in_order], "--out", summary_path],
+                       check=True)
+    finally:
+        for path in placed:
+            os.remove(path)
+    with open(summary_path) as f:
+        after = list(csv.DictReader(f))
+    if len(after) != len(before):
+        fail(f"the summary has {len(after)} rows, it had {len(before)}")
+    for b, x in zip(before, after):
+        changed = [k for k in b if k not in STEADY_COLUMNS and b[k] != x.get(k)]
+        if changed:
+            fail(f"run {b['run']} at {b['wall_shear_rate']} 1/s: columns {changed} changed")
+    unsteady = [(x["run"], x["wall_shear_rate"]) for x in after if x["steady"] == "no"]
+    print(f"{summary_path}: steadiness of {len(after)} holds from the series in {commit[:10]}; "
+          f"{len(unsteady)} not steady: {unsteady}")
+
+
+if __name__ == "__main__":
+    main()
