@@ -134,10 +134,10 @@ if(DYSMAL_PYTHON3)
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
   # A study started from other runs' states (the Snakefile's start_state): skipped (77) without
   # snakemake; scripts/ci-checks.sh slurm runs it where it is installed.
-  add_test(NAME "study workflow: a study goes on from other runs' states without a relaxation"
+  add_test(NAME "study workflow: a study goes on from other runs' states without a relaxation, and joins the first"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/start_state_study.py $<TARGET_FILE:shear>
                    ${CMAKE_CURRENT_BINARY_DIR}/start_state_study)
-  set_tests_properties("study workflow: a study goes on from other runs' states without a relaxation"
+  set_tests_properties("study workflow: a study goes on from other runs' states without a relaxation, and joins the first"
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 else()
   message(WARNING "/usr/bin/python3 not found: the kill -9 resume test and the bad-input corpus are not registered")

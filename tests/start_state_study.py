@@ -4,7 +4,8 @@ way in): the tiny study's run II is swept, its final state gzipped, and a second
 started from it. Checked: the second study ran no relaxation (its log folder has no relax log),
 its sweep started from the first's final state (its first hold ends one hold after the first
 study's last: the time went on), and its starting state, decompressed, is the first's final state
-byte for byte. Exit 77 (skip) where snakemake is not installed (scripts/ci-checks.sh slurm
+byte for byte; and join_studies.py puts both summaries in one, refusing a join at a hold the
+second study did not go on from. Exit 77 (skip) where snakemake is not installed (scripts/ci-checks.sh slurm
 installs it).
   start_state_study.py SHEAR WORKDIR"""
 import csv
@@ -60,6 +61,28 @@ def main():
     if abs(float(b[0]["hold_end_time"]) - (end_first + hold)) > 1e-6:
         failures.append(f"the second study's first hold ends at {b[0]['hold_end_time']} s, not one hold "
                         f"({hold:.4g} s) after the first study's end ({end_first} s)")
+    # One summary over both (workflow/scripts/join_studies.py): both studies' holds, in order; a
+    # join at the wrong hold is refused (the second did not go on from there).
+    for results in (first, second):
+        snakemake(work, f"results={results}", f"shear={shear}",
+                  *([f"start_state={work}/start/state_{{run}}.json.gz"] if results == second else []),
+                  target=f"{results}/study_summary.csv")
+    join = os.path.join(ROOT, "workflow", "scripts", "join_studies.py")
+    out = os.path.join(work, "joined.csv")
+    p = subprocess.run(["/usr/bin/python3", join, "--first", first, "--holds", str(len(a)), "--then", second,
+                        "--out", out], capture_output=True, text=True)
+    if p.returncode != 0:
+        failures.append(f"join_studies.py failed: {p.stderr.strip()}")
+    else:
+        joined = rows(out)
+        got = [(r["study"], r["wall_shear_rate"]) for r in joined]
+        want = [("first", x["wall_shear_rate"]) for x in a] + [("second", x["wall_shear_rate"]) for x in b]
+        if got != want:
+            failures.append(f"the joined summary's rows {got}, want {want}")
+    p = subprocess.run(["/usr/bin/python3", join, "--first", first, "--holds", str(len(a) - 1), "--then", second,
+                        "--out", out + ".wrong"], capture_output=True, text=True)
+    if p.returncode == 0 or "did not go on from that state" not in p.stderr:
+        failures.append(f"a join at the wrong hold was not refused ({p.returncode}: {p.stderr.strip()})")
     for m in failures:
         print("FAIL:", m)
     if failures:
