@@ -11,6 +11,8 @@
 //   --contend: one CPU-bound process (a busy loop) runs beside the measurement, as on a shared
 //   machine (issue 11: two threads must never be slower than one then);
 //   --fixed-pool: the thread pool always runs in parallel (its adaptive solo choice off);
+//   --rate R: shear at R 1/s instead of 116 (from rest: at low rates the foam moves little
+//   within the measurement, as in a low-rate hold, so the neighbour lists are rebuilt rarely);
 //   --study FILE: the study's own pipeline instead (issue 19), e.g. examples/runs/run_V.json with
 //   workflow/config/top_decade.yaml's observables: its materials, forces, post-step modules,
 //   integrator and observables on the standard relaxed pack (the file's box must be the standard
@@ -41,7 +43,8 @@
 using namespace dysmal;
 
 namespace {
-const double kGap = 17.25e-3, kLength240 = 47e-3, kRate = 116;
+const double kGap = 17.25e-3, kLength240 = 47e-3;
+double g_rate = 116;  // --rate: the wall shear rate (1/s)
 
 std::string g_study;  // --study FILE
 
@@ -150,8 +153,8 @@ Result measure(const State& start, int threads, long long steps, bool report,
   if (g_fixed_pool) sim.pool.set_adaptive(false);
   sim.state.nodes = start.nodes;
   sim.state.bubbles = start.bubbles;
-  sim.state.walls[0].velocity_x = -0.5 * kRate * kGap;
-  sim.state.walls[1].velocity_x = 0.5 * kRate * kGap;
+  sim.state.walls[0].velocity_x = -0.5 * g_rate * kGap;
+  sim.state.walls[1].velocity_x = 0.5 * g_rate * kGap;
   sim.start();
   sim.averaging = true;
   sim.run_steps(warmup);  // warm-up: lists built, films sheared, caches warm
@@ -228,6 +231,8 @@ int main(int argc, char** argv) {
       g_fixed_pool = true;
     else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) thread_counts = {std::atoi(argv[++i])};
     else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) g_overrides.push_back(argv[++i]);
+    else if (std::strcmp(argv[i], "--rate") == 0 && i + 1 < argc && std::atof(argv[i + 1]) > 0)
+      g_rate = std::atof(argv[++i]);
     else if (std::strcmp(argv[i], "--study") == 0 && i + 1 < argc)
       g_study = argv[++i];
     else if (std::strcmp(argv[i], "--tile") == 0 && i + 1 < argc && std::atoi(argv[i + 1]) >= 1)
@@ -239,8 +244,8 @@ int main(int argc, char** argv) {
       std::fprintf(
           stderr,
           "dysmal-bench: unknown argument \"%s\"\nusage: dysmal-bench [steps (5000)] [--scaling] "
-          "[--threads n] [--tile n] [--contend] [--fixed-pool] [--study pipeline.json] [--set "
-          "path=value]...\n",
+          "[--threads n] [--tile n] [--contend] [--fixed-pool] [--study pipeline.json] [--rate "
+          "1/s] [--set path=value]...\n",
           argv[i]);
       return 2;
     }
@@ -271,7 +276,7 @@ int main(int argc, char** argv) {
   std::printf(
       "standard scene: %zu bubbles, %zu nodes, wall shear rate %g 1/s (dt: the measured "
       "pipeline's, on each result line)\n",
-      pack.bubble_count(), pack.node_count(), kRate);
+      pack.bubble_count(), pack.node_count(), g_rate);
   std::printf("film kernel: %s instructions (DYSMAL_SIMD=sse2, avx2 or avx512 chooses)\n",
               film_kernel_isa());
   Result best;
