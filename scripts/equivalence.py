@@ -79,6 +79,10 @@ VARIANTS = {
     "every4": ["post_step.0.every=4", "post_step.0.max_step=2e-5", "budget.every=100"],
     "fast_every4": ["forces.2.k_e=1e4", "forces.3.k_e=1e4", "integrator.dt=2e-6", "post_step.0.every=4",
                     "post_step.0.max_step=4e-5", "budget.every=100"],
+    # soft8 with redistribution every 4 steps (its largest node speed kept, 0.625 m/s), the
+    # budget measured every 100 steps: at 1.16 1/s redistribution is 29 % of a soft8 step
+    "soft8_every4": ["forces.2.k_e=1e3", "forces.3.k_e=1e3", "integrator.dt=8e-6", "post_step.0.every=4",
+                     "post_step.0.max_step=2e-5", "budget.every=100"],
     # the seed's physics with its bits perturbed: a time step 1 ppm longer. It measures how far
     # one trajectory goes from itself over the protocol when only its round-off changes, the
     # bound a paired protocol (every variant from the same state) has to hold a variant to

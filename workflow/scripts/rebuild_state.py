@@ -16,7 +16,11 @@ docs/study.md).
                    [--shear build/shear] [--threads 1] [--dry-run] [--continue]
 
 A rebuild stopped by a signal (exit 75) or by the end of a session keeps its checkpoint in OUT;
-the same command with --continue goes on from it (OUT as it was left: its series, its summary).
+the same command with --continue goes on from it (OUT as it was left: its series, its summary),
+and with --continue on a rebuild that has reached the hold's end it only checks it. --keep DIR
+puts the checked state, gzipped, in DIR/state_RUN.json.gz (the lower decade's start/) and records
+it in DIR/manifest.json: the commit and checkpoint it was rebuilt from, the engine commits of the
+rebuild's log (OUT/rebuild.log) and what was checked.
 
 --hold counts from 1 (the top-decade study's 11th hold is 11.6 1/s). The checkpoint must lie
 before that hold's end. The pipeline's own starting state (scene.state, e.g. ../relax_IV/...) is
@@ -27,6 +31,8 @@ the run's own settings (about 2900 steps/s on one quiet core of this machine for
 """
 import argparse
 import csv
+import gzip
+import hashlib
 import io
 import json
 import os
@@ -67,6 +73,8 @@ def main():
     ap.add_argument("--shear", default="build/shear")
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--dry-run", action="store_true", help="set the folder up and print the command only")
+    ap.add_argument("--keep", help="a folder (e.g. the next study's start/) to keep the state in, gzipped, "
+                    "with its record in the folder's manifest.json")
     ap.add_argument("--continue", dest="cont", action="store_true",
                     help="go on with a rebuild that stopped (OUT holds its checkpoint, from this script)")
     a = ap.parse_args()
@@ -102,6 +110,12 @@ def main():
             f.write(git_show(a.commit, name))
     ckpt = open(os.path.join(a.out, "checkpoint.dat"), "rb").read()
     state = json.loads(ckpt[ckpt.index(b"\n") + 1:])
+    # the step of the history's checkpoint the rebuild starts from (OUT's, unless --continue)
+    if a.cont:
+        committed = git_show(a.commit, f"{run_path}/checkpoint.dat")
+        state_origin = json.loads(committed[committed.index(b"\n") + 1:])["state"]["step"]
+    else:
+        state_origin = state["state"]["step"]
     # The pipeline names its starting state (scene.state, relative to the run folder); a resume
     # loads it before the checkpoint replaces it, so it must be there: the study's kept relaxed
     # state where it has one, else the checkpoint's own state (the same bubbles and nodes).
@@ -121,18 +135,33 @@ def main():
     if state["pipeline_hash"] not in study_text.splitlines()[0]:
         fail(f"the checkpoint's pipeline hash {state['pipeline_hash']} is not the study's summary's")
     at = state["state"]["step"]
-    if at >= stop:
+    if at > stop or (at == stop and not a.cont):
         fail(f"the checkpoint is at step {at}, not before hold {a.hold}'s end (step {stop})")
     cmd = [a.shear, "--resume", a.out, "--threads", str(a.threads), "--stop-at-step", str(stop)]
-    origin = f"its checkpoint in {a.out}" if a.cont else f"commit {a.commit}"
-    print(f"rebuild_state.py: run_{a.run} from step {at} (t = {state['state']['time']:.6g} s, {origin}) to "
-          f"step {stop} (the end of hold {a.hold}, t = {end_time:.6g} s): {(stop - at) * dt:.4g} s simulated")
-    print(" ".join(cmd))
-    if a.dry_run:
-        return
-    p = subprocess.run(cmd)
-    if p.returncode not in (0, 75):
-        fail(f"shear exited {p.returncode}")
+    log_path = os.path.join(a.out, "rebuild.log")
+    if at < stop:
+        origin = f"its checkpoint in {a.out}" if a.cont else f"commit {a.commit}"
+        print(f"rebuild_state.py: run_{a.run} from step {at} (t = {state['state']['time']:.6g} s, {origin}) to "
+              f"step {stop} (the end of hold {a.hold}, t = {end_time:.6g} s): {(stop - at) * dt:.4g} s simulated")
+        print(" ".join(cmd))
+        if a.dry_run:
+            return
+        # the engine's log, also kept in OUT/rebuild.log (it names the engine's commit: --keep records it)
+        with open(log_path, "a") as log:
+            log.write(f"# {' '.join(cmd)}\n")
+            log.flush()
+            p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+            for line in p.stdout:
+                sys.stdout.write(line)
+                log.write(line)
+            p.wait()
+        if p.returncode == 75:
+            print("rebuild_state.py: stopped at a checkpoint; the same command with --continue goes on")
+            sys.exit(75)
+        if p.returncode != 0:
+            fail(f"shear exited {p.returncode}")
+    else:
+        print(f"rebuild_state.py: run_{a.run}'s checkpoint in {a.out} is at hold {a.hold}'s end already: checking it")
     with open(os.path.join(a.out, "summary.csv")) as f:
         got = summary_rows(f.read())
     if len(got) < a.hold:
@@ -152,6 +181,46 @@ def main():
         json.dump(saved["state"], f)
     print(f"rebuild_state.py: holds 1-{a.hold} of the summary are the study's to the digit; the state at step "
           f"{stop} is {out_state}")
+    if a.keep:
+        keep(a, saved["state"], at_commit=state_origin, stop=stop, end_time=end_time, log_path=log_path)
+
+
+def keep(a, state, at_commit, stop, end_time, log_path):
+    """The state gzipped (mtime 0: the same state gives the same bytes) as KEEP/state_RUN.json.gz,
+    and its record in KEEP/manifest.json: where it came from, which engine rebuilt it, and what
+    was checked."""
+    os.makedirs(a.keep, exist_ok=True)
+    text = json.dumps(state).encode()
+    path = os.path.join(a.keep, f"state_{a.run}.json.gz")
+    with open(path + ".tmp", "wb") as raw, gzip.GzipFile(fileobj=raw, mode="wb", mtime=0) as g:
+        g.write(text)
+    os.replace(path + ".tmp", path)
+    engines = []
+    if os.path.exists(log_path):
+        with open(log_path, errors="replace") as f:
+            for line in f:
+                if "engine: dysmal " in line:
+                    sha = line.split("engine: dysmal ")[1].split()[0]
+                    if sha not in engines:
+                        engines.append(sha)
+    man_path = os.path.join(a.keep, "manifest.json")
+    manifest = {"format": "dysmal-start-states-1", "states": {}}
+    if os.path.exists(man_path):
+        with open(man_path) as f:
+            manifest = json.load(f)
+    manifest["states"][a.run] = {
+        "state": os.path.basename(path), "text_sha256": hashlib.sha256(text).hexdigest(),
+        "study": a.results, "run": f"run_{a.run}", "hold": a.hold, "step": stop, "time": end_time,
+        "rebuilt_from": {"commit": a.commit, "checkpoint_step": at_commit},
+        "engine_commits": engines,
+        "checked": f"holds 1-{a.hold} of the resumed summary.csv equal the study's, every column to the digit",
+        "command": f"workflow/scripts/rebuild_state.py --results {a.results} --run {a.run} --commit {a.commit} "
+                   f"--hold {a.hold} --out OUT --keep {a.keep}",
+    }
+    with open(man_path, "w") as f:
+        json.dump(manifest, f, indent=1, sort_keys=True)
+        f.write("\n")
+    print(f"rebuild_state.py: kept as {path} (recorded in {man_path})")
 
 
 if __name__ == "__main__":
