@@ -68,6 +68,14 @@ PROTOCOLS = {
 }
 RATES = PROTOCOLS["top"]["rates"]  # the study's own rates, to the digit (set by --protocol)
 START = "relaxed"
+PAIRED = False  # every variant from the seed's own states (the low protocol): set with --protocol
+# In a paired protocol a trajectory does not leave itself (the seed with a 1-ppm longer step,
+# `jitter`, gives the same window means to 1e-6 over the low protocol), so a plug sliding at a
+# steady stress has a window error of 0.01 % and any change of the wall films shows. A variant may
+# move one trajectory by RESOLUTION of the seed's value: a tenth of the smallest stress change per
+# rate step of the seed's flow curves at 14.6 -> 11.6 1/s (5.9-9.7 %, the top decade's
+# study_summary.csv), rounded down, so that no variant moves a located feature by a rate step.
+RESOLUTION = 0.005
 VARIANTS = {
     "seed": [],
     "fast": ["forces.2.k_e=1e4", "forces.3.k_e=1e4", "integrator.dt=2e-6"],
@@ -330,6 +338,18 @@ def noise_floor(seed_se, var_se, key, i):
     return 2 * (mean_se(s) ** 2 + mean_se(x) ** 2) ** 0.5
 
 
+def pair_bound(seed_se, var_se, key, i, run, spread):
+    """One trajectory's bound in a paired protocol: the larger of the seeds' spread and twice the
+    standard error of the difference of its two window means (NaN without block errors)."""
+    try:
+        a, b = seed_se[run][key][i], var_se[run][key][i]
+    except (TypeError, KeyError, IndexError):
+        return spread
+    if a is None or b is None:
+        return spread
+    return max(spread, 2 * (a * a + b * b) ** 0.5)
+
+
 def table(out, variants):
     seed = {r: rows_of(out, "seed", r) for r in RUNS}
     lines, csv_rows, fails = [], [], []
@@ -360,15 +380,31 @@ def table(out, variants):
                 x = [float(rows[r][i][key]) for r in RUNS]
                 ms, mx = statistics.mean(s), statistics.mean(x)
                 diff = mx - ms
-                spread = max(abs(s[0] - s[1]), abs(x[0] - x[1]))
+                # Paired (every variant from the seed's own states): the variant's spread is no
+                # bound, since it holds the variant's own effect on each trajectory.
+                spread = abs(s[0] - s[1]) if PAIRED else max(abs(s[0] - s[1]), abs(x[0] - x[1]))
                 floor = noise_floor(seed_se, var_se, key, i)
                 bound = max(spread, floor) if floor == floor else spread
                 good = abs(diff) <= bound or bound != bound  # (a quantity a hold cannot give: n/a)
-                ok &= good or v == "seed"
                 rel = diff / ms * 100 if ms else float("nan")
                 pct = (lambda q: q / abs(ms) * 100) if ms else (lambda q: float("nan"))
                 noise = f"; 2 SE {pct(floor):.1f} %" if floor == floor else ""
-                cells.append(f"{rel:+.1f} % ({pct(spread):.1f} %{noise}){'' if good else ' **out**'}")
+                cell = f"{rel:+.1f} % ({pct(spread):.1f} %{noise})"
+                if PAIRED:
+                    # each trajectory against its own seed run: within the seeds' spread or twice
+                    # the standard error of that one difference
+                    per = [max(pair_bound(seed_se, var_se, key, i, r, spread), RESOLUTION * abs(s[k]))
+                           for k, r in enumerate(RUNS)]
+                    good_runs = [abs(x[k] - s[k]) <= per[k] or per[k] != per[k] for k in range(len(RUNS))]
+                    good &= all(good_runs)
+                    cell += ("; per run " + " / ".join(f"{(x[k] - s[k]) / abs(s[k]) * 100 if s[k] else float('nan'):+.1f}"
+                                                       for k in range(len(RUNS)))
+                             + " % (" + " / ".join(f"{per[k] / abs(s[k]) * 100 if s[k] else float('nan'):.1f}"
+                                                  for k in range(len(RUNS))) + " %)")
+                    rec.update({f"{key}_per_run_diff": [x[k] - s[k] for k in range(len(RUNS))],
+                                f"{key}_per_run_bound": per})
+                ok &= good or v == "seed"
+                cells.append(cell + ("" if good else " **out**"))
                 rec.update({f"{key}_seed": ms, f"{key}_variant": mx, f"{key}_diff": diff, f"{key}_spread": spread,
                             f"{key}_noise_floor": floor, f"{key}_bound": bound})
             if i == 1 and START == "relaxed":  # run IV's transition: S rises from 116 to 92.1 1/s
@@ -404,8 +440,9 @@ def main():
     variants = a.variant or ["seed", "fast", "soft8", "every2"]
     if "seed" not in variants:
         variants = ["seed"] + variants
-    global RATES, START
+    global RATES, START, PAIRED
     RATES, START = PROTOCOLS[a.protocol]["rates"], PROTOCOLS[a.protocol]["start"]
+    PAIRED = START == "final"
     a.holds = a.holds or PROTOCOLS[a.protocol]["holds"]
     holds = [float(h) for h in a.holds.split(",")]
     if len(holds) != len(RATES) or min(holds) <= 0:

@@ -52,7 +52,7 @@ TEST_CASE("a preset fills in absent values and keeps the pipeline's own") {
   CHECK(resolved.contains("preset_applied"));
 }
 
-TEST_CASE("every preset loads on a minimal pipeline and fast sets k_e of every contact module") {
+TEST_CASE("every preset loads on a minimal pipeline; fast and low_rates set k_e of every contact module") {
   for (const auto& p : presets()) {
     json c = one_bubble();
     c["forces"].push_back({{"type", "segment_contact"}});
@@ -67,6 +67,12 @@ TEST_CASE("every preset loads on a minimal pipeline and fast sets k_e of every c
       CHECK(c["forces"][2]["k_e"] == 1e4);
       CHECK(c["forces"][3]["k_e"] == 1e4);
       CHECK(c["integrator"]["dt"] == 2e-6);
+    }
+    if (p.name == "low_rates") {  // the values docs/performance.md measured (Round 4)
+      CHECK(c["forces"][2]["k_e"] == 1e4);
+      CHECK(c["forces"][3]["k_e"] == 1e4);
+      CHECK(c["integrator"]["dt"] == 2e-6);
+      CHECK(c["budget"]["every"] == 100);
     }
   }
 }
@@ -102,5 +108,28 @@ TEST_CASE("seed_v1 runs version 1 of the spec and refuses a pipeline with post-s
     FAIL("no error");
   } catch (const ConfigError& e) {
     CHECK(e.path() == "post_step");
+  }
+}
+
+TEST_CASE("a preset sets post-step modules by type and refuses a differing value naming its path") {
+  json c = one_bubble();
+  c["post_step"] = json::array({{{"type", "redistribute"}}});
+  c["preset"] = "low_rates";
+  apply_preset(c);
+  CHECK(c["post_step"][0]["every"] == 4);
+  CHECK(c["post_step"][0]["max_step"] == 4e-5);
+  CHECK(c["preset_applied"]["set"].contains("post_step.0.every"));
+  json resolved;
+  Params root(c, "", &resolved);
+  CHECK_NOTHROW(load_pipeline(root, {""}));
+
+  json own = one_bubble();
+  own["post_step"] = json::array({{{"type", "redistribute"}, {"max_step", 5e-6}}});
+  own["preset"] = "low_rates";
+  try {
+    apply_preset(own);
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    CHECK(e.path() == "post_step.0.max_step");
   }
 }

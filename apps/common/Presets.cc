@@ -45,6 +45,23 @@ const std::vector<Preset>& presets() {
         {"integrator", "", "variant", "semi_implicit"},
         {"integrator", "", "dt", 2e-6}},
        {}},
+      {"low_rates",
+       // Where it holds and where it does not is measured in docs/performance.md ("Round 4").
+       "for wall rates of 11.6 1/s and below: films ten times softer (k_e = 1e4 Pa), dt = 2 us "
+       "and outline redistribution every 4 steps (the same largest node speed, 5 m/s), about 2.4 "
+       "times the simulated time per wall hour of seed there; from the seed's own states at 3.67 "
+       "and 1.16 1/s each trajectory's stress within 0.3 % of seed's (a plug sliding on its wall "
+       "films: +0.3 %), the other measures within their errors; in the top decade it is not the "
+       "same physics (fast alone weakens run IV's transition out of region D)",
+       {{"forces", "segment_contact", "k_e", 1e4},
+        {"forces", "wall_contact", "k_e", 1e4},
+        {"integrator", "", "type", "euler"},
+        {"integrator", "", "variant", "semi_implicit"},
+        {"integrator", "", "dt", 2e-6},
+        {"post_step", "redistribute", "every", 4},
+        {"post_step", "redistribute", "max_step", 4e-5},
+        {"budget", "", "every", 100}},
+       {}},
   };
   return list;
 }
@@ -100,12 +117,13 @@ void apply_preset(nlohmann::json& config) {
           section, fmt::format("preset \"{}\" is a model without \"{}\"; remove one of the two",
                                name, section));
   for (const auto& v : preset->values) {
-    if (v.section == "forces") {
-      if (!config.contains("forces") || !config["forces"].is_array()) continue;
-      auto& list = config["forces"];
+    if (v.section == "forces" || v.section == "post_step") {
+      // a list of modules: the value goes to every entry of the type (none: nothing to set)
+      if (!config.contains(v.section) || !config[v.section].is_array()) continue;
+      auto& list = config[v.section];
       for (std::size_t i = 0; i < list.size(); ++i)
         if (list[i].is_object() && list[i].value("type", "") == v.type)
-          fill(list[i], fmt::format("forces.{}", i), v);
+          fill(list[i], fmt::format("{}.{}", v.section, i), v);
     } else {
       if (!config.contains(v.section)) config[v.section] = nlohmann::json::object();
       if (!config[v.section].is_object()) continue;  // the section's own reader reports it

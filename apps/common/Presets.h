@@ -11,8 +11,8 @@
 namespace dysmal {
 
 struct PresetValue {
-  std::string section;  // "integrator", "materials", or "forces"
-  std::string type;     // for "forces": the module type it applies to (every entry of it)
+  std::string section;  // "integrator", "materials", "budget", "forces" or "post_step"
+  std::string type;     // for "forces" and "post_step": the module type (every entry of it)
   std::string key;
   nlohmann::json value;
 };

@@ -44,8 +44,8 @@ def apply_preset_in_place_of_run_values(pipeline, name, shear):
     if preset is None:
         fail(f"study preset '{name}' is not one of {', '.join(p['name'] for p in table)}")
     for v in preset["values"]:
-        if v["section"] == "forces":
-            for f in pipeline.get("forces", []):
+        if v["section"] in ("forces", "post_step"):  # lists of modules: every entry of the type
+            for f in pipeline.get(v["section"], []):
                 if f.get("type") == v["type"]:
                     f.pop(v["key"], None)
         else:
@@ -108,7 +108,8 @@ def main():
                      "step itself; give the run's integrator a dt instead")
         relax.setdefault("integrator", {})["dt"] = float(study["relax_dt"])
     sweep = copy.deepcopy(base)
-    sweep["description"] = f"{base.get('description', '')} [study {study['name']}: sweep from the relaxed state]"
+    start = (f"the state of {study['start_state']}" if study.get("start_state") else "the relaxed state")
+    sweep["description"] = f"{base.get('description', '')} [study {study['name']}: sweep from {start}]"
     del sweep["scene"]["foam"]
     sweep["scene"]["state"] = a.state
     sweep.pop("foam_relaxation", None)
