@@ -17,6 +17,9 @@ run_configs: examples/runs
 start_state: "workflow/results/lower_decade/start/state_{run}.json.gz"
 preset: low_rates       # k_e 1e4 Pa, dt 2 us, redistribution every 4 steps (apps/common/Presets.cc)
 threads: 1            # two runs side by side on 2 cores
+# The series compressed (.csv.gz) at 9 digits, so that a run stopped between sessions commits
+# little (docs/pipeline.md "output"; a finished run keeps none of them, docs/study.md "What is kept").
+output: {compress: true, precision: 9}
 protocol:
   rates: [9.214207522801665, 7.319105195970242, 5.813771910076358, 4.618043178420567, 3.6682420857953204, 2.913788260551113, 2.3145042853639004, 1.8384761032548915, 1.4603534776812341, 1.16]
   holds: [2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0]
