@@ -181,11 +181,41 @@ def main():
         json.dump(saved["state"], f)
     print(f"rebuild_state.py: holds 1-{a.hold} of the summary are the study's to the digit; the state at step "
           f"{stop} is {out_state}")
+    snapshot = snapshot_check(run_path, pipe, saved["state"], stop)
     if a.keep:
-        keep(a, saved["state"], at_commit=state_origin, stop=stop, end_time=end_time, log_path=log_path)
+        keep(a, saved["state"], at_commit=state_origin, stop=stop, end_time=end_time, log_path=log_path,
+             snapshot=snapshot)
 
 
-def keep(a, state, at_commit, stop, end_time, log_path):
+# The study's hold-end snapshots write positions to about 1e-10 m; a rebuilt state must sit on them.
+SNAPSHOT_TOLERANCE = 1e-9
+
+
+def snapshot_check(run_path, pipe, state, stop):
+    """A second, independent check where the study kept a snapshot at the rebuilt step: every node
+    of the state against the snapshot's points (x modulo the period). Returns what was found, or
+    None without such a snapshot; exits where they differ."""
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+    from dysmal.io import read_snapshot, series_path
+    path = series_path(os.path.join(run_path, "snapshots", f"snap_{stop:010d}.vtp"))
+    if path is None:
+        return None
+    points = read_snapshot(path).points
+    xs = [v for b in state["bubbles"] for v in b["x"]]
+    ys = [v for b in state["bubbles"] for v in b["y"]]
+    period = pipe["scene"]["box"]["length_x"]
+    worst = 0.0
+    for k, (x, y) in enumerate(zip(xs, ys)):
+        dx = points[k][0] - x
+        dx -= period * round(dx / period)
+        worst = max(worst, abs(dx), abs(points[k][1] - y))
+    if worst > SNAPSHOT_TOLERANCE:
+        fail(f"the rebuilt state's nodes are up to {worst:.3g} m from the study's snapshot {path}")
+    print(f"rebuild_state.py: every node within {worst:.2g} m of the study's snapshot {path}")
+    return f"every node within {worst:.2g} m of {path} (the snapshot's precision: {SNAPSHOT_TOLERANCE:g} m)"
+
+
+def keep(a, state, at_commit, stop, end_time, log_path, snapshot):
     """The state gzipped (mtime 0: the same state gives the same bytes) as KEEP/state_RUN.json.gz,
     and its record in KEEP/manifest.json: where it came from, which engine rebuilt it, and what
     was checked."""
@@ -213,7 +243,8 @@ def keep(a, state, at_commit, stop, end_time, log_path):
         "study": a.results, "run": f"run_{a.run}", "hold": a.hold, "step": stop, "time": end_time,
         "rebuilt_from": {"commit": a.commit, "checkpoint_step": at_commit},
         "engine_commits": engines,
-        "checked": f"holds 1-{a.hold} of the resumed summary.csv equal the study's, every column to the digit",
+        "checked": f"holds 1-{a.hold} of the resumed summary.csv equal the study's, every column to the digit"
+                   + (f"; {snapshot}" if snapshot else ""),
         "command": f"workflow/scripts/rebuild_state.py --results {a.results} --run {a.run} --commit {a.commit} "
                    f"--hold {a.hold} --out OUT --keep {a.keep}",
     }
