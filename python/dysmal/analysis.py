@@ -7,6 +7,9 @@ scripts import it from the source tree (python/) as the package does.
     ellipse_of(xs, ys)             a bubble outline's second-moment ellipse, as the engine's
     by_slope, by_order, transition, interp_loglog, spread, alternation, MIN_RISE
                                    the flow curve's transition out of region D
+    herschel_bulkley(rates, stresses), bootstrap(groups, fit)
+                                   the slow flow's tau_y + K gamma^n, with intervals over
+                                   resampled holds and trajectories (regions A and B)
 
 The ellipse (was scripts/shape.py):
 The second-moment ellipse of a bubble's outline, as engine/Geometry.cc computes it (one fit
@@ -230,3 +233,75 @@ def alternation(velocities, skip=3):
     if not m > 0:
         return None
     return sum(abs(a - b) for a, b in zip(d, d[1:])) / (len(d) - 1) / m
+
+
+# Regions A and B of the paper's flow curve (docs/study.md, "The lower decade"): the yield stress
+# and the Herschel-Bulkley exponent of the slow flow, fitted to tau = tau_y + K gamma^n.
+
+def herschel_bulkley(rates, stresses, n_range=(0.05, 3.0)):
+    """The least-squares fit of tau = tau_y + K gamma^n to positive (rate, stress) points, in
+    relative terms (each residual over its stress, so that a decade of stress weighs the same
+    everywhere): a dict {tau_y, K, n, rms} with tau_y >= 0 and K > 0, rms the relative residuals'
+    root mean square; None with fewer than 3 usable points. For each n the model is linear in
+    (tau_y, K), solved exactly; n is found on a grid of 0.005 and refined by golden section. Where
+    the best tau_y would be negative it is held at 0 (a power law)."""
+    pts = [(g, t) for g, t in zip(rates, stresses) if g > 0 and t > 0]
+    if len(pts) < 3:
+        return None
+
+    def solve(n):
+        # minimise sum ((tau_y + K g^n - t) / t)^2: the normal equations of (tau_y, K)
+        a11 = a12 = a22 = b1 = b2 = 0.0
+        for g, t in pts:
+            u, w = 1.0 / t, g ** n / t
+            a11, a12, a22 = a11 + u * u, a12 + u * w, a22 + w * w
+            b1, b2 = b1 + u, b2 + w
+        det = a11 * a22 - a12 * a12
+        ty, k = ((b1 * a22 - b2 * a12) / det, (a11 * b2 - a12 * b1) / det) if det > 0 else (-1.0, 0.0)
+        if ty < 0 or k <= 0:  # a power law through the points (tau_y = 0)
+            ty, k = 0.0, b2 / a22
+        res = sum(((ty + k * g ** n - t) / t) ** 2 for g, t in pts)
+        return res, ty, k
+
+    lo, hi = n_range
+    grid = [lo + 0.005 * i for i in range(int((hi - lo) / 0.005) + 1)]
+    best = min(grid, key=lambda n: solve(n)[0])
+    a, b = max(lo, best - 0.005), min(hi, best + 0.005)
+    phi = (math.sqrt(5) - 1) / 2
+    for _ in range(40):
+        c, d = b - phi * (b - a), a + phi * (b - a)
+        if solve(c)[0] < solve(d)[0]:
+            b = d
+        else:
+            a = c
+    n = (a + b) / 2
+    res, ty, k = solve(n)
+    return {"tau_y": ty, "K": k, "n": n, "rms": math.sqrt(res / len(pts))}
+
+
+def bootstrap(groups, fit, draws=1000, seed=1):
+    """Percentile intervals of a fit's parameters over resampled data: `groups` is a list of lists
+    of points (one list per trajectory or run); each draw takes as many groups as there are, with
+    replacement, and within each group as many of its points as it has, with replacement (holds
+    and trajectories), and fits them with fit(points) -> dict or None. Returns {parameter: (the
+    fit to all the data, 2.5 %, 97.5 %)} and how many draws gave a fit. Seeded: the same data give
+    the same intervals."""
+    import random
+    rng = random.Random(seed)
+    whole = fit([p for g in groups for p in g])
+    if whole is None:
+        return None, 0
+    got = {k: [] for k in whole}
+    for _ in range(draws):
+        pick = [groups[rng.randrange(len(groups))] for _ in groups]
+        pts = [g[rng.randrange(len(g))] for g in pick for _ in g]
+        f = fit(pts)
+        if f is not None:
+            for k in got:
+                got[k].append(f[k])
+    ok = len(got[next(iter(got))])
+
+    def pct(values, q):
+        v = sorted(values)
+        return v[min(len(v) - 1, max(0, int(round(q * (len(v) - 1)))))] if v else float("nan")
+    return {k: (whole[k], pct(got[k], 0.025), pct(got[k], 0.975)) for k in whole}, ok

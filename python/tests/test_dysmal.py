@@ -323,3 +323,31 @@ def test_the_analysis_against_hand_computed_values():
     (cx, cy), a, b, theta = analysis.ellipse_of(list(xs), list(ys))
     assert (cx, cy) == (pytest.approx(5), pytest.approx(-2)) and theta == pytest.approx(math.pi / 6)
     assert a == pytest.approx(3, rel=1e-3) and b == pytest.approx(1, rel=1e-3)  # the polygon's moments
+
+
+def test_herschel_bulkley_fit_and_its_bootstrap():
+    from dysmal import analysis
+    rates = [10 ** (k / 10) for k in range(-10, 11)]  # two decades, 10 per decade, as the study's
+    # noise-free points give the parameters back (the fit is exact in (tau_y, K) for each n)
+    f = analysis.herschel_bulkley(rates, [0.5 + 0.8 * g ** 0.5 for g in rates])
+    assert f["tau_y"] == pytest.approx(0.5, abs=1e-6) and f["K"] == pytest.approx(0.8, rel=1e-6)
+    assert f["n"] == pytest.approx(0.5, abs=1e-6) and f["rms"] < 1e-8
+    # a power law: no yield stress; a curve that would need a negative one is held at tau_y = 0
+    assert analysis.herschel_bulkley(rates, [2 * g ** 0.7 for g in rates])["tau_y"] == pytest.approx(0, abs=1e-8)
+    held = analysis.herschel_bulkley(rates, [max(2 * g ** 0.7 - 0.05, 0.01) for g in rates])
+    assert held["tau_y"] == 0 and held["rms"] > 0
+    assert analysis.herschel_bulkley([1, 2], [1, 2]) is None
+    # three trajectories with 1 % noise: the 95 % intervals hold the truth, are of the noise's
+    # size (a 1 % error over two decades moves n by a few hundredths), and repeat with the seed
+    import random
+    rng = random.Random(3)
+    groups = [[(g, (0.5 + 0.8 * g ** 0.5) * (1 + 0.01 * rng.gauss(0, 1))) for g in rates] for _ in range(3)]
+
+    def fit(pts):
+        return analysis.herschel_bulkley([p[0] for p in pts], [p[1] for p in pts])
+    ci, ok = analysis.bootstrap(groups, fit, draws=200)
+    assert ok == 200
+    for key, truth in (("tau_y", 0.5), ("K", 0.8), ("n", 0.5)):
+        whole, lo, hi = ci[key]
+        assert lo <= truth <= hi and hi - lo < 0.2 * truth
+    assert analysis.bootstrap(groups, fit, draws=200) == (ci, ok)
