@@ -67,6 +67,10 @@ if(DYSMAL_PYTHON3)
   # summaries with a known kink, a known rise of the nematic order and a known spread.
   add_test(NAME "study figures: flow_curve.py locates a known transition and a known spread"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/flow_curve_check.py)
+  # Regions A and B: the Herschel-Bulkley fit, its intervals and the S step on a made-up summary.
+  add_test(NAME "study analysis: slow_flow.py fits a known Herschel-Bulkley curve and finds a known S step"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/slow_flow_check.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/slow_flow_check)
   # Every hold's steadiness in a study's summary: a ramp and a constant with known halves.
   add_test(NAME "study summary: summarize.py gives each hold's halves test and drift as by hand"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/summarize_check.py
