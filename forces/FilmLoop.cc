@@ -25,25 +25,30 @@ void FilmLoop::rebuild(const State& s, const SegmentNeighbours& list, ThreadPool
     Block& blk = blocks_[t];
     const auto [n0, n1] = ThreadPool::block(n, t, threads);
     const int lo = int(n0), hi = int(n1);
-    blk.unsorted.clear();
     const auto& bubble = s.nodes.bubble;
-    auto emit = [&](int node, int other, int seg, int end) {
-      if (node >= lo && node < hi) blk.unsorted.push_back({node, other, seg, end});
+    // The counting sort in two passes over the pairs (count, then place), each emitting the
+    // candidates in the same order, so that no unsorted copy is kept: each node's bucket holds
+    // its candidates in the pairs' order, as a stable sort of such a copy would.
+    auto each = [&](auto&& emit) {
+      for (const SegmentPair& pr : list.pairs()) {
+        const int ba = bubble[pr.a], bb = bubble[pr.b];
+        if (ba == bb) continue;  // the film law acts between bubbles only
+        const int na = list.next(pr.a), nb = list.next(pr.b);
+        emit(pr.a, bb, pr.b, nb);
+        emit(na, bb, pr.b, nb);
+        emit(pr.b, ba, pr.a, na);
+        emit(nb, ba, pr.a, na);
+      }
     };
-    for (const SegmentPair& pr : list.pairs()) {
-      const int ba = bubble[pr.a], bb = bubble[pr.b];
-      if (ba == bb) continue;  // the film law acts between bubbles only
-      const int na = list.next(pr.a), nb = list.next(pr.b);
-      emit(pr.a, bb, pr.b, nb);
-      emit(na, bb, pr.b, nb);
-      emit(pr.b, ba, pr.a, na);
-      emit(nb, ba, pr.a, na);
-    }
     blk.bucket.assign(n1 - n0 + 1, 0);
-    for (const NodeSegmentCandidate& c : blk.unsorted) ++blk.bucket[c.node - lo + 1];
+    each([&](int node, int, int, int) {
+      if (node >= lo && node < hi) ++blk.bucket[node - lo + 1];
+    });
     for (std::size_t i = 0; i < n1 - n0; ++i) blk.bucket[i + 1] += blk.bucket[i];
-    blk.sorted.resize(blk.unsorted.size());
-    for (const NodeSegmentCandidate& c : blk.unsorted) blk.sorted[blk.bucket[c.node - lo]++] = c;
+    blk.sorted.resize(blk.bucket[n1 - n0]);
+    each([&](int node, int other, int seg, int end) {
+      if (node >= lo && node < hi) blk.sorted[blk.bucket[node - lo]++] = {node, other, seg, end};
+    });
     std::size_t begin = 0;  // bucket[i] is now the end of node i's bucket
     for (std::size_t i = 0; i < n1 - n0; ++i) {
       std::sort(blk.sorted.begin() + begin, blk.sorted.begin() + blk.bucket[i]);
@@ -63,8 +68,9 @@ void FilmLoop::rebuild(const State& s, const SegmentNeighbours& list, ThreadPool
   std::size_t m = 0, groups = 0;
   for (Block& blk : blocks_)
     blk.offset = m, blk.group_offset = groups, m += blk.sorted.size(), groups += blk.groups.size();
-  candidates_.resize(m);
-  node_.resize(m), segment_.resize(m), end_.resize(m), other_.resize(m), gap_.resize(m);
+  candidate_count_ = m;
+  node_.resize(m), segment_.resize(m), end_.resize(m), gap_.resize(m);
+  group_other_.resize(groups);
   fnode_.resize(m), fsegment_.resize(m), fend_.resize(m);
   group_start_.resize(groups + 1);
   group_start_[groups] = static_cast<int>(m);
@@ -74,12 +80,12 @@ void FilmLoop::rebuild(const State& s, const SegmentNeighbours& list, ThreadPool
     for (std::size_t k = 0; k < blk.sorted.size(); ++k) {
       const NodeSegmentCandidate& c = blk.sorted[k];
       const std::size_t at = blk.offset + k;
-      candidates_[at] = c;
-      node_[at] = c.node, segment_[at] = c.segment, end_[at] = c.segment_end,
-      other_[at] = c.other_bubble;
+      node_[at] = c.node, segment_[at] = c.segment, end_[at] = c.segment_end;
     }
-    for (std::size_t g = 0; g < blk.groups.size(); ++g)
+    for (std::size_t g = 0; g < blk.groups.size(); ++g) {
       group_start_[blk.group_offset + g] = static_cast<int>(blk.offset + blk.groups[g]);
+      group_other_[blk.group_offset + g] = blk.sorted[blk.groups[g]].other_bubble;
+    }
   };
   if (pool && threads > 1)
     pool->run(place_block);
@@ -118,7 +124,7 @@ FilmLoop::Range FilmLoop::filter_block(const State& s, double reach, std::size_t
       fc += keep[k] != 0;
     }
     fgroup_begin_[fg] = static_cast<int>(begin), fgroup_end_[fg] = static_cast<int>(fc);
-    fgroup_other_[fg] = other_[group_start_[g]];
+    fgroup_other_[fg] = group_other_[g];
     fg += fc != begin;
   }
   return {g0, fg, c0, fc};
@@ -126,9 +132,18 @@ FilmLoop::Range FilmLoop::filter_block(const State& s, double reach, std::size_t
 
 void FilmLoop::Scratch::resize(std::size_t n) {
   for (auto* v : {&node, &segment, &end, &other}) v->resize(n);
+}
+
+FilmLoop::ChunkForces::ChunkForces() {
   for (auto* v : {&node_x, &node_y, &prev_x, &prev_y, &next_x, &next_y, &s0_x, &s0_y, &s1_x, &s1_y,
                   &energy, &dissipated, &gap, &inside})
-    v->resize(n);
+    v->resize(kChunk);
+}
+
+FilmForceOutput FilmLoop::ChunkForces::view() {
+  return {node_x.data(), node_y.data(),     prev_x.data(), prev_y.data(), next_x.data(),
+          next_y.data(), s0_x.data(),       s0_y.data(),   s1_x.data(),   s1_y.data(),
+          energy.data(), dissipated.data(), gap.data(),    inside.data()};
 }
 
 FilmTally FilmLoop::evaluate_groups(const State& s, const ContactParams& p, const Range& r,
@@ -166,44 +181,45 @@ FilmTally FilmLoop::evaluate_groups(const State& s, const ContactParams& p, cons
       x.data(),     y.data(),     vx.data(),    vy.data(),   w.node.data(), w.segment.data(),
       w.end.data(), prev_.data(), next_.data(), in.length_x, p.depth,       p.k_e,
       p.d_e,        p.d_int,      p.viscosity,  p.l_floor,   p.tangential};
-  const FilmForceOutput out{w.node_x.data(), w.node_y.data(), w.prev_x.data(), w.prev_y.data(),
-                            w.next_x.data(), w.next_y.data(), w.s0_x.data(),   w.s0_y.data(),
-                            w.s1_x.data(),   w.s1_y.data(),   w.energy.data(), w.dissipated.data(),
-                            w.gap.data(),    w.inside.data()};
   // Passes 2b and 2c chunk by chunk, so that the chunk's 14 output arrays (some 57 kB at 512
   // contacts) are still in cache when 2c reads them: over all contacts at once they are 14
-  // doubles a node, 17 MB for 3840 bubbles, and they left the L2 cache between the passes
-  // (docs/performance.md, "Scale"). Each contact's film is its own, and 2c still takes them in
-  // order: the same bits.
-  constexpr std::size_t kChunk = 512;
+  // doubles a contact, 17 MB for 3840 bubbles, and they left the L2 cache between the passes
+  // (docs/performance.md, "Scale"). They are this thread's chunk buffer, written from its slot 0
+  // (the kernel given the chunk's contacts from their first). Each contact's film is its own,
+  // and 2c still takes them in order: the same bits.
+  thread_local ChunkForces chunk_forces;
+  const FilmForceOutput out = chunk_forces.view();
   for (std::size_t chunk = g0; chunk < contacts; chunk += kChunk) {
     const std::size_t chunk_end = std::min(contacts, chunk + kChunk);
-    film_contact_forces(fin, chunk, chunk_end, out);
-    tally_contacts(w, chunk, chunk_end, tally, fx, fy);
+    FilmForceInput at = fin;
+    at.node = w.node.data() + chunk, at.segment = w.segment.data() + chunk,
+    at.end = w.end.data() + chunk;
+    film_contact_forces(at, 0, chunk_end - chunk, out);
+    tally_contacts(w, chunk_forces, chunk, chunk_end, tally, fx, fy);
   }
   return tally;
 }
 
 // Pass 2c for contacts [c0, c1): the tally and the sums, contact by contact in order.
-void FilmLoop::tally_contacts(const Scratch& w, std::size_t c0, std::size_t c1, FilmTally& tally,
-                              double* fx, double* fy) const {
-  for (std::size_t c = c0; c < c1; ++c) {
+void FilmLoop::tally_contacts(const Scratch& w, const ChunkForces& f, std::size_t c0,
+                              std::size_t c1, FilmTally& tally, double* fx, double* fy) const {
+  for (std::size_t c = c0, q = 0; c < c1; ++c, ++q) {
     const int i = w.node[c], j = w.segment[c], j1 = w.end[c];
-    if (w.inside[c] != 0) {
+    if (f.inside[q] != 0) {
       if (!tally.crossing) tally.crossing = std::make_pair(i, w.other[c]);
       continue;
     }
     ++tally.contacts;
-    tally.min_film = std::min(tally.min_film, w.gap[c]);
-    tally.dissipated += w.dissipated[c];
-    tally.energy += w.energy[c];
+    tally.min_film = std::min(tally.min_film, f.gap[q]);
+    tally.dissipated += f.dissipated[q];
+    tally.energy += f.energy[q];
     if (!fx) continue;
     const int ip = prev_[i], in_ = next_[i];
-    fx[i] += w.node_x[c], fy[i] += w.node_y[c];
-    fx[ip] += w.prev_x[c], fy[ip] += w.prev_y[c];
-    fx[in_] += w.next_x[c], fy[in_] += w.next_y[c];
-    fx[j] += w.s0_x[c], fy[j] += w.s0_y[c];
-    fx[j1] += w.s1_x[c], fy[j1] += w.s1_y[c];
+    fx[i] += f.node_x[q], fy[i] += f.node_y[q];
+    fx[ip] += f.prev_x[q], fy[ip] += f.prev_y[q];
+    fx[in_] += f.next_x[q], fy[in_] += f.next_y[q];
+    fx[j] += f.s0_x[q], fy[j] += f.s0_y[q];
+    fx[j1] += f.s1_x[q], fy[j1] += f.s1_y[q];
   }
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "forces/ContactParams.h"
+#include "forces/FilmKernel.h"
 #include "forces/SegmentNeighbours.h"
 
 namespace dysmal {
@@ -47,7 +48,7 @@ class FilmLoop {
   FilmTally evaluate(const State& s, const ContactParams& p, ThreadPool* pool,
                      std::vector<std::vector<double>>* fx,
                      std::vector<std::vector<double>>* fy) const;
-  const std::vector<NodeSegmentCandidate>& candidates() const { return candidates_; }
+  std::size_t candidate_count() const { return candidate_count_; }
   long long filters() const { return filters_; }  // how many times the filter was made
   std::size_t near_candidates() const {           // kept by the filter (all thread blocks)
     std::size_t k = 0;
@@ -64,18 +65,18 @@ class FilmLoop {
   Range filter_block(const State& s, double reach, std::size_t g0, std::size_t g1) const;
   FilmTally evaluate_groups(const State& s, const ContactParams& p, const Range& r, double* fx,
                             double* fy) const;
-  std::vector<NodeSegmentCandidate> candidates_;
+  std::size_t candidate_count_ = 0;
   // Rebuild's scratch, one per thread block of nodes.
   struct Block {
-    std::vector<NodeSegmentCandidate> unsorted, sorted;
+    std::vector<NodeSegmentCandidate> sorted;
     std::vector<int> bucket, groups;
     std::size_t offset = 0, group_offset = 0;
   };
   std::vector<Block> blocks_;
   // The candidates again as structure of arrays for the vectorised gap pass (FilmKernel.h),
   // and the groups: group g (one node against the segments of one other bubble) is candidates
-  // [group_start_[g], group_start_[g + 1]).
-  std::vector<int> node_, segment_, end_, other_, group_start_;
+  // [group_start_[g], group_start_[g + 1]), against bubble group_other_[g].
+  std::vector<int> node_, segment_, end_, group_start_, group_other_;
   // The filter: of those, the candidates whose segment's bounding box was within range +
   // kFilterSkin (in units of the range) of the node when the filter was made, and their groups
   // (begin, end, other bubble). Exact while no node has moved half the filter's skin since:
@@ -90,17 +91,26 @@ class FilmLoop {
   mutable std::vector<double> gap_;  // per candidate, this step's gap (INFINITY: out of range)
   std::vector<int> prev_, next_;     // per node, its ring neighbours
   std::uint64_t links_topology_ = ~std::uint64_t(0);  // State::topology they were made at
-  // This step's contacts (at most one per group; thread t writes from its first group on) and
-  // their forces, as structure of arrays (FilmKernel.h's FilmForceOutput).
+  // This step's contacts (at most one per group; thread t writes from its first group on).
   struct Scratch {
     std::vector<int> node, segment, end, other;
-    std::vector<double> node_x, node_y, prev_x, prev_y, next_x, next_y, s0_x, s0_y, s1_x, s1_y,
-        energy, dissipated, gap, inside;
     void resize(std::size_t n);
   };
-  // evaluate_groups' last pass over contacts [c0, c1) of w: the tally and the force sums.
-  void tally_contacts(const Scratch& w, std::size_t c0, std::size_t c1, FilmTally& tally,
-                      double* fx, double* fy) const;
+  // One chunk's forces, as structure of arrays (FilmKernel.h's FilmForceOutput): kChunk
+  // contacts at a time, each thread its own (evaluate_groups), so that they stay in cache
+  // between the kernel that writes them and the pass that adds them, and cost 14 doubles per
+  // chunk slot rather than per contact.
+  static constexpr std::size_t kChunk = 512;
+  struct ChunkForces {
+    std::vector<double> node_x, node_y, prev_x, prev_y, next_x, next_y, s0_x, s0_y, s1_x, s1_y,
+        energy, dissipated, gap, inside;
+    ChunkForces();
+    FilmForceOutput view();
+  };
+  // evaluate_groups' last pass over contacts [c0, c1) of w, whose forces are f's from slot 0:
+  // the tally and the force sums.
+  void tally_contacts(const Scratch& w, const ChunkForces& f, std::size_t c0, std::size_t c1,
+                      FilmTally& tally, double* fx, double* fy) const;
   mutable Scratch scratch_;
   mutable std::vector<FilmTally> tallies_;
 };

@@ -158,7 +158,7 @@ class SegmentContact : public Force, public HealthCheck {
     s.contacts.bubble_pairs = total.contacts;
     s.contacts.min_film_bubble = total.min_film;
     s.contacts.dissipated_bubble = total.dissipated;
-    s.contacts.film_candidates = static_cast<long long>(film_loop_.candidates().size());
+    s.contacts.film_candidates = static_cast<long long>(film_loop_.candidate_count());
     s.contacts.film_candidates_near = static_cast<long long>(film_loop_.near_candidates());
     s.contacts.film_filters = film_loop_.filters();
     if (total.crossing && !crossing_)

@@ -52,7 +52,9 @@ TEST_CASE("a preset fills in absent values and keeps the pipeline's own") {
   CHECK(resolved.contains("preset_applied"));
 }
 
-TEST_CASE("every preset loads on a minimal pipeline; fast and low_rates set k_e of every contact module") {
+TEST_CASE(
+    "every preset loads on a minimal pipeline; fast and low_rates set k_e of every contact "
+    "module") {
   for (const auto& p : presets()) {
     json c = one_bubble();
     c["forces"].push_back({{"type", "segment_contact"}});
