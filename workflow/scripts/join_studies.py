@@ -19,6 +19,9 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from summarize import hold_lengths  # noqa: E402
+
 FACTS = ["viscosity", "surface_tension", "bubbles", "mean_diameter"]
 
 
@@ -36,17 +39,11 @@ def rows_by_run(path):
     return columns, out
 
 
-def first_hold(results, run, rate):
-    """The second study's first hold (s), from its run's pipeline."""
+def first_hold(results, run, rows):
+    """The second study's first hold (s), from its run's pipeline (summarize.py's rule)."""
     with open(os.path.join(results, f"run_{run}", "pipeline.json")) as f:
         protocol = json.load(f)["protocol"]
-    if "holds" in protocol:
-        return float(protocol["holds"][0])
-    if "hold_strain" in protocol:
-        h = float(protocol["hold_strain"]) / rate
-        h = max(h, float(protocol.get("hold_min") or 0))
-        return min(h, float(protocol["hold_max"])) if protocol.get("hold_max") else h
-    return float(protocol.get("hold", 2.0))
+    return hold_lengths(protocol, rows)[0]
 
 
 def main():
@@ -71,7 +68,7 @@ def main():
         if len(head) < a.holds:
             fail(f"run {run}: {a.first} has {len(head)} holds, not {a.holds}")
         end = float(head[-1]["hold_end_time"])
-        want = end + first_hold(a.then, run, float(tail[0]["wall_shear_rate"]))
+        want = end + first_hold(a.then, run, tail)
         if not math.isclose(float(tail[0]["hold_end_time"]), want, rel_tol=0, abs_tol=1e-6):
             fail(f"run {run}: {a.then}'s first hold ends at {tail[0]['hold_end_time']} s, not one hold after "
                  f"{a.first}'s hold {a.holds} ({end} s): it did not go on from that state")
