@@ -6,8 +6,9 @@ decade"): per run, and for all runs together in the dimensionless form,
   rate where B is taken to end), against the FOAM's shear rate: slip at the walls is left out by
   using the rate the bulk actually shears at, so tau_y is the stress at which the bulk stops;
   with 95 % intervals from a seeded bootstrap over the holds (and, for all runs together, over
-  the runs: dysmal.analysis.bootstrap). Holds whose foam rate is not positive (a plug at rest)
-  cannot enter the fit and are listed;
+  the runs: dysmal.analysis.bootstrap). Plugs (the bulk shearing at less than 1 % of the walls'
+  rate: a solid sliding on its wall films, whose stress is the films' friction) are left out of
+  the fit and listed;
 - the sensitivity to where B ends: the same fit with the upper rate one and two rate steps lower;
 - the largest change of the nematic order S between neighbouring holds below --upper (the
   paper's abrupt change at the A/B transition), its size and where;
@@ -22,6 +23,15 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 from dysmal.analysis import bootstrap, herschel_bulkley  # noqa: E402
+
+
+# A plug: the bulk shears at less than this fraction of the walls' rate; its stress is the walls'
+# films' friction on a sliding solid, not the foam's flow, so it is left out of the fit.
+PLUG = 0.01
+
+
+def plug(r):
+    return not float(r["foam_shear_rate"]) > PLUG * float(r["wall_shear_rate"])
 
 
 def fit_points(pts):
@@ -55,9 +65,8 @@ def main():
     for run, rs in runs.items():
         for u in uppers:
             sel = [r for r in rs if float(r["wall_shear_rate"]) <= u * (1 + 1e-9)]
-            pts = [(float(r["foam_shear_rate"]), float(r["shear_stress"])) for r in sel
-                   if float(r["foam_shear_rate"]) > 0]
-            plugs = [r["wall_shear_rate"] for r in sel if not float(r["foam_shear_rate"]) > 0]
+            pts = [(float(r["foam_shear_rate"]), float(r["shear_stress"])) for r in sel if not plug(r)]
+            plugs = [r["wall_shear_rate"] for r in sel if plug(r)]
             unsteady = [r["wall_shear_rate"] for r in sel if r.get("steady") == "no"]
             # (three parameters: a fit needs four holds at least to have a residual)
             ci, _ = bootstrap([pts], fit_points, draws=a.draws) if len(pts) >= 4 else (None, 0)
@@ -66,7 +75,7 @@ def main():
             print(f"| {run} | {u:.4g} | {len(pts)} | " + " | ".join(cells)
                   + f" | {', '.join(plugs) or '-'} | {', '.join(unsteady) or '-'} |")
             groups_dimless[u].append([(float(r["capillary_number"]), float(r["stress_dimless"])) for r in sel
-                                      if float(r["capillary_number"]) > 0])
+                                      if not plug(r) and float(r["capillary_number"]) > 0])
     print()
     print("All runs together, tau<d>/sigma = tau_y' + K' Ca^n (bootstrap over runs and holds):")
     print("| upper wall rate (1/s) | points | tau_y<d>/sigma | K' | n | rms |")
