@@ -26,7 +26,7 @@ observables:
   layering: {every: 500, series_every: 5000}
   health: {every: 500}
   wall_slip: {every: 500}
-  snapshots: {every: 0}
+  snapshots: {every: 0, at_hold_ends: [2.4991442404369844]}
 resources:
   sweep: {mem_mb: 2000, runtime: 120}
   relax: {mem_mb: 500, runtime: 5}
