@@ -88,6 +88,9 @@ def main():
     manifest_path = os.path.join(res, "manifest.json")
     manifest = json.load(open(manifest_path))
     a = next(r for r in manifest["runs"] if r["run"] == "run_A")
+    check(".dysmal.lock" not in left and all(f["path"] != ".dysmal.lock" for f in a["files"]),
+          "the engine's folder lock is neither kept nor recorded (a record of it as kept fails the policy "
+          "check in a clone, where git ignores it)")
     series = [f["path"] for f in a["files"] if "prefixes" in f]
     check(sorted(series) == ["deformation.csv", "foam_shear_rate.csv", "health.csv", "wall_stress.csv"],
           f"the manifest holds run_A's series' digests: {series}")

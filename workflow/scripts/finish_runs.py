@@ -178,8 +178,9 @@ def finish_run(results, run_dir, old, dry_run):
         for n in sorted(names):
             path = os.path.join(root, n)
             rel = os.path.relpath(path, run_dir)
-            if n.endswith(".tmp"):
+            if n.endswith(".tmp") or n == ".dysmal.lock":  # (the engine's folder lock: empty, not an output)
                 remove.append(path)
+                files.pop(rel, None)
                 continue
             series = is_series(path) and n not in KEEP_NAMES
             kept = not (series or n.endswith(".dat"))
