@@ -64,8 +64,8 @@ target_link_libraries(dysmal_core PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog n
   Threads::Threads ZLIB::ZLIB ${CMAKE_DL_LIBS})
 
 # What the command-line programs share and the engine does not need (application policy):
-# config loading with --set, logging, exit codes, the named presets (apps/common/).
-add_library(dysmal_app_support OBJECT apps/common/AppSupport.cc apps/common/Presets.cc)
+# config loading with --set, logging, exit codes, the named presets (support/).
+add_library(dysmal_app_support OBJECT support/AppSupport.cc support/Presets.cc)
 target_link_libraries(dysmal_app_support PUBLIC dysmal_core)
 
 # Executables export their symbols so that plugins (dlopen'ed) find the registries.

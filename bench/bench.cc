@@ -38,7 +38,7 @@
 #include "engine/Geometry.h"
 #include "engine/Output.h"
 #include "engine/Pipeline.h"
-#include "forces/FilmKernel.h"
+#include "engine/Simd.h"
 
 using namespace dysmal;
 
@@ -277,8 +277,8 @@ int main(int argc, char** argv) {
       "standard scene: %zu bubbles, %zu nodes, wall shear rate %g 1/s (dt: the measured "
       "pipeline's, on each result line)\n",
       pack.bubble_count(), pack.node_count(), g_rate);
-  std::printf("film kernel: %s instructions (DYSMAL_SIMD=sse2, avx2 or avx512 chooses)\n",
-              film_kernel_isa());
+  std::printf("vector kernels: %s instructions (DYSMAL_SIMD=sse2, avx2 or avx512 chooses)\n",
+              simd::active_name());
   Result best;
   int best_threads = 1;
   for (int threads : thread_counts) {

@@ -174,7 +174,7 @@ void check_room_for_films(const Simulation& sim, const std::string& where) {
 LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   LoadedPipeline out;
   root.text("description", "");
-  if (root.has("preset")) {  // expanded by apply_preset (apps/common/Presets.h) before loading
+  if (root.has("preset")) {  // expanded by apply_preset (support/Presets.h) before loading
     root.text("preset", std::nullopt);
     if (!root.has("preset_applied"))
       root.fail("preset", "this loader does not expand presets (apply_preset was not called)");

@@ -1,7 +1,7 @@
 #pragma once
 // A polite stop: SIGTERM (what SLURM sends before SIGKILL at a time limit) or SIGINT (Ctrl-C)
 // sets a flag that a run checks at every step boundary, so that it can write a checkpoint there
-// and exit with kStoppedBySignal (apps/common/AppSupport.h: 75) instead of losing the work since
+// and exit with kStoppedBySignal (support/AppSupport.h: 75) instead of losing the work since
 // its last periodic checkpoint. A second signal of the same kind while the first is being handled
 // ends the process at once (the default action), so that a stuck run can still be stopped.
 #include <csignal>

@@ -1,17 +1,15 @@
-// The film law's vectorised candidate pass and the dispatch of every vectorised kernel: see
-// FilmKernel.h. Compiled with -O3 -ffp-contract=off -fno-math-errno -fno-trapping-math
-// (CMakeLists.txt): -O3 for GCC's full vectoriser (at -O2 it only vectorises loops that need no
-// runtime checks or gathers); -fno-math-errno so that sqrt is the instruction, not a call kept for
-// errno; -fno-trapping-math so that comparisons may be evaluated in every lane (GCC 12 would not
-// if-convert the loop for SSE2 or AVX2 without it: "control flow in loop"). None of them
-// changes a value: no reassociation, no fused operations, no approximations.
+// The film law's vectorised passes (FilmKernel.h), built per instruction set and chosen by
+// the engine's one dispatch (engine/Simd.h). Compiled with -O3 -ffp-contract=off -fno-math-errno
+// -fno-trapping-math (CMakeLists.txt): -O3 for GCC's full vectoriser (at -O2 it only vectorises
+// loops that need no runtime checks or gathers); -fno-math-errno so that sqrt is the instruction,
+// not a call kept for errno; -fno-trapping-math so that comparisons may be evaluated in every lane
+// (GCC 12 would not if-convert the loop for SSE2 or AVX2 without it: "control flow in loop"). None
+// of them changes a value: no reassociation, no fused operations, no approximations.
 #include "forces/FilmKernel.h"
 
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
 
-#include "forces/RingKernels.h"
+#include "engine/Simd.h"
 #include "forces/laws/FilmLaw.h"  // the law: film_gap, film_inside, film_point, film_share_gradient
 
 namespace dysmal {
@@ -161,12 +159,12 @@ __attribute__((always_inline)) inline void contacts_body(const FilmForceInput& i
                          o.s0_x, o.s0_y, o.s1_x, o.s1_y, o.energy, o.dissipated, o.gap, o.inside);
 }
 
-using Kernel = void (*)(const FilmGapInput&, std::size_t, std::size_t, double*);
-using NearKernel = void (*)(const FilmGapInput&, double, std::size_t, std::size_t, double*);
-using MovedKernel = std::size_t (*)(const double*, const double*, const double*, const double*,
-                                    std::size_t, double);
-using ContactKernel = void (*)(const FilmForceInput&, std::size_t, std::size_t,
-                               const FilmForceOutput&);
+using GapsFn = void (*)(const FilmGapInput&, std::size_t, std::size_t, double*);
+using NearFn = void (*)(const FilmGapInput&, double, std::size_t, std::size_t, double*);
+using MovedFn = std::size_t (*)(const double*, const double*, const double*, const double*,
+                                std::size_t, double);
+using ContactsFn = void (*)(const FilmForceInput&, std::size_t, std::size_t,
+                            const FilmForceOutput&);
 
 void gaps_sse2(const FilmGapInput& in, std::size_t k0, std::size_t k1, double* gap) {
   gaps_body(in, k0, k1, gap);
@@ -183,131 +181,69 @@ void contacts_sse2(const FilmForceInput& in, std::size_t w0, std::size_t w1,
   contacts_body(in, w0, w1, out);
 }
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define DYSMAL_X86_VARIANTS 1
-__attribute__((target("avx2"))) void gaps_avx2(const FilmGapInput& in, std::size_t k0,
-                                               std::size_t k1, double* gap) {
+#ifdef DYSMAL_X86_VARIANTS
+DYSMAL_TARGET_AVX2 void gaps_avx2(const FilmGapInput& in, std::size_t k0, std::size_t k1,
+                                  double* gap) {
   gaps_body(in, k0, k1, gap);
 }
-__attribute__((target("avx512f"))) void gaps_avx512(const FilmGapInput& in, std::size_t k0,
-                                                    std::size_t k1, double* gap) {
+DYSMAL_TARGET_AVX512 void gaps_avx512(const FilmGapInput& in, std::size_t k0, std::size_t k1,
+                                      double* gap) {
   gaps_body(in, k0, k1, gap);
 }
-__attribute__((target("avx2"))) void near_avx2(const FilmGapInput& in, double reach, std::size_t k0,
-                                               std::size_t k1, double* keep) {
+DYSMAL_TARGET_AVX2 void near_avx2(const FilmGapInput& in, double reach, std::size_t k0,
+                                  std::size_t k1, double* keep) {
   near_body(in, reach, k0, k1, keep);
 }
-__attribute__((target("avx512f"))) void near_avx512(const FilmGapInput& in, double reach,
-                                                    std::size_t k0, std::size_t k1, double* keep) {
+DYSMAL_TARGET_AVX512 void near_avx512(const FilmGapInput& in, double reach, std::size_t k0,
+                                      std::size_t k1, double* keep) {
   near_body(in, reach, k0, k1, keep);
 }
-__attribute__((target("avx2"))) std::size_t moved_avx2(const double* x, const double* y,
-                                                       const double* rx, const double* ry,
-                                                       std::size_t n, double limit2) {
+DYSMAL_TARGET_AVX2 std::size_t moved_avx2(const double* x, const double* y, const double* rx,
+                                          const double* ry, std::size_t n, double limit2) {
   return moved_body(x, y, rx, ry, n, limit2);
 }
-__attribute__((target("avx512f"))) std::size_t moved_avx512(const double* x, const double* y,
-                                                            const double* rx, const double* ry,
-                                                            std::size_t n, double limit2) {
+DYSMAL_TARGET_AVX512 std::size_t moved_avx512(const double* x, const double* y, const double* rx,
+                                              const double* ry, std::size_t n, double limit2) {
   return moved_body(x, y, rx, ry, n, limit2);
 }
-__attribute__((target("avx2"))) void contacts_avx2(const FilmForceInput& in, std::size_t w0,
-                                                   std::size_t w1, const FilmForceOutput& out) {
+DYSMAL_TARGET_AVX2 void contacts_avx2(const FilmForceInput& in, std::size_t w0, std::size_t w1,
+                                      const FilmForceOutput& out) {
   contacts_body(in, w0, w1, out);
 }
-__attribute__((target("avx512f"))) void contacts_avx512(const FilmForceInput& in, std::size_t w0,
-                                                        std::size_t w1,
-                                                        const FilmForceOutput& out) {
+DYSMAL_TARGET_AVX512 void contacts_avx512(const FilmForceInput& in, std::size_t w0, std::size_t w1,
+                                          const FilmForceOutput& out) {
   contacts_body(in, w0, w1, out);
 }
+constexpr simd::Variants<GapsFn> kGaps{gaps_sse2, gaps_avx2, gaps_avx512};
+constexpr simd::Variants<NearFn> kNear{near_sse2, near_avx2, near_avx512};
+constexpr simd::Variants<MovedFn> kMoved{moved_sse2, moved_avx2, moved_avx512};
+constexpr simd::Variants<ContactsFn> kContacts{contacts_sse2, contacts_avx2, contacts_avx512};
+#else
+constexpr simd::Variants<GapsFn> kGaps{gaps_sse2, gaps_sse2, gaps_sse2};
+constexpr simd::Variants<NearFn> kNear{near_sse2, near_sse2, near_sse2};
+constexpr simd::Variants<MovedFn> kMoved{moved_sse2, moved_sse2, moved_sse2};
+constexpr simd::Variants<ContactsFn> kContacts{contacts_sse2, contacts_sse2, contacts_sse2};
 #endif
-
-struct Choice {
-  Kernel kernel;
-  ContactKernel contacts;
-  NearKernel near;
-  MovedKernel moved;
-  RingKernels rings;  // forces/RingKernels.cc
-  const char* isa;
-};
-
-bool supported(const char* isa) {
-  if (std::strcmp(isa, "sse2") == 0) return true;
-#ifdef DYSMAL_X86_VARIANTS
-  if (std::strcmp(isa, "avx2") == 0) return __builtin_cpu_supports("avx2");
-  if (std::strcmp(isa, "avx512") == 0 || std::strcmp(isa, "avx512f") == 0)
-    return __builtin_cpu_supports("avx512f");
-#endif
-  return false;
-}
-
-Choice make(const char* isa) {
-#ifdef DYSMAL_X86_VARIANTS
-  if (std::strcmp(isa, "avx512") == 0 || std::strcmp(isa, "avx512f") == 0)
-    return {gaps_avx512, contacts_avx512, near_avx512, moved_avx512, ring_kernels_for("avx512f"),
-            "avx512f"};
-  if (std::strcmp(isa, "avx2") == 0)
-    return {gaps_avx2, contacts_avx2, near_avx2, moved_avx2, ring_kernels_for("avx2"), "avx2"};
-#endif
-  (void)isa;
-  return {gaps_sse2, contacts_sse2, near_sse2, moved_sse2, ring_kernels_for("sse2"), "sse2"};
-}
-
-Choice initial() {
-  if (const char* want = std::getenv("DYSMAL_SIMD"); want && *want && supported(want))
-    return make(want);
-  // An unknown or unsupported DYSMAL_SIMD falls back to the best the processor has (the
-  // benchmark prints which one ran).
-  if (supported("avx512")) return make("avx512");
-  if (supported("avx2")) return make("avx2");
-  return make("sse2");
-}
-
-Choice& choice() {
-  static Choice c = initial();
-  return c;
-}
 
 }  // namespace
 
 void film_candidate_gaps(const FilmGapInput& in, std::size_t k0, std::size_t k1, double* gap) {
-  choice().kernel(in, k0, k1, gap);
+  simd::pick(kGaps)(in, k0, k1, gap);
 }
 
 void film_contact_forces(const FilmForceInput& in, std::size_t w0, std::size_t w1,
                          const FilmForceOutput& out) {
-  choice().contacts(in, w0, w1, out);
+  simd::pick(kContacts)(in, w0, w1, out);
 }
 
 void film_candidate_near(const FilmGapInput& in, double reach, std::size_t k0, std::size_t k1,
                          double* keep) {
-  choice().near(in, reach, k0, k1, keep);
+  simd::pick(kNear)(in, reach, k0, k1, keep);
 }
 
 std::size_t count_moved(const double* x, const double* y, const double* ref_x, const double* ref_y,
                         std::size_t n, double limit2) {
-  return choice().moved(x, y, ref_x, ref_y, n, limit2);
-}
-
-void ring_tension(int n, const double* x, const double* y, const double* vx, const double* vy,
-                  const double* weight, double tension, const TensionLaw& law, double* fx,
-                  double* fy, double* scratch, double* power) {
-  choice().rings.tension(n, x, y, vx, vy, weight, tension, law, fx, fy, scratch, power);
-}
-
-void ring_pressure(int n, const double* x, const double* y, double gas_constant, double dz,
-                   double p_out, double* fx, double* fy, double* scratch) {
-  choice().rings.pressure(n, x, y, gas_constant, dz, p_out, fx, fy, scratch);
-}
-
-const char* film_kernel_isa() {
-  return choice().isa;
-}
-
-bool set_film_kernel_isa(const char* isa) {
-  if (!supported(isa)) return false;
-  choice() = make(isa);
-  return true;
+  return simd::pick(kMoved)(x, y, ref_x, ref_y, n, limit2);
 }
 
 }  // namespace dysmal

@@ -1,16 +1,10 @@
 // The film law's candidate pass (spec 3a): the gap between each listed node and
 // segment, over structure-of-arrays candidate lists, in a loop without branches that the
-// compiler vectorises. Built three times (SSE2, AVX2, AVX-512F) and chosen at run time from
-// what the processor has, or from the environment variable DYSMAL_SIMD (sse2, avx2, avx512;
-// for checking and measuring). Every variant gives the same bits: the file is compiled with
-// -ffp-contract=off, so no variant fuses a multiply and an add that the others round twice,
-// and the operations are the IEEE ones (+, -, *, /, sqrt, min, max, rounding), each correctly
-// rounded in every instruction set.
+// compiler vectorises. Built three times (SSE2, AVX2, AVX-512F) and chosen at run time by the
+// engine's one dispatch (engine/Simd.h: DYSMAL_SIMD), every variant giving the same bits.
 #pragma once
 
 #include <cstddef>
-
-#include "forces/RingKernels.h"  // TensionLaw
 
 namespace dysmal {
 
@@ -58,25 +52,5 @@ struct FilmForceOutput {
 };
 void film_contact_forces(const FilmForceInput& in, std::size_t w0, std::size_t w1,
                          const FilmForceOutput& out);
-
-// One bubble's ring forces, built with the same instruction sets and chosen with the kernels
-// above (compiled for SSE2 alone they were a sixth of a step: docs/performance.md): nodes 0 .. n-1
-// of the ring at x, y; the forces are added to fx, fy; scratch holds 5 n doubles. Surface tension
-// (spec Eq. 1): segment k pulls its nodes together with tension * l_k / l_av (kStretch; scaled by
-// the segment's material weight, spec 4b), with plain `tension` (kConstant), or with the bounded
-// stretch of spec 4c (kBounded). Where power is not null it receives the ring's non-conservative
-// power sum F.v + tension dP/dt (W; vx, vy are read only then).
-void ring_tension(int n, const double* x, const double* y, const double* vx, const double* vy,
-                  const double* weight, double tension, const TensionLaw& law, double* fx,
-                  double* fy, double* scratch, double* power);
-// Gas pressure (spec Eq. 2): (gas_constant / (A dz) - p_out) l_k dz n_k on segment k, half to
-// each end node; A is the ring's area (shoelace, from node 0).
-void ring_pressure(int n, const double* x, const double* y, double gas_constant, double dz,
-                   double p_out, double* fx, double* fy, double* scratch);
-
-// The instruction set the dispatcher chose ("avx512f", "avx2" or "sse2"); `set` forces one
-// (false if the processor lacks it), for tests and benchmarks.
-const char* film_kernel_isa();
-bool set_film_kernel_isa(const char* isa);
 
 }  // namespace dysmal

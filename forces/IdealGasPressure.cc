@@ -6,7 +6,7 @@
 
 #include "engine/Registry.h"
 #include "engine/ThreadPool.h"
-#include "forces/FilmKernel.h"
+#include "forces/RingKernels.h"
 #include "forces/RingSums.h"
 
 namespace dysmal {

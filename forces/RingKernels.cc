@@ -3,8 +3,8 @@
 #include "forces/RingKernels.h"
 
 #include <cmath>
-#include <cstring>
 
+#include "engine/Simd.h"
 #include "forces/RingSums.h"
 
 namespace dysmal {
@@ -126,43 +126,52 @@ void pressure_sse2(int n, const double* x, const double* y, double g, double dz,
   pressure_body(n, x, y, g, dz, p, fx, fy, scratch);
 }
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define DYSMAL_X86_VARIANTS 1
-__attribute__((target("avx2"))) void tension_avx2(int n, const double* x, const double* y,
-                                                  const double* vx, const double* vy,
-                                                  const double* w, double t, const TensionLaw& law,
-                                                  double* fx, double* fy, double* scratch,
-                                                  double* power) {
+using TensionFn = void (*)(int, const double*, const double*, const double*, const double*,
+                           const double*, double, const TensionLaw&, double*, double*, double*,
+                           double*);
+using PressureFn = void (*)(int, const double*, const double*, double, double, double, double*,
+                            double*, double*);
+
+#ifdef DYSMAL_X86_VARIANTS
+DYSMAL_TARGET_AVX2 void tension_avx2(int n, const double* x, const double* y, const double* vx,
+                                     const double* vy, const double* w, double t,
+                                     const TensionLaw& law, double* fx, double* fy, double* scratch,
+                                     double* power) {
   tension_body(n, x, y, vx, vy, w, t, law, fx, fy, scratch, power);
 }
-__attribute__((target("avx512f"))) void tension_avx512(int n, const double* x, const double* y,
-                                                       const double* vx, const double* vy,
-                                                       const double* w, double t,
-                                                       const TensionLaw& law, double* fx,
-                                                       double* fy, double* scratch, double* power) {
+DYSMAL_TARGET_AVX512 void tension_avx512(int n, const double* x, const double* y, const double* vx,
+                                         const double* vy, const double* w, double t,
+                                         const TensionLaw& law, double* fx, double* fy,
+                                         double* scratch, double* power) {
   tension_body(n, x, y, vx, vy, w, t, law, fx, fy, scratch, power);
 }
-__attribute__((target("avx2"))) void pressure_avx2(int n, const double* x, const double* y,
-                                                   double g, double dz, double p, double* fx,
-                                                   double* fy, double* scratch) {
+DYSMAL_TARGET_AVX2 void pressure_avx2(int n, const double* x, const double* y, double g, double dz,
+                                      double p, double* fx, double* fy, double* scratch) {
   pressure_body(n, x, y, g, dz, p, fx, fy, scratch);
 }
-__attribute__((target("avx512f"))) void pressure_avx512(int n, const double* x, const double* y,
-                                                        double g, double dz, double p, double* fx,
-                                                        double* fy, double* scratch) {
+DYSMAL_TARGET_AVX512 void pressure_avx512(int n, const double* x, const double* y, double g,
+                                          double dz, double p, double* fx, double* fy,
+                                          double* scratch) {
   pressure_body(n, x, y, g, dz, p, fx, fy, scratch);
 }
+constexpr simd::Variants<TensionFn> kTension{tension_sse2, tension_avx2, tension_avx512};
+constexpr simd::Variants<PressureFn> kPressure{pressure_sse2, pressure_avx2, pressure_avx512};
+#else
+constexpr simd::Variants<TensionFn> kTension{tension_sse2, tension_sse2, tension_sse2};
+constexpr simd::Variants<PressureFn> kPressure{pressure_sse2, pressure_sse2, pressure_sse2};
 #endif
 
 }  // namespace
 
-RingKernels ring_kernels_for(const char* isa) {
-#ifdef DYSMAL_X86_VARIANTS
-  if (std::strcmp(isa, "avx512f") == 0) return {tension_avx512, pressure_avx512};
-  if (std::strcmp(isa, "avx2") == 0) return {tension_avx2, pressure_avx2};
-#endif
-  (void)isa;
-  return {tension_sse2, pressure_sse2};
+void ring_tension(int n, const double* x, const double* y, const double* vx, const double* vy,
+                  const double* weight, double tension, const TensionLaw& law, double* fx,
+                  double* fy, double* scratch, double* power) {
+  simd::pick(kTension)(n, x, y, vx, vy, weight, tension, law, fx, fy, scratch, power);
+}
+
+void ring_pressure(int n, const double* x, const double* y, double gas_constant, double dz,
+                   double p_out, double* fx, double* fy, double* scratch) {
+  simd::pick(kPressure)(n, x, y, gas_constant, dz, p_out, fx, fy, scratch);
 }
 
 }  // namespace dysmal

@@ -7,7 +7,7 @@
 #include "engine/Geometry.h"
 #include "engine/Registry.h"
 #include "engine/ThreadPool.h"
-#include "forces/FilmKernel.h"
+#include "forces/RingKernels.h"
 #include "forces/RingSums.h"
 
 namespace dysmal {

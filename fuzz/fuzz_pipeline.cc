@@ -8,11 +8,11 @@
 #include <sstream>
 #include <string>
 
-#include "apps/common/Presets.h"
 #include "engine/FoamGenerator.h"
 #include "engine/JsonFile.h"
 #include "engine/Params.h"
 #include "engine/Pipeline.h"
+#include "support/Presets.h"
 
 using namespace dysmal;
 

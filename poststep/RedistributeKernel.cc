@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "forces/FilmKernel.h"  // film_kernel_isa
+#include "engine/Simd.h"
 
 namespace dysmal {
 
@@ -131,25 +131,24 @@ __attribute__((always_inline)) inline double ring_body(const RedistributeRing& r
 double ring_sse2(const RedistributeRing& r, double* scratch) {
   return ring_body(r, scratch);
 }
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define DYSMAL_X86_VARIANTS 1
-__attribute__((target("avx2"))) double ring_avx2(const RedistributeRing& r, double* scratch) {
+using RingFn = double (*)(const RedistributeRing&, double*);
+
+#ifdef DYSMAL_X86_VARIANTS
+DYSMAL_TARGET_AVX2 double ring_avx2(const RedistributeRing& r, double* scratch) {
   return ring_body(r, scratch);
 }
-__attribute__((target("avx512f"))) double ring_avx512(const RedistributeRing& r, double* scratch) {
+DYSMAL_TARGET_AVX512 double ring_avx512(const RedistributeRing& r, double* scratch) {
   return ring_body(r, scratch);
 }
+constexpr simd::Variants<RingFn> kRing{ring_sse2, ring_avx2, ring_avx512};
+#else
+constexpr simd::Variants<RingFn> kRing{ring_sse2, ring_sse2, ring_sse2};
 #endif
 
 }  // namespace
 
 double redistribute_ring(const RedistributeRing& r, double* scratch) {
-#ifdef DYSMAL_X86_VARIANTS
-  const char* isa = film_kernel_isa();
-  if (std::strcmp(isa, "avx512f") == 0) return ring_avx512(r, scratch);
-  if (std::strcmp(isa, "avx2") == 0) return ring_avx2(r, scratch);
-#endif
-  return ring_sse2(r, scratch);
+  return simd::pick(kRing)(r, scratch);
 }
 
 }  // namespace dysmal

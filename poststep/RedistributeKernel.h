@@ -1,6 +1,6 @@
 // One bubble's outline redistribution (spec 4b; poststep/Redistribute.cc says what it does) as
 // passes over the ring that the compiler vectorises, built for SSE2, AVX2 and AVX-512F and
-// chosen with the film kernels (forces/FilmKernel.h: film_kernel_isa, DYSMAL_SIMD). Compiled
+// chosen by the engine's one dispatch (engine/Simd.h: DYSMAL_SIMD). Compiled
 // with -ffp-contract=off like them, so every variant gives the bits of the scalar loop it
 // replaced (tests/test_redistribute.cc checks them against it).
 #pragma once

@@ -13,7 +13,7 @@ endif()
 # (with the shear study and the support it shares with the programs: dysmal.shear.run runs the
 # shear program's own code, so its outputs are the program's, byte for byte)
 add_library(dysmal_core_pic OBJECT ${DYSMAL_SOURCES} ${DYSMAL_BUILD_INFO}
-  ${CMAKE_SOURCE_DIR}/apps/common/AppSupport.cc ${CMAKE_SOURCE_DIR}/apps/common/Presets.cc
+  ${CMAKE_SOURCE_DIR}/support/AppSupport.cc ${CMAKE_SOURCE_DIR}/support/Presets.cc
   ${CMAKE_SOURCE_DIR}/studies/shear/ShearDriver.cc ${CMAKE_SOURCE_DIR}/studies/shear/ShearRun.cc)
 add_dependencies(dysmal_core_pic dysmal_build_info)
 # the kernels' flags (the top CMakeLists.txt says why): without them here the module's film

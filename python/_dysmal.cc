@@ -13,7 +13,6 @@
 #include <utility>
 #include <vector>
 
-#include "apps/common/AppSupport.h"
 #include "engine/BuildInfo.h"
 #include "engine/Checkpoint.h"
 #include "engine/Geometry.h"
@@ -23,6 +22,7 @@
 #include "engine/Simulation.h"
 #include "engine/StopSignal.h"
 #include "studies/shear/ShearRun.h"
+#include "support/AppSupport.h"
 
 namespace py = pybind11;
 using namespace dysmal;

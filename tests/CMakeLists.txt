@@ -33,6 +33,12 @@ if(DYSMAL_PYTHON3)
   add_test(NAME "SIGTERM writes a checkpoint at the step reached, exits 75, and resume gives the same files"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.py $<TARGET_FILE:shear>
                    ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_term --threads 1 --signal TERM)
+  # The include graph against docs/architecture.md's layers (and the check against a tree it
+  # breaks on purpose).
+  add_test(NAME "layers: every include points down the layer table of docs/architecture.md"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/check_layers.py ${CMAKE_SOURCE_DIR})
+  add_test(NAME "layers: the check refuses each kind of break"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/check_layers.py --self-test)
   # The bad-input corpus (tests/bad_inputs/cases, written by make_corpus.py): each malformed
   # pipeline, override, state file or checkpoint exits with its code and names its place.
   add_test(NAME "bad-input corpus: every case refused with its exit code and the place named"

@@ -47,7 +47,7 @@ def run_to_end(cmd):
     return r.returncode, r.stderr
 
 
-STOPPED_BY_SIGNAL = 75  # apps/common/AppSupport.h kStoppedBySignal
+STOPPED_BY_SIGNAL = 75  # support/AppSupport.h kStoppedBySignal
 
 
 def start_and_kill(cmd, after, sig=signal.SIGKILL):

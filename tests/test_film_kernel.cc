@@ -9,6 +9,7 @@
 
 #include "ContactScenes.h"
 #include "Helpers.h"
+#include "engine/Simd.h"
 #include "engine/ThreadPool.h"
 #include "forces/FilmKernel.h"
 #include "forces/laws/FilmLaw.h"
@@ -79,7 +80,7 @@ TEST_CASE("film kernel: every instruction set gives FilmLaw.h's gaps and forces 
   const std::size_t n = rc.node.size();
   int variants = 0;
   for (const char* isa : {"sse2", "avx2", "avx512"}) {
-    if (!set_film_kernel_isa(isa)) {
+    if (!simd::select(isa)) {
       MESSAGE("this processor has no ", isa, ": not checked here");
       continue;
     }
@@ -155,8 +156,8 @@ TEST_CASE("film kernel: every instruction set gives FilmLaw.h's gaps and forces 
     }
   }
   CHECK(variants >= 1);
-  set_film_kernel_isa(std::getenv("DYSMAL_SIMD") ? std::getenv("DYSMAL_SIMD") : "avx512") ||
-      set_film_kernel_isa("avx2") || set_film_kernel_isa("sse2");
+  simd::select(std::getenv("DYSMAL_SIMD") ? std::getenv("DYSMAL_SIMD") : "avx512") ||
+      simd::select("avx2") || simd::select("sse2");
 }
 
 namespace {

@@ -2,9 +2,9 @@
 // and refuse unknown names naming the path.
 #include <doctest/doctest.h>
 
-#include "apps/common/Presets.h"
 #include "engine/Params.h"
 #include "engine/Pipeline.h"
+#include "support/Presets.h"
 
 using namespace dysmal;
 

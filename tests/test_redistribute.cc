@@ -7,7 +7,7 @@
 
 #include "engine/Geometry.h"
 #include "engine/Registry.h"
-#include "forces/FilmKernel.h"
+#include "engine/Simd.h"
 #include "poststep/RedistributeKernel.h"
 #include "tests/Helpers.h"
 #include "tests/ReferenceRedistribute.h"
@@ -217,7 +217,7 @@ TEST_CASE("redistribution kernel: every instruction set gives the bits of the sc
   // agrees to rounding (n eps of the sum of the terms' magnitudes).
   int variants = 0;
   for (const char* isa : {"sse2", "avx2", "avx512"}) {
-    if (!set_film_kernel_isa(isa)) continue;
+    if (!simd::select(isa)) continue;
     ++variants;
     CAPTURE(std::string(isa));
     std::mt19937_64 rng(11);
@@ -273,6 +273,6 @@ TEST_CASE("redistribution kernel: every instruction set gives the bits of the sc
     CHECK(differ == 0);
   }
   CHECK(variants >= 1);
-  set_film_kernel_isa(std::getenv("DYSMAL_SIMD") ? std::getenv("DYSMAL_SIMD") : "avx512") ||
-      set_film_kernel_isa("avx2") || set_film_kernel_isa("sse2");
+  simd::select(std::getenv("DYSMAL_SIMD") ? std::getenv("DYSMAL_SIMD") : "avx512") ||
+      simd::select("avx2") || simd::select("sse2");
 }

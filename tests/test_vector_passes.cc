@@ -10,8 +10,9 @@
 
 #include "ContactScenes.h"
 #include "Helpers.h"
+#include "engine/Simd.h"
 #include "engine/ThreadPool.h"
-#include "forces/FilmKernel.h"
+#include "forces/RingKernels.h"
 
 using namespace dysmal;
 using testing::module_of;
@@ -30,7 +31,7 @@ TEST_CASE("ring kernels: every instruction set gives the same bits, and the plai
   int variants = 0;
   std::vector<std::vector<double>> first_bits;
   for (const char* isa : {"sse2", "avx2", "avx512"}) {
-    if (!set_film_kernel_isa(isa)) continue;
+    if (!simd::select(isa)) continue;
     ++variants;
     CAPTURE(std::string(isa));
     std::mt19937_64 ring_rng(9);  // the same rings for every instruction set
@@ -106,8 +107,8 @@ TEST_CASE("ring kernels: every instruction set gives the same bits, and the plai
     CHECK(differ == 0);
   }
   CHECK(variants >= 1);
-  set_film_kernel_isa(std::getenv("DYSMAL_SIMD") ? std::getenv("DYSMAL_SIMD") : "avx512") ||
-      set_film_kernel_isa("avx2") || set_film_kernel_isa("sse2");
+  simd::select(std::getenv("DYSMAL_SIMD") ? std::getenv("DYSMAL_SIMD") : "avx512") ||
+      simd::select("avx2") || simd::select("sse2");
 }
 
 TEST_CASE("wall films: the run's listed nodes give the forces of a fresh scan at every check") {

@@ -6,11 +6,11 @@
 #include <chrono>
 #include <iostream>
 
-#include "apps/common/AppSupport.h"
-#include "apps/common/CommandLine.h"
 #include "engine/BuildInfo.h"
 #include "engine/Params.h"
 #include "engine/Registry.h"
+#include "support/AppSupport.h"
+#include "support/CommandLine.h"
 
 namespace po = boost::program_options;
 using namespace dysmal;

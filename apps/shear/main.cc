@@ -4,11 +4,11 @@
 #include <boost/program_options.hpp>
 #include <iostream>
 
-#include "apps/common/AppSupport.h"
-#include "apps/common/CommandLine.h"
-#include "apps/common/Presets.h"
 #include "engine/Params.h"
 #include "studies/shear/ShearRun.h"
+#include "support/AppSupport.h"
+#include "support/CommandLine.h"
+#include "support/Presets.h"
 
 namespace po = boost::program_options;
 using namespace dysmal;

@@ -11,13 +11,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include "apps/common/AppSupport.h"
 #include "engine/BuildInfo.h"
 #include "engine/Checkpoint.h"
 #include "engine/FoamRelaxation.h"
 #include "engine/Output.h"
 #include "engine/StopSignal.h"
 #include "studies/shear/ShearDriver.h"
+#include "support/AppSupport.h"
 
 #ifndef DYSMAL_EXAMPLES_DIR
 #define DYSMAL_EXAMPLES_DIR "examples"

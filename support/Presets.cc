@@ -1,6 +1,6 @@
 // Presets: see Presets.h. The values and the errors they cost were measured by
 // scripts/validation_study.py (docs/performance.md, "Speed against error").
-#include "apps/common/Presets.h"
+#include "support/Presets.h"
 
 #include <fmt/format.h>
 

@@ -1,5 +1,5 @@
 // Shared driver support: see AppSupport.h.
-#include "apps/common/AppSupport.h"
+#include "support/AppSupport.h"
 
 #include <fmt/format.h>
 #include <spdlog/sinks/base_sink.h>
@@ -12,9 +12,9 @@
 #include <memory>
 #include <mutex>
 
-#include "apps/common/Presets.h"
 #include "engine/FoamGenerator.h"
 #include "engine/Output.h"
+#include "support/Presets.h"
 
 namespace dysmal {
 

@@ -5,7 +5,7 @@
 #include <iostream>
 #include <optional>
 
-#include "apps/common/AppSupport.h"
+#include "support/AppSupport.h"
 
 namespace dysmal {
 

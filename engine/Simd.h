@@ -1,0 +1,59 @@
+// The one choice of instruction set for every vectorised kernel (the film law's passes, the
+// ring loops of tension and pressure, the outline redistribution). Each kernel's file builds
+// its loop body once per instruction set (SSE2, AVX2, AVX-512F, with the target attribute
+// below) and asks pick() for the variant to run. The choice is made once, on first use, from
+// the environment variable DYSMAL_SIMD (sse2, avx2 or avx512; for checking and measuring) or
+// else the best the processor has; select() changes it (tests and benchmarks).
+//
+// Every variant gives the same bits: the kernels' files are compiled with -ffp-contract=off,
+// so no variant fuses a multiply and an add that the others round twice, and they use only the
+// IEEE operations (+, -, *, /, sqrt, min, max, rounding), each correctly rounded in every
+// instruction set (forces/FilmKernel.cc says why each compile flag).
+#pragma once
+
+#include <string_view>
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define DYSMAL_X86_VARIANTS 1
+#define DYSMAL_TARGET_AVX2 __attribute__((target("avx2")))
+#define DYSMAL_TARGET_AVX512 __attribute__((target("avx512f")))
+#endif
+
+namespace dysmal::simd {
+
+enum class Isa { kSse2, kAvx2, kAvx512 };
+
+// The instruction set every kernel runs now.
+Isa active();
+// "sse2", "avx2" or "avx512f".
+const char* name(Isa isa);
+inline const char* active_name() {
+  return name(active());
+}
+// Whether this build and this processor can run `isa`.
+bool supported(Isa isa);
+// Makes the named instruction set ("sse2", "avx2", "avx512" or "avx512f") the active one;
+// false, and no change, when the name is unknown or the processor lacks it.
+bool select(std::string_view isa);
+
+// One kernel's variants; where the build has no x86 variants all three are the SSE2 one (the
+// portable build of the same body).
+template <class Fn>
+struct Variants {
+  Fn sse2, avx2, avx512;
+};
+
+template <class Fn>
+Fn pick(const Variants<Fn>& v) {
+  switch (active()) {
+    case Isa::kAvx512:
+      return v.avx512;
+    case Isa::kAvx2:
+      return v.avx2;
+    case Isa::kSse2:
+      break;
+  }
+  return v.sse2;
+}
+
+}  // namespace dysmal::simd
