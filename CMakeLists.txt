@@ -10,8 +10,8 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra)
 # sqrt as the instruction, not a call kept for errno (no code here reads errno from the maths
-# library): the surface tension's per-segment lengths vectorise (issue 11: the scalar sqrt loop
-# was half of the tension's time). Values are unchanged: sqrt is correctly rounded either way.
+# library): the surface tension's per-segment lengths vectorise (the scalar sqrt loop was half
+# of the tension's time: docs/performance.md). Values are unchanged: sqrt is correctly rounded either way.
 add_compile_options(-fno-math-errno)
 
 # Checks that CI runs beside the plain build (scripts/ci-checks.sh): the whole suite under
@@ -77,7 +77,7 @@ endfunction()
 
 dysmal_app(dysmal-run apps/run/main.cc)
 # The shear study (spec section 5): its protocol, driver and outputs live with the study, not in
-# the engine (issue 10's layout); the app links them in.
+# the engine; the app links them in.
 add_library(dysmal_shear OBJECT studies/shear/ShearDriver.cc studies/shear/ShearRun.cc)
 target_link_libraries(dysmal_shear PUBLIC dysmal_app_support dysmal_core)
 target_compile_definitions(dysmal_shear PRIVATE DYSMAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")

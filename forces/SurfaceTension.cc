@@ -42,9 +42,8 @@ class SurfaceTension : public Force {
                 : law == "stretch"          ? TensionLaw::kStretch
                                             : TensionLaw::kConstant;
     if (law_.kind == TensionLaw::kBounded || law_.kind == TensionLaw::kBoundedMaterial) {
-      // 0.8 (docs/model.md, "Model version 2.1"): it held runs V and VI through the seed's 2-s
-      // hold at 116 1/s, where 0.5 let run V grow a finger and stop at 0.877 s; it softens the
-      // foam by 5 % at 36.7 1/s against version 2, where 0.5 left it as it was.
+      // The default floor, 0.8, and the cap, 3, are spec 4c's; docs/model.md ("Model version
+      // 2.1") gives the measurements that chose them.
       const double floor = p.real("floor", 0.8, Bound::above_below(0, 1));
       const double cap = p.real("cap", 3.0, Bound::at_least(1.0 + 1e-6));
       law_.below = 1 - floor, law_.above = cap - 1;

@@ -260,15 +260,13 @@ class Breakup : public PostStep {
     options_.gap = p.real("gap", 1e-5, Bound::positive());
     options_.min_nodes = int(p.integer("min_nodes", 12, Bound::closed(6, 10000)));
     // "reset" (default): the daughters' segment weights are 1, the surface material evened out
-    // at the split; "carry": they carry the parent's (split_bubble). Neither is validated: in one
-    // 0.1-s pilot each at 116 1/s (docs/breakup.md), "carry" held the 0.4 criterion longer
-    // (19.3 against 12.2 ms) and the 0.6 one shorter (62.8 ms against the whole 0.1 s).
+    // at the split; "carry": they carry the parent's (split_bubble). Neither is validated
+    // (docs/breakup.md has the pilots that compared them).
     options_.carry_material = p.choice("material", "reset", {"reset", "carry"}) == "carry";
     // "pressure" (default): each daughter starts at the parent's pressure, the gap strip's share
     // of the gas lost (some 0.3 %); "amount": the gas amount is kept and the daughters start
     // that much above the parent's pressure (300 Pa against a Laplace pressure of 14 Pa), which
-    // pushed films through (docs/breakup.md: the 0.4 pilot stopped at 12.2 ms with "amount",
-    // 22.7 ms with "pressure"; the tiny cascade of the tests stopped at 2.9 ms, and ran through).
+    // can push films through (docs/breakup.md measures both).
     options_.keep_pressure = p.choice("gas", "pressure", {"pressure", "amount"}) == "pressure";
     // "model" (default): the daughters' node masses are rho d_e l dz from their own segments
     // (spec 4), the cut faces bringing their films' mass; "conserve": the parent's total mass

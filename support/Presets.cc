@@ -36,9 +36,8 @@ const std::vector<Preset>& presets() {
       {"fast",
        // What it costs and saves is measured in docs/performance.md ("Presets"), not here.
        "films ten times softer (k_e = 1e4 Pa) and dt = 2 us: about 1.7 times the simulated time "
-       "per wall hour of seed; validated for stress in the 60-bubble box, and under model 2.1 it "
-       "holds runs V and VI through 2 s at 116 1/s (run V's stress -0.6 +- 0.8 % against seed; "
-       "under model 2 it had stopped runs II, V and VI); speed and error in docs/performance.md",
+       "per wall hour of seed; the stress within its error of seed's at 116 1/s, but not the same "
+       "physics throughout the top decade; speed and error in docs/performance.md (\"Presets\")",
        {{"forces", "segment_contact", "k_e", 1e4},
         {"forces", "wall_contact", "k_e", 1e4},
         {"integrator", "", "type", "euler"},
@@ -49,10 +48,9 @@ const std::vector<Preset>& presets() {
        // Where it holds and where it does not is measured in docs/performance.md ("Round 4").
        "for wall rates of 11.6 1/s and below: films ten times softer (k_e = 1e4 Pa), dt = 2 us "
        "and outline redistribution every 4 steps (the same largest node speed, 5 m/s), about 2.4 "
-       "times the simulated time per wall hour of seed there; from the seed's own states at 3.67 "
-       "and 1.16 1/s each trajectory's stress within 0.3 % of seed's (a plug sliding on its wall "
-       "films: +0.3 %), the other measures within their errors; in the top decade it is not the "
-       "same physics (fast alone weakens run IV's transition out of region D)",
+       "times the simulated time per wall hour of seed there, each trajectory's stress within "
+       "0.3 % of seed's at 3.67 and 1.16 1/s; not for the top decade; speed and error in "
+       "docs/performance.md (\"The third run\")",
        {{"forces", "segment_contact", "k_e", 1e4},
         {"forces", "wall_contact", "k_e", 1e4},
         {"integrator", "", "type", "euler"},
