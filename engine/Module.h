@@ -62,6 +62,15 @@ class Force {
   // force's d_e); 0 when it keeps none. The loader bounds a generated foam's packing fraction by
   // the room these films take.
   virtual double film_thickness() const { return 0; }
+  // The parameters this force shares with other modules, by name and unit: the two contact
+  // forces both make the liquid films ("film k_e", "film d_e", "film d_int", "film viscosity").
+  // The loader warns where two forces give one name two values (a --set on one module's copy
+  // leaves the other's as it was). Empty for a force that shares none.
+  struct SharedParameter {
+    std::string name, key, unit;  // key: the module's own JSON key
+    double value = 0;
+  };
+  virtual std::vector<SharedParameter> shared_parameters() const { return {}; }
   std::string type;  // the registered name, set by the registry
 };
 

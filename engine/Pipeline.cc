@@ -171,6 +171,32 @@ void check_room_for_films(const Simulation& sim, const std::string& where) {
 
 }  // namespace
 
+// Two forces that share a parameter (the films' k_e between bubbles and at the walls) and give it
+// two values: said on stderr, once per pair and name; the run goes on (walls may have films of
+// their own on purpose).
+static void warn_shared_parameters(const Simulation& sim, const Params& root) {
+  struct First {
+    std::size_t force;
+    Force::SharedParameter p;
+  };
+  std::vector<First> first;
+  for (std::size_t i = 0; i < sim.forces.size(); ++i)
+    for (const auto& p : sim.forces[i]->shared_parameters()) {
+      auto it = std::find_if(first.begin(), first.end(),
+                             [&](const First& f) { return f.p.name == p.name; });
+      if (it == first.end()) {
+        first.push_back({i, p});
+      } else if (it->p.value != p.value) {
+        spdlog::warn(
+            "{} = {:g} {} but {} = {:g} {}: the two forces share the {} and disagree on it; "
+            "give both the same value unless the difference is meant",
+            root.path_of(fmt::format("forces[{}].{}", i, p.key)), p.value, p.unit,
+            root.path_of(fmt::format("forces[{}].{}", it->force, it->p.key)), it->p.value,
+            it->p.unit, p.name);
+      }
+    }
+}
+
 LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   LoadedPipeline out;
   root.text("description", "");
@@ -300,6 +326,7 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
           "measured accuracy limit, not a stability bound)",
           i, sim.forces[i]->type, sim.dt(), advice.dt, advice.why);
   }
+  warn_shared_parameters(sim, root);
   return out;
 }
 

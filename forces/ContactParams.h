@@ -44,6 +44,14 @@ inline ContactParams read_contact_params(Params& p, const State& s) {
   return c;
 }
 
+// The films' parameters that every contact force of a pipeline should agree on.
+inline std::vector<Force::SharedParameter> film_parameters(const ContactParams& c) {
+  return {{"film k_e", "k_e", "Pa", c.k_e},
+          {"film d_e", "d_e", "m", c.d_e},
+          {"film d_int", "d_int", "m", c.d_int},
+          {"film viscosity", "viscosity", "Pa s", c.viscosity}};
+}
+
 // A pressed contact is a spring k_e l_con dz / d_e on the node mass rho d_m l dz; two facing
 // segments moving against each other double the stiffness: omega = sqrt(2 k_e / (rho d_m d_e)).
 // `concentration` is the law's factor on that stiffness per node mass: 2 where a pair's whole

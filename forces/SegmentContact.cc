@@ -177,6 +177,7 @@ class SegmentContact : public Force, public HealthCheck {
   }
   double dissipated_power() const override { return dissipated_; }
   double film_thickness() const override { return c_.d_e; }
+  std::vector<SharedParameter> shared_parameters() const override { return film_parameters(c_); }
   // The film energy sum of U = k_e dz d_e l_con (1 - l/d_e)^2 / 2 over the pairs in the
   // current state: the exact potential of elastic_law "gradient"; with Eq. 4 the energy the
   // films store, which Eq. 4's forces do not conserve (docs/model.md, "Energy growth"). Over the

@@ -114,6 +114,7 @@ class WallContact : public Force, public HealthCheck {
   double max_frequency(const State& s) const override { return contact_frequency(c_, s) / std::sqrt(2.0); }
   double dissipated_power() const override { return dissipated_; }
   double film_thickness() const override { return c_.d_e; }
+  std::vector<SharedParameter> shared_parameters() const override { return film_parameters(c_); }
   // The film energy against the walls (the film law's potential; the other laws store none that
   // their forces conserve, and report none).
   double potential_energy(const State& s) const override {
