@@ -71,6 +71,10 @@ class Force {
     double value = 0;
   };
   virtual std::vector<SharedParameter> shared_parameters() const { return {}; }
+  // What this module must carry over a checkpoint to continue bit for bit (engine/Lifecycle.h),
+  // as an object keyed by field name; empty for a module whose state is all in the State.
+  virtual json save() const { return json::object(); }
+  virtual void restore(const json&) {}
   std::string type;  // the registered name, set by the registry
 };
 
@@ -111,6 +115,10 @@ class Integrator {
     double safety = 0.7;
   };
   const TimeStepRequest& requested_time_step() const { return requested_; }
+  // What this module must carry over a checkpoint to continue bit for bit (engine/Lifecycle.h),
+  // as an object keyed by field name; empty for a module whose state is all in the State.
+  virtual json save() const { return json::object(); }
+  virtual void restore(const json&) {}
   std::string type;
 
  protected:
@@ -148,6 +156,10 @@ class PostStep {
   // and, if the topology changed, counts that jump once, instead of extrapolating it over
   // budget_every steps as it does for the smooth modules. Called just before apply().
   virtual bool event_due(const State&) const { return false; }
+  // What this module must carry over a checkpoint to continue bit for bit (engine/Lifecycle.h),
+  // as an object keyed by field name; empty for a module whose state is all in the State.
+  virtual json save() const { return json::object(); }
+  virtual void restore(const json&) {}
   long long every = 1;
   std::string type;
 };
@@ -167,9 +179,13 @@ class Observable {
   // Called when a window closes, with the driver's label for it (a number; the shear driver's
   // is the hold's wall shear rate).
   virtual void end_window(const Simulation&, double /*label*/) {}
-  // Accumulators, for checkpoints taken inside a window.
+  // Accumulators, for checkpoints taken inside a window (engine/Lifecycle.h): save() keys its
+  // fields by name (engine/WindowStats.h keeps window statistics so); restore() reads what
+  // save() wrote. restore_format1() reads what this observable saved in checkpoint format 1
+  // (before the keys), where that differed.
   virtual json save() const { return json::object(); }
   virtual void restore(const json&) {}
+  virtual void restore_format1(const json& j) { restore(j); }
   // Puts everything sampled so far into the files: called before each checkpoint, so that a
   // run killed after it resumes with complete files. CsvWriter members are flushed by the
   // driver already; an observable writing through its own streams overrides this.

@@ -9,6 +9,7 @@
 #include "engine/Output.h"
 #include "engine/Registry.h"
 #include "engine/Simulation.h"
+#include "engine/WindowStats.h"
 
 namespace dysmal {
 
@@ -65,25 +66,22 @@ class Deformation : public CsvObservable {
     deformation_.add(r.deformation), order_.add(r.nematic.order), angle_.add(r.nematic.angle);
     roughness_.add(r.roughness);
   }
-  void begin_window() override {
-    deformation_.reset(), order_.reset(), angle_.reset(), roughness_.reset();
-  }
+  void begin_window() override { stats_.reset(); }
   std::vector<std::pair<std::string, double>> window_results() const override {
     return {{"deformation", deformation_.mean()},
             {"nematic_order", order_.mean()},
             {"mean_orientation", angle_.mean()},
             {"roughness", roughness_.mean()}};
   }
-  json save() const override {
-    return {deformation_.save(), order_.save(), angle_.save(), roughness_.save()};
-  }
-  void restore(const json& j) override {
-    deformation_.restore(j[0]), order_.restore(j[1]), angle_.restore(j[2]);
-    if (j.size() > 3) roughness_.restore(j[3]);
-  }
+  json save() const override { return stats_.save(); }
+  void restore(const json& j) override { stats_.restore(j); }
+  // Format 1: a list; one without the roughness (written before it existed) leaves it reset.
+  void restore_format1(const json& j) override { stats_.restore_positional(j); }
 
  private:
-  RunningStats deformation_, order_, angle_, roughness_;
+  WindowStats stats_{"deformation", "nematic_order", "mean_orientation", "roughness"};
+  RunningStats &deformation_ = stats_["deformation"], &order_ = stats_["nematic_order"],
+               &angle_ = stats_["mean_orientation"], &roughness_ = stats_["roughness"];
 };
 
 DYSMAL_REGISTER_OBSERVABLE(

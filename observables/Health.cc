@@ -11,6 +11,7 @@
 #include "engine/Output.h"
 #include "engine/Registry.h"
 #include "engine/Simulation.h"
+#include "engine/WindowStats.h"
 
 namespace dysmal {
 
@@ -124,8 +125,7 @@ class Health : public CsvObservable {
     max_turning_ = std::max(max_turning_, turn);
   }
   void begin_window() override {
-    power_in_.reset(), power_out_.reset(), contacts_.reset(), power_post_.reset();
-    power_kinetic_.reset(), power_tension_.reset(), power_stored_.reset();
+    stats_.reset();
     worst_drift_ = 0, min_film_ = INFINITY, max_speed_ = 0, max_weight_ = 0, max_turning_ = 0;
   }
   // The budget over the window (spec 6): budget_closure is (films - post-step - tension + stored)
@@ -169,23 +169,36 @@ class Health : public CsvObservable {
           in);
   }
   json save() const override {
-    return {power_in_.save(),
-            power_out_.save(),
-            contacts_.save(),
-            worst_drift_,
-            std::isfinite(min_film_) ? min_film_ : 1.0,
-            max_speed_,
-            total_area0_,
-            power_post_.save(),
-            power_kinetic_.save(),
-            power_tension_.save(),
-            power_stored_.save(),
-            {last_.walls, last_.films, last_.nonconservative, last_.post_kinetic, last_.post_stored,
-             last_stored_, last_time_, have_last_ ? 1.0 : 0.0},
-            max_weight_,
-            max_turning_};
+    return {{"stats", stats_.save()},
+            {"area_drift_max", worst_drift_},
+            {"min_film", std::isfinite(min_film_) ? min_film_ : 1.0},
+            {"max_speed", max_speed_},
+            {"max_weight", max_weight_},
+            {"max_turning", max_turning_},
+            {"total_area0", total_area0_},
+            {"last",
+             {{"walls", last_.walls},
+              {"films", last_.films},
+              {"nonconservative", last_.nonconservative},
+              {"post_kinetic", last_.post_kinetic},
+              {"post_stored", last_.post_stored},
+              {"stored", last_stored_},
+              {"time", last_time_},
+              {"valid", have_last_}}}};
   }
   void restore(const json& j) override {
+    stats_.restore(j.at("stats"));
+    worst_drift_ = j.at("area_drift_max"), min_film_ = j.at("min_film");
+    max_speed_ = j.at("max_speed"), max_weight_ = j.at("max_weight");
+    max_turning_ = j.at("max_turning"), total_area0_ = j.at("total_area0");
+    const json& l = j.at("last");
+    last_.walls = l.at("walls"), last_.films = l.at("films");
+    last_.nonconservative = l.at("nonconservative"), last_.post_kinetic = l.at("post_kinetic");
+    last_.post_stored = l.at("post_stored"), last_stored_ = l.at("stored");
+    last_time_ = l.at("time"), have_last_ = l.at("valid").get<bool>();
+  }
+  // Format 1: one list, which grew by appending (7 or 14 entries).
+  void restore_format1(const json& j) override {
     power_in_.restore(j[0]), power_out_.restore(j[1]), contacts_.restore(j[2]);
     worst_drift_ = j[3], min_film_ = j[4], max_speed_ = j[5], total_area0_ = j[6];
     if (j.size() > 7) power_post_.restore(j[7]);
@@ -202,8 +215,12 @@ class Health : public CsvObservable {
 
  private:
   double total_area0_ = 1;
-  RunningStats power_in_, power_out_, contacts_, power_post_, power_kinetic_, power_tension_,
-      power_stored_;
+  WindowStats stats_{"power_in",      "power_dissipated", "bubble_contacts", "power_post_step",
+                     "power_kinetic", "power_tension",    "power_stored"};
+  RunningStats &power_in_ = stats_["power_in"], &power_out_ = stats_["power_dissipated"],
+               &contacts_ = stats_["bubble_contacts"], &power_post_ = stats_["power_post_step"],
+               &power_kinetic_ = stats_["power_kinetic"], &power_tension_ = stats_["power_tension"],
+               &power_stored_ = stats_["power_stored"];
   double worst_drift_ = 0, min_film_ = INFINITY, max_speed_ = 0, max_weight_ = 0, max_turning_ = 0;
   EnergyLedger last_;
   double last_stored_ = 0, last_time_ = 0;

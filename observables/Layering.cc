@@ -69,10 +69,13 @@ class Layering : public Observable {
     for (int k = 0; k < bins_; ++k) csv_.row({label, y0 + (k + 0.5) * h / bins_, total > 0 ? counts_[k] / total : NAN});
     csv_.flush();
   }
-  json save() const override {
-    return series_every_ > 0 ? json{{"window", counts_}, {"series", series_}} : json(counts_);
-  }
+  json save() const override { return {{"window", counts_}, {"series", series_}}; }
   void restore(const json& j) override {
+    counts_ = j.at("window").get<std::vector<double>>();
+    series_ = j.at("series").get<std::vector<double>>();
+  }
+  // Format 1: the window's counts alone where there was no series.
+  void restore_format1(const json& j) override {
     if (j.is_object()) {
       counts_ = j.at("window").get<std::vector<double>>();
       series_ = j.at("series").get<std::vector<double>>();

@@ -99,10 +99,18 @@ class Snapshots : public Observable {
   }
   json save() const override {
     json j = json::array();
-    for (const auto& e : entries_) j.push_back({e.step, e.time, e.file});
-    return j;
+    for (const auto& e : entries_)
+      j.push_back({{"step", e.step}, {"time", e.time}, {"file", e.file}});
+    return {{"entries", j}};
   }
   void restore(const json& j) override {
+    entries_.clear();
+    for (const auto& e : j.at("entries"))
+      entries_.push_back({e.at("step").get<long long>(), e.at("time").get<double>(),
+                          e.at("file").get<std::string>()});
+  }
+  // Format 1: a list of [step, time, file].
+  void restore_format1(const json& j) override {
     entries_.clear();
     for (const auto& e : j) entries_.push_back({e[0].get<long long>(), e[1].get<double>(), e[2].get<std::string>()});
   }

@@ -13,6 +13,7 @@
 #include "engine/Geometry.h"
 #include "engine/Registry.h"
 #include "engine/Simulation.h"
+#include "engine/WindowStats.h"
 
 namespace dysmal {
 
@@ -202,7 +203,7 @@ class Swirl : public CsvObservable {
     speed_.add(speed), vorticity_.add(vorticity), length_.add(length / d);
     if (fresh) d2_.add(last_d2_);
   }
-  void begin_window() override { speed_.reset(), vorticity_.reset(), length_.reset(), d2_.reset(); }
+  void begin_window() override { stats_.reset(); }
   std::vector<std::pair<std::string, double>> window_results() const override {
     return {{"nonaffine_speed", speed_.mean()},
             {"nonaffine_vorticity", vorticity_.mean()},
@@ -212,16 +213,15 @@ class Swirl : public CsvObservable {
   json save() const override {
     json ref = json::array();
     for (const Vec2& x : ref_) ref.push_back({x.x, x.y});
-    return {speed_.save(), vorticity_.save(), length_.save(), d2_.save(), ref, since_, last_d2_};
+    return {{"stats", stats_.save()}, {"reference", ref}, {"since", since_}, {"d2min", last_d2_}};
   }
   void restore(const json& j) override {
-    speed_.restore(j[0]), vorticity_.restore(j[1]), length_.restore(j[2]), d2_.restore(j[3]);
-    ref_.clear();
-    for (const json& x : j[4]) ref_.push_back({x[0].get<double>(), x[1].get<double>()});
-    since_ = j[5].get<long long>(), last_d2_ = j[6].get<double>();
-    // The topology counter is not the straight run's after a restore: the next sample adopts
-    // it (a split since the checkpoint still shows as a changed bubble count).
-    adopt_ = true;
+    stats_.restore(j.at("stats"));
+    restore_reference(j.at("reference"), j.at("since"), j.at("d2min"));
+  }
+  void restore_format1(const json& j) override {
+    stats_.restore_positional(j);
+    restore_reference(j[4], j[5], j[6]);
   }
 
  private:
@@ -232,7 +232,17 @@ class Swirl : public CsvObservable {
   std::uint64_t ref_topology_ = 0;
   bool adopt_ = false;
   double last_d2_ = 0;
-  RunningStats speed_, vorticity_, length_, d2_;
+  WindowStats stats_{"nonaffine_speed", "nonaffine_vorticity", "swirl_length", "d2min"};
+  RunningStats &speed_ = stats_["nonaffine_speed"], &vorticity_ = stats_["nonaffine_vorticity"],
+               &length_ = stats_["swirl_length"], &d2_ = stats_["d2min"];
+  void restore_reference(const json& ref, const json& since, const json& d2) {
+    ref_.clear();
+    for (const json& x : ref) ref_.push_back({x[0].get<double>(), x[1].get<double>()});
+    since_ = since.get<long long>(), last_d2_ = d2.get<double>();
+    // The topology counter is not the straight run's after a restore: the next sample adopts
+    // it (a split since the checkpoint still shows as a changed bubble count).
+    adopt_ = true;
+  }
 };
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "engine/Output.h"
 #include "engine/Registry.h"
 #include "engine/Simulation.h"
+#include "engine/WindowStats.h"
 
 namespace dysmal {
 
@@ -67,9 +68,7 @@ class WallSlip : public Observable {
   }
   void finish(const Simulation&) override { csv_.close(); }
   void flush() override { csv_.flush(); }
-  void begin_window() override {
-    bottom_.reset(), top_.reset(), fraction_.reset(), height_b_.reset(), height_t_.reset();
-  }
+  void begin_window() override { stats_.reset(); }
   std::vector<std::pair<std::string, double>> window_results() const override {
     return {{"slip_bottom", bottom_.mean()},
             {"slip_top", top_.mean()},
@@ -77,21 +76,15 @@ class WallSlip : public Observable {
             {"layer_height_bottom", height_b_.mean()},
             {"layer_height_top", height_t_.mean()}};
   }
-  json save() const override {
-    return {{"bottom", bottom_.save()},
-            {"top", top_.save()},
-            {"fraction", fraction_.save()},
-            {"height_bottom", height_b_.save()},
-            {"height_top", height_t_.save()}};
-  }
-  void restore(const json& j) override {
-    bottom_.restore(j.at("bottom")), top_.restore(j.at("top")), fraction_.restore(j.at("fraction"));
-    height_b_.restore(j.at("height_bottom")), height_t_.restore(j.at("height_top"));
-  }
+  // Keyed by name in every format.
+  json save() const override { return stats_.save(); }
+  void restore(const json& j) override { stats_.restore(j); }
 
  private:
   double layer_ = 0;
-  RunningStats bottom_, top_, fraction_, height_b_, height_t_;
+  WindowStats stats_{"bottom", "top", "fraction", "height_bottom", "height_top"};
+  RunningStats &bottom_ = stats_["bottom"], &top_ = stats_["top"], &fraction_ = stats_["fraction"],
+               &height_b_ = stats_["height_bottom"], &height_t_ = stats_["height_top"];
   CsvWriter csv_;
 };
 

@@ -7,6 +7,7 @@
 #include "engine/Output.h"
 #include "engine/Registry.h"
 #include "engine/Simulation.h"
+#include "engine/WindowStats.h"
 
 namespace dysmal {
 
@@ -37,7 +38,7 @@ class WallStress : public CsvObservable {
     if (!sim.averaging) return;
     mean_.add(tau), bottom_.add(tau_b), top_.add(tau_t), elastic_.add(0.5 * (el_b + el_t));
   }
-  void begin_window() override { mean_.reset(), bottom_.reset(), top_.reset(), elastic_.reset(); }
+  void begin_window() override { stats_.reset(); }
   std::vector<std::pair<std::string, double>> window_results() const override {
     // stress_dimless: tau <d> / sigma (spec section 6).
     return {{"shear_stress", mean_.mean()},
@@ -48,13 +49,14 @@ class WallStress : public CsvObservable {
             {"elastic_stress", elastic_.mean()},
             {"stress_samples", double(mean_.count())}};
   }
-  json save() const override { return {mean_.save(), bottom_.save(), top_.save(), elastic_.save()}; }
-  void restore(const json& j) override {
-    mean_.restore(j[0]), bottom_.restore(j[1]), top_.restore(j[2]), elastic_.restore(j[3]);
-  }
+  json save() const override { return stats_.save(); }
+  void restore(const json& j) override { stats_.restore(j); }
+  void restore_format1(const json& j) override { stats_.restore_positional(j); }
 
  private:
-  RunningStats mean_, bottom_, top_, elastic_;
+  WindowStats stats_{"mean", "bottom", "top", "elastic"};
+  RunningStats &mean_ = stats_["mean"], &bottom_ = stats_["bottom"], &top_ = stats_["top"],
+               &elastic_ = stats_["elastic"];
   // <d> / sigma, <d> the mean nominal diameter of the bubbles there are: with break-up on, those
   // at the window's last sample (the same in a straight and a resumed run).
   void rescale(const State& s) {

@@ -16,6 +16,7 @@
 #include "engine/BuildInfo.h"
 #include "engine/Checkpoint.h"
 #include "engine/Geometry.h"
+#include "engine/Lifecycle.h"
 #include "engine/Output.h"
 #include "engine/Params.h"
 #include "engine/Pipeline.h"
@@ -59,15 +60,9 @@ class PySimulation {
   // The state (with forces and masses: the next step continues bit for bit), the observables'
   // windows and the averaging switch, in the engine's checkpoint format.
   void checkpoint(const std::string& path) {
-    Simulation& sim = *lp_.sim;
-    json obs = json::array();
-    for (const auto& o : sim.observables) obs.push_back(o->save());
-    CsvWriter::flush_all();
-    for (const auto& o : sim.observables) o->flush();
-    write_checkpoint(path, {{"pipeline_hash", sim.pipeline_hash},
-                            {"state", state_to_json(sim.state, true)},
-                            {"python", {{"averaging", sim.averaging}, {"started", started_}}},
-                            {"observables", obs}});
+    const Simulation& sim = *lp_.sim;
+    write_run_checkpoint(
+        sim, {{"program", "python"}, {"averaging", sim.averaging}, {"started", started_}}, path);
   }
 
   // Runs n steps; the first call starts the run (the integrator primes, observables open).
@@ -97,27 +92,10 @@ class PySimulation {
   // first step starts the run as a resumed one (the integrator keeps the saved forces).
   void restore(const std::string& path) {
     Simulation& sim = *lp_.sim;
-    json c;
-    try {
-      c = read_checkpoint(path);
-    } catch (const std::exception& e) {
-      throw ConfigError("checkpoint", e.what());
-    }
-    if (!c.contains("python"))
-      throw ConfigError("checkpoint", path +
-                                          " is not a checkpoint written by dysmal.Simulation."
-                                          "checkpoint() (a shear run resumes with shear --resume)");
-    if (c.at("pipeline_hash") != sim.pipeline_hash)
-      throw ConfigError("checkpoint", fmt::format("{} was written by another pipeline (hash {} vs "
-                                                  "this one's {})",
-                                                  path, c.at("pipeline_hash").get<std::string>(),
-                                                  sim.pipeline_hash));
-    state_from_json(c.at("state"), sim.state, path);
-    const auto& saved = c.at("observables");
-    for (std::size_t i = 0; i < sim.observables.size() && i < saved.size(); ++i)
-      sim.observables[i]->restore(saved[i]);
-    sim.averaging = c.at("python").at("averaging").get<bool>();
-    resumed_ = c.at("python").at("started").get<bool>();
+    const json c = read_run_checkpoint(sim, path, "python", "checkpoint");
+    const json driver = restore_modules(sim, c, path, "checkpoint");
+    sim.averaging = driver.at("averaging").get<bool>();
+    resumed_ = driver.at("started").get<bool>();
   }
   // Where the arrays a view can see live, and how long they are: a split or any other resize
   // changes it, and every view taken before is stale.

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Do two builds of `shear` give the same bits? Runs the study's run V pipeline (its relaxed state,
 # redistribution every step, the film law) for STEPS steps at 116 1/s with each binary and compares
-# every file written (the log and the run's own pipeline.json excepted, which hold times and paths).
+# every file written (the log and the run's own pipeline.json excepted, which hold times and paths;
+# of a checkpoint, whose layout carries a format version, the state it holds).
 # Usage: scripts/same-bits.sh OLD_SHEAR NEW_SHEAR [STEPS=5000] [THREADS=1]
 # Exit 0 and "same bits" when every file is byte-identical; 1 and the files that differ otherwise.
 set -euo pipefail
@@ -28,6 +29,15 @@ done
 differ=0
 for f in $(cd "$work/old" && find . -type f | sort); do
   case $f in ./pipeline.json | *.log) continue ;; esac
+  case $f in
+    *checkpoint*.dat)  # its layout has a format version; the state in it must be the same bits
+      /usr/bin/python3 - "$work/old/$f" "$work/new/$f" <<'PY' || { echo "differs: $f (its state)"; differ=1; }
+import json, sys
+a, b = (json.loads(open(p, "rb").read().split(b"\n", 1)[1]) for p in sys.argv[1:])
+sys.exit(0 if a["state"] == b["state"] and a["pipeline_hash"] == b["pipeline_hash"] else 1)
+PY
+      continue ;;
+  esac
   cmp -s "$work/old/$f" "$work/new/$f" || { echo "differs: $f"; differ=1; }
 done
 [ $differ = 0 ] && echo "same bits: $(cd "$work/old" && find . -type f | wc -l) files, $steps steps, $threads thread(s) ($work)"

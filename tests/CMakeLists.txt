@@ -33,6 +33,10 @@ if(DYSMAL_PYTHON3)
   add_test(NAME "SIGTERM writes a checkpoint at the step reached, exits 75, and resume gives the same files"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.py $<TARGET_FILE:shear>
                    ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_term --threads 1 --signal TERM)
+  # A checkpoint of format 1 (before the keyed modules) resumes bit for bit.
+  add_test(NAME "a format-1 checkpoint resumes and gives the straight run's files"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_format1.py $<TARGET_FILE:shear>
+                   ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_format1)
   # The include graph against docs/architecture.md's layers (and the check against a tree it
   # breaks on purpose).
   add_test(NAME "layers: every include points down the layer table of docs/architecture.md"

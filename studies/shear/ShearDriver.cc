@@ -8,8 +8,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "engine/Checkpoint.h"
 #include "engine/Geometry.h"
+#include "engine/Lifecycle.h"
 #include "engine/Output.h"
 #include "engine/Registry.h"
 
@@ -85,8 +85,7 @@ void ShearDriver::run() {
   run_from(0, 0, false);
 }
 
-void ShearDriver::resume(const json& c) {
-  const json& d = c.at("driver");
+void ShearDriver::resume(const json& d) {
   summary_.clear();
   for (const auto& row : d.at("summary")) {
     std::vector<std::pair<std::string, double>> r;
@@ -96,9 +95,6 @@ void ShearDriver::resume(const json& c) {
   }
   write_summary();  // a resumed run whose summary.csv went missing (a workflow removes a failed
                     // job's outputs)
-  const auto& saved = c.at("observables");
-  for (std::size_t i = 0; i < sim_.observables.size() && i < saved.size(); ++i)
-    sim_.observables[i]->restore(saved[i]);
   run_from(d.at("rate_index").get<std::size_t>(), d.at("done").get<long long>(),
            d.at("averaging").get<bool>());
 }
@@ -111,22 +107,13 @@ void ShearDriver::save(std::size_t rate_index, long long done) {
     for (const auto& [k, v] : r) row.push_back({k, v});
     rows.push_back(row);
   }
-  json obs = json::array();
-  for (const auto& o : sim_.observables) obs.push_back(o->save());
-  // Files first, then the checkpoint: a kill after it finds every row up to it on disk.
-  CsvWriter::flush_all();
-  for (const auto& o : sim_.observables) o->flush();
-  if (keep_previous_ && std::filesystem::exists(checkpoint_path()))
-    std::filesystem::copy_file(checkpoint_path(), sim_.output_dir + "/checkpoint.prev.dat",
-                               std::filesystem::copy_options::overwrite_existing);
-  write_checkpoint(checkpoint_path(), {{"pipeline_hash", sim_.pipeline_hash},
-                                       {"state", state_to_json(sim_.state, true)},
-                                       {"driver",
-                                        {{"rate_index", rate_index},
-                                         {"done", done},
-                                         {"averaging", sim_.averaging},
-                                         {"summary", rows}}},
-                                       {"observables", obs}});
+  write_run_checkpoint(sim_,
+                       {{"program", "shear"},
+                        {"rate_index", rate_index},
+                        {"done", done},
+                        {"averaging", sim_.averaging},
+                        {"summary", rows}},
+                       checkpoint_path(), keep_previous_);
 }
 
 void ShearDriver::run_from(std::size_t rate_index, long long done, bool averaging) {
@@ -216,29 +203,6 @@ void ShearDriver::write_summary() const {
     text += "\n";
   }
   write_file_atomic(sim_.output_dir + "/summary.csv", text);
-}
-
-void trim_outputs_for_resume(const std::string& dir, long long step,
-                             const std::vector<double>& completed,
-                             const std::vector<std::unique_ptr<Observable>>& observables) {
-  namespace fs = std::filesystem;
-  for (const auto& o : observables)
-    for (const auto& name : o->files) {
-      const fs::path path = fs::path(dir) / name;
-      if (path.extension() != ".csv" ||
-          (!fs::is_regular_file(path) && !fs::is_regular_file(path.string() + ".gz")))
-        continue;
-      const bool per_window =
-          std::find(o->window_files.begin(), o->window_files.end(), name) != o->window_files.end();
-      if (per_window)
-        filter_csv_rows(path.string(), [&](double rate) {
-          for (double r : completed)
-            if (std::abs(r - rate) <= 1e-9 * r) return true;
-          return false;
-        });
-      else
-        filter_csv_rows(path.string(), [&](double s) { return s <= double(step); });
-    }
 }
 
 }  // namespace dysmal

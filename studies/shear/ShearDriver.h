@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/FoamRelaxation.h"
+#include "engine/Lifecycle.h"
 #include "engine/Params.h"
 #include "engine/Simulation.h"
 
@@ -40,8 +41,9 @@ class ShearDriver {
   ShearDriver(Simulation& sim, ShearProtocol protocol);
   // Runs the sweep from its start, or from a checkpoint payload (see resume_from).
   void run();
-  // Restores state, observables and progress from a checkpoint payload and continues.
-  void resume(const json& checkpoint);
+  // Continues from the driver's object of a checkpoint (engine/Lifecycle.h: the state and the
+  // modules are restored already).
+  void resume(const json& driver);
   // Stops (after writing a checkpoint) once state.step reaches this; for tests and split runs.
   void stop_at_step(long long step) { stop_step_ = step; }
   // Before each checkpoint replaces checkpoint.dat, keep the one it replaces as
@@ -52,7 +54,7 @@ class ShearDriver {
   bool stopped_early() const { return stopped_early_; }
   // The signal that stopped the run (engine/StopSignal.h), 0 when none did.
   int stop_signal() const { return stop_signal_; }
-  std::string checkpoint_path() const { return sim_.output_dir + "/checkpoint.dat"; }
+  std::string checkpoint_path() const { return dysmal::checkpoint_path(sim_.output_dir); }
   long long steps_per_hold(std::size_t rate_index) const;
 
  private:
@@ -69,12 +71,5 @@ class ShearDriver {
   bool stopped_early_ = false;
   int stop_signal_ = 0;
 };
-
-// Prepares the observables' CSV files in dir for resuming at checkpoint step `step` after
-// `completed_rates` rates: drops per-rate rows of unfinished rates from each observable's
-// window_files and time-series rows past the step from its other CSV files.
-void trim_outputs_for_resume(const std::string& dir, long long step,
-                             const std::vector<double>& completed_rates,
-                             const std::vector<std::unique_ptr<Observable>>& observables);
 
 }  // namespace dysmal

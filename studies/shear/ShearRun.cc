@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -12,8 +13,8 @@
 #include <fstream>
 
 #include "engine/BuildInfo.h"
-#include "engine/Checkpoint.h"
 #include "engine/FoamRelaxation.h"
+#include "engine/Lifecycle.h"
 #include "engine/Output.h"
 #include "engine/StopSignal.h"
 #include "studies/shear/ShearDriver.h"
@@ -155,7 +156,6 @@ int run_shear_study(const ShearOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   long long first_step = 0;
   if (resuming) {
-    json c;
     if (!std::filesystem::exists(driver.checkpoint_path()))
       throw ConfigError(
           "--resume",
@@ -163,16 +163,7 @@ int run_shear_study(const ShearOptions& o) {
                       "the foam's relaxation or its first {:g} s); start it again with "
                       "--overwrite",
                       o.resume, protocol.checkpoint_every));
-    try {
-      c = read_checkpoint(driver.checkpoint_path());
-    } catch (const std::exception& e) {
-      throw ConfigError("--resume", e.what());
-    }
-    if (c.at("pipeline_hash") != sim.pipeline_hash)
-      throw ConfigError(
-          "", fmt::format("{}/pipeline.json does not match its checkpoint (hash {} vs {})",
-                          o.resume, sim.pipeline_hash, c.at("pipeline_hash").get<std::string>()));
-    state_from_json(c.at("state"), sim.state, driver.checkpoint_path());
+    const json c = read_run_checkpoint(sim, driver.checkpoint_path(), "shear");
     first_step = sim.state.step;
     const auto index = c.at("driver").at("rate_index").get<std::size_t>();
     // A run killed after its last checkpoint but before its final files is finished here (the
@@ -181,10 +172,16 @@ int run_shear_study(const ShearOptions& o) {
       throw ConfigError(
           "--resume", fmt::format("{} finished its {} rates: there is nothing to resume", o.resume,
                                   protocol.rates.size()));
+    // The rows of the holds finished before the checkpoint stay; those of the unfinished go.
+    const std::vector<double> completed(
+        protocol.rates.begin(), protocol.rates.begin() + std::min(index, protocol.rates.size()));
     trim_outputs_for_resume(
         o.resume, sim.state.step,
-        std::vector<double>(protocol.rates.begin(),
-                            protocol.rates.begin() + std::min(index, protocol.rates.size())),
+        [&](double rate) {
+          for (double r : completed)
+            if (std::abs(r - rate) <= 1e-9 * r) return true;
+          return false;
+        },
         sim.observables);
     CsvWriter::set_append_existing(true);
     if (index >= protocol.rates.size())
@@ -197,7 +194,7 @@ int run_shear_study(const ShearOptions& o) {
     apply_perturbation(sim, o);
     sim.start(true);
     sim.stop_flag = stop_flag();  // from here a SIGTERM or SIGINT ends the run with a checkpoint
-    driver.resume(c);
+    driver.resume(restore_modules(sim, c, driver.checkpoint_path()));
   } else {
     if (o.relax_only && !relax.enabled)
       throw ConfigError("foam_relaxation.enabled",
