@@ -144,6 +144,33 @@ json restore_modules(Simulation& sim, const json& payload, const std::string& pa
   return payload.at("driver");
 }
 
+RunEnd run_to_step(Simulation& sim, long long end_step, const CheckpointPolicy& policy,
+                   const std::function<json()>& driver) {
+  auto save = [&] {
+    if (!policy.path.empty())
+      write_run_checkpoint(sim, driver(), policy.path, policy.keep_previous);
+  };
+  while (sim.state.step < end_step) {
+    long long chunk = end_step - sim.state.step;
+    if (policy.every > 0) chunk = std::min(chunk, policy.every - sim.state.step % policy.every);
+    if (policy.stop_at_step >= 0)
+      chunk = std::min(chunk, std::max<long long>(0, policy.stop_at_step - sim.state.step));
+    if (chunk == 0) {
+      save();
+      return RunEnd::kStopStep;
+    }
+    if (sim.run_steps(chunk) < chunk) {  // a stop signal: the state is at a step boundary
+      save();
+      return RunEnd::kSignal;
+    }
+    if (policy.every > 0 && sim.state.step % policy.every == 0 && sim.state.step < end_step) save();
+  }
+  // And at the end, so that a run killed before its final files are written finishes them on
+  // resume, and one with them says it is done.
+  save();
+  return RunEnd::kFinished;
+}
+
 void trim_outputs_for_resume(const std::string& dir, long long step,
                              const std::function<bool(double)>& keep_window,
                              const std::vector<std::unique_ptr<Observable>>& observables) {

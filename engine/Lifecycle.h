@@ -46,6 +46,21 @@ json read_run_checkpoint(Simulation& sim, const std::string& path, const std::st
 json restore_modules(Simulation& sim, const json& payload, const std::string& path,
                      const std::string& option = "--resume");
 
+// Runs sim on to step end_step, writing its checkpoint to path every `every` steps (0: none; at
+// steps that are multiples of it, so that a resumed run checkpoints where the straight one did),
+// once more where it stops early: at stop_at_step (>= 0) or at a stop signal (sim.stop_flag), and
+// at end_step.
+// driver() gives the driver's object for each checkpoint.
+enum class RunEnd { kFinished, kStopStep, kSignal };
+struct CheckpointPolicy {
+  std::string path;
+  long long every = 0;
+  long long stop_at_step = -1;
+  bool keep_previous = false;
+};
+RunEnd run_to_step(Simulation& sim, long long end_step, const CheckpointPolicy& policy,
+                   const std::function<json()>& driver);
+
 // Prepares sim's output files in dir for continuing from a checkpoint at `step`: time-series
 // rows past the step go; in each observable's window_files, the rows of windows whose label
 // keep_window() refuses go (the windows not finished at the checkpoint).

@@ -282,6 +282,15 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   Params output = root.object("output");
   sim.output_dir = output.text("dir", "out/run");
   out.overwrite = output.flag("overwrite", false);
+  // A run of "run" steps checkpoints every so many seconds of simulated time (in "output", since
+  // it changes no physics: not hashed); a driver with its own protocol sets its own.
+  if (options.read_run) {
+    const double every = output.real("checkpoint_every", 0.1, Bound::non_negative());
+    out.checkpoint_every = every > 0 ? std::max(1LL, std::llround(every / sim.dt())) : 0;
+  } else if (output.has("checkpoint_every")) {
+    output.fail("checkpoint_every",
+                "this driver sets its checkpoints itself (see \"protocol\"); remove it here");
+  }
   CsvFormat csv_format;
   csv_format.compress = output.flag("compress", false);
   csv_format.precision = int(output.integer("precision", 12, Bound::closed(4, 17)));

@@ -25,6 +25,7 @@ std::string pipeline_hash(const json& resolved);
 struct LoadedPipeline {
   std::unique_ptr<Simulation> sim;
   long long steps = 0;  // run length in steps
+  long long checkpoint_every = 0;  // steps between checkpoints (output.checkpoint_every), 0: none
   bool overwrite = false;
 };
 

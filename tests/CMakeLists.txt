@@ -33,6 +33,12 @@ if(DYSMAL_PYTHON3)
   add_test(NAME "SIGTERM writes a checkpoint at the step reached, exits 75, and resume gives the same files"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.py $<TARGET_FILE:shear>
                    ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_term --threads 1 --signal TERM)
+  # dysmal-run's checkpoints: split, SIGKILL and SIGTERM runs resume to the straight run's bytes.
+  foreach(threads 1 2)
+    add_test(NAME "dysmal-run: stop, kill -9 and SIGTERM, then --resume, give the straight run's files at ${threads} threads"
+             COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/run_resume.py $<TARGET_FILE:dysmal-run>
+                     ${CMAKE_CURRENT_BINARY_DIR}/run_resume_${threads} --threads ${threads})
+  endforeach()
   # A checkpoint of format 1 (before the keyed modules) resumes bit for bit.
   add_test(NAME "a format-1 checkpoint resumes and gives the straight run's files"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_format1.py $<TARGET_FILE:shear>

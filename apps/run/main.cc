@@ -1,14 +1,18 @@
-// dysmal-run: runs any JSON pipeline. Thin: parse options, load, run, report.
+// dysmal-run: runs any JSON pipeline. Thin: parse options, load (or resume), run, report.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <boost/program_options.hpp>
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 
 #include "engine/BuildInfo.h"
+#include "engine/Lifecycle.h"
+#include "engine/Output.h"
 #include "engine/Params.h"
 #include "engine/Registry.h"
+#include "engine/StopSignal.h"
 #include "support/AppSupport.h"
 #include "support/CommandLine.h"
 
@@ -23,22 +27,127 @@ void list_modules() {
   };
   for_each_registry(show);
 }
+
+struct RunOptions {
+  std::string config, out, resume;
+  int threads = 0;
+  std::vector<std::string> sets;
+  long long stop_at_step = -1;
+  bool check = false, overwrite = false, keep_previous = false;
+};
+
+// A resumed run: its checkpoint restores the state and the modules; the files are trimmed back to
+// it. Returns the step the run ends at.
+long long resume_run(Simulation& sim, const RunOptions& o) {
+  const std::string path = checkpoint_path(o.resume);
+  if (!std::filesystem::exists(path))
+    throw ConfigError("--resume", fmt::format("{} has no checkpoint: the run stopped before its "
+                                              "first one; start it again with --overwrite",
+                                              o.resume));
+  const json c = read_run_checkpoint(sim, path, "dysmal-run");
+  const long long end_step = c.at("driver").at("end_step").get<long long>();
+  if (sim.state.step >= end_step && std::filesystem::exists(o.resume + "/final_state.json"))
+    throw ConfigError("--resume", fmt::format("{} finished at step {}: there is nothing to resume",
+                                              o.resume, end_step));
+  trim_outputs_for_resume(
+      o.resume, sim.state.step, [](double) { return true; }, sim.observables);
+  CsvWriter::set_append_existing(true);
+  spdlog::info("resuming {} at step {} (t = {:.6g} s) of {}", o.resume, sim.state.step,
+               sim.state.time, end_step);
+  sim.start(true);
+  sim.averaging = restore_modules(sim, c, path).at("averaging").get<bool>();
+  return end_step;
+}
+
+int run(const RunOptions& o) {
+  const bool resuming = !o.resume.empty();
+  if (!o.check) install_stop_handlers();  // SIGTERM, SIGINT: a checkpoint, then exit 75
+  if (resuming && !o.sets.empty())
+    throw ConfigError("--set", "--set cannot change a run being resumed");
+  if (resuming && !o.config.empty())
+    throw ConfigError("--config", fmt::format("--resume continues {} with its own pipeline.json; "
+                                              "drop --config {}",
+                                              o.resume, o.config));
+  if (!resuming && o.config.empty())
+    throw ConfigError("--config", "--config FILE is required (or --resume DIR)");
+  const std::string config = resuming ? o.resume + "/pipeline.json" : o.config;
+  std::vector<std::string> sets = o.sets;
+  const std::string out = resuming ? o.resume : o.out;
+  if (!out.empty()) sets.push_back("output.dir=" + json(out).dump());
+  if (o.threads > 0) sets.push_back("threads=" + std::to_string(o.threads));
+  json raw = load_config(config, sets);
+  json resolved;
+  Params root(raw, "", &resolved);
+  LoadedPipeline lp = load_pipeline(root, {directory_of(config)});
+  Simulation& sim = *lp.sim;
+  if (resuming) {
+    root.finish();
+    sim.pipeline_hash = pipeline_hash(resolved);
+    lock_output_dir(o.resume);
+  } else {
+    finish_loading(root, resolved, lp, o.check, o.overwrite);
+    if (o.check) return int(kOk);
+  }
+  spdlog::info("engine: dysmal {}", engine_commit());
+  spdlog::info("{}: {} bubbles, {} nodes, {} steps of {:g} s; output in {}", config,
+               sim.state.bubble_count(), sim.state.node_count(), lp.steps, sim.dt(),
+               sim.output_dir);
+  spdlog::info("stability: {}", sim.stability_hint());
+  const auto t0 = std::chrono::steady_clock::now();
+  long long end_step;
+  if (resuming) {
+    end_step = resume_run(sim, o);
+  } else {
+    end_step = sim.state.step + lp.steps;  // a scene from a state file starts at its step
+    sim.start();
+  }
+  const long long first_step = sim.state.step;
+  sim.stop_flag = stop_flag();
+  sim.progress_remaining = [&sim, end_step] { return end_step - sim.state.step; };
+  CheckpointPolicy policy;
+  policy.path = sim.output_dir.empty() ? "" : checkpoint_path(sim.output_dir);
+  policy.every = lp.checkpoint_every, policy.stop_at_step = o.stop_at_step;
+  policy.keep_previous = o.keep_previous;
+  const RunEnd end = run_to_step(sim, end_step, policy, [&sim, end_step] {
+    return json{{"program", "dysmal-run"}, {"end_step", end_step}, {"averaging", sim.averaging}};
+  });
+  if (end == RunEnd::kSignal) {
+    spdlog::warn(
+        "stopped by {} at step {} (t = {:.6g} s) after writing its checkpoint; continue "
+        "with --resume {} (exit status {})",
+        signal_name(*stop_flag()), sim.state.step, sim.state.time, sim.output_dir,
+        kStoppedBySignal);
+    return int(kStoppedBySignal);
+  }
+  if (end == RunEnd::kStopStep) {
+    spdlog::info("stopped at step {} as asked; continue with --resume {}", sim.state.step,
+                 sim.output_dir);
+    return int(kOk);
+  }
+  sim.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  spdlog::info("{}", sim.performance_line(sim.state.step - first_step, wall));
+  return int(kOk);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   return guarded_main([&] {
     po::options_description opts("dysmal-run: run a DySMaL pipeline\nOptions");
-    std::string config, out;
-    int threads = 0;
-    std::vector<std::string> sets;
-    opts.add_options()("help,h", "show this help")("config,c", po::value(&config),
+    RunOptions o;
+    opts.add_options()("help,h", "show this help")("config,c", po::value(&o.config),
                                                    "pipeline JSON file")(
         "check", "validate, print the resolved pipeline with defaults, and exit")(
-        "out,o", po::value(&out), "output directory (overrides output.dir)")(
+        "out,o", po::value(&o.out), "output directory (overrides output.dir)")(
         "overwrite", "allow writing into an existing non-empty output directory")(
-        "threads,t", po::value(&threads), "worker threads (overrides threads)")(
-        "set", po::value(&sets)->composing(),
+        "threads,t", po::value(&o.threads), "worker threads (overrides threads)")(
+        "set", po::value(&o.sets)->composing(),
         "override a pipeline value: --set integrator.dt=5e-7")(
+        "resume", po::value(&o.resume),
+        "continue the run in this directory from its checkpoint (output.checkpoint_every)")(
+        "stop-at-step", po::value(&o.stop_at_step), "write a checkpoint and stop at this step")(
+        "keep-previous-checkpoint",
+        "keep the checkpoint each new one replaces as checkpoint.prev.dat")(
         "list-modules",
         "list the registered forces, integrators, post-step modules and observables");
     po::variables_map vm;
@@ -47,32 +156,14 @@ int main(int argc, char** argv) {
       list_modules();
       return int(kOk);
     }
-    if (config.empty()) {
-      std::cerr << "error: --config FILE is required\n" << opts << "\n";
-      return int(kBadConfig);
-    }
-    if (!out.empty()) sets.push_back("output.dir=" + json(out).dump());
-    if (vm.count("threads")) {
-      if (threads < 1) throw ConfigError("--threads", fmt::format("expected a thread count >= 1, got {}", threads));
-      sets.push_back("threads=" + std::to_string(threads));
-    }
-    json raw = load_config(config, sets);
-    json resolved;
-    Params root(raw, "", &resolved);
-    LoadedPipeline lp = load_pipeline(root, {directory_of(config)});
-    finish_loading(root, resolved, lp, vm.count("check") > 0, vm.count("overwrite") > 0);
-    if (vm.count("check")) return int(kOk);
-    Simulation& sim = *lp.sim;
-    spdlog::info("engine: dysmal {}", engine_commit());
-    spdlog::info("{}: {} bubbles, {} nodes, {} steps of {:g} s; output in {}", config,
-                 sim.state.bubble_count(), sim.state.node_count(), lp.steps, sim.dt(), sim.output_dir);
-    spdlog::info("stability: {}", sim.stability_hint());
-    const auto t0 = std::chrono::steady_clock::now();
-    sim.start();
-    sim.run_steps(lp.steps);
-    sim.finish();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    spdlog::info("{}", sim.performance_line(lp.steps, wall));
-    return int(kOk);
+    if (vm.count("threads") && o.threads < 1)
+      throw ConfigError("--threads",
+                        fmt::format("expected a thread count >= 1, got {}", o.threads));
+    if (vm.count("stop-at-step") && o.stop_at_step < 1)
+      throw ConfigError("--stop-at-step",
+                        fmt::format("expected a step >= 1, got {}", o.stop_at_step));
+    o.check = vm.count("check") > 0, o.overwrite = vm.count("overwrite") > 0;
+    o.keep_previous = vm.count("keep-previous-checkpoint") > 0;
+    return run(o);
   });
 }
