@@ -159,10 +159,10 @@ Result measure(const State& start, int threads, long long steps, bool report,
   sim.averaging = true;
   sim.run_steps(warmup);  // warm-up: lists built, films sheared, caches warm
   const Timing before = sim.timing();
-  const double neighbour_before = sim.state.contacts.neighbour_seconds;
-  const long long rebuilds_before = sim.state.contacts.neighbour_rebuilds;
+  const double neighbour_before = sim.quantity_total("neighbour_seconds");
+  const long long rebuilds_before = (long long)sim.quantity_total("neighbour_rebuilds");
   const ThreadPool::Stats pool_before = sim.pool.stats();
-  const long long filters_before = sim.state.contacts.film_filters;
+  const long long filters_before = (long long)sim.quantity_total("film_filters");
   const auto t0 = std::chrono::steady_clock::now();
   sim.run_steps(steps);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -170,7 +170,7 @@ Result measure(const State& start, int threads, long long steps, bool report,
   Result r{steps / wall, steps * double(sim.state.node_count()) / wall, sim.dt()};
   if (!report) return r;
   const double total = t.total - before.total;
-  const double neighbour = sim.state.contacts.neighbour_seconds - neighbour_before;
+  const double neighbour = sim.quantity_total("neighbour_seconds") - neighbour_before;
   double contact = 0, other = 0;
   for (std::size_t i = 0; i < sim.forces.size(); ++i) {
     const double dt = t.per_force[i] - before.per_force[i];
@@ -184,23 +184,26 @@ Result measure(const State& start, int threads, long long steps, bool report,
       "threads=%d: %lld steps in %.3f s: %.1f steps/s, %.4g node-steps/s, %.3g simulated s "
       "per wall hour (dt %g us); %lld bubble pairs in range, %lld candidate pairs listed\n",
       threads, steps, wall, r.steps_per_s, r.node_steps_per_s, r.steps_per_s * r.dt * 3600,
-      r.dt * 1e6, sim.state.contacts.bubble_pairs, sim.state.contacts.listed_pairs);
+      r.dt * 1e6, (long long)sim.quantity_total("bubble_pairs"),
+      (long long)sim.quantity_total("listed_pairs"));
   std::printf(
       "threads=%d: time: neighbour search %.1f%% (%lld rebuilds), contacts %.1f%%, other forces "
       "%.1f%%, "
       "force bookkeeping %.1f%%, integration %.1f%%, post-step %.1f%%, observables %.1f%%, "
       "guard %.1f%%\n",
-      threads, 100 * neighbour / total, sim.state.contacts.neighbour_rebuilds - rebuilds_before,
-      100 * contact / total, 100 * other / total, 100 * bookkeeping / total,
+      threads, 100 * neighbour / total,
+      (long long)sim.quantity_total("neighbour_rebuilds") - rebuilds_before, 100 * contact / total,
+      100 * other / total, 100 * bookkeeping / total,
       100 * (total - forces - obs - guard - post) / total, 100 * post / total, 100 * obs / total,
       100 * guard / total);
-  if (sim.state.contacts.film_candidates > 0)
+  if ((long long)sim.quantity_total("film_candidates") > 0)
     std::printf(
         "threads=%d: film law: %lld node-segment candidates listed, %lld kept by the filter at the "
         "last "
         "step, filter made %lld times\n",
-        threads, sim.state.contacts.film_candidates, sim.state.contacts.film_candidates_near,
-        sim.state.contacts.film_filters - filters_before);
+        threads, (long long)sim.quantity_total("film_candidates"),
+        (long long)sim.quantity_total("film_candidates_near"),
+        (long long)sim.quantity_total("film_filters") - filters_before);
   if (threads > 1) {
     const ThreadPool::Stats p = sim.pool.stats();
     const long long par = p.parallel_calls - pool_before.parallel_calls,

@@ -161,7 +161,8 @@ int main(int argc, char** argv) {
       std::printf("%.6g, %.4g,", sim.state.time, kinetic_energy(sim.state) - ke0);
       for (const auto& p : parts) std::printf(" %.4g,", p.work);
       std::printf(" %.4g, %.3g, %.3g, %.4g (%d)\n", sum, pressure + gas_energy(sim.state) - gas0,
-                  tension + surface_energy(sim.state) - surf0, el, int(sim.state.contacts.bubble_pairs));
+                  tension + surface_energy(sim.state) - surf0, el,
+                  int(sim.quantity_total("bubble_pairs")));
       std::fflush(stdout);
     }
   } catch (const std::exception& e) {

@@ -109,13 +109,16 @@ void relax_foam(Simulation& sim, const FoamRelaxation& r) {
   spdlog::info(
       "foam relaxed: kinetic energy {:.3g} J (< {:g} of the surface energy), worst area "
       "deviation {:.2e}, {} bubble contacts",
-      kinetic_energy(s), r.kinetic_fraction, worst, s.contacts.bubble_pairs);
+      kinetic_energy(s), r.kinetic_fraction, worst, sim.quantity_total("bubble_pairs"));
   sim.forces.pop_back();
   sim.progress_remaining = nullptr;
   for (auto& n : s.nodes.vx) n = 0;
   for (auto& n : s.nodes.vy) n = 0;
   s.time = 0;
   s.step = 0;
+  // The budget too starts with the sweep, as it does from a relaxed state file (which keeps no
+  // ledger): the relaxation's drag and films are not the sweep's channels.
+  s.ledger = EnergyLedger{};
 }
 
 }  // namespace dysmal

@@ -32,6 +32,17 @@ struct BuildContext {
   ThreadPool* pool = nullptr;  // worker threads shared by the run, never null inside a Simulation
 };
 
+// A number a module measured at its last evaluation, under a name that observables, the budget
+// and the benchmarks look up across modules (Simulation::quantity_total, quantity_least). The
+// contact forces report "bubble_pairs" / "wall_pairs" (films within range), "min_film_bubble" /
+// "min_film_wall" (m), "power_dissipated_bubble" / "power_dissipated_wall" (W); segment_contact
+// also "listed_pairs", "neighbour_rebuilds" and "neighbour_seconds" (cumulative), and with the
+// film law "film_candidates", "film_candidates_near" and "film_filters" (cumulative).
+struct Quantity {
+  const char* name;
+  double value;
+};
+
 class Force {
  public:
   virtual ~Force();
@@ -71,6 +82,8 @@ class Force {
     double value = 0;
   };
   virtual std::vector<SharedParameter> shared_parameters() const { return {}; }
+  // What this force measured at its last compute(), by name (see Quantity); appended to out.
+  virtual void quantities(std::vector<Quantity>& /*out*/) const {}
   // What this module must carry over a checkpoint to continue bit for bit (engine/Lifecycle.h),
   // as an object keyed by field name; empty for a module whose state is all in the State.
   virtual json save() const { return json::object(); }

@@ -246,7 +246,11 @@ void Simulation::account_step(bool measure, double stored_before, double event_j
   const double dt = dt_;
   EnergyLedger& e = state.ledger;
   e.walls += dt * wall_power_in(state);
-  e.films += dt * (state.contacts.dissipated_bubble + state.contacts.dissipated_wall);
+  // The films' channel: every dissipative force's power (the contact forces', and any other's).
+  double dissipated = 0;
+  for (const auto& f : forces)
+    if (const double p = f->dissipated_power(); std::isfinite(p)) dissipated += p;
+  e.films += dt * dissipated;
   double nc = 0;
   for (const auto& f : forces) nc += f->nonconservative_power();
   e.nonconservative += dt * nc;
@@ -291,6 +295,24 @@ void Simulation::finish() {
   if (started_) check_health(true);
   for (auto& o : observables) o->finish(*this);
   if (!output_dir.empty()) write_state_file(state, output_dir + "/final_state.json");
+}
+
+double Simulation::quantity_total(std::string_view name) const {
+  std::vector<Quantity> q;
+  for (const auto& f : forces) f->quantities(q);
+  double sum = 0;
+  for (const auto& [n, v] : q)
+    if (name == n) sum += v;
+  return sum;
+}
+
+double Simulation::quantity_least(std::string_view name) const {
+  std::vector<Quantity> q;
+  for (const auto& f : forces) f->quantities(q);
+  double least = INFINITY;
+  for (const auto& [n, v] : q)
+    if (name == n) least = std::min(least, v);
+  return least;
 }
 
 std::string Simulation::performance_line(long long steps, double seconds) const {

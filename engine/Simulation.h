@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/Module.h"
@@ -88,6 +89,10 @@ class Simulation : public ForceEvaluation {
   // The run's time step (s): set once by the loader, before the first step.
   double dt() const { return dt_; }
   void set_time_step(double dt);
+  // A quantity the forces report by name (Quantity, engine/Module.h): the sum over the forces
+  // that report it (0 where none does), or the least (infinity where none does).
+  double quantity_total(std::string_view name) const;
+  double quantity_least(std::string_view name) const;
   // The energy the budget stores (J): kinetic energy plus every force's stored_energy().
   double stored_energy() const;
   // Largest force-module frequency estimate times dt, against the integrator's bound.

@@ -79,17 +79,6 @@ struct Materials {
 };
 
 // What the contact modules found in their last evaluation, for observables and health checks.
-struct ContactLedger {
-  long long bubble_pairs = 0, wall_pairs = 0;      // pairs within interaction range
-  double min_film_bubble = INFINITY, min_film_wall = INFINITY;  // smallest l_int (m)
-  double dissipated_bubble = 0, dissipated_wall = 0;            // viscous power (W)
-  double neighbour_seconds = 0;  // wall time spent in the neighbour search, cumulative
-  long long neighbour_rebuilds = 0;
-  long long listed_pairs = 0;  // candidate pairs in the neighbour list
-  // The film law's node-segment candidates (forces/FilmLoop.h): listed with the Verlet list,
-  // kept by the per-step filter at the last evaluation, and how often the filter was made.
-  long long film_candidates = 0, film_candidates_near = 0, film_filters = 0;
-};
 
 // The power budget's channels (spec 6), as energies (J) summed step by step since the run
 // began: the health observable reports their rates over its sampling interval. Each is energy
@@ -115,7 +104,6 @@ class State {
   std::vector<Wall> walls;
   Box box;
   Materials materials;
-  ContactLedger contacts;
   EnergyLedger ledger;
   double time = 0;
   std::int64_t step = 0;

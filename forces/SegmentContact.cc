@@ -47,10 +47,10 @@ class SegmentContact : public Force, public HealthCheck {
 
   void compute(State& s) override {
     const auto t0 = std::chrono::steady_clock::now();
-    if (neighbours_.update(s, pool_)) ++s.contacts.neighbour_rebuilds;
-    s.contacts.neighbour_seconds +=
+    if (neighbours_.update(s, pool_)) ++measured_.neighbour_rebuilds;
+    measured_.neighbour_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    s.contacts.listed_pairs = static_cast<long long>(neighbours_.pairs().size());
+    measured_.listed_pairs = static_cast<long long>(neighbours_.pairs().size());
     (this->*compute_law_)(s);
   }
 
@@ -127,9 +127,7 @@ class SegmentContact : public Force, public HealthCheck {
       total.dissipated += t.dissipated;
       if (!total.crossing && t.crossing) total.crossing = t.crossing;
     }
-    s.contacts.bubble_pairs = total.contacts;
-    s.contacts.min_film_bubble = total.min_film;
-    s.contacts.dissipated_bubble = total.dissipated;
+    measured_.pairs = total.contacts, measured_.min_film = total.min_film;
     if (total.crossing && !crossing_) crossing_ = describe_crossing(s, *total.crossing);
     dissipated_ = total.dissipated;
   }
@@ -155,12 +153,7 @@ class SegmentContact : public Force, public HealthCheck {
         for (std::size_t i = i0; i < i1; ++i) fx[i] += bx[i], fy[i] += by[i];
       }
     });
-    s.contacts.bubble_pairs = total.contacts;
-    s.contacts.min_film_bubble = total.min_film;
-    s.contacts.dissipated_bubble = total.dissipated;
-    s.contacts.film_candidates = static_cast<long long>(film_loop_.candidate_count());
-    s.contacts.film_candidates_near = static_cast<long long>(film_loop_.near_candidates());
-    s.contacts.film_filters = film_loop_.filters();
+    measured_.pairs = total.contacts, measured_.min_film = total.min_film;
     if (total.crossing && !crossing_)
       crossing_ = describe_film_crossing(s, *total.crossing, total.min_film);
     dissipated_ = total.dissipated;
@@ -178,6 +171,18 @@ class SegmentContact : public Force, public HealthCheck {
   double dissipated_power() const override { return dissipated_; }
   double film_thickness() const override { return c_.d_e; }
   std::vector<SharedParameter> shared_parameters() const override { return film_parameters(c_); }
+  void quantities(std::vector<Quantity>& out) const override {
+    out.insert(out.end(), {{"bubble_pairs", double(measured_.pairs)},
+                           {"min_film_bubble", measured_.min_film},
+                           {"power_dissipated_bubble", dissipated_},
+                           {"listed_pairs", double(measured_.listed_pairs)},
+                           {"neighbour_rebuilds", double(measured_.neighbour_rebuilds)},
+                           {"neighbour_seconds", measured_.neighbour_seconds}});
+    if (film_)
+      out.insert(out.end(), {{"film_candidates", double(film_loop_.candidate_count())},
+                             {"film_candidates_near", double(film_loop_.near_candidates())},
+                             {"film_filters", double(film_loop_.filters())}});
+  }
   // The film energy sum of U = k_e dz d_e l_con (1 - l/d_e)^2 / 2 over the pairs in the
   // current state: the exact potential of elastic_law "gradient"; with Eq. 4 the energy the
   // films store, which Eq. 4's forces do not conserve (docs/model.md, "Energy growth"). Over the
@@ -268,6 +273,11 @@ class SegmentContact : public Force, public HealthCheck {
 
   ContactParams c_;
   const Law* law_;
+  // What the last compute() found (quantities()); the neighbour search's counts are cumulative.
+  struct Measured {
+    long long pairs = 0, listed_pairs = 0, neighbour_rebuilds = 0;
+    double min_film = INFINITY, neighbour_seconds = 0;
+  } measured_;
   SegmentNeighbours neighbours_;
   bool single_;  // pair geometry in float from a0-relative coordinates (a cost lever)
   ThreadPool* pool_;

@@ -103,9 +103,7 @@ class WallContact : public Force, public HealthCheck {
         wall.viscous_fx += t.wall[w].viscous_x, wall.viscous_fy += t.wall[w].viscous_y;
       }
     }
-    s.contacts.wall_pairs = contacts;
-    s.contacts.min_film_wall = min_film;
-    s.contacts.dissipated_wall = dissipated;
+    pairs_ = contacts, min_film_ = min_film;
     dissipated_ = dissipated;
   }
 
@@ -115,6 +113,11 @@ class WallContact : public Force, public HealthCheck {
   double dissipated_power() const override { return dissipated_; }
   double film_thickness() const override { return c_.d_e; }
   std::vector<SharedParameter> shared_parameters() const override { return film_parameters(c_); }
+  void quantities(std::vector<Quantity>& out) const override {
+    out.insert(out.end(), {{"wall_pairs", double(pairs_)},
+                           {"min_film_wall", min_film_},
+                           {"power_dissipated_wall", dissipated_}});
+  }
   // The film energy against the walls (the film law's potential; the other laws store none that
   // their forces conserve, and report none).
   double potential_energy(const State& s) const override {
@@ -257,6 +260,8 @@ class WallContact : public Force, public HealthCheck {
   Split split_ = &NearestWallLaw::split;  // the segment-mode law otherwise
   std::optional<std::string> crossing_;
   double dissipated_ = 0;
+  long long pairs_ = 0;  // films within range at the last compute()
+  double min_film_ = INFINITY;
 };
 
 DYSMAL_REGISTER_FORCE("wall_contact", WallContact,

@@ -17,9 +17,10 @@ class Contacts : public CsvObservable {
   }
   void sample(const Simulation& sim) override {
     if (!csv_.is_open()) return;
-    const auto& c = sim.state.contacts;
-    csv_.row({double(sim.state.step), sim.state.time, double(c.bubble_pairs), double(c.wall_pairs),
-              c.min_film_bubble, c.min_film_wall, c.dissipated_bubble, c.dissipated_wall});
+    csv_.row({double(sim.state.step), sim.state.time, sim.quantity_total("bubble_pairs"),
+              sim.quantity_total("wall_pairs"), sim.quantity_least("min_film_bubble"),
+              sim.quantity_least("min_film_wall"), sim.quantity_total("power_dissipated_bubble"),
+              sim.quantity_total("power_dissipated_wall")});
   }
 
  private:

@@ -87,15 +87,18 @@ class Health : public CsvObservable {
       b.stored = (stored - last_stored_) / span;
     }
     last_ = s.ledger, last_stored_ = stored, last_time_ = s.time, have_last_ = true;
-    const double film = std::min(s.contacts.min_film_bubble, s.contacts.min_film_wall);
+    const double film_bubble = sim.quantity_least("min_film_bubble");
+    const double film_wall = sim.quantity_least("min_film_wall");
+    const double bubble_pairs = sim.quantity_total("bubble_pairs");
+    const double film = std::min(film_bubble, film_wall);
     if (csv_.is_open()) {
       std::vector<double> row{double(s.step),
                               s.time,
                               drift,
-                              s.contacts.min_film_bubble,
-                              s.contacts.min_film_wall,
-                              double(s.contacts.bubble_pairs),
-                              double(s.contacts.wall_pairs),
+                              film_bubble,
+                              film_wall,
+                              bubble_pairs,
+                              sim.quantity_total("wall_pairs"),
                               vmax,
                               b.in,
                               b.dissipated,
@@ -117,7 +120,7 @@ class Health : public CsvObservable {
       power_kinetic_.add(b.post_kinetic), power_tension_.add(b.tension),
           power_stored_.add(b.stored);
     }
-    contacts_.add(double(s.contacts.bubble_pairs));
+    contacts_.add(bubble_pairs);
     worst_drift_ = std::max(worst_drift_, std::abs(drift));
     min_film_ = std::min(min_film_, film);
     max_speed_ = std::max(max_speed_, vmax);

@@ -57,6 +57,16 @@ inline bool same_bits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
+// What a force module reported under `name` at its last compute (Force::quantities), NaN when
+// it reports no such quantity.
+inline double quantity(const Force& f, const std::string& name) {
+  std::vector<Quantity> q;
+  f.quantities(q);
+  for (const auto& [n, v] : q)
+    if (name == n) return v;
+  return NAN;
+}
+
 // The simulation's own force module of `type`, or nullptr.
 inline Force* module_of(Simulation& sim, const std::string& type) {
   for (auto& f : sim.forces)

@@ -4,10 +4,17 @@ still resumes, and bit for bit: tests/fixtures/checkpoint_format1/run is a tiny 
 step 5500 (inside the second hold's window, every observable that saves something listed) by the
 build before the change. A copy of it is resumed with SHEAR_EXE; the same pipeline is run
 straight with SHEAR_EXE; every file both wrote must be byte-identical (the logs, pipeline.json,
-the checkpoints, which now have format 2, and the lock excepted).
+the checkpoints, which now have format 2, and the lock excepted), but for one column.
+
+health.csv's power_residual (the walls' power less every named channel: a difference of sums) may
+differ in its last digits: the old build's energy ledger, which the checkpoint carries, still
+held the foam's relaxation, which the new build's straight run empties when the relaxation
+ends, so the running sums round differently. Every channel itself is byte-identical; the
+residual must agree to 1e-9 of the walls' power (measured: 6e-12 of itself).
 
   tests/checkpoint_format1.py SHEAR_EXE WORK_DIR
 """
+import csv
 import filecmp
 import json
 import os
@@ -27,6 +34,23 @@ def files(root):
             if n not in SKIP and not n.endswith(".log"):
                 out.add(os.path.relpath(os.path.join(d, n), root))
     return out
+
+
+def health_differs(p, q):
+    """[] when the two health.csv files agree as the docstring says, else what differs."""
+    def rows(path):
+        with open(path) as f:
+            return [r for r in csv.reader(f) if r and not r[0].startswith("#")]
+    a, b = rows(p), rows(q)
+    if len(a) != len(b) or a[0] != b[0]:
+        return ["health.csv (rows or header)"]
+    col, pin = a[0].index("power_residual"), a[0].index("power_in")
+    for ra, rb in zip(a[1:], b[1:]):
+        if ra[:col] + ra[col + 1:] != rb[:col] + rb[col + 1:]:
+            return [f"health.csv (step {ra[0]}: a column other than power_residual)"]
+        if abs(float(ra[col]) - float(rb[col])) > 1e-9 * abs(float(ra[pin])):
+            return [f"health.csv (step {ra[0]}: power_residual {ra[col]} against {rb[col]})"]
+    return []
 
 
 def main():
@@ -49,9 +73,11 @@ def main():
                   file=sys.stderr)
             return 1
     a, b = files(resumed), files(straight)
-    differ = sorted(f for f in a & b
-                    if not filecmp.cmp(os.path.join(resumed, f), os.path.join(straight, f),
-                                       shallow=False))
+    differ = sorted(f for f in a & b if f != "health.csv" and
+                    not filecmp.cmp(os.path.join(resumed, f), os.path.join(straight, f),
+                                    shallow=False))
+    differ += health_differs(os.path.join(resumed, "health.csv"),
+                             os.path.join(straight, "health.csv"))
     if a != b or differ:
         print(f"checkpoint_format1: only resumed {sorted(a - b)}, only straight {sorted(b - a)}, "
               f"differ {differ}", file=sys.stderr)
@@ -61,8 +87,9 @@ def main():
     if new.get("format") != 2:
         print("checkpoint_format1: the resumed run's checkpoint is not format 2", file=sys.stderr)
         return 1
-    print(f"checkpoint_format1: the format-1 checkpoint resumed; {len(a)} files byte-identical "
-          "to the straight run's")
+    print(f"checkpoint_format1: the format-1 checkpoint resumed to the straight run's {len(a)} "
+          "files (health.csv's power_residual to 1e-9 of the walls' power, the rest byte for "
+          "byte)")
     return 0
 
 

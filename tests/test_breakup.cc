@@ -307,7 +307,7 @@ TEST_CASE(
   LoadedPipeline lp = testing::load(small_foam(relaxed_small_foam(base)));
   Simulation& sim = *lp.sim;
   sim.run_steps(100);
-  REQUIRE(sim.state.contacts.bubble_pairs + sim.state.contacts.wall_pairs > 0);
+  REQUIRE(sim.quantity_total("bubble_pairs") + sim.quantity_total("wall_pairs") > 0);
   for (int round = 0; round < 2; ++round) {
     State& s = sim.state;
     int b = -1;  // the most stressed of the bubbles with the pipeline's 24 nodes
@@ -334,8 +334,8 @@ TEST_CASE(
       differ += !testing::same_bits(s.nodes.fx[i], fresh.sim->state.nodes.fx[i]) ||
                 !testing::same_bits(s.nodes.fy[i], fresh.sim->state.nodes.fy[i]);
     CHECK(differ == 0);
-    CHECK(s.contacts.bubble_pairs == fresh.sim->state.contacts.bubble_pairs);
-    CHECK(s.contacts.wall_pairs == fresh.sim->state.contacts.wall_pairs);
+    CHECK(sim.quantity_total("bubble_pairs") == fresh.sim->quantity_total("bubble_pairs"));
+    CHECK(sim.quantity_total("wall_pairs") == fresh.sim->quantity_total("wall_pairs"));
     if (round == 0) sim.run_steps(200);  // the caches then go on from the split state
   }
   std::filesystem::remove_all(base);

@@ -45,7 +45,7 @@ double worst_drift(const std::string& law, double dt, const std::string& mass = 
     sim.run_steps(every);
     worst = std::max(worst, std::abs(total_energy(sim) - e0));
   }
-  CHECK(sim.state.contacts.bubble_pairs >= 0);
+  CHECK(sim.quantity_total("bubble_pairs") >= 0);
   return worst / k0;
 }
 }  // namespace

@@ -40,7 +40,8 @@ TEST_CASE("eq4 law: two bubbles sliding past each other feel mu U l_con dz / h (
     const double overlap = offset == 0 ? w : w - 0.5 * l;
     CHECK(total_fx(s, 0) == doctest::Approx(mu * u * overlap * dz / h).epsilon(1e-12));
     CHECK(total_fx(s, 1) == doctest::Approx(-mu * u * overlap * dz / h).epsilon(1e-12));
-    CHECK(s.contacts.min_film_bubble == doctest::Approx(h).epsilon(1e-9).scale(0));
+    CHECK(testing::quantity(*contact, "min_film_bubble") ==
+          doctest::Approx(h).epsilon(1e-9).scale(0));
   }
 }
 
@@ -77,22 +78,22 @@ TEST_CASE("two bubbles pressed by a known force settle at the film thickness of 
   // the compression (measured; docs/contacts.md, "Facing facets"). At 24 ms the film has
   // settled (it changes by under 1e-11 m per ms) and the slide is under 2 um.
   sim.run_steps(23000);
-  const double film_before = sim.state.contacts.min_film_bubble;
+  const double film_before = sim.quantity_least("min_film_bubble");
   sim.run_steps(1000);
   const State& s = sim.state;
   const double slide = bubble_centroid(s, 1).y - bubble_centroid(s, 0).y;
   const double dp = s.bubbles.gas_constant[0] / (bubble_area(s, 0) * s.box.depth) - s.materials.p_out;
   const double predicted = d_e * (1 - (dp + rho_dm * a) / k_e);
-  MESSAGE("film " << s.contacts.min_film_bubble << " m, predicted " << predicted << " m, dp " << dp
-                  << ", bubbles slid " << slide << " m along each other");
+  MESSAGE("film " << sim.quantity_least("min_film_bubble") << " m, predicted " << predicted
+                  << " m, dp " << dp << ", bubbles slid " << slide << " m along each other");
   // Settled: the film changed by less than 1e-3 of the compression over the last millisecond.
-  CHECK(std::abs(s.contacts.min_film_bubble - film_before) < 1e-3 * (d_e - predicted));
+  CHECK(std::abs(sim.quantity_least("min_film_bubble") - film_before) < 1e-3 * (d_e - predicted));
   // The nodes of the two facets face each other (mirror-image bubbles), so the facet is flat and
   // uniform; measured agreement is 0.01 % of the compression d_e - h, the tolerance is 1 %. (With
   // the facets' nodes staggered, the film is corrugated: docs/contacts.md.)
   // An absolute bound: doctest's Approx adds 1 to its scale, which made the earlier relative form
   // pass for any film of micrometres.
-  CHECK(std::abs(s.contacts.min_film_bubble - predicted) < 0.01 * (d_e - predicted));
+  CHECK(std::abs(sim.quantity_least("min_film_bubble") - predicted) < 0.01 * (d_e - predicted));
 }
 
 TEST_CASE("wall elastic law: nearest node by halves (spec) and per node (variant) and by hand") {

@@ -251,8 +251,8 @@ TEST_CASE(
       CHECK(worst <= 1e-12 * largest);
     }
     MESSAGE(threads, " thread(s): ", films, " films in ", checks, " of 40 checks, ", s.node_count(),
-            " nodes, ", s.contacts.neighbour_rebuilds, " Verlet rebuilds");
+            " nodes, ", sim.quantity_total("neighbour_rebuilds"), " Verlet rebuilds");
     CHECK(checks >= 20);  // films formed early and lasted
-    CHECK(s.contacts.neighbour_rebuilds >= 2);
+    CHECK(sim.quantity_total("neighbour_rebuilds") >= 2);
   }
 }

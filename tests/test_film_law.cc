@@ -118,7 +118,8 @@ TEST_CASE("film law: two bubbles sliding past each other by hand") {
   const double expected = mu * u * dz * (w + ht / m) / h;
   CHECK(bubble_fx(s, 0) == doctest::Approx(expected).epsilon(1e-12));
   CHECK(bubble_fx(s, 1) == doctest::Approx(-expected).epsilon(1e-12));
-  CHECK(s.contacts.min_film_bubble == doctest::Approx(h).epsilon(1e-9).scale(0));
+  CHECK(testing::quantity(*contact, "min_film_bubble") ==
+        doctest::Approx(h).epsilon(1e-9).scale(0));
   CHECK(contact->dissipated_power() == doctest::Approx(expected * u).epsilon(1e-12));
 }
 

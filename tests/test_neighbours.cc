@@ -77,7 +77,7 @@ TEST_CASE("Verlet list and all-pairs give the same trajectory to the last bit") 
   // Both lists are sorted the same way and pairs out of range add nothing, so the sums agree.
   CHECK(a.sim->state.nodes.x == b.sim->state.nodes.x);
   CHECK(a.sim->state.nodes.vy == b.sim->state.nodes.vy);
-  CHECK(a.sim->state.contacts.bubble_pairs > 0);
+  CHECK(a.sim->quantity_total("bubble_pairs") > 0);
 }
 
 TEST_CASE("without walls and total momentum is conserved to round-off with contacts") {
@@ -102,7 +102,7 @@ TEST_CASE("without walls and total momentum is conserved to round-off with conta
     long long most_contacts = 0;
     for (int block = 0; block < 40; ++block) {
       sim.run_steps(50);
-      most_contacts = std::max(most_contacts, sim.state.contacts.bubble_pairs);
+      most_contacts = std::max(most_contacts, (long long)sim.quantity_total("bubble_pairs"));
     }
     const auto p1 = momentum();
     const double drift = std::hypot(p1[0] - p0[0], p1[1] - p0[1]) / p0[2];

@@ -188,3 +188,31 @@ TEST_CASE("power budget: a split's energy jump is counted once, whatever budget.
   REQUIRE(std::abs(each.jump) > 0.01 * each.walls);
   CHECK(std::abs(sparse.residual - each.residual) < 0.2 * std::abs(each.jump));
 }
+
+TEST_CASE(
+    "power budget: every dissipative force reaches the films' channel, not only the contacts") {
+  // One bubble of 32 nodes gliding at 0.1 m/s under node_damping alone (rate r = 100 1/s, no
+  // other force): every node slows alike, so the kinetic energy it loses is what the damping
+  // dissipates (the channel held 0 here before every dissipative force was summed into it).
+  // Semi-implicit Euler: KE_n+1 = KE_n (1 - r dt)^2 while the channel counts 2 r dt KE_n, so
+  // the residual is r dt / 2 of the dissipated energy (5e-5 at 1 us), first order in dt.
+  auto residual = [](double dt) {
+    json c = testing::single_bubble(32, 1e-3);
+    c["scene"]["bubbles"][0]["velocity"] = {0.1, 0.0};
+    c["forces"] = {{{"type", "node_damping"}, {"rate", 100.0}}};
+    c["integrator"]["dt"] = dt;
+    auto lp = testing::load(c);
+    Simulation& sim = *lp.sim;
+    sim.start();
+    const double before = sim.stored_energy();
+    sim.run_steps(std::llround(0.01 / dt));
+    const double films = sim.state.ledger.films, lost = before - sim.stored_energy();
+    CHECK(lost > 0.8 * before);  // exp(-2) of it is left after 0.01 s
+    return (films - lost) / films;
+  };
+  const double r1 = residual(1e-6), r2 = residual(5e-7);
+  MESSAGE("the budget's residual over the dissipated energy: " << r1 << " at dt 1 us, " << r2
+                                                               << " at 0.5 us");
+  CHECK(std::abs(r1) == doctest::Approx(5e-5).epsilon(0.05).scale(0));
+  CHECK(r2 / r1 == doctest::Approx(0.5).epsilon(0.05).scale(0));
+}

@@ -38,7 +38,7 @@ TEST_CASE("head-on collision of two bubbles at 1 m/s runs clean at the seed dt")
   std::string error;
   for (int block = 0; block < 20 && error.empty(); ++block) {
     error = run_for(lp, 100);
-    min_film = std::min(min_film, lp.sim->state.contacts.min_film_bubble);
+    min_film = std::min(min_film, lp.sim->quantity_least("min_film_bubble"));
   }
   CHECK(error == "");
   MESSAGE("closest approach " << min_film << " m");
@@ -81,6 +81,6 @@ TEST_CASE("a bubble squeezed by two walls closing to a gap of 1.2 radii stays va
   const State& s = lp.sim->state;
   CHECK(s.walls[1].y - s.walls[0].y == doctest::Approx(1.2 * r).epsilon(1e-6));
   CHECK(bubble_area(s, 0) == doctest::Approx(std::acos(-1.0) * r * r).epsilon(2e-3));
-  CHECK(s.contacts.wall_pairs > 10);
-  CHECK(s.contacts.min_film_wall > 0);
+  CHECK(lp.sim->quantity_total("wall_pairs") > 10);
+  CHECK(lp.sim->quantity_least("min_film_wall") > 0);
 }

@@ -175,8 +175,8 @@ TEST_CASE("wall films: the run's listed nodes give the forces of a fresh scan at
         differ += !same_bits(s.nodes.fx[i], fx[i]) || !same_bits(s.nodes.fy[i], fy[i]);
       CAPTURE(block);
       CHECK(differ == 0);
-      contacts += s.contacts.wall_pairs;
-      checks += s.contacts.wall_pairs > 0;
+      contacts += sim.quantity_total("wall_pairs");
+      checks += sim.quantity_total("wall_pairs") > 0;
     }
     double moved = 0;  // the largest motion in y: more than the list's skin, so it was remade
     for (std::size_t i = 0; i < s.node_count(); ++i)
