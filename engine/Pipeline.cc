@@ -197,10 +197,12 @@ static void warn_shared_parameters(const Simulation& sim, const Params& root) {
     }
 }
 
-LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
-  LoadedPipeline out;
+namespace {
+
+// "preset" and "preset_applied": a record of what apply_preset (support/Presets.h) expanded.
+void read_preset_record(Params& root) {
   root.text("description", "");
-  if (root.has("preset")) {  // expanded by apply_preset (support/Presets.h) before loading
+  if (root.has("preset")) {
     root.text("preset", std::nullopt);
     if (!root.has("preset_applied"))
       root.fail("preset", "this loader does not expand presets (apply_preset was not called)");
@@ -208,35 +210,24 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   } else if (root.has("preset_applied")) {
     root.raw("preset_applied");  // a resolved pipeline.json whose preset was expanded before
   }
+}
+
+std::vector<std::string> read_plugin_list(Params& root) {
   std::vector<std::string> plugins;
-  if (root.has("plugins")) {
-    const json& list = root.raw("plugins");
-    if (!list.is_array()) root.fail("plugins", "expected a list of shared-library paths");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      if (!list[i].is_string())
-        root.fail(fmt::format("plugins[{}]", i), fmt::format("expected a path, got {}", list[i].dump()));
-      plugins.push_back(list[i].get<std::string>());
-    }
+  if (!root.has("plugins")) return plugins;
+  const json& list = root.raw("plugins");
+  if (!list.is_array()) root.fail("plugins", "expected a list of shared-library paths");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (!list[i].is_string())
+      root.fail(fmt::format("plugins[{}]", i),
+                fmt::format("expected a path, got {}", list[i].dump()));
+    plugins.push_back(list[i].get<std::string>());
   }
-  load_plugins(plugins, options.config_dir, root.path_of("plugins"));
+  return plugins;
+}
 
-  const int threads = static_cast<int>(root.integer("threads", 1, Bound::closed(1, 256)));
-  out.sim = std::make_unique<Simulation>(threads);
-  Simulation& sim = *out.sim;
-  State& s = sim.state;
-  read_materials(root.object("materials"), s);
-  build_scene(root.object("scene", true), s, options.config_dir);
-  s.update_masses();
-
-  const BuildContext ctx{s, &sim.pool};
-  auto force_list = root.objects("forces", true);
-  if (force_list.empty()) root.fail("forces", "the pipeline lists no forces");
-  for (auto& p : force_list) sim.forces.push_back(make_force(p, ctx));
-  for (auto& f : sim.forces)
-    if (auto* check = dynamic_cast<HealthCheck*>(f.get())) sim.health_checks.push_back(check);
-  if (root.object("scene", true).has("foam"))
-    check_room_for_films(sim, root.path_of("scene") + ".foam.packing_fraction");
-
+// The integrator, and the run's time step: its "dt", or "auto" against the forces' frequencies.
+void build_integrator(Params& root, Simulation& sim, const BuildContext& ctx) {
   Params integrator = root.object("integrator", true);
   sim.integrator = make_integrator(integrator, ctx);
   const auto& asked = sim.integrator->requested_time_step();
@@ -249,36 +240,48 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   } else {
     sim.set_time_step(asked.seconds);
   }
-  for (auto& p : root.objects("post_step")) sim.post_steps.push_back(make_post_step(p, ctx));
-  {
-    // Output names: unique across observables and never one of the engine's own files.
-    static const std::set<std::string> engine_files = {
-        "pipeline.json",       "final_state.json",    "last_valid_state.json", "summary.csv",
-        "checkpoint.dat",      "relaxed_state.json",  "checkpoint.dat.tmp",    "perturbations.csv",
-        "checkpoint.prev.dat", "unsettled_state.json"};
-    std::map<std::string, std::size_t> owner;
-    auto list = root.objects("observables");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      sim.observables.push_back(make_observable(list[i], ctx));
-      for (const std::string& f : sim.observables.back()->files) {
-        const std::string where = fmt::format("{}[{}].file", root.path_of("observables"), i);
-        if (engine_files.count(f))
-          throw ConfigError(where, fmt::format("\"{}\" is one of the engine's own output files; choose another name", f));
-        if (auto it = owner.find(f); it != owner.end())
-          throw ConfigError(where, fmt::format("\"{}\" is also written by observables[{}] ({}); give one of them "
-                                               "another \"file\"", f, it->second, sim.observables[it->second]->type));
-        owner[f] = i;
-      }
+}
+
+// The observables, whose output names must be unique and none of the engine's or the driver's
+// own files.
+void build_observables(Params& root, Simulation& sim, const BuildContext& ctx,
+                       const std::vector<std::string>& driver_files) {
+  static const std::set<std::string> engine_files = {
+      "pipeline.json",      "final_state.json",    "last_valid_state.json", "checkpoint.dat",
+      "checkpoint.dat.tmp", "checkpoint.prev.dat", "unsettled_state.json"};
+  std::map<std::string, std::size_t> owner;
+  auto list = root.objects("observables");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    sim.observables.push_back(make_observable(list[i], ctx));
+    for (const std::string& f : sim.observables.back()->files) {
+      const std::string where = fmt::format("{}[{}].file", root.path_of("observables"), i);
+      if (engine_files.count(f))
+        throw ConfigError(
+            where,
+            fmt::format("\"{}\" is one of the engine's own output files; choose another name", f));
+      if (std::find(driver_files.begin(), driver_files.end(), f) != driver_files.end())
+        throw ConfigError(
+            where,
+            fmt::format("\"{}\" is a file this program writes itself; choose another name", f));
+      if (auto it = owner.find(f); it != owner.end())
+        throw ConfigError(
+            where, fmt::format("\"{}\" is also written by observables[{}] ({}); give one of them "
+                               "another \"file\"",
+                               f, it->second, sim.observables[it->second]->type));
+      owner[f] = i;
     }
   }
+}
 
+// "run" (where the driver does not set the run length itself) and "output".
+void read_run_and_output(Params& root, const PipelineOptions& options, LoadedPipeline& out) {
+  Simulation& sim = *out.sim;
   if (!options.read_run) {
     if (root.has("run"))
       root.fail("run", "this driver sets the run length itself (see \"protocol\"); remove \"run\"");
   } else {
     out.steps = read_run_length(root.object("run", true), sim.dt());
   }
-
   Params output = root.object("output");
   sim.output_dir = output.text("dir", "out/run");
   out.overwrite = output.flag("overwrite", false);
@@ -296,7 +299,10 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   csv_format.precision = int(output.integer("precision", 12, Bound::closed(4, 17)));
   output.finish();
   CsvWriter::set_format(csv_format);
+}
 
+// "guard" and "budget"; returns guard.allow_unstable_dt.
+bool read_guard_and_budget(Params& root, Simulation& sim) {
   Params guard = root.object("guard");
   sim.guard.every = guard.integer("every", 10, Bound::at_least(1));
   sim.guard.intersection_every = guard.integer("intersection_every", 100, Bound::at_least(1));
@@ -316,7 +322,12 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
                                     "measures them together: choose a common multiple, or 0",
                                     sim.budget.every, i, e));
   }
-  // A time step above the scheme's limit for the stiffest force: loud, and refused well above it.
+  return allow_unstable;
+}
+
+// A time step above the scheme's limit for the stiffest force: loud, and refused well above it;
+// above a force's measured accuracy limit: a warning.
+void check_time_step(const Params& root, const Simulation& sim, bool allow_unstable) {
   const double omega = sim.stiffest_frequency(), bound = sim.integrator->stability_bound();
   if (bound > 0 && omega > 0 && omega * sim.dt() > bound) {
     const std::string what = fmt::format("dt = {:g} s gives omega*dt = {:.3g} for the stiffest force (omega = {:.3g} "
@@ -335,6 +346,37 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
           "measured accuracy limit, not a stability bound)",
           i, sim.forces[i]->type, sim.dt(), advice.dt, advice.why);
   }
+}
+
+}  // namespace
+
+LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
+  LoadedPipeline out;
+  read_preset_record(root);
+  load_plugins(read_plugin_list(root), options.config_dir, root.path_of("plugins"));
+
+  const int threads = static_cast<int>(root.integer("threads", 1, Bound::closed(1, 256)));
+  out.sim = std::make_unique<Simulation>(threads);
+  Simulation& sim = *out.sim;
+  State& s = sim.state;
+  read_materials(root.object("materials"), s);
+  build_scene(root.object("scene", true), s, options.config_dir);
+  s.update_masses();
+
+  const BuildContext ctx{s, &sim.pool};
+  auto force_list = root.objects("forces", true);
+  if (force_list.empty()) root.fail("forces", "the pipeline lists no forces");
+  for (auto& p : force_list) sim.forces.push_back(make_force(p, ctx));
+  for (auto& f : sim.forces)
+    if (auto* check = dynamic_cast<HealthCheck*>(f.get())) sim.health_checks.push_back(check);
+  if (root.object("scene", true).has("foam"))
+    check_room_for_films(sim, root.path_of("scene") + ".foam.packing_fraction");
+  build_integrator(root, sim, ctx);
+  for (auto& p : root.objects("post_step")) sim.post_steps.push_back(make_post_step(p, ctx));
+  build_observables(root, sim, ctx, options.driver_files);
+  read_run_and_output(root, options, out);
+  const bool allow_unstable = read_guard_and_budget(root, sim);
+  check_time_step(root, sim, allow_unstable);
   warn_shared_parameters(sim, root);
   return out;
 }

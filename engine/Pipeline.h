@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/JsonFile.h"
 #include "engine/Params.h"
@@ -16,6 +17,10 @@ namespace dysmal {
 struct PipelineOptions {
   std::string config_dir;  // base for relative paths in the pipeline (plugins, scene.state)
   bool read_run = true;    // false: the app sets the run length itself (shear: "protocol")
+  // The files the driver writes itself into the output folder (the shear study's summary.csv,
+  // ...): no observable may write one of them, nor one of the engine's own (pipeline.json,
+  // final_state.json, last_valid_state.json, the checkpoints, unsettled_state.json).
+  std::vector<std::string> driver_files;
 };
 
 // The pipeline hash written into every output: FNV-1a of the resolved pipeline without

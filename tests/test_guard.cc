@@ -192,6 +192,15 @@ TEST_CASE("observable outputs are plain unique names that are not the engine's o
   CHECK(e.find("observables[0]") != std::string::npos);
   c["observables"] = {{{"type", "energy"}, {"file", "a.csv"}}, {{"type", "bubble_shape"}, {"file", "b.csv"}}};
   CHECK(testing::load_error(c).empty());
+  // A driver's own files (the shear study's summary.csv) are refused where that driver runs it,
+  // and free where another does.
+  c["observables"] = {{{"type", "energy"}, {"file", "summary.csv"}}};
+  CHECK(testing::load_error(c).empty());
+  PipelineOptions shear_like;
+  shear_like.driver_files = {"summary.csv"};
+  Params root(c, "", nullptr);
+  CHECK_THROWS_WITH(load_pipeline(root, shear_like),
+                    doctest::Contains("a file this program writes itself"));
 }
 
 TEST_CASE("bad inputs are named: a top-level list, a misspelled section, a device as config, sizes past the limits") {

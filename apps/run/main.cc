@@ -78,7 +78,9 @@ int run(const RunOptions& o) {
   json raw = load_config(config, sets);
   json resolved;
   Params root(raw, "", &resolved);
-  LoadedPipeline lp = load_pipeline(root, {directory_of(config)});
+  PipelineOptions options;
+  options.config_dir = directory_of(config), options.driver_files = {"bubble_sizes.csv"};
+  LoadedPipeline lp = load_pipeline(root, options);
   Simulation& sim = *lp.sim;
   if (resuming) {
     root.finish();

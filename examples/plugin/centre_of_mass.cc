@@ -34,9 +34,14 @@ class CentreOfMass : public dysmal::CsvObservable {
   std::vector<std::pair<std::string, double>> window_results() const override {
     return {{"mean_vx_cm", count_ ? sum_vx_ / double(count_) : 0.0}};
   }
-  // What a checkpoint inside a window must carry for the resumed run to give the same mean.
-  dysmal::json save() const override { return {sum_vx_, count_}; }
+  // What a checkpoint inside a window must carry for the resumed run to give the same mean,
+  // keyed by name (checkpoint format 2, engine/Lifecycle.h).
+  dysmal::json save() const override { return {{"sum_vx", sum_vx_}, {"count", count_}}; }
   void restore(const dysmal::json& j) override {
+    sum_vx_ = j.at("sum_vx").get<double>(), count_ = j.at("count").get<long long>();
+  }
+  // A checkpoint of format 1 held them as a list.
+  void restore_format1(const dysmal::json& j) override {
     sum_vx_ = j.at(0).get<double>(), count_ = j.at(1).get<long long>();
   }
   double last_vx() const { return last_vx_; }

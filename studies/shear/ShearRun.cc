@@ -83,6 +83,141 @@ int stopped_before_sweep(const std::string& when, const std::string& kept) {
 }
 }  // namespace
 
+namespace {
+// --check: the sweep's rates and holds, after the resolved pipeline.
+void print_protocol(const ShearProtocol& protocol, double dt) {
+  if (!protocol.holds.empty()) {
+    double total = 0;
+    for (double h : protocol.holds) total += h;
+    std::printf(
+        "# %zu rates from %g to %g 1/s, holds from %g to %g s (%g s in all), transient %g\n",
+        protocol.rates.size(), protocol.rates.front(), protocol.rates.back(),
+        protocol.holds.front(), protocol.holds.back(), total, protocol.transient);
+  } else if (protocol.hold_strain > 0) {
+    double total = 0;
+    for (std::size_t i = 0; i < protocol.rates.size(); ++i) total += protocol.hold_for(i);
+    std::printf(
+        "# %zu rates from %g to %g 1/s, each for a wall strain of %g (%g to %g s, floor %g s, "
+        "cap %g s; "
+        "%g s in all), transient %g\n",
+        protocol.rates.size(), protocol.rates.front(), protocol.rates.back(), protocol.hold_strain,
+        protocol.hold_for(0), protocol.hold_for(protocol.rates.size() - 1), protocol.hold_min,
+        protocol.hold_max, total, protocol.transient);
+  } else
+    std::printf("# %zu rates from %g to %g 1/s, %g s each (%lld steps), transient %g\n",
+                protocol.rates.size(), protocol.rates.front(), protocol.rates.back(), protocol.hold,
+                std::llround(protocol.hold / dt), protocol.transient);
+}
+
+// --resume: the checkpoint restores the state and the modules, the files are trimmed back to it,
+// and the sweep goes on. Returns the step it resumed at.
+long long resume_sweep(Simulation& sim, ShearDriver& driver, const ShearProtocol& protocol,
+                       const ShearOptions& o) {
+  if (!std::filesystem::exists(driver.checkpoint_path()))
+    throw ConfigError(
+        "--resume",
+        fmt::format("{} has no checkpoint: the run stopped before its first one (during "
+                    "the foam's relaxation or its first {:g} s); start it again with "
+                    "--overwrite",
+                    o.resume, protocol.checkpoint_every));
+  const json c = read_run_checkpoint(sim, driver.checkpoint_path(), "shear");
+  const long long first_step = sim.state.step;
+  const auto index = c.at("driver").at("rate_index").get<std::size_t>();
+  // A run killed after its last checkpoint but before its final files is finished here (the
+  // sweep loop has nothing left to do; finish() writes them); one with them is done.
+  if (index >= protocol.rates.size() && std::filesystem::exists(o.resume + "/final_state.json"))
+    throw ConfigError("--resume",
+                      fmt::format("{} finished its {} rates: there is nothing to resume", o.resume,
+                                  protocol.rates.size()));
+  // The rows of the holds finished before the checkpoint stay; those of the unfinished go.
+  const std::vector<double> completed(
+      protocol.rates.begin(), protocol.rates.begin() + std::min(index, protocol.rates.size()));
+  trim_outputs_for_resume(
+      o.resume, sim.state.step,
+      [&](double rate) {
+        for (double r : completed)
+          if (std::abs(r - rate) <= 1e-9 * r) return true;
+        return false;
+      },
+      sim.observables);
+  CsvWriter::set_append_existing(true);
+  if (index >= protocol.rates.size())
+    spdlog::info(
+        "resuming {} at step {} (t = {:.6g} s): every rate is done; writing the final files",
+        o.resume, sim.state.step, sim.state.time);
+  else
+    spdlog::info("resuming {} at step {} (t = {:.6g} s), rate {}/{}", o.resume, sim.state.step,
+                 sim.state.time, index + 1, protocol.rates.size());
+  apply_perturbation(sim, o);
+  sim.start(true);
+  sim.stop_flag = stop_flag();  // from here a SIGTERM or SIGINT ends the run with a checkpoint
+  driver.resume(restore_modules(sim, c, driver.checkpoint_path()));
+  return first_step;
+}
+
+// A new sweep: the foam's relaxation (unless the scene is a relaxed state), then the sweep from
+// its first rate. Returns the exit code where it stops before the sweep (a signal, or
+// --relax-only done); first_step is the step the sweep starts at.
+std::optional<int> start_sweep(Simulation& sim, ShearDriver& driver, const FoamRelaxation& relax,
+                               const json& raw, const ShearOptions& o, long long& first_step) {
+  if (o.relax_only && !relax.enabled)
+    throw ConfigError("foam_relaxation.enabled",
+                      "--relax-only asks for the foam's relaxation, which this pipeline "
+                      "does not run (a scene from a state file is not relaxed by default)");
+  // A scene of listed bubbles may give them velocities (scene.bubbles[i].velocity): the sweep
+  // starts from them as given, unless a relaxation (which ends at rest) runs first.
+  if (raw["scene"].contains("bubbles")) {
+    std::size_t moving = 0;
+    for (std::size_t b = 0; b < sim.state.bubble_count(); ++b) {
+      const int f = sim.state.bubbles.first[b];
+      moving += sim.state.nodes.vx[f] != 0 || sim.state.nodes.vy[f] != 0;
+    }
+    if (moving > 0)
+      spdlog::info("scene.bubbles: {} of {} bubbles are given a velocity; {}", moving,
+                   sim.state.bubble_count(),
+                   relax.enabled
+                       ? "the relaxation runs first and ends at rest, so they are not used"
+                       : "the sweep starts from them as given");
+  }
+  test_signal_at("load");
+  sim.stop_flag = stop_flag();
+  if (sim.stop_requested())
+    return stopped_before_sweep("while loading the pipeline and placing the foam",
+                                "nothing saved; start it again");
+  if (relax.enabled) {
+    try {
+      test_signal_at("relax");
+      relax_foam(sim, relax);
+    } catch (const RelaxationStopped& e) {
+      return stopped_before_sweep(
+          fmt::format("during the foam's relaxation (step {})", e.step),
+          "nothing saved (the relaxation has no checkpoint); start it again");
+    }
+    write_state_file(sim.state, sim.output_dir + "/relaxed_state.json");
+    test_signal_at("relaxed");
+    if (o.relax_only) {  // its work is done, even when a signal came after it: exit 0
+      if (sim.stop_requested())
+        spdlog::warn("{} after the relaxation had finished: the relaxed state is complete",
+                     signal_name(*stop_flag()));
+      spdlog::info("relaxed state: {}/relaxed_state.json", sim.output_dir);
+      return kOk;
+    }
+    if (sim.stop_requested())
+      return stopped_before_sweep(
+          "after the foam's relaxation, before the sweep",
+          fmt::format("{}/relaxed_state.json is kept (a sweep can start from it with "
+                      "scene.state); start the run again for the whole of it",
+                      sim.output_dir));
+  }
+  apply_perturbation(sim, o);
+  // A scene from a state file starts at that state's step: count this run's steps only.
+  first_step = sim.state.step;
+  driver.run();
+  return std::nullopt;
+}
+
+}  // namespace
+
 int run_shear_study(const ShearOptions& o) {
   const bool resuming = !o.resume.empty();
   // From the start a SIGTERM or SIGINT stops the run politely (exit 75): during loading and the
@@ -108,7 +243,11 @@ int run_shear_study(const ShearOptions& o) {
   add_missing_observables(raw);
   json resolved;
   Params root(raw, "", &resolved);
-  LoadedPipeline lp = load_pipeline(root, {directory_of(config_path), false});
+  PipelineOptions options;
+  options.config_dir = directory_of(config_path), options.read_run = false;
+  options.driver_files = {"summary.csv", "relaxed_state.json", "perturbations.csv",
+                          "bubble_sizes.csv"};
+  LoadedPipeline lp = load_pipeline(root, options);
   const ShearProtocol protocol = read_protocol(root.object("protocol"));
   const FoamRelaxation relax =
       read_relaxation(root.object("foam_relaxation"), raw["scene"].contains("foam"));
@@ -120,28 +259,7 @@ int run_shear_study(const ShearOptions& o) {
   } else {
     finish_loading(root, resolved, lp, o.check, o.overwrite);
     if (o.check) {
-      if (!protocol.holds.empty()) {
-        double total = 0;
-        for (double h : protocol.holds) total += h;
-        std::printf(
-            "# %zu rates from %g to %g 1/s, holds from %g to %g s (%g s in all), transient %g\n",
-            protocol.rates.size(), protocol.rates.front(), protocol.rates.back(),
-            protocol.holds.front(), protocol.holds.back(), total, protocol.transient);
-      } else if (protocol.hold_strain > 0) {
-        double total = 0;
-        for (std::size_t i = 0; i < protocol.rates.size(); ++i) total += protocol.hold_for(i);
-        std::printf(
-            "# %zu rates from %g to %g 1/s, each for a wall strain of %g (%g to %g s, floor %g s, "
-            "cap %g s; "
-            "%g s in all), transient %g\n",
-            protocol.rates.size(), protocol.rates.front(), protocol.rates.back(),
-            protocol.hold_strain, protocol.hold_for(0),
-            protocol.hold_for(protocol.rates.size() - 1), protocol.hold_min, protocol.hold_max,
-            total, protocol.transient);
-      } else
-        std::printf("# %zu rates from %g to %g 1/s, %g s each (%lld steps), transient %g\n",
-                    protocol.rates.size(), protocol.rates.front(), protocol.rates.back(),
-                    protocol.hold, std::llround(protocol.hold / sim.dt()), protocol.transient);
+      print_protocol(protocol, sim.dt());
       return kOk;
     }
   }
@@ -156,99 +274,9 @@ int run_shear_study(const ShearOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   long long first_step = 0;
   if (resuming) {
-    if (!std::filesystem::exists(driver.checkpoint_path()))
-      throw ConfigError(
-          "--resume",
-          fmt::format("{} has no checkpoint: the run stopped before its first one (during "
-                      "the foam's relaxation or its first {:g} s); start it again with "
-                      "--overwrite",
-                      o.resume, protocol.checkpoint_every));
-    const json c = read_run_checkpoint(sim, driver.checkpoint_path(), "shear");
-    first_step = sim.state.step;
-    const auto index = c.at("driver").at("rate_index").get<std::size_t>();
-    // A run killed after its last checkpoint but before its final files is finished here (the
-    // sweep loop has nothing left to do; finish() writes them); one with them is done.
-    if (index >= protocol.rates.size() && std::filesystem::exists(o.resume + "/final_state.json"))
-      throw ConfigError(
-          "--resume", fmt::format("{} finished its {} rates: there is nothing to resume", o.resume,
-                                  protocol.rates.size()));
-    // The rows of the holds finished before the checkpoint stay; those of the unfinished go.
-    const std::vector<double> completed(
-        protocol.rates.begin(), protocol.rates.begin() + std::min(index, protocol.rates.size()));
-    trim_outputs_for_resume(
-        o.resume, sim.state.step,
-        [&](double rate) {
-          for (double r : completed)
-            if (std::abs(r - rate) <= 1e-9 * r) return true;
-          return false;
-        },
-        sim.observables);
-    CsvWriter::set_append_existing(true);
-    if (index >= protocol.rates.size())
-      spdlog::info(
-          "resuming {} at step {} (t = {:.6g} s): every rate is done; writing the final files",
-          o.resume, sim.state.step, sim.state.time);
-    else
-      spdlog::info("resuming {} at step {} (t = {:.6g} s), rate {}/{}", o.resume, sim.state.step,
-                   sim.state.time, index + 1, protocol.rates.size());
-    apply_perturbation(sim, o);
-    sim.start(true);
-    sim.stop_flag = stop_flag();  // from here a SIGTERM or SIGINT ends the run with a checkpoint
-    driver.resume(restore_modules(sim, c, driver.checkpoint_path()));
-  } else {
-    if (o.relax_only && !relax.enabled)
-      throw ConfigError("foam_relaxation.enabled",
-                        "--relax-only asks for the foam's relaxation, which this pipeline "
-                        "does not run (a scene from a state file is not relaxed by default)");
-    // A scene of listed bubbles may give them velocities (scene.bubbles[i].velocity): the sweep
-    // starts from them as given, unless a relaxation (which ends at rest) runs first.
-    if (raw["scene"].contains("bubbles")) {
-      std::size_t moving = 0;
-      for (std::size_t b = 0; b < sim.state.bubble_count(); ++b) {
-        const int f = sim.state.bubbles.first[b];
-        moving += sim.state.nodes.vx[f] != 0 || sim.state.nodes.vy[f] != 0;
-      }
-      if (moving > 0)
-        spdlog::info("scene.bubbles: {} of {} bubbles are given a velocity; {}", moving,
-                     sim.state.bubble_count(),
-                     relax.enabled
-                         ? "the relaxation runs first and ends at rest, so they are not used"
-                         : "the sweep starts from them as given");
-    }
-    test_signal_at("load");
-    sim.stop_flag = stop_flag();
-    if (sim.stop_requested())
-      return stopped_before_sweep("while loading the pipeline and placing the foam",
-                                  "nothing saved; start it again");
-    if (relax.enabled) {
-      try {
-        test_signal_at("relax");
-        relax_foam(sim, relax);
-      } catch (const RelaxationStopped& e) {
-        return stopped_before_sweep(
-            fmt::format("during the foam's relaxation (step {})", e.step),
-            "nothing saved (the relaxation has no checkpoint); start it again");
-      }
-      write_state_file(sim.state, sim.output_dir + "/relaxed_state.json");
-      test_signal_at("relaxed");
-      if (o.relax_only) {  // its work is done, even when a signal came after it: exit 0
-        if (sim.stop_requested())
-          spdlog::warn("{} after the relaxation had finished: the relaxed state is complete",
-                       signal_name(*stop_flag()));
-        spdlog::info("relaxed state: {}/relaxed_state.json", sim.output_dir);
-        return kOk;
-      }
-      if (sim.stop_requested())
-        return stopped_before_sweep(
-            "after the foam's relaxation, before the sweep",
-            fmt::format("{}/relaxed_state.json is kept (a sweep can start from it with "
-                        "scene.state); start the run again for the whole of it",
-                        sim.output_dir));
-    }
-    apply_perturbation(sim, o);
-    // A scene from a state file starts at that state's step: count this run's steps only.
-    first_step = sim.state.step;
-    driver.run();
+    first_step = resume_sweep(sim, driver, protocol, o);
+  } else if (const auto stopped = start_sweep(sim, driver, relax, raw, o, first_step)) {
+    return *stopped;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (driver.stop_signal()) {
