@@ -95,7 +95,8 @@ class Simulation : public ForceEvaluation {
   double quantity_least(std::string_view name) const;
   // The energy the budget stores (J): kinetic energy plus every force's stored_energy().
   double stored_energy() const;
-  // Largest force-module frequency estimate times dt, against the integrator's bound.
+  // The largest angular frequency (1/s) any force module estimates, for the dt check against
+  // the integrator's bound on omega*dt.
   double stiffest_frequency() const;
   std::string stability_hint() const;
   const Timing& timing() const { return timing_; }

@@ -80,6 +80,13 @@ int guarded_main(const std::function<int()>& body) {
   }
 }
 
+void finish_loading_for_resume(Params& root, const json& resolved, LoadedPipeline& lp,
+                               const std::string& dir) {
+  root.finish();
+  lp.sim->pipeline_hash = pipeline_hash(resolved);
+  lock_output_dir(dir);
+}
+
 std::string finish_loading(Params& root, json& resolved, LoadedPipeline& lp, bool check,
                            bool overwrite) {
   root.finish();

@@ -25,5 +25,9 @@ int guarded_main(const std::function<int()>& body);
 // pipeline.json into it. Returns the hash.
 std::string finish_loading(Params& root, json& resolved, LoadedPipeline& lp, bool check,
                            bool overwrite);
+// The same for a run being resumed from its folder dir, whose pipeline.json it was loaded from:
+// nothing is written; the folder is locked against a second run (engine/Output.h).
+void finish_loading_for_resume(Params& root, const json& resolved, LoadedPipeline& lp,
+                               const std::string& dir);
 
 }  // namespace dysmal

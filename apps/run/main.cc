@@ -83,9 +83,7 @@ int run(const RunOptions& o) {
   LoadedPipeline lp = load_pipeline(root, options);
   Simulation& sim = *lp.sim;
   if (resuming) {
-    root.finish();
-    sim.pipeline_hash = pipeline_hash(resolved);
-    lock_output_dir(o.resume);
+    finish_loading_for_resume(root, resolved, lp, o.resume);
   } else {
     finish_loading(root, resolved, lp, o.check, o.overwrite);
     if (o.check) return int(kOk);

@@ -253,9 +253,7 @@ int run_shear_study(const ShearOptions& o) {
       read_relaxation(root.object("foam_relaxation"), raw["scene"].contains("foam"));
   Simulation& sim = *lp.sim;
   if (resuming) {
-    root.finish();
-    sim.pipeline_hash = pipeline_hash(resolved);
-    lock_output_dir(o.resume);
+    finish_loading_for_resume(root, resolved, lp, o.resume);
   } else {
     finish_loading(root, resolved, lp, o.check, o.overwrite);
     if (o.check) {
