@@ -44,7 +44,10 @@ class RunningStats {
   double mean() const { return n_ ? mean_ : NAN; }
   double stddev() const { return n_ > 1 ? std::sqrt(m2_ / (n_ - 1)) : NAN; }
   json save() const { return json::array({n_, mean_, m2_}); }
-  void restore(const json& j) { n_ = j[0].get<long long>(), mean_ = j[1].get<double>(), m2_ = j[2].get<double>(); }
+  // Throws (json::exception) on anything but a list of three numbers.
+  void restore(const json& j) {
+    n_ = j.at(0).get<long long>(), mean_ = j.at(1).get<double>(), m2_ = j.at(2).get<double>();
+  }
   void reset() { n_ = 0, mean_ = 0, m2_ = 0; }
 
  private:
