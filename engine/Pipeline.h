@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/JsonFile.h"
@@ -15,6 +16,8 @@
 namespace dysmal {
 
 struct PipelineOptions {
+  PipelineOptions(std::string dir = "", bool run = true)  // NOLINT: {dir} and {dir, run} convert
+      : config_dir(std::move(dir)), read_run(run) {}
   std::string config_dir;  // base for relative paths in the pipeline (plugins, scene.state)
   bool read_run = true;    // false: the app sets the run length itself (shear: "protocol")
   // The files the driver writes itself into the output folder (the shear study's summary.csv,
