@@ -161,53 +161,64 @@ json state_to_json(const State& s, bool with_dynamics) {
   return j;
 }
 
-void state_from_json(const json& j, State& s, const std::string& path, bool wall_motion) {
-  auto fail = [&](const std::string& what) { throw ConfigError(path, what); };
-  // Every typed read goes through these, so that a value of the wrong type is a message naming
-  // its place in the state, never a raw library exception.
-  auto number = [&](const json& v, const std::string& where) {
+namespace {
+
+// The typed reads of a state file: a value of the wrong type is a message naming its place in
+// the state, never a raw library exception.
+struct StateReader {
+  const std::string& path;
+
+  [[noreturn]] void fail(const std::string& what) const { throw ConfigError(path, what); }
+
+  double number(const json& v, const std::string& where) const {
     if (!v.is_number()) fail(fmt::format("state {}: expected a number, got {}", where, v.dump()));
     return v.get<double>();
-  };
-  auto list_of = [&](const json& owner, const char* key, std::size_t n, const std::string& where) -> const json& {
+  }
+
+  const json& list_of(const json& owner, const char* key, std::size_t n,
+                      const std::string& where) const {
     const json& v = owner[key];
     if (!v.is_array() || v.size() != n)
       fail(fmt::format("state {}.{}: expected a list of {} numbers, got {}", where, key, n,
                        v.is_array() ? fmt::format("a list of {}", v.size()) : std::string(v.type_name())));
     return v;
-  };
-  if (!j.is_object() || !j.contains("format") || j["format"] != "dysmal-state-1")
-    fail(fmt::format("not a dysmal state (expected \"format\": \"dysmal-state-1\", found {})",
-                     !j.is_object() ? std::string("a JSON ") + j.type_name()
-                                    : j.contains("format") ? j["format"].dump() : std::string("no \"format\"")));
-  if (!j.contains("bubbles") || !j["bubbles"].is_array()) fail("state has no \"bubbles\" list");
-  s.nodes = NodeArrays{};
-  s.bubbles = BubbleArrays{};
-  s.time = j.contains("time") ? number(j["time"], "time") : 0.0;
-  if (j.contains("step")) {
-    const double step = number(j["step"], "step");
-    if (!(step >= 0 && step <= 1e15 && step == std::floor(step)))
-      fail(fmt::format("state step: expected a whole number of steps >= 0, got {}", j["step"].dump()));
-    s.step = static_cast<long long>(step);
-  } else {
-    s.step = 0;
   }
-  s.ledger = EnergyLedger{};
-  if (j.contains("energy_ledger")) {
-    const json& e = j["energy_ledger"];
-    if (!e.is_array() || e.size() != 5)
-      fail(
-          "state energy_ledger: expected a list of 5 numbers (walls, films, nonconservative, "
-          "post_kinetic, post_stored)");
-    s.ledger.walls = number(e[0], "energy_ledger[0]");
-    s.ledger.films = number(e[1], "energy_ledger[1]");
-    s.ledger.nonconservative = number(e[2], "energy_ledger[2]");
-    s.ledger.post_kinetic = number(e[3], "energy_ledger[3]");
-    s.ledger.post_stored = number(e[4], "energy_ledger[4]");
+
+  // The format, time, step and energy ledger.
+  void header(const json& j, State& s) const {
+    if (!j.is_object() || !j.contains("format") || j["format"] != "dysmal-state-1")
+      fail(fmt::format("not a dysmal state (expected \"format\": \"dysmal-state-1\", found {})",
+                       !j.is_object()         ? std::string("a JSON ") + j.type_name()
+                       : j.contains("format") ? j["format"].dump()
+                                              : std::string("no \"format\"")));
+    if (!j.contains("bubbles") || !j["bubbles"].is_array()) fail("state has no \"bubbles\" list");
+    s.time = j.contains("time") ? number(j["time"], "time") : 0.0;
+    if (j.contains("step")) {
+      const double step = number(j["step"], "step");
+      if (!(step >= 0 && step <= 1e15 && step == std::floor(step)))
+        fail(fmt::format("state step: expected a whole number of steps >= 0, got {}",
+                         j["step"].dump()));
+      s.step = static_cast<long long>(step);
+    } else {
+      s.step = 0;
+    }
+    s.ledger = EnergyLedger{};
+    if (j.contains("energy_ledger")) {
+      const json& e = j["energy_ledger"];
+      if (!e.is_array() || e.size() != 5)
+        fail(
+            "state energy_ledger: expected a list of 5 numbers (walls, films, nonconservative, "
+            "post_kinetic, post_stored)");
+      s.ledger.walls = number(e[0], "energy_ledger[0]");
+      s.ledger.films = number(e[1], "energy_ledger[1]");
+      s.ledger.nonconservative = number(e[2], "energy_ledger[2]");
+      s.ledger.post_kinetic = number(e[3], "energy_ledger[3]");
+      s.ledger.post_stored = number(e[4], "energy_ledger[4]");
+    }
   }
-  for (std::size_t b = 0; b < j["bubbles"].size(); ++b) {
-    const json& jb = j["bubbles"][b];
-    const std::string where = fmt::format("bubbles[{}]", b);
+
+  // One bubble: its ring, velocities and constants, then what a state may add to them.
+  void bubble(const json& jb, const std::string& where, State& s) const {
     if (!jb.is_object()) fail(fmt::format("state {}: expected an object, got a JSON {}", where, jb.type_name()));
     for (const char* key : {"x", "y", "vx", "vy", "nominal_radius", "gas_constant"})
       if (!jb.contains(key)) fail(fmt::format("state {} lacks \"{}\"", where, key));
@@ -216,45 +227,53 @@ void state_from_json(const json& j, State& s, const std::string& path, bool wall
     if (n < 3) fail(fmt::format("state {}: a bubble needs at least 3 nodes, it has {}", where, n));
     for (const char* key : {"y", "vx", "vy"}) list_of(jb, key, n, where);
     std::vector<Vec2> ring(n), vel(n);
-    auto at = [&](const char* key, std::size_t k) {
-      return number(jb[key][k], fmt::format("{}.{}[{}]", where, key, k));
-    };
     for (std::size_t k = 0; k < n; ++k) {
-      ring[k] = {at("x", k), at("y", k)};
-      vel[k] = {at("vx", k), at("vy", k)};
+      ring[k] = {at(jb, where, "x", k), at(jb, where, "y", k)};
+      vel[k] = {at(jb, where, "vx", k), at(jb, where, "vy", k)};
     }
     const double radius = number(jb["nominal_radius"], where + ".nominal_radius");
     const double gas = number(jb["gas_constant"], where + ".gas_constant");
     const int id = s.add_bubble(ring, vel, radius, gas);
     if (jb.contains("born")) s.bubbles.born[id] = number(jb["born"], where + ".born");
-    if (jb.contains("segment_weight")) {
-      const json& w = jb["segment_weight"];
-      if (!w.is_array() || w.size() != n)
-        fail(fmt::format("state {}: \"segment_weight\" must list one number per node", where));
-      double sum = 0;
-      for (std::size_t k = 0; k < n; ++k) {
-        if (!w[k].is_number() || !(w[k].get<double>() > 0))
-          fail(fmt::format("state {}.segment_weight[{}]: expected a positive number, got {}", where, k, w[k].dump()));
-        s.nodes.segment_weight[s.bubbles.first[id] + k] = w[k].get<double>();
-        sum += w[k].get<double>();
-      }
-      if (std::abs(sum / double(n) - 1) > 1e-9)
-        fail(fmt::format("state {}.segment_weight: the weights must average 1, they average {:.12g}", where, sum / n));
-    }
+    if (jb.contains("segment_weight"))
+      segment_weights(jb["segment_weight"], where, n, s.bubbles.first[id], s);
     if (jb.contains("fx") && jb.contains("fy") && jb.contains("mass")) {
       const int f0 = s.bubbles.first[id];
       for (const char* key : {"fx", "fy", "mass"}) list_of(jb, key, n, where);
       for (std::size_t k = 0; k < n; ++k) {
-        s.nodes.fx[f0 + k] = at("fx", k);
-        s.nodes.fy[f0 + k] = at("fy", k);
-        s.nodes.mass[f0 + k] = at("mass", k);
+        s.nodes.fx[f0 + k] = at(jb, where, "fx", k);
+        s.nodes.fy[f0 + k] = at(jb, where, "fy", k);
+        s.nodes.mass[f0 + k] = at(jb, where, "mass", k);
       }
     }
   }
-  if (j.contains("walls")) {
-    if (!j["walls"].is_array()) fail("state walls: expected a list");
-    for (std::size_t k = 0; k < j["walls"].size(); ++k) {
-      const json& jw = j["walls"][k];
+
+  double at(const json& jb, const std::string& where, const char* key, std::size_t k) const {
+    return number(jb[key][k], fmt::format("{}.{}[{}]", where, key, k));
+  }
+
+  void segment_weights(const json& w, const std::string& where, std::size_t n, int first,
+                       State& s) const {
+    if (!w.is_array() || w.size() != n)
+      fail(fmt::format("state {}: \"segment_weight\" must list one number per node", where));
+    double sum = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!w[k].is_number() || !(w[k].get<double>() > 0))
+        fail(fmt::format("state {}.segment_weight[{}]: expected a positive number, got {}", where,
+                         k, w[k].dump()));
+      s.nodes.segment_weight[first + k] = w[k].get<double>();
+      sum += w[k].get<double>();
+    }
+    if (std::abs(sum / double(n) - 1) > 1e-9)
+      fail(fmt::format("state {}.segment_weight: the weights must average 1, they average {:.12g}",
+                       where, sum / n));
+  }
+
+  // The walls' places, and their velocities where the state's motion is wanted.
+  void walls(const json& list, State& s, bool wall_motion) const {
+    if (!list.is_array()) fail("state walls: expected a list");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const json& jw = list[k];
       const std::string where = fmt::format("walls[{}]", k);
       if (!jw.is_object() || !jw.contains("name") || !jw["name"].is_string())
         fail(fmt::format("state {}: expected an object with a \"name\"", where));
@@ -267,6 +286,18 @@ void state_from_json(const json& j, State& s, const std::string& path, bool wall
         }
     }
   }
+};
+
+}  // namespace
+
+void state_from_json(const json& j, State& s, const std::string& path, bool wall_motion) {
+  const StateReader read{path};
+  read.header(j, s);
+  s.nodes = NodeArrays{};
+  s.bubbles = BubbleArrays{};
+  for (std::size_t b = 0; b < j["bubbles"].size(); ++b)
+    read.bubble(j["bubbles"][b], fmt::format("bubbles[{}]", b), s);
+  if (j.contains("walls")) read.walls(j["walls"], s, wall_motion);
 }
 
 void write_file_atomic(const std::string& path, const std::string& text,

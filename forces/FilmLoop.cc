@@ -12,59 +12,75 @@
 
 namespace dysmal {
 
+// Rebuild's phase 1, thread t for the nodes of its block: the candidates of every segment pair
+// whose node is in the block, sorted by (node, other bubble, segment) with a counting sort by
+// node and a small sort per node (a whole-list std::sort cost 6 % of a film-law step), repeats
+// dropped, and the block's groups. Blocks in order give the one canonical order, whatever the
+// thread count.
+void FilmLoop::sort_block(const State& s, const SegmentNeighbours& list, int t, int threads) {
+  Block& blk = blocks_[t];
+  const auto [n0, n1] = ThreadPool::block(s.node_count(), t, threads);
+  const int lo = int(n0), hi = int(n1);
+  const auto& bubble = s.nodes.bubble;
+  // The counting sort in two passes over the pairs (count, then place), each emitting the
+  // candidates in the same order, so that no unsorted copy is kept: each node's bucket holds
+  // its candidates in the pairs' order, as a stable sort of such a copy would.
+  auto each = [&](auto&& emit) {
+    for (const SegmentPair& pr : list.pairs()) {
+      const int ba = bubble[pr.a], bb = bubble[pr.b];
+      if (ba == bb) continue;  // the film law acts between bubbles only
+      const int na = list.next(pr.a), nb = list.next(pr.b);
+      emit(pr.a, bb, pr.b, nb);
+      emit(na, bb, pr.b, nb);
+      emit(pr.b, ba, pr.a, na);
+      emit(nb, ba, pr.a, na);
+    }
+  };
+  blk.bucket.assign(n1 - n0 + 1, 0);
+  each([&](int node, int, int, int) {
+    if (node >= lo && node < hi) ++blk.bucket[node - lo + 1];
+  });
+  for (std::size_t i = 0; i < n1 - n0; ++i) blk.bucket[i + 1] += blk.bucket[i];
+  blk.sorted.resize(blk.bucket[n1 - n0]);
+  each([&](int node, int other, int seg, int end) {
+    if (node >= lo && node < hi) blk.sorted[blk.bucket[node - lo]++] = {node, other, seg, end};
+  });
+  std::size_t begin = 0;  // bucket[i] is now the end of node i's bucket
+  for (std::size_t i = 0; i < n1 - n0; ++i) {
+    std::sort(blk.sorted.begin() + begin, blk.sorted.begin() + blk.bucket[i]);
+    begin = blk.bucket[i];
+  }
+  blk.sorted.erase(std::unique(blk.sorted.begin(), blk.sorted.end()), blk.sorted.end());
+  blk.groups.clear();
+  for (std::size_t k = 0; k < blk.sorted.size(); ++k)
+    if (k == 0 || blk.sorted[k].node != blk.sorted[k - 1].node ||
+        blk.sorted[k].other_bubble != blk.sorted[k - 1].other_bubble)
+      blk.groups.push_back(static_cast<int>(k));
+}
+
+// Rebuild's phase 2: block t copied to its place, as structure of arrays too.
+void FilmLoop::place_block(int t) {
+  const Block& blk = blocks_[t];
+  for (std::size_t k = 0; k < blk.sorted.size(); ++k) {
+    const NodeSegmentCandidate& c = blk.sorted[k];
+    const std::size_t at = blk.offset + k;
+    node_[at] = c.node, segment_[at] = c.segment, end_[at] = c.segment_end;
+  }
+  for (std::size_t g = 0; g < blk.groups.size(); ++g) {
+    group_start_[blk.group_offset + g] = static_cast<int>(blk.offset + blk.groups[g]);
+    group_other_[blk.group_offset + g] = blk.sorted[blk.groups[g]].other_bubble;
+  }
+}
+
 void FilmLoop::rebuild(const State& s, const SegmentNeighbours& list, ThreadPool* pool) {
   const int threads = pool ? pool->size() : 1;
   const std::size_t n = s.node_count();
   blocks_.resize(threads);
-  // Phase 1, thread t for the nodes of its block: the candidates of every segment pair whose
-  // node is in the block, sorted by (node, other bubble, segment) with a counting sort by node
-  // and a small sort per node (a whole-list std::sort cost 6 % of a film-law step), repeats
-  // dropped, and the block's groups. Blocks in order give the one canonical order, whatever
-  // the thread count.
-  auto sort_block = [&](int t) {
-    Block& blk = blocks_[t];
-    const auto [n0, n1] = ThreadPool::block(n, t, threads);
-    const int lo = int(n0), hi = int(n1);
-    const auto& bubble = s.nodes.bubble;
-    // The counting sort in two passes over the pairs (count, then place), each emitting the
-    // candidates in the same order, so that no unsorted copy is kept: each node's bucket holds
-    // its candidates in the pairs' order, as a stable sort of such a copy would.
-    auto each = [&](auto&& emit) {
-      for (const SegmentPair& pr : list.pairs()) {
-        const int ba = bubble[pr.a], bb = bubble[pr.b];
-        if (ba == bb) continue;  // the film law acts between bubbles only
-        const int na = list.next(pr.a), nb = list.next(pr.b);
-        emit(pr.a, bb, pr.b, nb);
-        emit(na, bb, pr.b, nb);
-        emit(pr.b, ba, pr.a, na);
-        emit(nb, ba, pr.a, na);
-      }
-    };
-    blk.bucket.assign(n1 - n0 + 1, 0);
-    each([&](int node, int, int, int) {
-      if (node >= lo && node < hi) ++blk.bucket[node - lo + 1];
-    });
-    for (std::size_t i = 0; i < n1 - n0; ++i) blk.bucket[i + 1] += blk.bucket[i];
-    blk.sorted.resize(blk.bucket[n1 - n0]);
-    each([&](int node, int other, int seg, int end) {
-      if (node >= lo && node < hi) blk.sorted[blk.bucket[node - lo]++] = {node, other, seg, end};
-    });
-    std::size_t begin = 0;  // bucket[i] is now the end of node i's bucket
-    for (std::size_t i = 0; i < n1 - n0; ++i) {
-      std::sort(blk.sorted.begin() + begin, blk.sorted.begin() + blk.bucket[i]);
-      begin = blk.bucket[i];
-    }
-    blk.sorted.erase(std::unique(blk.sorted.begin(), blk.sorted.end()), blk.sorted.end());
-    blk.groups.clear();
-    for (std::size_t k = 0; k < blk.sorted.size(); ++k)
-      if (k == 0 || blk.sorted[k].node != blk.sorted[k - 1].node ||
-          blk.sorted[k].other_bubble != blk.sorted[k - 1].other_bubble)
-        blk.groups.push_back(static_cast<int>(k));
-  };
+  auto sort_one = [&](int t) { sort_block(s, list, t, threads); };
   if (pool && threads > 1)
-    pool->run(sort_block);
+    pool->run(sort_one);
   else
-    for (int t = 0; t < threads; ++t) sort_block(t);
+    for (int t = 0; t < threads; ++t) sort_one(t);
   std::size_t m = 0, groups = 0;
   for (Block& blk : blocks_)
     blk.offset = m, blk.group_offset = groups, m += blk.sorted.size(), groups += blk.groups.size();
@@ -74,23 +90,11 @@ void FilmLoop::rebuild(const State& s, const SegmentNeighbours& list, ThreadPool
   fnode_.resize(m), fsegment_.resize(m), fend_.resize(m);
   group_start_.resize(groups + 1);
   group_start_[groups] = static_cast<int>(m);
-  // Phase 2: each block copied to its place, as structure of arrays too.
-  auto place_block = [&](int t) {
-    const Block& blk = blocks_[t];
-    for (std::size_t k = 0; k < blk.sorted.size(); ++k) {
-      const NodeSegmentCandidate& c = blk.sorted[k];
-      const std::size_t at = blk.offset + k;
-      node_[at] = c.node, segment_[at] = c.segment, end_[at] = c.segment_end;
-    }
-    for (std::size_t g = 0; g < blk.groups.size(); ++g) {
-      group_start_[blk.group_offset + g] = static_cast<int>(blk.offset + blk.groups[g]);
-      group_other_[blk.group_offset + g] = blk.sorted[blk.groups[g]].other_bubble;
-    }
-  };
+  auto place_one = [&](int t) { place_block(t); };
   if (pool && threads > 1)
-    pool->run(place_block);
+    pool->run(place_one);
   else
-    for (int t = 0; t < threads; ++t) place_block(t);
+    for (int t = 0; t < threads; ++t) place_one(t);
   if (links_topology_ != s.topology || prev_.size() != n) {
     links_topology_ = s.topology;
     prev_.resize(n), next_.resize(n);

@@ -73,6 +73,10 @@ class FilmLoop {
     std::size_t offset = 0, group_offset = 0;
   };
   std::vector<Block> blocks_;
+  // Rebuild's two phases for thread block t of `threads`: sort the block's candidates into its
+  // Block, then copy them to their place in the lists below.
+  void sort_block(const State& s, const SegmentNeighbours& list, int t, int threads);
+  void place_block(int t);
   // The candidates again as structure of arrays for the vectorised gap pass (FilmKernel.h),
   // and the groups: group g (one node against the segments of one other bubble) is candidates
   // [group_start_[g], group_start_[g + 1]), against bubble group_other_[g].

@@ -42,7 +42,7 @@ bool SegmentNeighbours::update(const State& s, ThreadPool* pool) {
   return true;
 }
 
-void SegmentNeighbours::build(const State& s, ThreadPool* pool) {
+void SegmentNeighbours::update_links(const State& s) {
   const std::size_t n = s.node_count();
   if (topology_ != s.topology || next_.size() != n) {
     next_.resize(n);
@@ -52,9 +52,12 @@ void SegmentNeighbours::build(const State& s, ThreadPool* pool) {
     }
     topology_ = s.topology;
   }
+}
+
+void SegmentNeighbours::bin_segments(const State& s, double reach) {
+  const std::size_t n = s.node_count();
   const auto& x = s.nodes.x;
   const auto& y = s.nodes.y;
-  const double reach = cutoff_ + skin_;
   mid_x_.resize(n), mid_y_.resize(n), half_.resize(n);
   double max_len = 0, ylo = INFINITY, yhi = -INFINITY, xlo = INFINITY, xhi = -INFINITY;
   for (std::size_t i = 0; i < n; ++i) {
@@ -94,9 +97,12 @@ void SegmentNeighbours::build(const State& s, ThreadPool* pool) {
   cell_items_.resize(n);
   fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) cell_items_[fill_[cell_of_[i]]++] = static_cast<int>(i);
+  cell_blocks(s, nx, ny);
+}
 
-  // The 3x3 block of each cell (fewer, without repeats, when the period has under 3 columns).
-  block_.assign(std::size_t(cells) * 10, -1);
+// The 3x3 block of each cell (fewer, without repeats, when the period has under 3 columns).
+void SegmentNeighbours::cell_blocks(const State& s, int nx, int ny) {
+  block_.assign(std::size_t(nx * ny) * 10, -1);
   for (int cy = 0; cy < ny; ++cy)
     for (int cx = 0; cx < nx; ++cx) {
       int* list = &block_[std::size_t(cy * nx + cx) * 10];
@@ -112,50 +118,60 @@ void SegmentNeighbours::build(const State& s, ThreadPool* pool) {
           if (std::find(list, list + count, c2) == list + count) list[count++] = c2;
         }
     }
+}
+
+void SegmentNeighbours::find_pairs(const State& s, double reach, int t, int threads) {
+  const auto& x = s.nodes.x;
+  const auto& y = s.nodes.y;
+  auto& out = per_thread_[t];
+  out.clear();
+  std::vector<int>& partners = partners_[t];
+  const auto [a0, a1] = ThreadPool::block(s.node_count(), t, threads);
+  for (std::size_t ua = a0; ua < a1; ++ua) {
+    const int a = static_cast<int>(ua);
+    partners.clear();
+    const int* list = &block_[std::size_t(cell_of_[a]) * 10];
+    for (int k = 0; k < 9 && list[k] >= 0; ++k)
+      for (int ib = cell_start_[list[k]]; ib < cell_start_[list[k] + 1]; ++ib) {
+        const int b = cell_items_[ib];
+        if (b <= a || excluded(s, a, b)) continue;
+        const double ddx = s.box.wrap_dx(mid_x_[b] - mid_x_[a]), ddy = mid_y_[b] - mid_y_[a];
+        const double bound = half_[a] + half_[b] + reach;
+        if (ddx * ddx + ddy * ddy > bound * bound) continue;
+        // Bounding boxes (b moved to a's periodic image) closer than reach: the gap between
+        // boxes never exceeds the distance, so this keeps every pair within reach.
+        const double shift = s.box.wrap_dx(x[b] - x[a]) - (x[b] - x[a]);
+        const int an = next_[a], bn = next_[b];
+        const double bx0 = x[b] + shift, bx1 = x[bn] + shift;
+        if (std::min(bx0, bx1) - std::max(x[a], x[an]) >= reach ||
+            std::min(x[a], x[an]) - std::max(bx0, bx1) >= reach ||
+            std::min(y[b], y[bn]) - std::max(y[a], y[an]) >= reach ||
+            std::min(y[a], y[an]) - std::max(y[b], y[bn]) >= reach)
+          continue;
+        partners.push_back(b);
+      }
+    std::sort(partners.begin(), partners.end());
+    for (int b : partners) out.push_back({a, b});
+  }
+}
+
+void SegmentNeighbours::build(const State& s, ThreadPool* pool) {
+  const double reach = cutoff_ + skin_;
+  update_links(s);
+  bin_segments(s, reach);
   // Pairs (a, b > a) by blocks of a, one block per thread; each a's partners sorted. The
   // concatenation in thread order is the one canonical order (a, then b) whatever the thread
   // count, so the force sums do not depend on how the list was found.
   const int threads = pool ? pool->size() : 1;
   per_thread_.resize(threads);
-  auto work = [&](int t) {
-    auto& out = per_thread_[t];
-    out.clear();
-    std::vector<int>& partners = partners_[t];
-    const auto [a0, a1] = ThreadPool::block(n, t, threads);
-    for (std::size_t ua = a0; ua < a1; ++ua) {
-      const int a = static_cast<int>(ua);
-      partners.clear();
-      const int* list = &block_[std::size_t(cell_of_[a]) * 10];
-      for (int k = 0; k < 9 && list[k] >= 0; ++k)
-        for (int ib = cell_start_[list[k]]; ib < cell_start_[list[k] + 1]; ++ib) {
-          const int b = cell_items_[ib];
-          if (b <= a || excluded(s, a, b)) continue;
-          const double ddx = s.box.wrap_dx(mid_x_[b] - mid_x_[a]), ddy = mid_y_[b] - mid_y_[a];
-          const double bound = half_[a] + half_[b] + reach;
-          if (ddx * ddx + ddy * ddy > bound * bound) continue;
-          // Bounding boxes (b moved to a's periodic image) closer than reach: the gap between
-          // boxes never exceeds the distance, so this keeps every pair within reach.
-          const double shift = s.box.wrap_dx(x[b] - x[a]) - (x[b] - x[a]);
-          const int an = next_[a], bn = next_[b];
-          const double bx0 = x[b] + shift, bx1 = x[bn] + shift;
-          if (std::min(bx0, bx1) - std::max(x[a], x[an]) >= reach ||
-              std::min(x[a], x[an]) - std::max(bx0, bx1) >= reach ||
-              std::min(y[b], y[bn]) - std::max(y[a], y[an]) >= reach ||
-              std::min(y[a], y[an]) - std::max(y[b], y[bn]) >= reach)
-            continue;
-          partners.push_back(b);
-        }
-      std::sort(partners.begin(), partners.end());
-      for (int b : partners) out.push_back({a, b});
-    }
-  };
   partners_.resize(threads);
+  auto work = [&](int t) { find_pairs(s, reach, t, threads); };
   if (pool) pool->run(work);
   else work(0);
   pairs_.clear();
   for (const auto& part : per_thread_) pairs_.insert(pairs_.end(), part.begin(), part.end());
-  ref_x_ = x;
-  ref_y_ = y;
+  ref_x_ = s.nodes.x;
+  ref_y_ = s.nodes.y;
   ++rebuilds_;
 }
 

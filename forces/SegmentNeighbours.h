@@ -32,6 +32,12 @@ class SegmentNeighbours {
 
  private:
   void build(const State& s, ThreadPool* pool);
+  // build's parts: the ring links, the segments' midpoints binned into cells with each cell's
+  // 3x3 block, and the pairs (a, b > a) of a block of a's, thread t of `threads`.
+  void update_links(const State& s);
+  void bin_segments(const State& s, double reach);
+  void cell_blocks(const State& s, int nx, int ny);
+  void find_pairs(const State& s, double reach, int t, int threads);
   bool needs_rebuild(const State& s) const;
   bool excluded(const State& s, int a, int b) const;
   double cutoff_, skin_;

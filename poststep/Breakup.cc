@@ -147,6 +147,35 @@ double bubble_tension_stress(const State& s, int b) {
   return std::sqrt(0.25 * (t(0, 0) - t(1, 1)) * (t(0, 0) - t(1, 1)) + t(0, 1) * t(0, 1));
 }
 
+namespace {
+
+// One daughter's nodes from its half of the outline: segment weights from the material each
+// segment carries, mean 1 (spec 4b's w_k = N dm_k: a segment kept from the parent keeps its
+// stretch, to one factor per daughter, and the cut face starts unstretched; floored at 1e-3 of
+// the mean, for a segment clipped to nothing), and node masses of `per_length` over half of
+// each node's two segments, added to the daughters' mass and momentum.
+State::BubbleSpec daughter(const std::vector<Point>& r, const SplitOptions& o, double spacing,
+                           double per_length, double& new_mass, V2& new_momentum) {
+  const std::size_t m = r.size();
+  State::BubbleSpec d;
+  d.ring.resize(m), d.velocity.resize(m), d.mass.resize(m), d.weight.resize(m);
+  double material = 0;
+  for (const Point& p : r) material += std::max(p.material, 1e-3 * spacing);
+  for (std::size_t k = 0; k < m; ++k)
+    d.weight[k] =
+        o.carry_material ? std::max(r[k].material, 1e-3 * spacing) * double(m) / material : 1.0;
+  for (std::size_t k = 0; k < m; ++k) {
+    const double before = (r[k].x - r[(k + m - 1) % m].x).norm(),
+                 after = (r[(k + 1) % m].x - r[k].x).norm();
+    d.mass[k] = per_length * 0.5 * (before + after);
+    new_mass += d.mass[k];
+    new_momentum += d.mass[k] * r[k].v;
+  }
+  return d;
+}
+
+}  // namespace
+
 std::optional<std::pair<State::BubbleSpec, State::BubbleSpec>> split_bubble(const State& s, int b,
                                                                             const SplitOptions& o,
                                                                             std::string* why) {
@@ -195,34 +224,16 @@ std::optional<std::pair<State::BubbleSpec, State::BubbleSpec>> split_bubble(cons
   State::BubbleSpec spec[2];
   V2 new_momentum = V2::Zero();
   double new_mass = 0;
+  // Mass per length: the parent's total over the daughters' outlines, or the model's.
+  const double per_length = o.model_mass
+                                ? s.materials.density * s.materials.mass_thickness * s.box.depth
+                                : mass / length_sum;
   for (int h = 0; h < 2; ++h) {
-    const std::vector<Point>& r = half[h];
-    const std::size_t m = r.size();
-    State::BubbleSpec& d = spec[h];
-    d.ring.resize(m), d.velocity.resize(m), d.mass.resize(m), d.weight.resize(m);
-    // Segment weights from the material each segment carries, mean 1 (spec 4b's w_k = N dm_k):
-    // a segment kept from the parent keeps its stretch (to one factor per daughter), the cut
-    // face starts unstretched. (Floored at 1e-3 of the mean: a segment clipped to nothing.)
-    double material = 0;
-    for (const Point& p : r) material += std::max(p.material, 1e-3 * spacing);
-    for (std::size_t k = 0; k < m; ++k)
-      d.weight[k] =
-          o.carry_material ? std::max(r[k].material, 1e-3 * spacing) * double(m) / material : 1.0;
-    // Mass per length: the parent's total over the daughters' outlines, or the model's.
-    const double per_length = o.model_mass
-                                  ? s.materials.density * s.materials.mass_thickness * s.box.depth
-                                  : mass / length_sum;
-    for (std::size_t k = 0; k < m; ++k) {
-      const double before = (r[k].x - r[(k + m - 1) % m].x).norm(),
-                   after = (r[(k + 1) % m].x - r[k].x).norm();
-      d.mass[k] = per_length * 0.5 * (before + after);
-      new_mass += d.mass[k];
-      new_momentum += d.mass[k] * r[k].v;
-    }
     const double share = area[h] / (area[0] + area[1]);
-    d.gas_constant = o.keep_pressure ? s.bubbles.gas_constant[b] * area[h] / parent_area
-                                     : s.bubbles.gas_constant[b] * share;
-    d.nominal_radius = s.bubbles.nominal_radius[b] * std::sqrt(share);
+    spec[h] = daughter(half[h], o, spacing, per_length, new_mass, new_momentum);
+    spec[h].gas_constant = o.keep_pressure ? s.bubbles.gas_constant[b] * area[h] / parent_area
+                                           : s.bubbles.gas_constant[b] * share;
+    spec[h].nominal_radius = s.bubbles.nominal_radius[b] * std::sqrt(share);
   }
   const V2 shift = (momentum - new_momentum) / new_mass;
   for (int h = 0; h < 2; ++h)

@@ -18,28 +18,59 @@ namespace {
 // two is still a normal number.
 constexpr double kTiny = 1e-150;
 
-__attribute__((always_inline)) inline double ring_body(const RedistributeRing& r,
-                                                       double* __restrict scratch) {
+// The ring's scratch arrays (index k; "p" is the value at k - 1 around the ring, "n" at k + 1).
+struct RingScratch {
+  RingScratch(double* s, int n)
+      : ax(s),
+        ay(s + n),
+        la(s + 2 * n),
+        lb(s + 3 * n),
+        move(s + 4 * n),
+        nx(s + 5 * n),
+        ny(s + 6 * n),
+        nvx(s + 7 * n),
+        nvy(s + 8 * n),
+        give(s + 9 * n),
+        take(s + 10 * n),
+        ke(s + 11 * n),
+        px(s + 12 * n),
+        py(px + (n + 2)),
+        pvx(py + (n + 2)),
+        pvy(pvx + (n + 2)),
+        pw(pvy + (n + 2)) {}
+  double* __restrict ax;  // x_k - x_{k-1}
+  double* __restrict ay;
+  double* __restrict la;    // |x_k - x_{k-1}|: segment k - 1's length
+  double* __restrict lb;    // segment k's length
+  double* __restrict move;  // node k's move along the outline
+  double* __restrict nx;    // new places and velocities
+  double* __restrict ny;
+  double* __restrict nvx;
+  double* __restrict nvy;
+  double* __restrict give;  // node k's change to segment k's weight
+  double* __restrict take;  // node k's change to segment k - 1's weight
+  double* __restrict ke;    // node k's change of kinetic energy
+  // Ring copies padded with one neighbour at each end (p*[k + 1] is node k), so that one loop
+  // without wrap-around reads each node's neighbours.
+  double* __restrict px;
+  double* __restrict py;
+  double* __restrict pvx;
+  double* __restrict pvy;
+  double* __restrict pw;
+};
+
+// Each node's move: towards the even spacing of the outline by `fraction` of its distance
+// from it, at most max_step and a quarter of the segment it moves into.
+__attribute__((always_inline)) inline void plan_moves(const RedistributeRing& r,
+                                                      const RingScratch& w) {
   const int n = r.n;
-  double* __restrict x = r.x;
-  double* __restrict y = r.y;
-  double* __restrict vx = r.vx;
-  double* __restrict vy = r.vy;
-  double* __restrict weight = r.weight;
-  const double* __restrict mass = r.mass;
-  // Arrays over the ring, index k; "p" is the value at k - 1 (ring), "n" at k + 1.
-  double* __restrict ax = scratch;  // x_k - x_{k-1}
-  double* __restrict ay = scratch + n;
-  double* __restrict la = scratch + 2 * n;  // |x_k - x_{k-1}|: segment k - 1's length
-  double* __restrict lb = scratch + 3 * n;  // segment k's length
-  double* __restrict move = scratch + 4 * n;
-  double* __restrict nx = scratch + 5 * n;
-  double* __restrict ny = scratch + 6 * n;
-  double* __restrict nvx = scratch + 7 * n;
-  double* __restrict nvy = scratch + 8 * n;
-  double* __restrict give = scratch + 9 * n;   // node k's change to segment k's weight
-  double* __restrict take = scratch + 10 * n;  // node k's change to segment k - 1's weight
-  double* __restrict ke = scratch + 11 * n;
+  const double* __restrict x = r.x;
+  const double* __restrict y = r.y;
+  double* __restrict ax = w.ax;
+  double* __restrict ay = w.ay;
+  double* __restrict la = w.la;
+  double* __restrict lb = w.lb;
+  double* __restrict move = w.move;
   // Segment k - 1 ends at node k: a_k = x_k - x_{k-1}; lb_k = la_{k+1}.
   ax[0] = x[0] - x[n - 1], ay[0] = y[0] - y[n - 1];
   for (int k = 1; k < n; ++k) ax[k] = x[k] - x[k - 1], ay[k] = y[k] - y[k - 1];
@@ -64,29 +95,52 @@ __attribute__((always_inline)) inline double ring_body(const RedistributeRing& r
     const double limit = std::min(max_step, 0.25 * (d > 0 ? lb[k] : la[k]));
     move[k] = d < -limit ? -limit : (limit < d ? limit : d);
   }
-  // Ring copies padded with one neighbour at each end (p*[k + 1] is node k), so that one loop
-  // without wrap-around reads each node's neighbours.
-  double* __restrict px = scratch + 12 * n;
-  double* __restrict py = px + (n + 2);
-  double* __restrict pvx = py + (n + 2);
-  double* __restrict pvy = pvx + (n + 2);
-  double* __restrict pw = pvy + (n + 2);
+}
+
+__attribute__((always_inline)) inline void pad_copies(const RedistributeRing& r,
+                                                      const RingScratch& w) {
+  const int n = r.n;
   // (memcpy, one array at a time: GCC 12 copied the five in one loop element by element.)
   const std::size_t bytes = sizeof(double) * std::size_t(n);
-  px[0] = x[n - 1], py[0] = y[n - 1], pvx[0] = vx[n - 1], pvy[0] = vy[n - 1], pw[0] = weight[n - 1];
-  std::memcpy(px + 1, x, bytes), std::memcpy(py + 1, y, bytes);
-  std::memcpy(pvx + 1, vx, bytes), std::memcpy(pvy + 1, vy, bytes);
-  std::memcpy(pw + 1, weight, bytes);
-  px[n + 1] = x[0], py[n + 1] = y[0], pvx[n + 1] = vx[0], pvy[n + 1] = vy[0], pw[n + 1] = weight[0];
-  // New place on the circle through the neighbours (tangent ~ a/|a| |b| + b/|b| |a|, curvature
-  // 2 (a x b) / (|a| |b| |a + b|), moved by arc length d to second order), velocity interpolated
-  // along the segment the node moves into.
-  // No branch: a node that stays (d = 0) gets exactly its old place and velocity from the same
-  // formulas (x + 0 t - 0 = x for finite t), so the lengths in the denominators are kept at
-  // least kTiny (a collapsed segment only ever holds its nodes still: its limit is 0); the
-  // scalar loop skipped such nodes, and gave the same values wherever it gave finite ones.
-  // (max, not a select: GCC 12 would not if-convert this loop with the selects; and ivdep:
-  // with this many arrays it gives up proving them apart, though every one is __restrict.)
+  w.px[0] = r.x[n - 1], w.py[0] = r.y[n - 1], w.pvx[0] = r.vx[n - 1], w.pvy[0] = r.vy[n - 1];
+  w.pw[0] = r.weight[n - 1];
+  std::memcpy(w.px + 1, r.x, bytes), std::memcpy(w.py + 1, r.y, bytes);
+  std::memcpy(w.pvx + 1, r.vx, bytes), std::memcpy(w.pvy + 1, r.vy, bytes);
+  std::memcpy(w.pw + 1, r.weight, bytes);
+  w.px[n + 1] = r.x[0], w.py[n + 1] = r.y[0], w.pvx[n + 1] = r.vx[0], w.pvy[n + 1] = r.vy[0];
+  w.pw[n + 1] = r.weight[0];
+}
+
+// New place on the circle through the neighbours (tangent ~ a/|a| |b| + b/|b| |a|, curvature
+// 2 (a x b) / (|a| |b| |a + b|), moved by arc length d to second order), velocity interpolated
+// along the segment the node moves into, and the material handed over.
+// No branch: a node that stays (d = 0) gets exactly its old place and velocity from the same
+// formulas (x + 0 t - 0 = x for finite t), so the lengths in the denominators are kept at
+// least kTiny (a collapsed segment only ever holds its nodes still: its limit is 0); the
+// scalar loop skipped such nodes, and gave the same values wherever it gave finite ones.
+// (max, not a select: GCC 12 would not if-convert this loop with the selects; and ivdep:
+// with this many arrays it gives up proving them apart, though every one is __restrict.)
+__attribute__((always_inline)) inline void move_nodes(const RedistributeRing& r,
+                                                      const RingScratch& w) {
+  const int n = r.n;
+  const double* __restrict mass = r.mass;
+  const double* __restrict ax = w.ax;
+  const double* __restrict ay = w.ay;
+  const double* __restrict la = w.la;
+  const double* __restrict lb = w.lb;
+  const double* __restrict move = w.move;
+  const double* __restrict px = w.px;
+  const double* __restrict py = w.py;
+  const double* __restrict pvx = w.pvx;
+  const double* __restrict pvy = w.pvy;
+  const double* __restrict pw = w.pw;
+  double* __restrict nx = w.nx;
+  double* __restrict ny = w.ny;
+  double* __restrict nvx = w.nvx;
+  double* __restrict nvy = w.nvy;
+  double* __restrict give = w.give;
+  double* __restrict take = w.take;
+  double* __restrict ke = w.ke;
 #pragma GCC ivdep
   for (int k = 0; k < n; ++k) {
     const double d = move[k];
@@ -117,14 +171,25 @@ __attribute__((always_inline)) inline double ring_body(const RedistributeRing& r
     give[k] = fwd ? -amount : (d < 0 ? amount : 0.0);
     take[k] = fwd ? amount : (d < 0 ? -amount : 0.0);
   }
+}
+
+__attribute__((always_inline)) inline double ring_body(const RedistributeRing& r,
+                                                       double* __restrict scratch) {
+  const int n = r.n;
+  const RingScratch w(scratch, n);
+  plan_moves(r, w);
+  pad_copies(r, w);
+  move_nodes(r, w);
   // Segment k's weight: node k's change, then node k + 1's (for segment n - 1, node 0's first:
   // the order in which the scalar loop over nodes applied them).
-  for (int k = 0; k + 1 < n; ++k) weight[k] = (weight[k] + give[k]) + take[k + 1];
-  weight[n - 1] = (weight[n - 1] + take[0]) + give[n - 1];
-  std::memcpy(x, nx, bytes), std::memcpy(y, ny, bytes);
-  std::memcpy(vx, nvx, bytes), std::memcpy(vy, nvy, bytes);
+  double* __restrict weight = r.weight;
+  for (int k = 0; k + 1 < n; ++k) weight[k] = (weight[k] + w.give[k]) + w.take[k + 1];
+  weight[n - 1] = (weight[n - 1] + w.take[0]) + w.give[n - 1];
+  const std::size_t bytes = sizeof(double) * std::size_t(n);
+  std::memcpy(r.x, w.nx, bytes), std::memcpy(r.y, w.ny, bytes);
+  std::memcpy(r.vx, w.nvx, bytes), std::memcpy(r.vy, w.nvy, bytes);
   double added = 0;
-  for (int k = 0; k < n; ++k) added += ke[k];
+  for (int k = 0; k < n; ++k) added += w.ke[k];
   return added;
 }
 

@@ -145,11 +145,7 @@ py::array_t<T> view(std::vector<T>& v, py::object owner) {
   return py::array_t<T>({v.size()}, {sizeof(T)}, v.data(), owner);
 }
 
-}  // namespace
-
-PYBIND11_MODULE(_dysmal, m) {
-  m.doc() = "The DySMaL engine's Python binding (docs/python.md); use the dysmal package.";
-  install_logger();  // as the programs: info lines to stdout, warnings and errors to stderr
+void bind_errors(py::module_& m) {
   static py::exception<ConfigError> config_error(m, "ConfigError", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
@@ -160,7 +156,9 @@ PYBIND11_MODULE(_dysmal, m) {
       PyErr_SetString(PyExc_FloatingPointError, e.what());
     }
   });
-  m.def("engine_commit", [] { return std::string(engine_commit()); });
+}
+
+void bind_shear_run(py::module_& m) {
   m.def(
       "shear_run",
       [](const std::string& config, const std::string& out, const std::string& resume, int threads,
@@ -177,10 +175,12 @@ PYBIND11_MODULE(_dysmal, m) {
       py::arg("config"), py::arg("out") = "", py::arg("resume") = "", py::arg("threads") = 0,
       py::arg("overwrite") = false, py::arg("relax_only") = false,
       py::arg("sets") = std::vector<std::string>{}, py::arg("check") = false);
+}
 
-  py::class_<PySimulation>(m, "Simulation")
-      .def(py::init<const std::string&, const std::string&, const std::string&>(), py::arg("text"),
-           py::arg("base_dir") = "", py::arg("checkpoint") = "")
+// The run: made from a pipeline, stepped, checkpointed, finished; its clock and sizes.
+void bind_run(py::class_<PySimulation>& c) {
+  c.def(py::init<const std::string&, const std::string&, const std::string&>(), py::arg("text"),
+        py::arg("base_dir") = "", py::arg("checkpoint") = "")
       .def("checkpoint", &PySimulation::checkpoint, py::arg("path"))
       .def("step", &PySimulation::step, py::arg("n") = 1)
       .def("finish", &PySimulation::finish)
@@ -193,24 +193,28 @@ PYBIND11_MODULE(_dysmal, m) {
       .def_property_readonly("node_count",
                              [](PySimulation& s) { return s.sim().state.node_count(); })
       .def_property_readonly("bubble_count",
-                             [](PySimulation& s) { return s.sim().state.bubble_count(); })
-      .def("_view",
-           [](py::object self, const std::string& name) -> py::object {
-             PySimulation& s = self.cast<PySimulation&>();
-             NodeArrays& n = s.sim().state.nodes;
-             BubbleArrays& b = s.sim().state.bubbles;
-             if (name == "x") return view(n.x, self);
-             if (name == "y") return view(n.y, self);
-             if (name == "vx") return view(n.vx, self);
-             if (name == "vy") return view(n.vy, self);
-             if (name == "fx") return view(n.fx, self);
-             if (name == "fy") return view(n.fy, self);
-             if (name == "first") return view(b.first, self);
-             if (name == "count") return view(b.count, self);
-             if (name == "gas_constant") return view(b.gas_constant, self);
-             if (name == "nominal_radius") return view(b.nominal_radius, self);
-             throw py::key_error("no array " + name);
-           })
+                             [](PySimulation& s) { return s.sim().state.bubble_count(); });
+}
+
+// What a run is measured by: its arrays as NumPy views, the budget, energies and windows.
+void bind_measures(py::class_<PySimulation>& c) {
+  c.def("_view",
+        [](py::object self, const std::string& name) -> py::object {
+          PySimulation& s = self.cast<PySimulation&>();
+          NodeArrays& n = s.sim().state.nodes;
+          BubbleArrays& b = s.sim().state.bubbles;
+          if (name == "x") return view(n.x, self);
+          if (name == "y") return view(n.y, self);
+          if (name == "vx") return view(n.vx, self);
+          if (name == "vy") return view(n.vy, self);
+          if (name == "fx") return view(n.fx, self);
+          if (name == "fy") return view(n.fy, self);
+          if (name == "first") return view(b.first, self);
+          if (name == "count") return view(b.count, self);
+          if (name == "gas_constant") return view(b.gas_constant, self);
+          if (name == "nominal_radius") return view(b.nominal_radius, self);
+          throw py::key_error("no array " + name);
+        })
       .def("budget",
            [](PySimulation& s) {
              // The power budget's channels (spec 6), J accumulated since the run started.
@@ -260,4 +264,17 @@ PYBIND11_MODULE(_dysmal, m) {
           p[k] = st.bubbles.gas_constant[k] / (bubble_area(st, int(k)) * st.box.depth);
         return p;
       });
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_dysmal, m) {
+  m.doc() = "The DySMaL engine's Python binding (docs/python.md); use the dysmal package.";
+  install_logger();  // as the programs: info lines to stdout, warnings and errors to stderr
+  bind_errors(m);
+  m.def("engine_commit", [] { return std::string(engine_commit()); });
+  bind_shear_run(m);
+  py::class_<PySimulation> c(m, "Simulation");
+  bind_run(c);
+  bind_measures(c);
 }

@@ -49,6 +49,11 @@ if(DYSMAL_PYTHON3)
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/check_layers.py ${CMAKE_SOURCE_DIR})
   add_test(NAME "layers: the check refuses each kind of break"
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/check_layers.py --self-test)
+  # The style sheet's bound on a function (docs/architecture.md), outside tests and bench.
+  add_test(NAME "function lengths: no function over 80 lines in the engine, modules and programs"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/function_lengths.py)
+  add_test(NAME "function lengths: the counter finds each shape of function and a long one"
+           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/function_lengths.py --self-test)
   # The bad-input corpus (tests/bad_inputs/cases, written by make_corpus.py): each malformed
   # pipeline, override, state file or checkpoint exits with its code and names its place.
   add_test(NAME "bad-input corpus: every case refused with its exit code and the place named"
