@@ -40,42 +40,47 @@ __attribute__((always_inline)) inline bool box_beyond(double xi, double yi, doub
   return (lo_x >= reach) | (hi_x >= reach) | (lo_y >= reach) | (hi_y >= reach);
 }
 
-// The loop, inlined into each instruction-set variant below.
-__attribute__((always_inline)) inline void gaps_body(const FilmGapInput& in, std::size_t k0,
-                                                     std::size_t k1, double* __restrict gap) {
+// The loop over candidates [k0, k1) of the gap and near passes: each candidate's node (xi, yi),
+// segment (xj, yj)-(xe, ye) and the periodic image shift sh of the segment, handed to `use`
+// with its index. Inlined, with `use`, into each instruction-set variant below.
+template <class Use>
+__attribute__((always_inline)) inline void each_candidate(const FilmGapInput& in, std::size_t k0,
+                                                          std::size_t k1, Use&& use) {
   const double* __restrict x = in.x;
   const double* __restrict y = in.y;
   const int* __restrict node = in.node;
   const int* __restrict seg = in.segment;
   const int* __restrict end = in.end;
   const double length = in.length_x, half = 0.5 * length, inv = length > 0 ? 1 / length : 0.0;
-  const double range = in.range;
   for (std::size_t k = k0; k < k1; ++k) {
     const int i = node[k], j = seg[k], j1 = end[k];
     const double xi = x[i], yi = y[i], xj = x[j], yj = y[j], xe = x[j1], ye = y[j1];
-    const double sh = image_shift(xj - xi, length, half, inv);
-    const bool far = box_beyond(xi, yi, xj, yj, xe, ye, sh, range);
-    // The law's gap (its normal, unused here, is left out by the compiler).
-    gap[k] = far ? INFINITY : film_gap(xi, yi, xj + sh, yj, xe + sh, ye).gap;
+    use(k, xi, yi, xj, yj, xe, ye, image_shift(xj - xi, length, half, inv));
   }
+}
+
+__attribute__((always_inline)) inline void gaps_body(const FilmGapInput& in, std::size_t k0,
+                                                     std::size_t k1, double* __restrict gap) {
+  const double range = in.range;
+  each_candidate(
+      in, k0, k1,
+      [=](std::size_t k, double xi, double yi, double xj, double yj, double xe, double ye,
+          double sh) __attribute__((always_inline)) {
+        const bool far = box_beyond(xi, yi, xj, yj, xe, ye, sh, range);
+        // The law's gap (its normal, unused here, is left out by the compiler).
+        gap[k] = far ? INFINITY : film_gap(xi, yi, xj + sh, yj, xe + sh, ye).gap;
+      });
 }
 
 __attribute__((always_inline)) inline void near_body(const FilmGapInput& in, double reach,
                                                      std::size_t k0, std::size_t k1,
                                                      double* __restrict keep) {
-  const double* __restrict x = in.x;
-  const double* __restrict y = in.y;
-  const int* __restrict node = in.node;
-  const int* __restrict seg = in.segment;
-  const int* __restrict end = in.end;
-  const double length = in.length_x, half = 0.5 * length, inv = length > 0 ? 1 / length : 0.0;
-  for (std::size_t k = k0; k < k1; ++k) {
-    const int i = node[k], j = seg[k], j1 = end[k];
-    const double xi = x[i], yi = y[i], xj = x[j], yj = y[j], xe = x[j1], ye = y[j1];
-    const double sh = image_shift(xj - xi, length, half, inv);
-    const bool far = box_beyond(xi, yi, xj, yj, xe, ye, sh, reach);
-    keep[k] = far ? 0.0 : 1.0;
-  }
+  each_candidate(
+      in, k0, k1,
+      [=](std::size_t k, double xi, double yi, double xj, double yj, double xe, double ye,
+          double sh) __attribute__((always_inline)) {
+        keep[k] = box_beyond(xi, yi, xj, yj, xe, ye, sh, reach) ? 0.0 : 1.0;
+      });
 }
 
 __attribute__((always_inline)) inline std::size_t moved_body(const double* __restrict x,

@@ -64,13 +64,8 @@ struct RingScratch {
 __attribute__((always_inline)) inline void plan_moves(const RedistributeRing& r,
                                                       const RingScratch& w) {
   const int n = r.n;
-  const double* __restrict x = r.x;
-  const double* __restrict y = r.y;
-  double* __restrict ax = w.ax;
-  double* __restrict ay = w.ay;
-  double* __restrict la = w.la;
-  double* __restrict lb = w.lb;
-  double* __restrict move = w.move;
+  const double* __restrict x = r.x, * __restrict y = r.y;
+  double* __restrict ax = w.ax, * __restrict ay = w.ay, * __restrict la = w.la, * __restrict lb = w.lb, * __restrict move = w.move;
   // Segment k - 1 ends at node k: a_k = x_k - x_{k-1}; lb_k = la_{k+1}.
   ax[0] = x[0] - x[n - 1], ay[0] = y[0] - y[n - 1];
   for (int k = 1; k < n; ++k) ax[k] = x[k] - x[k - 1], ay[k] = y[k] - y[k - 1];
@@ -123,24 +118,12 @@ __attribute__((always_inline)) inline void pad_copies(const RedistributeRing& r,
 __attribute__((always_inline)) inline void move_nodes(const RedistributeRing& r,
                                                       const RingScratch& w) {
   const int n = r.n;
-  const double* __restrict mass = r.mass;
-  const double* __restrict ax = w.ax;
-  const double* __restrict ay = w.ay;
-  const double* __restrict la = w.la;
-  const double* __restrict lb = w.lb;
-  const double* __restrict move = w.move;
-  const double* __restrict px = w.px;
-  const double* __restrict py = w.py;
-  const double* __restrict pvx = w.pvx;
-  const double* __restrict pvy = w.pvy;
-  const double* __restrict pw = w.pw;
-  double* __restrict nx = w.nx;
-  double* __restrict ny = w.ny;
-  double* __restrict nvx = w.nvx;
-  double* __restrict nvy = w.nvy;
-  double* __restrict give = w.give;
-  double* __restrict take = w.take;
-  double* __restrict ke = w.ke;
+  // Read: the masses, the segments and moves of plan_moves, the padded copies.
+  const double* __restrict mass = r.mass, * __restrict ax = w.ax, * __restrict ay = w.ay, * __restrict la = w.la, * __restrict lb = w.lb, * __restrict move = w.move;
+  const double* __restrict px = w.px, * __restrict py = w.py, * __restrict pvx = w.pvx, * __restrict pvy = w.pvy, * __restrict pw = w.pw;
+  // Written: the new places and velocities, the weights' changes, the kinetic energy's.
+  double* __restrict nx = w.nx, * __restrict ny = w.ny, * __restrict nvx = w.nvx, * __restrict nvy = w.nvy;
+  double* __restrict give = w.give, * __restrict take = w.take, * __restrict ke = w.ke;
 #pragma GCC ivdep
   for (int k = 0; k < n; ++k) {
     const double d = move[k];

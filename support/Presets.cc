@@ -8,6 +8,25 @@
 
 namespace dysmal {
 
+namespace {
+
+// fast's values, the base of low_rates: films ten times softer than the seed's and a time step
+// twice as long.
+std::vector<PresetValue> softer_films() {
+  return {{"forces", "segment_contact", "k_e", 1e4},
+          {"forces", "wall_contact", "k_e", 1e4},
+          {"integrator", "", "type", "euler"},
+          {"integrator", "", "variant", "semi_implicit"},
+          {"integrator", "", "dt", 2e-6}};
+}
+
+std::vector<PresetValue> with(std::vector<PresetValue> base, const std::vector<PresetValue>& more) {
+  base.insert(base.end(), more.begin(), more.end());
+  return base;
+}
+
+}  // namespace
+
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> list = {
       {"reference",
@@ -38,11 +57,7 @@ const std::vector<Preset>& presets() {
        "films ten times softer (k_e = 1e4 Pa) and dt = 2 us: about 1.7 times the simulated time "
        "per wall hour of seed; the stress within its error of seed's at 116 1/s, but not the same "
        "physics throughout the top decade; speed and error in docs/performance.md (\"Presets\")",
-       {{"forces", "segment_contact", "k_e", 1e4},
-        {"forces", "wall_contact", "k_e", 1e4},
-        {"integrator", "", "type", "euler"},
-        {"integrator", "", "variant", "semi_implicit"},
-        {"integrator", "", "dt", 2e-6}},
+       softer_films(),
        {}},
       {"low_rates",
        // Where it holds and where it does not is measured in docs/performance.md ("Round 4").
@@ -51,14 +66,9 @@ const std::vector<Preset>& presets() {
        "times the simulated time per wall hour of seed there, each trajectory's stress within "
        "0.3 % of seed's at 3.67 and 1.16 1/s; not for the top decade; speed and error in "
        "docs/performance.md (\"The third run\")",
-       {{"forces", "segment_contact", "k_e", 1e4},
-        {"forces", "wall_contact", "k_e", 1e4},
-        {"integrator", "", "type", "euler"},
-        {"integrator", "", "variant", "semi_implicit"},
-        {"integrator", "", "dt", 2e-6},
-        {"post_step", "redistribute", "every", 4},
-        {"post_step", "redistribute", "max_step", 4e-5},
-        {"budget", "", "every", 100}},
+       with(softer_films(), {{"post_step", "redistribute", "every", 4},
+                             {"post_step", "redistribute", "max_step", 4e-5},
+                             {"budget", "", "every", 100}}),
        {}},
   };
   return list;

@@ -22,27 +22,38 @@ doctest_discover_tests(dysmal_tests)
 # must leave every file byte-identical to an uninterrupted run's. Debian's interpreter by path
 # (the python3 first on PATH may be another one); the script needs only the standard library.
 find_program(DYSMAL_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+# A test run by Debian's interpreter: python_check("name" script.py [ARGS...]) runs this folder's
+# script; an argument WORK stands for the test's own work folder (the script's name without
+# .py, under the build's tests/).
+function(python_check name script)
+  get_filename_component(stem ${script} NAME_WE)
+  set(args)
+  foreach(a IN LISTS ARGN)
+    if(a STREQUAL "WORK")
+      list(APPEND args ${CMAKE_CURRENT_BINARY_DIR}/${stem})
+    else()
+      list(APPEND args ${a})
+    endif()
+  endforeach()
+  add_test(NAME "${name}" COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${args})
+endfunction()
 if(DYSMAL_PYTHON3)
   foreach(threads 1 2)
-    add_test(NAME "kill -9 and resume leave the files of an uninterrupted run at ${threads} threads"
-             COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.py $<TARGET_FILE:shear>
-                     ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_${threads} --threads ${threads})
+    python_check("kill -9 and resume leave the files of an uninterrupted run at ${threads} threads"
+                 kill_resume.py $<TARGET_FILE:shear> ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_${threads} --threads ${threads})
   endforeach()
   # The polite stop (issue 21): SIGTERM, as SLURM sends at a time limit, makes the sweep write a
   # checkpoint at the step it reached and exit 75; resuming still gives the same bytes.
-  add_test(NAME "SIGTERM writes a checkpoint at the step reached, exits 75, and resume gives the same files"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.py $<TARGET_FILE:shear>
-                   ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_term --threads 1 --signal TERM)
+  python_check("SIGTERM writes a checkpoint at the step reached, exits 75, and resume gives the same files"
+               kill_resume.py $<TARGET_FILE:shear> ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_term --threads 1 --signal TERM)
   # dysmal-run's checkpoints: split, SIGKILL and SIGTERM runs resume to the straight run's bytes.
   foreach(threads 1 2)
-    add_test(NAME "dysmal-run: stop, kill -9 and SIGTERM, then --resume, give the straight run's files at ${threads} threads"
-             COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/run_resume.py $<TARGET_FILE:dysmal-run>
-                     ${CMAKE_CURRENT_BINARY_DIR}/run_resume_${threads} --threads ${threads})
+    python_check("dysmal-run: stop, kill -9 and SIGTERM, then --resume, give the straight run's files at ${threads} threads"
+                 run_resume.py $<TARGET_FILE:dysmal-run> ${CMAKE_CURRENT_BINARY_DIR}/run_resume_${threads} --threads ${threads})
   endforeach()
   # A checkpoint of format 1 (before the keyed modules) resumes bit for bit.
-  add_test(NAME "a format-1 checkpoint resumes and gives the straight run's files"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_format1.py $<TARGET_FILE:shear>
-                   ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_format1)
+  python_check("a format-1 checkpoint resumes and gives the straight run's files"
+               checkpoint_format1.py $<TARGET_FILE:shear> WORK)
   # The include graph against docs/architecture.md's layers (and the check against a tree it
   # breaks on purpose).
   add_test(NAME "layers: every include points down the layer table of docs/architecture.md"
@@ -56,78 +67,64 @@ if(DYSMAL_PYTHON3)
            COMMAND ${DYSMAL_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/function_lengths.py --self-test)
   # The bad-input corpus (tests/bad_inputs/cases, written by make_corpus.py): each malformed
   # pipeline, override, state file or checkpoint exits with its code and names its place.
-  add_test(NAME "bad-input corpus: every case refused with its exit code and the place named"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_corpus.py
-                   $<TARGET_FILE:dysmal-run> $<TARGET_FILE:shear> ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs)
+  python_check("bad-input corpus: every case refused with its exit code and the place named"
+               bad_inputs/run_corpus.py $<TARGET_FILE:dysmal-run> $<TARGET_FILE:shear> ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs)
   # Outputs read back by VTK's XML reader and by pandas; skipped (77) where python3-vtk9 or
   # python3-pandas is missing: scripts/ci-checks.sh readback installs them and runs it.
-  add_test(NAME "readback: snapshots by VTK and CSV files by pandas"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readback.py $<TARGET_FILE:shear>
-                   ${CMAKE_CURRENT_BINARY_DIR}/readback)
+  python_check("readback: snapshots by VTK and CSV files by pandas"
+               readback.py $<TARGET_FILE:shear> WORK)
   set_tests_properties("readback: snapshots by VTK and CSV files by pandas" PROPERTIES SKIP_RETURN_CODE 77)
   # The swirl picture (issue 22): scripts/plot_nonaffine.py's own reading of snapshots gives the
   # engine's non-affine speed (swirl.csv) at the same steps.
-  add_test(NAME "swirl picture: plot_nonaffine.py reads the engine's non-affine speed from snapshots"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/nonaffine_picture.py $<TARGET_FILE:shear>
-                   ${CMAKE_CURRENT_BINARY_DIR}/nonaffine_picture)
+  python_check("swirl picture: plot_nonaffine.py reads the engine's non-affine speed from snapshots"
+               nonaffine_picture.py $<TARGET_FILE:shear> WORK)
   # The swirl film (issue 22): scripts/swirl_frames.py's non-affine trajectories on a constructed
   # shear across the periodic boundary, and its continuation of the tiny sweep's final state.
-  add_test(NAME "swirl film: swirl_frames.py takes out a pure shear and films a continued state"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/swirl_frames_check.py $<TARGET_FILE:shear>
-                   ${CMAKE_CURRENT_BINARY_DIR}/swirl_frames_check)
+  python_check("swirl film: swirl_frames.py takes out a pure shear and films a continued state"
+               swirl_frames_check.py $<TARGET_FILE:shear> WORK)
   # The break-up study's comparison (issue 23): the runs without break-up averaged over the
   # break-up holds' windows, checked on made-up folders with answers known by hand.
-  add_test(NAME "break-up comparison: breakup_compare.py averages the runs without break-up over the same windows"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/breakup_compare_check.py
-                   ${CMAKE_CURRENT_BINARY_DIR}/breakup_compare_check)
+  python_check("break-up comparison: breakup_compare.py averages the runs without break-up over the same windows"
+               breakup_compare_check.py WORK)
   # The polydisperse study's comparison (issue 22): polydispersity and layering contrast by hand.
-  add_test(NAME "polydisperse comparison: polydisperse_figures.py computes polydispersity and layering contrast"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/polydisperse_figures_check.py
-                   ${CMAKE_CURRENT_BINARY_DIR}/polydisperse_figures_check)
+  python_check("polydisperse comparison: polydisperse_figures.py computes polydispersity and layering contrast"
+               polydisperse_figures_check.py WORK)
   # The study's transition locators and the curves' spread (issue 20): flow_curve.py on made-up
   # summaries with a known kink, a known rise of the nematic order and a known spread.
-  add_test(NAME "study figures: flow_curve.py locates a known transition and a known spread"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/flow_curve_check.py)
+  python_check("study figures: flow_curve.py locates a known transition and a known spread"
+               flow_curve_check.py)
   # Regions A and B: the Herschel-Bulkley fit, its intervals and the S step on a made-up summary.
-  add_test(NAME "study analysis: slow_flow.py fits a known Herschel-Bulkley curve and finds a known S step"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/slow_flow_check.py
-                   ${CMAKE_CURRENT_BINARY_DIR}/slow_flow_check)
+  python_check("study analysis: slow_flow.py fits a known Herschel-Bulkley curve and finds a known S step"
+               slow_flow_check.py WORK)
   # Every hold's steadiness in a study's summary: a ramp and a constant with known halves.
-  add_test(NAME "study summary: summarize.py gives each hold's halves test and drift as by hand"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/summarize_check.py
-                   ${CMAKE_CURRENT_BINARY_DIR}/summarize_check)
+  python_check("study summary: summarize.py gives each hold's halves test and drift as by hand"
+               summarize_check.py WORK)
   # What a study's sweeps cost (issue 20): compute.py on a made-up sweep.log of a killed, a
   # stopped and a finished piece, with known wall and simulated times.
-  add_test(NAME "study workflow: compute.py sums a study's pieces, wall time and simulated time"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compute_check.py)
+  python_check("study workflow: compute.py sums a study's pieces, wall time and simulated time"
+               compute_check.py)
   # The sweep's retry of a rare fold in a break-up run (issue 23): sweep.sh with a stand-in for
   # shear that blows up as told; seeds, kept states, the retry limit, signals passed on.
-  add_test(NAME "study workflow: sweep.sh retries a break-up run's fold with a fresh perturbation"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_retry.py
-                   ${CMAKE_CURRENT_BINARY_DIR}/sweep_retry)
+  python_check("study workflow: sweep.sh retries a break-up run's fold with a fresh perturbation"
+               sweep_retry.py WORK)
   # The study workflow's pipeline maker: presets, per-run settings, sweeps from relaxed states.
-  add_test(NAME "study workflow: make_pipeline.py puts a study's preset and protocol into a run's pipeline"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/workflow_pipelines.py $<TARGET_FILE:shear>
-                   ${CMAKE_CURRENT_BINARY_DIR}/workflow_pipelines)
+  python_check("study workflow: make_pipeline.py puts a study's preset and protocol into a run's pipeline"
+               workflow_pipelines.py $<TARGET_FILE:shear> WORK)
   # The polite stop in every phase (loading, relaxation, after it) and one run per folder (two
   # runs started together, a SIGKILL leaving no stale lock).
-  add_test(NAME "SIGTERM in every phase of a run gives exit 75 and one run per folder is enforced by a lock"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/polite_stop.py $<TARGET_FILE:shear>
-                   ${CMAKE_CURRENT_BINARY_DIR}/polite_stop)
+  python_check("SIGTERM in every phase of a run gives exit 75 and one run per folder is enforced by a lock"
+               polite_stop.py $<TARGET_FILE:shear> WORK)
   # The soak: one run interrupted 20 times by SIGTERM, SIGKILL, SIGKILL inside a checkpoint write
   # and a full disk (a tmpfs of its own; root only), resumed each time; then byte-identical.
-  add_test(NAME "soak: 20 interruptions of four kinds and the files of an uninterrupted run"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/soak.py $<TARGET_FILE:shear>
-                   ${CMAKE_CURRENT_BINARY_DIR}/soak)
+  python_check("soak: 20 interruptions of four kinds and the files of an uninterrupted run"
+               soak.py $<TARGET_FILE:shear> WORK)
   # Memory over a long run: the tiny sweep over 12 rates, its resident size after the first hold
   # bounded at 1 MB of growth (measured 308 kB: about 14 kB per hold, none per step).
-  add_test(NAME "memory: a 12-rate sweep's resident size grows by at most 1 MB after its first hold"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/memory_growth.py $<TARGET_FILE:shear>
-                   ${CMAKE_CURRENT_BINARY_DIR}/memory_growth)
+  python_check("memory: a 12-rate sweep's resident size grows by at most 1 MB after its first hold"
+               memory_growth.py $<TARGET_FILE:shear> WORK)
   # A scene of listed bubbles with velocities: the shear driver starts from them and says so.
-  add_test(NAME "shear driver: a bubbles scene's initial velocities are used and logged"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/initial_velocity.py $<TARGET_FILE:shear>
-                   ${CMAKE_CURRENT_BINARY_DIR}/initial_velocity)
+  python_check("shear driver: a bubbles scene's initial velocities are used and logged"
+               initial_velocity.py $<TARGET_FILE:shear> WORK)
   # The Python package (docs/python.md): pytest on python/tests with the module this build made.
   if(TARGET _dysmal)
     set(PYTEST_NAME "python: Laplace's law, views, the budget, checkpoints, the shear run as the program's (pytest)")
@@ -146,11 +143,10 @@ if(DYSMAL_PYTHON3)
   # The results policy (docs/study.md, "What is kept"): finish_runs.py's manifest and removal and
   # reproduce_run.py's reruns on a tiny study, plain and compressed; then the policy's check, first
   # on planted breaches (each must fail), then on the repository's own results and size.
-  add_test(NAME "results policy: finish_runs.py removes the raw series and reproduce_run.py remakes them bit for bit"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/finish_reproduce.py $<TARGET_FILE:shear>
-                   ${CMAKE_CURRENT_BINARY_DIR}/finish_reproduce)
-  add_test(NAME "results policy: no raw series or checkpoint in a finished study and a tracked tree under 60 MB"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/results_policy.py ${CMAKE_SOURCE_DIR})
+  python_check("results policy: finish_runs.py removes the raw series and reproduce_run.py remakes them bit for bit"
+               finish_reproduce.py $<TARGET_FILE:shear> WORK)
+  python_check("results policy: no raw series or checkpoint in a finished study and a tracked tree under 60 MB"
+               results_policy.py ${CMAKE_SOURCE_DIR})
   # The study workflow through a single-node SLURM (issue 10): skipped (77) where slurm-wlm,
   # munge or snakemake is missing; scripts/ci-checks.sh slurm installs them and runs it.
   add_test(NAME "study workflow: tiny study through a single-node SLURM, a sweep killed and resumed"
@@ -159,9 +155,8 @@ if(DYSMAL_PYTHON3)
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
   # A study started from other runs' states (the Snakefile's start_state): skipped (77) without
   # snakemake; scripts/ci-checks.sh slurm runs it where it is installed.
-  add_test(NAME "study workflow: a study goes on from other runs' states without a relaxation, and joins the first"
-           COMMAND ${DYSMAL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/start_state_study.py $<TARGET_FILE:shear>
-                   ${CMAKE_CURRENT_BINARY_DIR}/start_state_study)
+  python_check("study workflow: a study goes on from other runs' states without a relaxation, and joins the first"
+               start_state_study.py $<TARGET_FILE:shear> WORK)
   set_tests_properties("study workflow: a study goes on from other runs' states without a relaxation, and joins the first"
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 else()

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 #include "engine/Pipeline.h"
@@ -72,6 +73,20 @@ inline Force* module_of(Simulation& sim, const std::string& type) {
   for (auto& f : sim.forces)
     if (f->type == type) return f.get();
   return nullptr;
+}
+
+// A pipeline loaded and started (observables open), with its force module of `type`, which must
+// be there.
+struct Started {
+  LoadedPipeline lp;
+  Force* module = nullptr;
+};
+inline Started load_started(const json& config, const std::string& type) {
+  Started r{load(config)};
+  r.lp.sim->start();
+  r.module = module_of(*r.lp.sim, type);
+  if (!r.module) throw std::runtime_error("the test's pipeline has no " + type + " module");
+  return r;
 }
 
 inline int run_command(const std::string& cmd) {

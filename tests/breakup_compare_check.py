@@ -16,6 +16,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from csv_fixture import write_csv  # noqa: E402
+from check_report import finish  # noqa: E402
 
 
 def main():
@@ -93,13 +94,8 @@ def main():
         failures.append(f"{len(rows)} table rows, want 2:\n{out.stdout}")
     if not os.path.exists(os.path.join(work, "b.png")):
         failures.append("no figure")
-    for f in failures:
-        print("FAIL:", f)
-    if failures:
-        sys.exit(1)
-    print("ok: the run without break-up averaged over the break-up holds' windows; layering contrasts; counts at "
-          "the holds' ends")
-    shutil.rmtree(work)
+    finish(failures, "ok: the run without break-up averaged over the break-up holds' windows; layering contrasts; counts at "
+                     "the holds' ends", work=work)
 
 
 if __name__ == "__main__":

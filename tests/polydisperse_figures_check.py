@@ -29,6 +29,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from csv_fixture import write_csv  # noqa: E402
+from check_report import finish  # noqa: E402
 
 
 def chance_rate(failures):
@@ -123,13 +124,8 @@ def main():
     if both.returncode != 0 or len(added) != 2:
         failures.append(f"with a second --results: rc {both.returncode}, {len(added)} lognormal_010 rows, want 2:\n"
                         f"{both.stdout}{both.stderr}")
-    for f in failures:
-        print("FAIL:", f)
-    if failures:
-        sys.exit(1)
-    print("ok: polydispersity, layering contrast, the swirl halves check and drift as computed by hand, both "
-          f"seeds found and averaged; chance failure rate {chance:.4f} against {chance_want:.4f}")
-    shutil.rmtree(work)
+    finish(failures, "ok: polydispersity, layering contrast, the swirl halves check and drift as computed by hand, both "
+                     f"seeds found and averaged; chance failure rate {chance:.4f} against {chance_want:.4f}", work=work)
 
 
 if __name__ == "__main__":

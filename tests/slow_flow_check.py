@@ -11,6 +11,7 @@ import os
 import random
 import subprocess
 import sys
+from check_report import finish
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -60,12 +61,7 @@ def main():
             failures.append(f"run B's interval {cells[k]} does not hold {truth}")
     if "| A | 4.618 -> 3.668 | 0.900 -> 0.700 | -0.200 |" not in out:
         failures.append("the S step of run A is not found between 4.618 and 3.668 1/s")
-    for m in failures:
-        print("FAIL:", m)
-    if failures:
-        print(out)
-        sys.exit(1)
-    print("ok: tau_y and n as made, the intervals hold them, plugs and unsteady holds named, the S step located")
+    finish(failures, "ok: tau_y and n as made, the intervals hold them, plugs and unsteady holds named, the S step located", show_on_failure=out)
 
 
 if __name__ == "__main__":

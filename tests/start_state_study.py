@@ -14,6 +14,7 @@ import os
 import shutil
 import subprocess
 import sys
+from check_report import finish  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -83,11 +84,7 @@ def main():
                         "--out", out + ".wrong"], capture_output=True, text=True)
     if p.returncode == 0 or "did not go on from that state" not in p.stderr:
         failures.append(f"a join at the wrong hold was not refused ({p.returncode}: {p.stderr.strip()})")
-    for m in failures:
-        print("FAIL:", m)
-    if failures:
-        sys.exit(1)
-    print(f"start_state: the second study went on from t = {end_first} s without a relaxation")
+    finish(failures, f"start_state: the second study went on from t = {end_first} s without a relaxation")
 
 
 if __name__ == "__main__":

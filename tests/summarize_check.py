@@ -20,6 +20,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 from csv_fixture import write_csv  # noqa: E402
+from check_report import finish  # noqa: E402
 
 SIGMA, RADIUS = 0.03, 1e-3
 
@@ -91,12 +92,8 @@ def main():
     rows, err = summarize(work, ["A", "B"], os.path.join(work, "two.csv"))
     if any(rows[i][c] != "" for i in (2, 3) for c in ("halves_stress", "steady")) or "left blank" not in err:
         failures.append("a run with neither series nor record does not get blank columns and a warning")
-    for m in failures:
-        print("FAIL:", m)
-    if failures:
-        sys.exit(1)
-    print("ok: a ramp's halves 2.309 and its drift as by hand, a constant 0, the same summary from the "
-          "record, blanks without either")
+    finish(failures, "ok: a ramp's halves 2.309 and its drift as by hand, a constant 0, the same summary from the "
+                     "record, blanks without either")
 
 
 if __name__ == "__main__":

@@ -33,6 +33,7 @@ sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from tiny_sweep import tiny_sweep  # noqa: E402
 import swirl_frames  # noqa: E402
+from check_report import finish  # noqa: E402
 
 
 def constructed(failures):
@@ -121,13 +122,8 @@ def main(shear, work):
     failures = []
     crossings, worst = constructed(failures)
     end_to_end(shear, work, failures)
-    for f in failures:
-        print("FAIL:", f)
-    if failures:
-        sys.exit(1)
-    print(f"ok: pure shear over {crossings} periodic crossings leaves {worst:.2g} of non-affine trajectory; "
-          "the moved point's y-trajectory is exact; the tiny film has its 5 frames, GIF and trajectories")
-    shutil.rmtree(work)
+    finish(failures, f"ok: pure shear over {crossings} periodic crossings leaves {worst:.2g} of non-affine trajectory; "
+                     "the moved point's y-trajectory is exact; the tiny film has its 5 frames, GIF and trajectories", work=work)
 
 
 if __name__ == "__main__":

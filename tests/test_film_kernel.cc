@@ -15,7 +15,6 @@
 #include "forces/laws/FilmLaw.h"
 
 using namespace dysmal;
-using testing::module_of;
 using testing::same_bits;
 
 namespace {
@@ -218,12 +217,10 @@ TEST_CASE(
     // A wide Verlet skin (rebuilt after 150 um of motion, against the filter's 10 um), so that
     // the filter has to be remade many times between rebuilds.
     c["forces"][2]["skin"] = 3e-4;
-    auto lp = testing::load(c);
-    Simulation& sim = *lp.sim;
-    sim.start();
+    auto run = testing::load_started(c, "segment_contact");
+    Simulation& sim = *run.lp.sim;
     State& s = sim.state;
-    Force* module = module_of(sim, "segment_contact");
-    REQUIRE(module);
+    Force* module = run.module;
     json pj{{"type", "segment_contact"}, {"k_e", 1e3}};
     Params pp(pj, "test", nullptr);
     const ContactParams p = read_contact_params(pp, s);

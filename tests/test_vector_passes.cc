@@ -15,7 +15,6 @@
 #include "forces/RingKernels.h"
 
 using namespace dysmal;
-using testing::module_of;
 using testing::same_bits;
 
 TEST_CASE("ring kernels: every instruction set gives the same bits, and the plain loops' forces") {
@@ -151,12 +150,10 @@ TEST_CASE("wall films: the run's listed nodes give the forces of a fresh scan at
               {"run", {{"steps", 1}}},
               {"output", {{"dir", ""}}},
               {"threads", threads}};
-    auto lp = testing::load(c);
-    Simulation& sim = *lp.sim;
-    sim.start();
+    auto run = testing::load_started(c, "wall_contact");
+    Simulation& sim = *run.lp.sim;
     State& s = sim.state;
-    Force* module = module_of(sim, "wall_contact");
-    REQUIRE(module);
+    Force* module = run.module;
     const std::vector<double> y0 = s.nodes.y;
     long long contacts = 0, checks = 0;
     for (int block = 0; block < 40; ++block) {

@@ -11,6 +11,7 @@ import os
 import shutil
 import subprocess
 import sys
+from check_report import finish  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -111,13 +112,8 @@ def main():
     out = subprocess.run(cmd, capture_output=True, text=True)
     check(out.returncode != 0 and "relax_dt with a preset" in out.stderr,
           f"relax_dt beside a preset was not refused: rc {out.returncode}, {out.stderr.strip()}")
-    for what in failures:
-        print("FAIL:", what)
-    if failures:
-        sys.exit(1)
-    print("ok: presets in place of the runs' values, per-run preset and protocol, sweeps from the relaxed state, "
-          "relax_dt")
-    shutil.rmtree(work)
+    finish(failures, "ok: presets in place of the runs' values, per-run preset and protocol, sweeps from the relaxed state, "
+                     "relax_dt", work=work)
 
 
 if __name__ == "__main__":
