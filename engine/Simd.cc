@@ -14,6 +14,7 @@ std::optional<Isa> parse(std::string_view s) {
   if (s == "sse2") return Isa::kSse2;
   if (s == "avx2") return Isa::kAvx2;
   if (s == "avx512" || s == "avx512f") return Isa::kAvx512;
+  if (s == "reference") return Isa::kReference;
   return std::nullopt;
 }
 
@@ -31,7 +32,7 @@ Isa initial() {
   const Isa fallback = best();
   spdlog::warn("DYSMAL_SIMD={}: {}; the kernels run on {}", want,
                isa ? "this processor lacks that instruction set"
-                   : "not an instruction set (sse2, avx2 or avx512)",
+                   : "not an instruction set (sse2, avx2, avx512 or reference)",
                name(fallback));
   return fallback;
 }
@@ -53,6 +54,8 @@ const char* name(Isa isa) {
       return "avx512f";
     case Isa::kAvx2:
       return "avx2";
+    case Isa::kReference:
+      return "reference";
     case Isa::kSse2:
       break;
   }
@@ -62,6 +65,7 @@ const char* name(Isa isa) {
 bool supported(Isa isa) {
   switch (isa) {
     case Isa::kSse2:
+    case Isa::kReference:
       return true;
 #ifdef DYSMAL_X86_VARIANTS
     case Isa::kAvx2:

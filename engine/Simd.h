@@ -2,10 +2,16 @@
 // ring loops of tension and pressure, the outline redistribution). Each kernel's file builds
 // its loop body once per instruction set (SSE2, AVX2, AVX-512F, with the target attribute
 // below) and asks pick() for the variant to run. The choice is made once, on first use, from
-// the environment variable DYSMAL_SIMD (sse2, avx2 or avx512; for checking and measuring) or
-// else the best the processor has; select() changes it (tests and benchmarks).
+// the environment variable DYSMAL_SIMD (sse2, avx2, avx512 or reference; for checking and
+// measuring) or else the best the processor has; select() changes it (tests and benchmarks).
 //
-// Every variant gives the same bits: the kernels' files are compiled with -ffp-contract=off,
+// "reference" runs the readable kernels, one node or candidate at a time: the ring loops of
+// tension and pressure as the textbook loops (in-order sums, which round otherwise than the
+// vector sums: each force within 1e-12 of the largest, tests/test_vector_passes.cc), and the
+// film and redistribution loops unvectorised (their values by the same operations, so the
+// same bits). A whole run on them checks the vector path (tests/test_simd.cc); it is slower.
+//
+// Every vector variant gives the same bits: the kernels' files are compiled with -ffp-contract=off,
 // so no variant fuses a multiply and an add that the others round twice, and they use only the
 // IEEE operations (+, -, *, /, sqrt, min, max, rounding), each correctly rounded in every
 // instruction set (forces/FilmKernel.cc says why each compile flag).
@@ -18,29 +24,35 @@
 #define DYSMAL_TARGET_AVX2 __attribute__((target("avx2")))
 #define DYSMAL_TARGET_AVX512 __attribute__((target("avx512f")))
 #endif
+// The readable kernels' builds: the loops left scalar (GCC), one element at a time.
+#if defined(__GNUC__) && !defined(__clang__)
+#define DYSMAL_SCALAR __attribute__((optimize("no-tree-vectorize")))
+#else
+#define DYSMAL_SCALAR
+#endif
 
 namespace dysmal::simd {
 
-enum class Isa { kSse2, kAvx2, kAvx512 };
+enum class Isa { kSse2, kAvx2, kAvx512, kReference };
 
 // The instruction set every kernel runs now.
 Isa active();
-// "sse2", "avx2" or "avx512f".
+// "sse2", "avx2", "avx512f" or "reference".
 const char* name(Isa isa);
 inline const char* active_name() {
   return name(active());
 }
 // Whether this build and this processor can run `isa`.
 bool supported(Isa isa);
-// Makes the named instruction set ("sse2", "avx2", "avx512" or "avx512f") the active one;
-// false, and no change, when the name is unknown or the processor lacks it.
+// Makes the named instruction set ("sse2", "avx2", "avx512", "avx512f" or "reference") the active
+// one; false, and no change, when the name is unknown or the processor lacks it.
 bool select(std::string_view isa);
 
-// One kernel's variants; where the build has no x86 variants all three are the SSE2 one (the
-// portable build of the same body).
+// One kernel's variants; where the build has no x86 variants the three vector ones are the SSE2
+// one (the portable build of the same body). `reference` is the readable kernel.
 template <class Fn>
 struct Variants {
-  Fn sse2, avx2, avx512;
+  Fn sse2, avx2, avx512, reference;
 };
 
 template <class Fn>
@@ -50,6 +62,8 @@ Fn pick(const Variants<Fn>& v) {
       return v.avx512;
     case Isa::kAvx2:
       return v.avx2;
+    case Isa::kReference:
+      return v.reference;
     case Isa::kSse2:
       break;
   }

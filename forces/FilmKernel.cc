@@ -219,15 +219,36 @@ DYSMAL_TARGET_AVX512 void contacts_avx512(const FilmForceInput& in, std::size_t 
                                           const FilmForceOutput& out) {
   contacts_body(in, w0, w1, out);
 }
-constexpr simd::Variants<GapsFn> kGaps{gaps_sse2, gaps_avx2, gaps_avx512};
-constexpr simd::Variants<NearFn> kNear{near_sse2, near_avx2, near_avx512};
-constexpr simd::Variants<MovedFn> kMoved{moved_sse2, moved_avx2, moved_avx512};
-constexpr simd::Variants<ContactsFn> kContacts{contacts_sse2, contacts_avx2, contacts_avx512};
+#endif
+// The readable kernels (DYSMAL_SIMD=reference): the same bodies, one candidate at a time.
+DYSMAL_SCALAR void gaps_reference(const FilmGapInput& in, std::size_t k0, std::size_t k1,
+                                  double* gap) {
+  gaps_body(in, k0, k1, gap);
+}
+DYSMAL_SCALAR void near_reference(const FilmGapInput& in, double reach, std::size_t k0,
+                                  std::size_t k1, double* keep) {
+  near_body(in, reach, k0, k1, keep);
+}
+DYSMAL_SCALAR std::size_t moved_reference(const double* x, const double* y, const double* rx,
+                                          const double* ry, std::size_t n, double limit2) {
+  return moved_body(x, y, rx, ry, n, limit2);
+}
+DYSMAL_SCALAR void contacts_reference(const FilmForceInput& in, std::size_t w0, std::size_t w1,
+                                      const FilmForceOutput& out) {
+  contacts_body(in, w0, w1, out);
+}
+#ifdef DYSMAL_X86_VARIANTS
+constexpr simd::Variants<GapsFn> kGaps{gaps_sse2, gaps_avx2, gaps_avx512, gaps_reference};
+constexpr simd::Variants<NearFn> kNear{near_sse2, near_avx2, near_avx512, near_reference};
+constexpr simd::Variants<MovedFn> kMoved{moved_sse2, moved_avx2, moved_avx512, moved_reference};
+constexpr simd::Variants<ContactsFn> kContacts{contacts_sse2, contacts_avx2, contacts_avx512,
+                                               contacts_reference};
 #else
-constexpr simd::Variants<GapsFn> kGaps{gaps_sse2, gaps_sse2, gaps_sse2};
-constexpr simd::Variants<NearFn> kNear{near_sse2, near_sse2, near_sse2};
-constexpr simd::Variants<MovedFn> kMoved{moved_sse2, moved_sse2, moved_sse2};
-constexpr simd::Variants<ContactsFn> kContacts{contacts_sse2, contacts_sse2, contacts_sse2};
+constexpr simd::Variants<GapsFn> kGaps{gaps_sse2, gaps_sse2, gaps_sse2, gaps_reference};
+constexpr simd::Variants<NearFn> kNear{near_sse2, near_sse2, near_sse2, near_reference};
+constexpr simd::Variants<MovedFn> kMoved{moved_sse2, moved_sse2, moved_sse2, moved_reference};
+constexpr simd::Variants<ContactsFn> kContacts{contacts_sse2, contacts_sse2, contacts_sse2,
+                                               contacts_reference};
 #endif
 
 }  // namespace

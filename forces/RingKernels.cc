@@ -154,11 +154,71 @@ DYSMAL_TARGET_AVX512 void pressure_avx512(int n, const double* x, const double* 
                                           double* scratch) {
   pressure_body(n, x, y, g, dz, p, fx, fy, scratch);
 }
-constexpr simd::Variants<TensionFn> kTension{tension_sse2, tension_avx2, tension_avx512};
-constexpr simd::Variants<PressureFn> kPressure{pressure_sse2, pressure_avx2, pressure_avx512};
+#endif
+
+// The readable kernels (DYSMAL_SIMD=reference): Eq. 1 and Eq. 2 as the textbook loops, one
+// segment at a time with in-order sums. They differ from the kernels above in rounding only
+// (tests/test_vector_passes.cc bounds it); scratch is not used.
+double bounded(double u, double a) {  // 1 + u / (1 + (u / a)^4)^(1/4), spec 4c
+  return 1 + u / std::pow(1 + std::pow(u / a, 4), 0.25);
+}
+
+DYSMAL_SCALAR void tension_reference(int n, const double* x, const double* y, const double* vx,
+                                     const double* vy, const double* w, double tension,
+                                     const TensionLaw& law, double* fx, double* fy, double*,
+                                     double* power) {
+  double perimeter = 0;
+  for (int k = 0; k < n; ++k) {
+    const int j = (k + 1) % n;
+    perimeter += std::sqrt((x[j] - x[k]) * (x[j] - x[k]) + (y[j] - y[k]) * (y[j] - y[k]));
+  }
+  double p = 0;
+  for (int k = 0; k < n; ++k) {
+    const int j = (k + 1) % n;
+    const double dx = x[j] - x[k], dy = y[j] - y[k], l = std::sqrt(dx * dx + dy * dy);
+    if (!(l > 0)) continue;                             // a segment of no length pulls nowhere
+    const double stretch = l * n / (perimeter * w[k]);  // l_k / l_av in material terms
+    double g = stretch;                                 // T_k / tension
+    if (law.kind == TensionLaw::kConstant) g = 1;
+    if (law.kind == TensionLaw::kBounded)
+      g = bounded(stretch - 1, stretch < 1 ? law.below : law.above);
+    if (law.kind == TensionLaw::kBoundedMaterial)
+      g = l * n / perimeter * bounded(1 / w[k] - 1, 1 / w[k] < 1 ? law.below : law.above);
+    const double t_k = tension * g;
+    fx[k] += t_k * dx / l, fy[k] += t_k * dy / l;
+    fx[j] -= t_k * dx / l, fy[j] -= t_k * dy / l;
+    // The non-conservative power (spec 6): (tension - T_k) dl_k/dt.
+    if (power) p += (tension - t_k) * (dx * (vx[j] - vx[k]) + dy * (vy[j] - vy[k])) / l;
+  }
+  if (power) *power = p;
+}
+
+DYSMAL_SCALAR void pressure_reference(int n, const double* x, const double* y, double gas_constant,
+                                      double dz, double p_out, double* fx, double* fy, double*) {
+  double twice_area = 0;  // the shoelace sum from node 0
+  for (int k = 0; k < n; ++k) {
+    const int j = (k + 1) % n;
+    twice_area += (x[k] - x[0]) * (y[j] - y[0]) - (x[j] - x[0]) * (y[k] - y[0]);
+  }
+  const double dp = gas_constant / (0.5 * twice_area * dz) - p_out;
+  for (int k = 0; k < n; ++k) {
+    const int j = (k + 1) % n;
+    // dp dz l_k n_k, n_k the outward normal: l_k n_k = (dy, -dx); half to each end node.
+    const double gx = 0.5 * dp * dz * (y[j] - y[k]), gy = -0.5 * dp * dz * (x[j] - x[k]);
+    fx[k] += gx, fy[k] += gy, fx[j] += gx, fy[j] += gy;
+  }
+}
+
+#ifdef DYSMAL_X86_VARIANTS
+constexpr simd::Variants<TensionFn> kTension{tension_sse2, tension_avx2, tension_avx512,
+                                             tension_reference};
+constexpr simd::Variants<PressureFn> kPressure{pressure_sse2, pressure_avx2, pressure_avx512,
+                                               pressure_reference};
 #else
-constexpr simd::Variants<TensionFn> kTension{tension_sse2, tension_sse2, tension_sse2};
-constexpr simd::Variants<PressureFn> kPressure{pressure_sse2, pressure_sse2, pressure_sse2};
+constexpr simd::Variants<TensionFn> kTension{tension_sse2, tension_sse2, tension_sse2,
+                                             tension_reference};
+constexpr simd::Variants<PressureFn> kPressure{pressure_sse2, pressure_sse2, pressure_sse2,
+                                               pressure_reference};
 #endif
 
 }  // namespace

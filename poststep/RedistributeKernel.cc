@@ -188,9 +188,15 @@ DYSMAL_TARGET_AVX2 double ring_avx2(const RedistributeRing& r, double* scratch) 
 DYSMAL_TARGET_AVX512 double ring_avx512(const RedistributeRing& r, double* scratch) {
   return ring_body(r, scratch);
 }
-constexpr simd::Variants<RingFn> kRing{ring_sse2, ring_avx2, ring_avx512};
+#endif
+// The readable kernel (DYSMAL_SIMD=reference): the same body, one node at a time.
+DYSMAL_SCALAR double ring_reference(const RedistributeRing& r, double* scratch) {
+  return ring_body(r, scratch);
+}
+#ifdef DYSMAL_X86_VARIANTS
+constexpr simd::Variants<RingFn> kRing{ring_sse2, ring_avx2, ring_avx512, ring_reference};
 #else
-constexpr simd::Variants<RingFn> kRing{ring_sse2, ring_sse2, ring_sse2};
+constexpr simd::Variants<RingFn> kRing{ring_sse2, ring_sse2, ring_sse2, ring_reference};
 #endif
 
 }  // namespace

@@ -78,7 +78,8 @@ TEST_CASE("film kernel: every instruction set gives FilmLaw.h's gaps and forces 
   const RandomCandidates rc(11, 6, 24, 4000);
   const std::size_t n = rc.node.size();
   int variants = 0;
-  for (const char* isa : {"sse2", "avx2", "avx512"}) {
+  // "reference": the readable build, one candidate at a time (engine/Simd.h).
+  for (const char* isa : {"sse2", "avx2", "avx512", "reference"}) {
     if (!simd::select(isa)) {
       MESSAGE("this processor has no ", isa, ": not checked here");
       continue;

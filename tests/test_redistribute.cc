@@ -216,7 +216,8 @@ TEST_CASE("redistribution kernel: every instruction set gives the bits of the sc
   // (tests/ReferenceRedistribute.h); the kinetic energy is summed in another order, so it
   // agrees to rounding (n eps of the sum of the terms' magnitudes).
   int variants = 0;
-  for (const char* isa : {"sse2", "avx2", "avx512"}) {
+  // "reference": the readable build, one node at a time (engine/Simd.h).
+  for (const char* isa : {"sse2", "avx2", "avx512", "reference"}) {
     if (!simd::select(isa)) continue;
     ++variants;
     CAPTURE(std::string(isa));

@@ -29,9 +29,12 @@ TEST_CASE("ring kernels: every instruction set gives the same bits, and the plai
   const double tension = 0.03 * 2e-3, dz = 2e-3, p_out = 1e5;
   int variants = 0;
   std::vector<std::vector<double>> first_bits;
-  for (const char* isa : {"sse2", "avx2", "avx512"}) {
+  // "reference" is the engine's own textbook loops (DYSMAL_SIMD=reference): held to the same
+  // bounds against this test's loops, and not to the vector variants' bits.
+  for (const char* isa : {"sse2", "avx2", "avx512", "reference"}) {
     if (!simd::select(isa)) continue;
-    ++variants;
+    const bool vector = std::string(isa) != "reference";
+    variants += vector;
     CAPTURE(std::string(isa));
     std::mt19937_64 ring_rng(9);  // the same rings for every instruction set
     std::vector<std::vector<double>> bits;
@@ -98,6 +101,7 @@ TEST_CASE("ring kernels: every instruction set gives the same bits, and the plai
       }
     }
     CHECK(worst <= 1e-12);
+    if (!vector) continue;
     if (first_bits.empty()) first_bits = bits;
     long long differ = 0;
     for (std::size_t r = 0; r < bits.size(); ++r)

@@ -12,6 +12,7 @@
 #include "engine/Output.h"
 #include "engine/Params.h"
 #include "engine/Registry.h"
+#include "engine/Simd.h"
 #include "engine/StopSignal.h"
 #include "support/AppSupport.h"
 #include "support/CommandLine.h"
@@ -88,7 +89,7 @@ int run(const RunOptions& o) {
     finish_loading(root, resolved, lp, o.check, o.overwrite);
     if (o.check) return int(kOk);
   }
-  spdlog::info("engine: dysmal {}", engine_commit());
+  spdlog::info("engine: dysmal {} (kernels: {})", engine_commit(), simd::active_name());
   spdlog::info("{}: {} bubbles, {} nodes, {} steps of {:g} s; output in {}", config,
                sim.state.bubble_count(), sim.state.node_count(), lp.steps, sim.dt(),
                sim.output_dir);

@@ -16,6 +16,7 @@
 #include "engine/FoamRelaxation.h"
 #include "engine/Lifecycle.h"
 #include "engine/Output.h"
+#include "engine/Simd.h"
 #include "engine/StopSignal.h"
 #include "studies/shear/ShearDriver.h"
 #include "support/AppSupport.h"
@@ -264,7 +265,7 @@ int run_shear_study(const ShearOptions& o) {
   ShearDriver driver(sim, protocol);
   driver.stop_at_step(o.stop_at_step);
   driver.keep_previous_checkpoint(o.keep_previous_checkpoint);
-  spdlog::info("engine: dysmal {}", engine_commit());
+  spdlog::info("engine: dysmal {} (kernels: {})", engine_commit(), simd::active_name());
   spdlog::info("{} bubbles, {} nodes, dt {:g} s, {} threads; output in {}",
                sim.state.bubble_count(), sim.state.node_count(), sim.dt(), sim.pool.size(),
                sim.output_dir);
