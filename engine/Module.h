@@ -119,36 +119,14 @@ class Integrator {
   // the explicit Runge-Kutta schemes of order 1 and 2). Every scheme states it (no default: a
   // guessed 2 would let "dt": "auto" pick an unstable step silently).
   virtual double stability_bound() const = 0;
-  // The time step belongs to the run (Simulation::dt(), handed to step() in its StepContext).
-  // The integrator's JSON object only asks for one: "dt" in seconds, or "auto", which the loader
-  // resolves to safety * stability_bound() / (largest force frequency).
-  struct TimeStepRequest {
-    double seconds = 1e-6;
-    bool automatic = false;
-    double safety = 0.7;
-  };
-  const TimeStepRequest& requested_time_step() const { return requested_; }
+  // The time step belongs to the run: the loader reads the integrator object's "dt" (seconds,
+  // or "auto": safety * stability_bound() / the largest force frequency) before the module is
+  // made, and step() gets it in its StepContext; a scheme never reads it.
   // What this module must carry over a checkpoint to continue bit for bit (engine/Lifecycle.h),
   // as an object keyed by field name; empty for a module whose state is all in the State.
   virtual json save() const { return json::object(); }
   virtual void restore(const json&) {}
   std::string type;
-
- protected:
-  // Reads "dt" (seconds, or "auto") and "dt_safety".
-  void read_dt(Params& p) {
-    if (p.has("dt") && p.raw("dt").is_string()) {
-      const std::string text = p.text("dt", std::nullopt);
-      if (text != "auto") p.fail("dt", "expected a time step in seconds or \"auto\", got \"" + text + "\"");
-      requested_.automatic = true;
-      requested_.safety = p.real("dt_safety", 0.7, Bound::above_below(0, 1));
-    } else {
-      requested_.seconds = p.real("dt", 1e-6, Bound::positive());
-    }
-  }
-
- private:
-  TimeStepRequest requested_;
 };
 
 // A correction run after each integration step (LAMMPS's "fix ... end_of_step"): the place for

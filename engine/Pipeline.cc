@@ -229,16 +229,28 @@ std::vector<std::string> read_plugin_list(Params& root) {
 // The integrator, and the run's time step: its "dt", or "auto" against the forces' frequencies.
 void build_integrator(Params& root, Simulation& sim, const BuildContext& ctx) {
   Params integrator = root.object("integrator", true);
+  // The run's "dt" (seconds, or "auto" with "dt_safety"), read here so that it goes one way:
+  // from the pipeline to the run, which hands it to the scheme at every step.
+  bool automatic = false;
+  double seconds = 0, safety = 0;
+  if (integrator.has("dt") && integrator.raw("dt").is_string()) {
+    const std::string text = integrator.text("dt", std::nullopt);
+    if (text != "auto")
+      integrator.fail("dt", "expected a time step in seconds or \"auto\", got \"" + text + "\"");
+    automatic = true;
+    safety = integrator.real("dt_safety", 0.7, Bound::above_below(0, 1));
+  } else {
+    seconds = integrator.real("dt", 1e-6, Bound::positive());
+  }
   sim.integrator = make_integrator(integrator, ctx);
-  const auto& asked = sim.integrator->requested_time_step();
-  if (asked.automatic) {
+  if (automatic) {
     const double omega = sim.stiffest_frequency(), bound = sim.integrator->stability_bound();
     if (bound <= 0)
       integrator.fail("dt", fmt::format("\"auto\" needs a scheme with a stability limit; {} has none", sim.integrator->type));
     if (omega <= 0) integrator.fail("dt", "\"auto\": no force module gives a frequency estimate");
-    sim.set_time_step(asked.safety * bound / omega);
+    sim.set_time_step(safety * bound / omega);
   } else {
-    sim.set_time_step(asked.seconds);
+    sim.set_time_step(seconds);
   }
 }
 

@@ -113,9 +113,7 @@ __attribute__((always_inline)) inline void contacts_loop(
     double* __restrict o_e, double* __restrict o_d, double* __restrict o_g,
     double* __restrict o_in) {
   const double length = in.length_x, half = 0.5 * length, inv = length > 0 ? 1 / length : 0.0;
-  ContactParams p;  // the law's parameters, loop-invariant
-  p.depth = in.depth, p.k_e = in.k_e, p.d_e = in.d_e, p.d_int = in.d_int;
-  p.viscosity = in.viscosity, p.l_floor = in.l_floor;
+  const ContactParams p = in.law;  // loop-invariant
   for (std::size_t w = w0; w < w1; ++w) {
     const int i = node[w], j = seg[w], j1 = end[w];
     const int ip = prev[i], in_ = next[i], jp = prev[j], jn = next[j1];
@@ -154,7 +152,7 @@ __attribute__((always_inline)) inline void contacts_loop(
 // involving gather/scatter").
 __attribute__((always_inline)) inline void contacts_body(const FilmForceInput& in, std::size_t w0,
                                                          std::size_t w1, const FilmForceOutput& o) {
-  if (in.tangential)
+  if (in.law.tangential)
     contacts_loop<true>(w0, w1, in, in.x, in.y, in.vx, in.vy, in.node, in.segment, in.end, in.prev,
                         in.next, o.node_x, o.node_y, o.prev_x, o.prev_y, o.next_x, o.next_y, o.s0_x,
                         o.s0_y, o.s1_x, o.s1_y, o.energy, o.dissipated, o.gap, o.inside);

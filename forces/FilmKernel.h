@@ -6,6 +6,8 @@
 
 #include <cstddef>
 
+#include "forces/ContactParams.h"
+
 namespace dysmal {
 
 struct FilmGapInput {
@@ -40,8 +42,7 @@ struct FilmForceInput {
   const int *node, *segment, *end;  // per contact
   const int *prev, *next;           // per node: its ring neighbours
   double length_x = 0;              // the period along x, 0 when not periodic
-  double depth = 0, k_e = 0, d_e = 0, d_int = 0, viscosity = 0, l_floor = 0;
-  bool tangential = false;
+  ContactParams law;                // the film law's parameters, as the module read them
 };
 // Per contact w (structure of arrays): the forces on the node, its ring neighbours and the
 // segment's two nodes; the film's energy and dissipated power, its gap, and 1 where the node

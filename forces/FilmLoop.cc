@@ -181,10 +181,17 @@ FilmTally FilmLoop::evaluate_groups(const State& s, const ContactParams& p, cons
     ++contacts;
   }
   // Pass 2b, vectorised: each contact's film.
-  const FilmForceInput fin{
-      x.data(),     y.data(),     vx.data(),    vy.data(),   w.node.data(), w.segment.data(),
-      w.end.data(), prev_.data(), next_.data(), in.length_x, p.depth,       p.k_e,
-      p.d_e,        p.d_int,      p.viscosity,  p.l_floor,   p.tangential};
+  const FilmForceInput fin{x.data(),
+                           y.data(),
+                           vx.data(),
+                           vy.data(),
+                           w.node.data(),
+                           w.segment.data(),
+                           w.end.data(),
+                           prev_.data(),
+                           next_.data(),
+                           in.length_x,
+                           p};
   // Passes 2b and 2c chunk by chunk, so that the chunk's 14 output arrays (some 57 kB at 512
   // contacts) are still in cache when 2c reads them: over all contacts at once they are 14
   // doubles a contact, 17 MB for 3840 bubbles, and they left the L2 cache between the passes

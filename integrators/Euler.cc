@@ -34,7 +34,6 @@ class Euler : public Integrator {
  public:
   Euler(Params& p, const BuildContext&) {
     forward_ = p.choice("variant", "semi_implicit", {"semi_implicit", "forward"}) == "forward";
-    read_dt(p);
   }
 
   void step(StepContext& run) override {

@@ -9,7 +9,7 @@ namespace dysmal {
 
 class VelocityVerlet : public Integrator {
  public:
-  VelocityVerlet(Params& p, const BuildContext&) { read_dt(p); }
+  VelocityVerlet(Params&, const BuildContext&) {}
 
   void start(StepContext& run) override {
     half_vx_.assign(run.state.node_count(), 0.0);

@@ -94,11 +94,17 @@ TEST_CASE("film kernel: every instruction set gives FilmLaw.h's gaps and forces 
       std::vector<double> gap(n);
       film_candidate_gaps(gin, 0, n, gap.data());
       std::vector<std::vector<double>> o(14, std::vector<double>(n));
-      const FilmForceInput fin{rc.x.data(),    rc.y.data(),       rc.vx.data(),  rc.vy.data(),
-                               rc.node.data(), rc.segment.data(), rc.end.data(), rc.prev.data(),
-                               rc.next.data(), rc.box.length_x,   p.depth,       p.k_e,
-                               p.d_e,          p.d_int,           p.viscosity,   p.l_floor,
-                               p.tangential};
+      const FilmForceInput fin{rc.x.data(),
+                               rc.y.data(),
+                               rc.vx.data(),
+                               rc.vy.data(),
+                               rc.node.data(),
+                               rc.segment.data(),
+                               rc.end.data(),
+                               rc.prev.data(),
+                               rc.next.data(),
+                               rc.box.length_x,
+                               p};
       const FilmForceOutput out{o[0].data(),  o[1].data(),  o[2].data(),  o[3].data(), o[4].data(),
                                 o[5].data(),  o[6].data(),  o[7].data(),  o[8].data(), o[9].data(),
                                 o[10].data(), o[11].data(), o[12].data(), o[13].data()};

@@ -17,7 +17,7 @@ namespace {
 
 class Heun : public dysmal::Integrator {
  public:
-  Heun(dysmal::Params& p, const dysmal::BuildContext&) { read_dt(p); }
+  Heun(dysmal::Params&, const dysmal::BuildContext&) {}
 
   void step(dysmal::StepContext& run) override {
     auto& n = run.state.nodes;
