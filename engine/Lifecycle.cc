@@ -2,9 +2,12 @@
 #include "engine/Lifecycle.h"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <stdexcept>
 
 #include "engine/Checkpoint.h"
 #include "engine/Output.h"
@@ -159,7 +162,7 @@ RunEnd run_to_step(Simulation& sim, long long end_step, const CheckpointPolicy& 
       save();
       return RunEnd::kStopStep;
     }
-    if (sim.run_steps(chunk) < chunk) {  // a stop signal: the state is at a step boundary
+    if (sim.run_steps(chunk, policy.label) < chunk) {  // a stop signal: at a step boundary
       save();
       return RunEnd::kSignal;
     }
@@ -167,8 +170,27 @@ RunEnd run_to_step(Simulation& sim, long long end_step, const CheckpointPolicy& 
   }
   // And at the end, so that a run killed before its final files are written finishes them on
   // resume, and one with them says it is done.
-  save();
+  if (policy.at_end) save();
   return RunEnd::kFinished;
+}
+
+double perturb_run(Simulation& sim, long long seed, double size) {
+  const double largest = perturb_node_positions(sim.state, std::uint64_t(seed), size);
+  if (sim.output_dir.empty()) return largest;
+  const std::string path = sim.output_dir + "/perturbations.csv";
+  const bool fresh = !std::filesystem::exists(path);
+  std::ofstream f(path, std::ios::app);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  if (fresh)
+    f << "# dysmal perturbations pipeline_hash=" << sim.pipeline_hash
+      << "\nstep,time,seed,size,largest\n";
+  f << fmt::format("{},{:.17g},{},{:.17g},{:.17g}\n", sim.state.step, sim.state.time, seed, size,
+                   largest);
+  spdlog::warn(
+      "perturbation (--perturb {}): every node moved by up to {:g} m at step {} (t = {:.6g} s); "
+      "recorded in {}",
+      seed, size, sim.state.step, sim.state.time, path);
+  return largest;
 }
 
 void trim_outputs_for_resume(const std::string& dir, long long step,

@@ -57,9 +57,19 @@ struct CheckpointPolicy {
   long long every = 0;
   long long stop_at_step = -1;
   bool keep_previous = false;
+  // Whether reaching end_step writes one: a driver that runs a protocol in pieces (a shear hold's
+  // transient, then its window) saves at its own boundaries instead.
+  bool at_end = true;
+  std::string label;  // the progress line's label (Simulation::run_steps)
 };
 RunEnd run_to_step(Simulation& sim, long long end_step, const CheckpointPolicy& policy,
                    const std::function<json()>& driver);
+
+// A neighbouring trajectory (a driver's --perturb): moves every node by up to `size` (m) in a
+// direction drawn from `seed` (>= 1), appends the step, time, seed, size and largest move made
+// to OUTPUT_DIR/perturbations.csv, so that a results folder says which trajectory it followed,
+// and warns on stderr. Returns the largest move.
+double perturb_run(Simulation& sim, long long seed, double size);
 
 // Prepares sim's output files in dir for continuing from a checkpoint at `step`: time-series
 // rows past the step go; in each observable's window_files, the rows of windows whose label

@@ -260,7 +260,7 @@ void build_observables(Params& root, Simulation& sim, const BuildContext& ctx,
                        const std::vector<std::string>& driver_files) {
   static const std::set<std::string> engine_files = {
       "pipeline.json",      "final_state.json",    "last_valid_state.json", "checkpoint.dat",
-      "checkpoint.dat.tmp", "checkpoint.prev.dat", "unsettled_state.json"};
+      "checkpoint.dat.tmp", "checkpoint.prev.dat", "unsettled_state.json",  "perturbations.csv"};
   std::map<std::string, std::size_t> owner;
   auto list = root.objects("observables");
   for (std::size_t i = 0; i < list.size(); ++i) {

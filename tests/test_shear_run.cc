@@ -466,6 +466,23 @@ TEST_CASE("--perturb starts or resumes a sweep on a neighbouring trajectory and 
   fs::remove_all(dir);
 }
 
+TEST_CASE("dysmal-run --perturb: the engine's service, the same record as shear's") {
+  const std::string dir = testing::fresh_dir("run_perturb");
+  const std::string run = std::string(DYSMAL_RUN_PATH) + " --config " +
+                          std::string(DYSMAL_SOURCE_DIR) +
+                          "/examples/two_bubbles.json --set 'run={\"steps\": 200}' --out " + dir;
+  REQUIRE(testing::run_command(run + "/plain") == 0);
+  REQUIRE(testing::run_command(run + "/p --perturb 3 --perturb-size 1e-8") == 0);
+  CHECK(read_text(dir + "/plain/final_state.json") != read_text(dir + "/p/final_state.json"));
+  const std::string record = read_text(dir + "/p/perturbations.csv");
+  CHECK(record.find("step,time,seed,size,largest\n0,0,3,1e-08,") != std::string::npos);
+  // Refused before any work, as by shear.
+  CHECK(testing::run_command(run + "/bad --perturb 0") == 2);
+  CHECK(testing::run_command(run + "/bad --perturb-size 1e-9") == 2);
+  CHECK_FALSE(fs::exists(dir + "/bad/pipeline.json"));
+  fs::remove_all(dir);
+}
+
 TEST_CASE(
     "--keep-previous-checkpoint keeps the checkpoint each new one replaces, and a run resumes from "
     "it") {

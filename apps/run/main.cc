@@ -35,6 +35,7 @@ struct RunOptions {
   std::vector<std::string> sets;
   long long stop_at_step = -1;
   bool check = false, overwrite = false, keep_previous = false;
+  PerturbOptions perturb;
 };
 
 // A resumed run: its checkpoint restores the state and the modules; the files are trimmed back to
@@ -55,6 +56,7 @@ long long resume_run(Simulation& sim, const RunOptions& o) {
   CsvWriter::set_append_existing(true);
   spdlog::info("resuming {} at step {} (t = {:.6g} s) of {}", o.resume, sim.state.step,
                sim.state.time, end_step);
+  if (o.perturb.seed) perturb_run(sim, o.perturb.seed, o.perturb.size);
   sim.start(true);
   sim.averaging = restore_modules(sim, c, path).at("averaging").get<bool>();
   return end_step;
@@ -100,6 +102,7 @@ int run(const RunOptions& o) {
     end_step = resume_run(sim, o);
   } else {
     end_step = sim.state.step + lp.steps;  // a scene from a state file starts at its step
+    if (o.perturb.seed) perturb_run(sim, o.perturb.seed, o.perturb.size);
     sim.start();
   }
   const long long first_step = sim.state.step;
@@ -151,6 +154,7 @@ int main(int argc, char** argv) {
         "keep the checkpoint each new one replaces as checkpoint.prev.dat")(
         "list-modules",
         "list the registered forces, integrators, post-step modules and observables");
+    add_perturb_options(opts, o.perturb);
     po::variables_map vm;
     if (auto stop = parse_command_line(opts, argc, argv, vm)) return *stop;
     if (vm.count("list-modules")) {
@@ -163,7 +167,10 @@ int main(int argc, char** argv) {
     if (vm.count("stop-at-step") && o.stop_at_step < 1)
       throw ConfigError("--stop-at-step",
                         fmt::format("expected a step >= 1, got {}", o.stop_at_step));
+    check_perturb_options(vm, o.perturb);
     o.check = vm.count("check") > 0, o.overwrite = vm.count("overwrite") > 0;
+    if (o.perturb.seed && o.check)
+      throw ConfigError("--perturb", "moves the nodes of a run; it does nothing with --check");
     o.keep_previous = vm.count("keep-previous-checkpoint") > 0;
     return run(o);
   });

@@ -28,12 +28,6 @@ int main(int argc, char** argv) {
         "overwrite", "allow writing into an existing non-empty output directory")(
         "set", po::value(&o.sets)->composing(), "override a value: --set protocol.hold=0.5")(
         "stop-at-step", po::value(&o.stop_at_step), "write a checkpoint and stop at this step")(
-        "perturb", po::value(&o.perturb_seed),
-        "before the sweep starts or resumes, move every node by up to --perturb-size in a "
-        "direction drawn from this seed (>= 1), recorded in perturbations.csv: a neighbouring "
-        "trajectory, e.g. after a rare fold (docs/breakup.md)")(
-        "perturb-size", po::value(&o.perturb_size),
-        "m, the largest displacement of --perturb (default 1e-9)")(
         "keep-previous-checkpoint",
         "keep the checkpoint each new one replaces as checkpoint.prev.dat (a retry after a fold "
         "goes back there; docs/breakup.md)")(
@@ -41,6 +35,8 @@ int main(int argc, char** argv) {
         "relax-only",
         "relax the foam, write relaxed_state.json and stop (a sweep starts from it with "
         "scene.state)");
+    PerturbOptions perturb;
+    add_perturb_options(opts, perturb);
     po::variables_map vm;
     if (auto stop = parse_command_line(opts, argc, argv, vm)) return *stop;
     if (vm.count("threads") && o.threads < 1)
@@ -51,15 +47,8 @@ int main(int argc, char** argv) {
       std::cout << presets_json().dump(2) << "\n";
       return 0;
     }
-    if (vm.count("perturb") && o.perturb_seed < 1)
-      throw ConfigError("--perturb", "expected a seed >= 1");
-    if (vm.count("perturb-size") && !vm.count("perturb"))
-      throw ConfigError("--perturb-size", "given without --perturb");
-    if (vm.count("perturb-size") && !(o.perturb_size > 0 && o.perturb_size <= 1e-6))
-      throw ConfigError("--perturb-size",
-                        fmt::format("expected a size in (0, 1e-6] m (a thousandth of a node "
-                                    "spacing at most), got {:g}",
-                                    o.perturb_size));
+    check_perturb_options(vm, perturb);
+    o.perturb_seed = perturb.seed, o.perturb_size = perturb.size;
     o.keep_previous_checkpoint = vm.count("keep-previous-checkpoint") > 0;
     o.check = vm.count("check") > 0;
     o.overwrite = vm.count("overwrite") > 0;

@@ -99,21 +99,23 @@ void ShearDriver::resume(const json& d) {
            d.at("averaging").get<bool>());
 }
 
-void ShearDriver::save(std::size_t rate_index, long long done) {
-  if (sim_.output_dir.empty()) return;
+json ShearDriver::driver_state(std::size_t rate_index, long long done) const {
   json rows = json::array();
   for (const auto& r : summary_) {
     json row = json::array();
     for (const auto& [k, v] : r) row.push_back({k, v});
     rows.push_back(row);
   }
-  write_run_checkpoint(sim_,
-                       {{"program", "shear"},
-                        {"rate_index", rate_index},
-                        {"done", done},
-                        {"averaging", sim_.averaging},
-                        {"summary", rows}},
-                       checkpoint_path(), keep_previous_);
+  return {{"program", "shear"},
+          {"rate_index", rate_index},
+          {"done", done},
+          {"averaging", sim_.averaging},
+          {"summary", rows}};
+}
+
+void ShearDriver::save(std::size_t rate_index, long long done) {
+  if (sim_.output_dir.empty()) return;
+  write_run_checkpoint(sim_, driver_state(rate_index, done), checkpoint_path(), keep_previous_);
 }
 
 void ShearDriver::run_from(std::size_t rate_index, long long done, bool averaging) {
@@ -141,30 +143,31 @@ void ShearDriver::run_from(std::size_t rate_index, long long done, bool averagin
                    i + 1, protocol_.rates.size(), rate, protocol_.hold_for(i), hold,
                    rate * protocol_.hold_for(i));
     }
-    while (done < hold) {
-      if (done >= transient) sim_.averaging = true;
-      long long chunk = hold - done;
-      if (done < transient) chunk = std::min(chunk, transient - done);
-      if (ckpt) chunk = std::min(chunk, ckpt - sim_.state.step % ckpt);
-      if (stop_step_ >= 0)
-        chunk = std::min(chunk, std::max<long long>(0, stop_step_ - sim_.state.step));
-      if (chunk == 0) {
-        save(i, done);
-        stopped_early_ = true;
-        return;
+    // The hold in two pieces, the transient and then the window, through the engine's run:
+    // checkpoints on the multiples of ckpt (and at the window's start when it falls on one), at a
+    // stop step and at a stop signal; the hold's end saves after its window closes, below.
+    const long long start = sim_.state.step - done;
+    CheckpointPolicy policy;
+    policy.path = sim_.output_dir.empty() ? "" : checkpoint_path();
+    policy.every = ckpt, policy.stop_at_step = stop_step_, policy.keep_previous = keep_previous_;
+    policy.at_end = false;
+    policy.label = fmt::format("rate {}/{} ({:.3g} 1/s)", i + 1, protocol_.rates.size(), rate);
+    auto state = [this, i, start] { return driver_state(i, sim_.state.step - start); };
+    RunEnd end = RunEnd::kFinished;
+    if (done < transient) {
+      sim_.averaging = false;
+      end = run_to_step(sim_, start + transient, policy, state);
+      if (end == RunEnd::kFinished) {
+        sim_.averaging = true;
+        if (ckpt && sim_.state.step % ckpt == 0 && transient < hold) save(i, transient);
       }
-      const long long ran = sim_.run_steps(
-          chunk, fmt::format("rate {}/{} ({:.3g} 1/s)", i + 1, protocol_.rates.size(), rate));
-      done += ran;
-      if (ran < chunk) {  // a stop signal: checkpoint here, at this step boundary
-        if (done >= transient) sim_.averaging = true;
-        save(i, done);
-        stop_signal_ = *sim_.stop_flag;
-        stopped_early_ = true;
-        return;
-      }
-      if (done >= transient) sim_.averaging = true;
-      if (ckpt && sim_.state.step % ckpt == 0 && done < hold) save(i, done);
+    }
+    sim_.averaging = true;
+    if (end == RunEnd::kFinished) end = run_to_step(sim_, start + hold, policy, state);
+    if (end != RunEnd::kFinished) {
+      if (end == RunEnd::kSignal) stop_signal_ = *sim_.stop_flag;
+      stopped_early_ = true;
+      return;
     }
     close_window(i);
     done = 0;

@@ -61,6 +61,8 @@ class ShearDriver {
   void run_from(std::size_t rate_index, long long done, bool averaging);
   void set_rate(double rate);
   void close_window(std::size_t rate_index);
+  // The checkpoint's driver object at hold rate_index, done steps into it.
+  json driver_state(std::size_t rate_index, long long done) const;
   void save(std::size_t rate_index, long long done);
   void write_summary() const;
   Simulation& sim_;

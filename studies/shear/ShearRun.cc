@@ -44,26 +44,10 @@ void add_missing_observables(json& config) {
     if (!listed) config["observables"].push_back({{"type", type}});
   }
 }
-// --perturb: moves every node by up to o.perturb_size before the sweep starts or resumes, and
-// appends a row (step, time, seed, size, the largest displacement made) to perturbations.csv, so
-// that a results folder says which trajectory it followed (docs/breakup.md, "Retrying a fold").
+// --perturb: a neighbouring trajectory from the sweep's start or resume (docs/breakup.md,
+// "Retrying a fold"), recorded in perturbations.csv.
 void apply_perturbation(Simulation& sim, const ShearOptions& o) {
-  if (o.perturb_seed == 0) return;
-  const double largest =
-      perturb_node_positions(sim.state, std::uint64_t(o.perturb_seed), o.perturb_size);
-  const std::string path = sim.output_dir + "/perturbations.csv";
-  const bool fresh = !std::filesystem::exists(path);
-  std::ofstream f(path, std::ios::app);
-  if (!f) throw std::runtime_error("cannot write " + path);
-  if (fresh)
-    f << "# dysmal perturbations pipeline_hash=" << sim.pipeline_hash
-      << "\nstep,time,seed,size,largest\n";
-  f << fmt::format("{},{:.17g},{},{:.17g},{:.17g}\n", sim.state.step, sim.state.time,
-                   o.perturb_seed, o.perturb_size, largest);
-  spdlog::warn(
-      "perturbation (--perturb {}): every node moved by up to {:g} m at step {} (t = {:.6g} s); "
-      "recorded in {}",
-      o.perturb_seed, o.perturb_size, sim.state.step, sim.state.time, path);
+  if (o.perturb_seed != 0) perturb_run(sim, o.perturb_seed, o.perturb_size);
 }
 }  // namespace
 
@@ -246,8 +230,7 @@ int run_shear_study(const ShearOptions& o) {
   Params root(raw, "", &resolved);
   PipelineOptions options;
   options.config_dir = directory_of(config_path), options.read_run = false;
-  options.driver_files = {"summary.csv", "relaxed_state.json", "perturbations.csv",
-                          "bubble_sizes.csv"};
+  options.driver_files = {"summary.csv", "relaxed_state.json", "bubble_sizes.csv"};
   LoadedPipeline lp = load_pipeline(root, options);
   const ShearProtocol protocol = read_protocol(root.object("protocol"));
   const FoamRelaxation relax =
