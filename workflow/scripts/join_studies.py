@@ -10,7 +10,7 @@ surface tension, bubbles, mean diameter) agree, and the holds' ends are in time 
 study has (the second's wall slip, say) is left blank in the other's rows.
 
   join_studies.py --first workflow/results/top_decade --holds 11 --then workflow/results/lower_decade \\
-                  --out workflow/results/lower_decade/study_summary_21.csv
+                  --out workflow/results/lower_decade/study_summary_21.csv [--then-summary FILE]
 """
 import argparse
 import csv
@@ -53,11 +53,13 @@ def main():
     ap.add_argument("--then", required=True, help="the second study's results folder")
     ap.add_argument("--out", required=True)
     ap.add_argument("--runs", nargs="+", help="default: every run of the second study's summary")
+    ap.add_argument("--then-summary", help="the second study's summary, where it is not THEN/study_summary.csv "
+                    "(a study in progress: summarize.py over its finished runs, written elsewhere)")
     a = ap.parse_args()
     if os.path.exists(a.out):
         fail(f"{a.out} exists; remove it first")
     cols1, first = rows_by_run(os.path.join(a.first, "study_summary.csv"))
-    cols2, then = rows_by_run(os.path.join(a.then, "study_summary.csv"))
+    cols2, then = rows_by_run(a.then_summary or os.path.join(a.then, "study_summary.csv"))
     runs = a.runs or list(then)
     columns = ["study"] + cols1 + [c for c in cols2 if c not in cols1]
     out = []
