@@ -31,6 +31,39 @@
 #define DYSMAL_SCALAR
 #endif
 
+// The builds of one kernel body (an always_inline function `body`): the functions name_sse2,
+// name_avx2 and name_avx512 (the last two where the build has x86 variants; else the SSE2 one
+// stands for them), and `table`, their simd::Variants<Fn> with `reference` as the readable
+// kernel. PARAMS is the parenthesised parameter list, ARGS the parenthesised argument names.
+#ifdef DYSMAL_X86_VARIANTS
+#define DYSMAL_VECTOR_BUILDS(Fn, table, name, body, reference, Ret, PARAMS, ARGS) \
+  Ret name##_sse2 PARAMS {                                                        \
+    return body ARGS;                                                             \
+  }                                                                               \
+  DYSMAL_TARGET_AVX2 Ret name##_avx2 PARAMS {                                     \
+    return body ARGS;                                                             \
+  }                                                                               \
+  DYSMAL_TARGET_AVX512 Ret name##_avx512 PARAMS {                                 \
+    return body ARGS;                                                             \
+  }                                                                               \
+  constexpr simd::Variants<Fn> table {                                            \
+    name##_sse2, name##_avx2, name##_avx512, reference                            \
+  }
+#else
+#define DYSMAL_VECTOR_BUILDS(Fn, table, name, body, reference, Ret, PARAMS, ARGS) \
+  Ret name##_sse2 PARAMS {                                                        \
+    return body ARGS;                                                             \
+  }                                                                               \
+  constexpr simd::Variants<Fn> table {                                            \
+    name##_sse2, name##_sse2, name##_sse2, reference                              \
+  }
+#endif
+// The readable build of the same body, name_reference: its loops left scalar.
+#define DYSMAL_SCALAR_BUILD(name, body, Ret, PARAMS, ARGS) \
+  DYSMAL_SCALAR Ret name##_reference PARAMS {              \
+    return body ARGS;                                      \
+  }
+
 namespace dysmal::simd {
 
 enum class Isa { kSse2, kAvx2, kAvx512, kReference };

@@ -169,85 +169,32 @@ using MovedFn = std::size_t (*)(const double*, const double*, const double*, con
 using ContactsFn = void (*)(const FilmForceInput&, std::size_t, std::size_t,
                             const FilmForceOutput&);
 
-void gaps_sse2(const FilmGapInput& in, std::size_t k0, std::size_t k1, double* gap) {
-  gaps_body(in, k0, k1, gap);
-}
-void near_sse2(const FilmGapInput& in, double reach, std::size_t k0, std::size_t k1, double* keep) {
-  near_body(in, reach, k0, k1, keep);
-}
-std::size_t moved_sse2(const double* x, const double* y, const double* rx, const double* ry,
-                       std::size_t n, double limit2) {
-  return moved_body(x, y, rx, ry, n, limit2);
-}
-void contacts_sse2(const FilmForceInput& in, std::size_t w0, std::size_t w1,
-                   const FilmForceOutput& out) {
-  contacts_body(in, w0, w1, out);
-}
-
-#ifdef DYSMAL_X86_VARIANTS
-DYSMAL_TARGET_AVX2 void gaps_avx2(const FilmGapInput& in, std::size_t k0, std::size_t k1,
-                                  double* gap) {
-  gaps_body(in, k0, k1, gap);
-}
-DYSMAL_TARGET_AVX512 void gaps_avx512(const FilmGapInput& in, std::size_t k0, std::size_t k1,
-                                      double* gap) {
-  gaps_body(in, k0, k1, gap);
-}
-DYSMAL_TARGET_AVX2 void near_avx2(const FilmGapInput& in, double reach, std::size_t k0,
-                                  std::size_t k1, double* keep) {
-  near_body(in, reach, k0, k1, keep);
-}
-DYSMAL_TARGET_AVX512 void near_avx512(const FilmGapInput& in, double reach, std::size_t k0,
-                                      std::size_t k1, double* keep) {
-  near_body(in, reach, k0, k1, keep);
-}
-DYSMAL_TARGET_AVX2 std::size_t moved_avx2(const double* x, const double* y, const double* rx,
-                                          const double* ry, std::size_t n, double limit2) {
-  return moved_body(x, y, rx, ry, n, limit2);
-}
-DYSMAL_TARGET_AVX512 std::size_t moved_avx512(const double* x, const double* y, const double* rx,
-                                              const double* ry, std::size_t n, double limit2) {
-  return moved_body(x, y, rx, ry, n, limit2);
-}
-DYSMAL_TARGET_AVX2 void contacts_avx2(const FilmForceInput& in, std::size_t w0, std::size_t w1,
-                                      const FilmForceOutput& out) {
-  contacts_body(in, w0, w1, out);
-}
-DYSMAL_TARGET_AVX512 void contacts_avx512(const FilmForceInput& in, std::size_t w0, std::size_t w1,
-                                          const FilmForceOutput& out) {
-  contacts_body(in, w0, w1, out);
-}
-#endif
-// The readable kernels (DYSMAL_SIMD=reference): the same bodies, one candidate at a time.
-DYSMAL_SCALAR void gaps_reference(const FilmGapInput& in, std::size_t k0, std::size_t k1,
-                                  double* gap) {
-  gaps_body(in, k0, k1, gap);
-}
-DYSMAL_SCALAR void near_reference(const FilmGapInput& in, double reach, std::size_t k0,
-                                  std::size_t k1, double* keep) {
-  near_body(in, reach, k0, k1, keep);
-}
-DYSMAL_SCALAR std::size_t moved_reference(const double* x, const double* y, const double* rx,
-                                          const double* ry, std::size_t n, double limit2) {
-  return moved_body(x, y, rx, ry, n, limit2);
-}
-DYSMAL_SCALAR void contacts_reference(const FilmForceInput& in, std::size_t w0, std::size_t w1,
-                                      const FilmForceOutput& out) {
-  contacts_body(in, w0, w1, out);
-}
-#ifdef DYSMAL_X86_VARIANTS
-constexpr simd::Variants<GapsFn> kGaps{gaps_sse2, gaps_avx2, gaps_avx512, gaps_reference};
-constexpr simd::Variants<NearFn> kNear{near_sse2, near_avx2, near_avx512, near_reference};
-constexpr simd::Variants<MovedFn> kMoved{moved_sse2, moved_avx2, moved_avx512, moved_reference};
-constexpr simd::Variants<ContactsFn> kContacts{contacts_sse2, contacts_avx2, contacts_avx512,
-                                               contacts_reference};
-#else
-constexpr simd::Variants<GapsFn> kGaps{gaps_sse2, gaps_sse2, gaps_sse2, gaps_reference};
-constexpr simd::Variants<NearFn> kNear{near_sse2, near_sse2, near_sse2, near_reference};
-constexpr simd::Variants<MovedFn> kMoved{moved_sse2, moved_sse2, moved_sse2, moved_reference};
-constexpr simd::Variants<ContactsFn> kContacts{contacts_sse2, contacts_sse2, contacts_sse2,
-                                               contacts_reference};
-#endif
+// Each pass's builds; the readable ones (DYSMAL_SIMD=reference) are the same bodies, one
+// candidate at a time.
+#define GAP_PARAMS (const FilmGapInput& in, std::size_t k0, std::size_t k1, double* gap)
+#define NEAR_PARAMS \
+  (const FilmGapInput& in, double reach, std::size_t k0, std::size_t k1, double* keep)
+#define MOVED_PARAMS                                                                    \
+  (const double* x, const double* y, const double* rx, const double* ry, std::size_t n, \
+   double limit2)
+#define CONTACT_PARAMS \
+  (const FilmForceInput& in, std::size_t w0, std::size_t w1, const FilmForceOutput& out)
+DYSMAL_SCALAR_BUILD(gaps, gaps_body, void, GAP_PARAMS, (in, k0, k1, gap))
+DYSMAL_SCALAR_BUILD(near, near_body, void, NEAR_PARAMS, (in, reach, k0, k1, keep))
+DYSMAL_SCALAR_BUILD(moved, moved_body, std::size_t, MOVED_PARAMS, (x, y, rx, ry, n, limit2))
+DYSMAL_SCALAR_BUILD(contacts, contacts_body, void, CONTACT_PARAMS, (in, w0, w1, out))
+DYSMAL_VECTOR_BUILDS(GapsFn, kGaps, gaps, gaps_body, gaps_reference, void, GAP_PARAMS,
+                     (in, k0, k1, gap));
+DYSMAL_VECTOR_BUILDS(NearFn, kNear, near, near_body, near_reference, void, NEAR_PARAMS,
+                     (in, reach, k0, k1, keep));
+DYSMAL_VECTOR_BUILDS(MovedFn, kMoved, moved, moved_body, moved_reference, std::size_t, MOVED_PARAMS,
+                     (x, y, rx, ry, n, limit2));
+DYSMAL_VECTOR_BUILDS(ContactsFn, kContacts, contacts, contacts_body, contacts_reference, void,
+                     CONTACT_PARAMS, (in, w0, w1, out));
+#undef GAP_PARAMS
+#undef NEAR_PARAMS
+#undef MOVED_PARAMS
+#undef CONTACT_PARAMS
 
 }  // namespace
 

@@ -116,45 +116,11 @@ __attribute__((always_inline)) inline void pressure_body(int n, const double* __
   add_ring_pairs<false>(n, fy, gy);
 }
 
-void tension_sse2(int n, const double* x, const double* y, const double* vx, const double* vy,
-                  const double* w, double t, const TensionLaw& law, double* fx, double* fy,
-                  double* scratch, double* power) {
-  tension_body(n, x, y, vx, vy, w, t, law, fx, fy, scratch, power);
-}
-void pressure_sse2(int n, const double* x, const double* y, double g, double dz, double p,
-                   double* fx, double* fy, double* scratch) {
-  pressure_body(n, x, y, g, dz, p, fx, fy, scratch);
-}
-
 using TensionFn = void (*)(int, const double*, const double*, const double*, const double*,
                            const double*, double, const TensionLaw&, double*, double*, double*,
                            double*);
 using PressureFn = void (*)(int, const double*, const double*, double, double, double, double*,
                             double*, double*);
-
-#ifdef DYSMAL_X86_VARIANTS
-DYSMAL_TARGET_AVX2 void tension_avx2(int n, const double* x, const double* y, const double* vx,
-                                     const double* vy, const double* w, double t,
-                                     const TensionLaw& law, double* fx, double* fy, double* scratch,
-                                     double* power) {
-  tension_body(n, x, y, vx, vy, w, t, law, fx, fy, scratch, power);
-}
-DYSMAL_TARGET_AVX512 void tension_avx512(int n, const double* x, const double* y, const double* vx,
-                                         const double* vy, const double* w, double t,
-                                         const TensionLaw& law, double* fx, double* fy,
-                                         double* scratch, double* power) {
-  tension_body(n, x, y, vx, vy, w, t, law, fx, fy, scratch, power);
-}
-DYSMAL_TARGET_AVX2 void pressure_avx2(int n, const double* x, const double* y, double g, double dz,
-                                      double p, double* fx, double* fy, double* scratch) {
-  pressure_body(n, x, y, g, dz, p, fx, fy, scratch);
-}
-DYSMAL_TARGET_AVX512 void pressure_avx512(int n, const double* x, const double* y, double g,
-                                          double dz, double p, double* fx, double* fy,
-                                          double* scratch) {
-  pressure_body(n, x, y, g, dz, p, fx, fy, scratch);
-}
-#endif
 
 // The readable kernels (DYSMAL_SIMD=reference): Eq. 1 and Eq. 2 as the textbook loops, one
 // segment at a time with in-order sums. They differ from the kernels above in rounding only
@@ -209,17 +175,18 @@ DYSMAL_SCALAR void pressure_reference(int n, const double* x, const double* y, d
   }
 }
 
-#ifdef DYSMAL_X86_VARIANTS
-constexpr simd::Variants<TensionFn> kTension{tension_sse2, tension_avx2, tension_avx512,
-                                             tension_reference};
-constexpr simd::Variants<PressureFn> kPressure{pressure_sse2, pressure_avx2, pressure_avx512,
-                                               pressure_reference};
-#else
-constexpr simd::Variants<TensionFn> kTension{tension_sse2, tension_sse2, tension_sse2,
-                                             tension_reference};
-constexpr simd::Variants<PressureFn> kPressure{pressure_sse2, pressure_sse2, pressure_sse2,
-                                               pressure_reference};
-#endif
+#define TENSION_PARAMS                                                                           \
+  (int n, const double* x, const double* y, const double* vx, const double* vy, const double* w, \
+   double t, const TensionLaw& law, double* fx, double* fy, double* scratch, double* power)
+#define PRESSURE_PARAMS                                                                            \
+  (int n, const double* x, const double* y, double g, double dz, double p, double* fx, double* fy, \
+   double* scratch)
+DYSMAL_VECTOR_BUILDS(TensionFn, kTension, tension, tension_body, tension_reference, void,
+                     TENSION_PARAMS, (n, x, y, vx, vy, w, t, law, fx, fy, scratch, power));
+DYSMAL_VECTOR_BUILDS(PressureFn, kPressure, pressure, pressure_body, pressure_reference, void,
+                     PRESSURE_PARAMS, (n, x, y, g, dz, p, fx, fy, scratch));
+#undef TENSION_PARAMS
+#undef PRESSURE_PARAMS
 
 }  // namespace
 

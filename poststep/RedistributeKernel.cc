@@ -176,28 +176,12 @@ __attribute__((always_inline)) inline double ring_body(const RedistributeRing& r
   return added;
 }
 
-double ring_sse2(const RedistributeRing& r, double* scratch) {
-  return ring_body(r, scratch);
-}
 using RingFn = double (*)(const RedistributeRing&, double*);
-
-#ifdef DYSMAL_X86_VARIANTS
-DYSMAL_TARGET_AVX2 double ring_avx2(const RedistributeRing& r, double* scratch) {
-  return ring_body(r, scratch);
-}
-DYSMAL_TARGET_AVX512 double ring_avx512(const RedistributeRing& r, double* scratch) {
-  return ring_body(r, scratch);
-}
-#endif
-// The readable kernel (DYSMAL_SIMD=reference): the same body, one node at a time.
-DYSMAL_SCALAR double ring_reference(const RedistributeRing& r, double* scratch) {
-  return ring_body(r, scratch);
-}
-#ifdef DYSMAL_X86_VARIANTS
-constexpr simd::Variants<RingFn> kRing{ring_sse2, ring_avx2, ring_avx512, ring_reference};
-#else
-constexpr simd::Variants<RingFn> kRing{ring_sse2, ring_sse2, ring_sse2, ring_reference};
-#endif
+// The readable build (DYSMAL_SIMD=reference) is the same body, one node at a time.
+DYSMAL_SCALAR_BUILD(ring, ring_body, double, (const RedistributeRing& r, double* scratch),
+                    (r, scratch))
+DYSMAL_VECTOR_BUILDS(RingFn, kRing, ring, ring_body, ring_reference, double,
+                     (const RedistributeRing& r, double* scratch), (r, scratch));
 
 }  // namespace
 
