@@ -15,7 +15,7 @@ runs: [I, II, III, IV, V, VI]
 snapshot_run: V
 run_configs: examples/runs
 start_state: "workflow/results/lower_decade/start/state_{run}.json.gz"
-preset: low_rates       # k_e 1e4 Pa, dt 2 us, redistribution every 4 steps (apps/common/Presets.cc)
+preset: low_rates       # k_e 1e4 Pa, dt 2 us, redistribution every 4 steps (support/Presets.cc)
 threads: 1            # two runs side by side on 2 cores
 # The series compressed (.csv.gz) at 9 digits, so that a run stopped between sessions commits
 # little (docs/pipeline.md "output"; a finished run keeps none of them, docs/study.md "What is kept").
