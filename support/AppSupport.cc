@@ -80,11 +80,20 @@ int guarded_main(const std::function<int()>& body) {
   }
 }
 
+namespace {
+// A terminal gets a progress line rewritten in place; a log file (a batch job) a line a minute.
+void show_progress(Simulation& sim) {
+  sim.progress = true;
+  sim.progress_tty = isatty(STDERR_FILENO);
+}
+}  // namespace
+
 void finish_loading_for_resume(Params& root, const json& resolved, LoadedPipeline& lp,
                                const std::string& dir) {
   root.finish();
   lp.sim->pipeline_hash = pipeline_hash(resolved);
   lock_output_dir(dir);
+  show_progress(*lp.sim);  // a resumed run reports its progress as a fresh one does
 }
 
 std::string finish_loading(Params& root, json& resolved, LoadedPipeline& lp, bool check,
@@ -120,9 +129,7 @@ std::string finish_loading(Params& root, json& resolved, LoadedPipeline& lp, boo
         "{} to {} nodes; bubble_sizes.csv",
         s.bubble_count(), 1e3 * *lo, 1e3 * *hi, polydispersity(radii), *nlo, *nhi);
   }
-  // A terminal gets a progress line rewritten in place; a log file (a batch job) a line a minute.
-  lp.sim->progress = true;
-  lp.sim->progress_tty = isatty(STDERR_FILENO);
+  show_progress(*lp.sim);
   return hash;
 }
 
