@@ -175,6 +175,7 @@ RunEnd run_to_step(Simulation& sim, long long end_step, const CheckpointPolicy& 
 }
 
 double perturb_run(Simulation& sim, long long seed, double size) {
+  if (seed == 0) return 0;
   const double largest = perturb_node_positions(sim.state, std::uint64_t(seed), size);
   if (sim.output_dir.empty()) return largest;
   const std::string path = sim.output_dir + "/perturbations.csv";

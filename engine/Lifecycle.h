@@ -66,9 +66,9 @@ RunEnd run_to_step(Simulation& sim, long long end_step, const CheckpointPolicy& 
                    const std::function<json()>& driver);
 
 // A neighbouring trajectory (a driver's --perturb): moves every node by up to `size` (m) in a
-// direction drawn from `seed` (>= 1), appends the step, time, seed, size and largest move made
-// to OUTPUT_DIR/perturbations.csv, so that a results folder says which trajectory it followed,
-// and warns on stderr. Returns the largest move.
+// direction drawn from `seed` (>= 1; 0 moves nothing and records nothing), appends the step, time,
+// seed, size and largest move made to OUTPUT_DIR/perturbations.csv, so that a results folder says
+// which trajectory it followed, and warns on stderr. Returns the largest move (0 for seed 0).
 double perturb_run(Simulation& sim, long long seed, double size);
 
 // Prepares sim's output files in dir for continuing from a checkpoint at `step`: time-series

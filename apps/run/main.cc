@@ -56,7 +56,7 @@ long long resume_run(Simulation& sim, const RunOptions& o) {
   CsvWriter::set_append_existing(true);
   spdlog::info("resuming {} at step {} (t = {:.6g} s) of {}", o.resume, sim.state.step,
                sim.state.time, end_step);
-  if (o.perturb.seed) perturb_run(sim, o.perturb.seed, o.perturb.size);
+  perturb_run(sim, o.perturb.seed, o.perturb.size);  // --perturb (none for seed 0)
   sim.start(true);
   sim.averaging = restore_modules(sim, c, path).at("averaging").get<bool>();
   return end_step;
@@ -102,7 +102,7 @@ int run(const RunOptions& o) {
     end_step = resume_run(sim, o);
   } else {
     end_step = sim.state.step + lp.steps;  // a scene from a state file starts at its step
-    if (o.perturb.seed) perturb_run(sim, o.perturb.seed, o.perturb.size);
+    perturb_run(sim, o.perturb.seed, o.perturb.size);  // --perturb (none for seed 0)
     sim.start();
   }
   const long long first_step = sim.state.step;

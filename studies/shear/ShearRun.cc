@@ -44,11 +44,6 @@ void add_missing_observables(json& config) {
     if (!listed) config["observables"].push_back({{"type", type}});
   }
 }
-// --perturb: a neighbouring trajectory from the sweep's start or resume (docs/breakup.md,
-// "Retrying a fold"), recorded in perturbations.csv.
-void apply_perturbation(Simulation& sim, const ShearOptions& o) {
-  if (o.perturb_seed != 0) perturb_run(sim, o.perturb_seed, o.perturb_size);
-}
 }  // namespace
 
 namespace {
@@ -133,7 +128,7 @@ long long resume_sweep(Simulation& sim, ShearDriver& driver, const ShearProtocol
   else
     spdlog::info("resuming {} at step {} (t = {:.6g} s), rate {}/{}", o.resume, sim.state.step,
                  sim.state.time, index + 1, protocol.rates.size());
-  apply_perturbation(sim, o);
+  perturb_run(sim, o.perturb_seed, o.perturb_size);  // --perturb (none for seed 0)
   sim.start(true);
   sim.stop_flag = stop_flag();  // from here a SIGTERM or SIGINT ends the run with a checkpoint
   driver.resume(restore_modules(sim, c, driver.checkpoint_path()));
@@ -194,7 +189,7 @@ std::optional<int> start_sweep(Simulation& sim, ShearDriver& driver, const FoamR
                       "scene.state); start the run again for the whole of it",
                       sim.output_dir));
   }
-  apply_perturbation(sim, o);
+  perturb_run(sim, o.perturb_seed, o.perturb_size);  // --perturb (none for seed 0)
   // A scene from a state file starts at that state's step: count this run's steps only.
   first_step = sim.state.step;
   driver.run();
