@@ -9,6 +9,16 @@
   - two runs with the same tau<d>/sigma(Ca) = Ca^0.3 below Ca = 0.02 and one 10 % higher above
     (ln-ln interpolation is exact for a power law): the spread must be 0 (to 1e-9) at every Ca up
     to the last point under both transitions, and 10 % from the first point over them;
+  - the regions' rules (dysmal.analysis.regions) on two runs of 21 rates made from known curves
+    in the dimensionless form, Ca = 2e-4 x the foam rate (half the wall rate): A + B (wall rates
+    up to 11.6 1/s) 0.05 + 2 Ca^0.5, C 0.099443 + 20 Ca, flat above a transition at 46.2 1/s
+    where S rises by 0.09; S jumping by 0.1 between 3.67 and 2.91 1/s in one run and 2.91 and
+    2.31 in the other; one plug (foam rate 1e-3 of the wall's) at 1.16 1/s that fits to either
+    side would pull off their curves. The line is drawn through the curve at Ca = 0.002, where
+    the curve rises above it (the smaller root of 20 x - 2 sqrt(x) + 0.049443 = 0; the other,
+    0.003056, is the downward crossing); the A/B boundary is the faster hold of each jump, the median of the two;
+    C/D the transition's point. Tolerance 1e-4 relative: exact data, so the fits recover the
+    curves to the golden-section search's resolution in n (far below that);
   - the flow pattern's alternation index on 20 bins (19 increments, 3 left out at each wall: 13):
     0 for a straight profile; for a staircase of rows two bins wide the 13 increments alternate
     1, 0, ..., 1 (mean 7/13) and every neighbouring difference is 1, so 13/7 = 1.857 (2 in the
@@ -20,6 +30,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
 from flow_curve import alternation, by_order, by_slope, spread, transition  # noqa: E402
+from dysmal.analysis import regions  # noqa: E402  (flow_curve puts python/ on the path)
 
 
 def row(wall, foam, tau, s=0.9, dimless=None, ca=None):
@@ -92,6 +103,46 @@ def main():
         sv = [0.9 - 0.001 * k + (rise if walls[k] <= kink * 1.000001 else 0.0) for k in range(12)]
         rows = [row(w, w, math.sqrt(min(w, kink)), s=x) for w, x in zip(walls, sv)]
         check((transition(rows) is not None) == want, f"a rise of S of {rise} at the kink: transition {want}")
+
+    # the regions' rules on made-up 21-rate runs (the docstring's numbers)
+    walls = [116 * 10 ** (-k / 10) for k in range(21)]
+    walls[-1] = 1.16
+    line_a = 0.05 + 2 * math.sqrt(0.002) - 20 * 0.002  # the line through the A + B curve at 0.002
+    made = {}
+    for name, jump_at in (("x", 3.6682420857953204), ("y", 2.913788260551113)):
+        rs = []
+        for w in walls:
+            g = w / 2
+            ca = 2e-4 * g
+            if w <= 11.6 * (1 + 1e-9):
+                tau = 0.05 + 2 * math.sqrt(ca)
+            elif w < 46.18:
+                tau = line_a + 20 * ca
+            else:
+                tau = line_a + 20 * 2e-4 * 46.18043178 / 2
+            sv = 0.80 if w > 46.19 else (0.89 - 0.001 * (46.2 - w) if w > 11.7 else 0.85 - 0.005 * (11.6 - w))
+            if w < jump_at * 0.999:
+                sv += 0.1
+            rs.append(row(w, g, tau * 10, s=sv, dimless=tau, ca=ca))
+        made[name] = rs
+    plug = row(1.16, 1.16e-3, 5.0, s=0.95, dimless=0.5, ca=2e-4 * 1.16e-3)
+    made["x"][-1] = plug
+    trans = {n: t for n, t in ((n, transition([r for r in rs if float(r["wall_shear_rate"]) > 11.6 * (1 + 1e-9)]))
+                               for n, rs in made.items()) if t}
+    check(sorted(trans) == ["x", "y"] and all(abs(t["wall_shear_rate"] - 46.18) < 0.01 for t in trans.values()),
+          f"both made runs' transitions at 46.2 1/s ({[t['wall_shear_rate'] for t in trans.values()]})")
+    b = regions(made, trans, 11.6, draws=50)
+    root = ((2 - math.sqrt(4 - 80 * (line_a - 0.05))) / 40) ** 2  # the upward crossing, by hand
+    check(abs(root - 0.002) < 1e-12, f"the upward crossing by hand is 0.002 ({root:.7f})")
+    check("BC" in b and abs(b["BC"]["capillary_number"] / root - 1) < 1e-4,
+          f"B/C at the curves' upward crossing {root:.6g} ({b.get('BC', {}).get('capillary_number')})")
+    lo, hi = b["BC"]["interval"]
+    check(lo <= root * (1 + 1e-4) and hi >= root * (1 - 1e-4), f"B/C's interval [{lo:.6g}, {hi:.6g}] holds it")
+    ab_x = 2e-4 * 3.6682420857953204 / 2
+    ab_y = 2e-4 * 2.913788260551113 / 2
+    check("AB" in b and abs(b["AB"]["capillary_number"] - 0.5 * (ab_x + ab_y)) < 1e-12,
+          f"A/B at the median of the jumps' faster holds ({b.get('AB', {}).get('capillary_number')})")
+    check("CD" in b and abs(b["CD"]["capillary_number"] - 2e-4 * 46.18043178 / 2) < 1e-9, "C/D at the transition")
 
     straight = [0.1 * k for k in range(20)]
     check(abs(alternation(straight)) < 1e-9, "alternation 0 for a uniform shear")

@@ -305,3 +305,121 @@ def bootstrap(groups, fit, draws=1000, seed=1):
         v = sorted(values)
         return v[min(len(v) - 1, max(0, int(round(q * (len(v) - 1)))))] if v else float("nan")
     return {k: (whole[k], pct(got[k], 0.025), pct(got[k], 0.975)) for k in whole}, ok
+
+
+# The flow curve's four regions (the seed paper's A-D) placed on a study's summary by stated
+# rules (docs/study.md, "The lower decade"; figures.py draws them on Fig. 2b):
+#   C/D  the median over runs of the located transitions (transition() above);
+#   A/B  per run, the largest change of S between neighbouring holds at or below `upper` (the
+#        paper's abrupt change of S at its A/B transition), where it exceeds MIN_RISE; the
+#        boundary is the faster hold of that pair (the last one of B: the slower may be a plug,
+#        whose foam rate is not the rate its stress belongs to); the median over those runs;
+#   B/C  smooth in the paper, so no step locates it: it is where the two regimes' fits cross,
+#        all runs together in the dimensionless form: the Herschel-Bulkley fit of A + B (the holds
+#        at or below `upper`) and the straight line tau<d>/sigma = a + b Ca of C (the holds above
+#        `upper` and below each run's transition; all of them where a run has none). Plugs are
+#        left out of both fits.
+
+PLUG = 0.01  # a plug: the bulk shears at less than this fraction of the walls' rate
+
+
+def is_plug(r):
+    """A solid sliding on its wall films (foam rate under PLUG of the wall rate): its stress is the
+    films' friction, not the foam's flow, and its foam rate is not the rate that stress belongs to."""
+    return not _f(r, "foam_shear_rate") > PLUG * _f(r, "wall_shear_rate")
+
+
+def largest_order_change(rows, upper):
+    """The neighbouring holds (in wall-rate order, at or below `upper` 1/s) across which S changes
+    most, either way: a dict with both wall rates, S at each, the change (slower minus faster) and
+    the faster hold's row; None with fewer than two such holds."""
+    pts = sorted((r for r in rows if _f(r, "wall_shear_rate") <= upper * (1 + 1e-9)),
+                 key=lambda r: -_f(r, "wall_shear_rate"))
+    if len(pts) < 2:
+        return None
+    k = max(range(len(pts) - 1), key=lambda i: abs(_f(pts[i + 1], "nematic_order") - _f(pts[i], "nematic_order")))
+    hi, lo = pts[k], pts[k + 1]
+    return {"wall_rate_above": _f(hi, "wall_shear_rate"), "wall_rate_below": _f(lo, "wall_shear_rate"),
+            "order_above": _f(hi, "nematic_order"), "order_below": _f(lo, "nematic_order"),
+            "change": _f(lo, "nematic_order") - _f(hi, "nematic_order"), "row": hi}
+
+
+def _upward_crossings(f, lo, hi, points=400):
+    """The x in [lo, hi] (a log grid, then bisection) where f goes from negative to positive."""
+    xs = [lo * (hi / lo) ** (i / points) for i in range(points + 1)]
+    out = []
+    for a, b in zip(xs, xs[1:]):
+        if f(a) < 0 <= f(b):
+            for _ in range(60):
+                m = math.sqrt(a * b)
+                a, b = (m, b) if f(m) < 0 else (a, m)
+            out.append(math.sqrt(a * b))
+    return out
+
+
+def _bc_fit(points):
+    """B/C's rule on tagged points (Ca, tau<d>/sigma, True for A + B, False for C): {"ca": the
+    Ca where A + B's fit rises above C's line, "ab_*" and "c_*" the fits' parameters}, or None
+    where that does not happen exactly once over the points' range of Ca."""
+    ab = [p for p in points if p[2]]
+    c = [p for p in points if not p[2]]
+    fit_ab = herschel_bulkley([p[0] for p in ab], [p[1] for p in ab])
+    fit_c = herschel_bulkley([p[0] for p in c], [p[1] for p in c], n_range=(1.0, 1.0)) if len(c) >= 3 else None
+    if not fit_ab or not fit_c:
+        return None
+    # Where the slow flow's curve rises above C's line as Ca grows: on either side of it the flow
+    # curve follows the lower of the two (A + B below it, C above), as a smooth cross-over does.
+    # (The two can cross again inside C, where the concave A + B curve, extrapolated, falls
+    # below the line: that crossing goes the other way and is not counted.)
+    lo, hi = min(p[0] for p in points), max(p[0] for p in points)
+    xs = _upward_crossings(lambda x: fit_ab["tau_y"] + fit_ab["K"] * x ** fit_ab["n"]
+                           - fit_c["tau_y"] - fit_c["K"] * x, lo, hi)
+    if len(xs) != 1:
+        return None
+    return {"ca": xs[0], "ab_tau_y": fit_ab["tau_y"], "ab_K": fit_ab["K"], "ab_n": fit_ab["n"],
+            "ab_rms": fit_ab["rms"], "c_a": fit_c["tau_y"], "c_b": fit_c["K"], "c_rms": fit_c["rms"]}
+
+
+def regions(runs, transitions, upper=11.6, draws=1000):
+    """The region boundaries of the rules above: {"CD": ..., "AB": ..., "BC": ...}, each (where the
+    rule finds one) a dict with the median Ca ("capillary_number") and foam rate over the runs
+    that have it and those runs' own values ("runs": {run: (foam rate, Ca)}). "BC" has its one
+    Ca with a 95 % interval from a bootstrap over runs and holds ("interval", `draws` draws;
+    "fit": the two fits' parameters) and each run's foam rate at that Ca. A boundary the rule does
+    not find is absent. runs: {name: summary rows}; transitions: {name: transition(rows)} of the
+    runs that have one (located over the holds above `upper`: below it a jam or a plug changes
+    the slope and S more than region D's end does)."""
+    out = {}
+    if transitions:
+        per = {n: (t["foam_shear_rate"], t["capillary_number"]) for n, t in transitions.items()}
+        out["CD"] = {"foam_shear_rate": statistics.median(v[0] for v in per.values()),
+                     "capillary_number": statistics.median(v[1] for v in per.values()), "runs": per}
+    per = {}
+    for name, rows in runs.items():
+        c = largest_order_change(rows, upper)
+        if c and abs(c["change"]) > MIN_RISE:
+            per[name] = (_f(c["row"], "foam_shear_rate"), _f(c["row"], "capillary_number"))
+    if per:
+        out["AB"] = {"foam_shear_rate": statistics.median(v[0] for v in per.values()),
+                     "capillary_number": statistics.median(v[1] for v in per.values()), "runs": per}
+    groups = []
+    for name, rows in runs.items():
+        t = transitions.get(name)
+        pts = [(_f(r, "capillary_number"), _f(r, "stress_dimless"), _f(r, "wall_shear_rate") <= upper * (1 + 1e-9))
+               for r in rows if not is_plug(r) and _f(r, "capillary_number") > 0 and _f(r, "stress_dimless") > 0
+               and (t is None or _f(r, "wall_shear_rate") < t["wall_shear_rate"] * (1 - 1e-9))]
+        if pts:
+            groups.append(pts)
+    ci, _ = bootstrap(groups, _bc_fit, draws=draws) if groups else (None, 0)
+    if ci:
+        ca = ci["ca"][0]
+        rates = {}  # each run's foam rate at that Ca (Ca = mu gamma <d> / sigma: the ratio of its rows)
+        for name, rows in runs.items():
+            ratio = [_f(r, "foam_shear_rate") / _f(r, "capillary_number") for r in rows
+                     if _f(r, "capillary_number") > 0 and _f(r, "foam_shear_rate") > 0]
+            if ratio:
+                rates[name] = (statistics.median(ratio) * ca, ca)
+        out["BC"] = {"capillary_number": ca, "interval": ci["ca"][1:], "runs": rates,
+                     "fit": {k: v[0] for k, v in ci.items() if k != "ca"},
+                     "foam_shear_rate": statistics.median(v[0] for v in rates.values()) if rates else None}
+    return out

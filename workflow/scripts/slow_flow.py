@@ -22,16 +22,10 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-from dysmal.analysis import bootstrap, herschel_bulkley  # noqa: E402
-
-
-# A plug: the bulk shears at less than this fraction of the walls' rate; its stress is the walls'
-# films' friction on a sliding solid, not the foam's flow, so it is left out of the fit.
-PLUG = 0.01
-
-
-def plug(r):
-    return not float(r["foam_shear_rate"]) > PLUG * float(r["wall_shear_rate"])
+from dysmal.analysis import bootstrap, herschel_bulkley, largest_order_change  # noqa: E402
+# A plug (the bulk shearing at under 1 % of the walls' rate): its stress is the walls' films'
+# friction on a sliding solid, not the foam's flow, so it is left out of the fit.
+from dysmal.analysis import is_plug as plug  # noqa: E402
 
 
 def fit_points(pts):
@@ -91,13 +85,10 @@ def main():
     print("| run | between (1/s) | S | change |")
     print("|---|---|---|---|")
     for run, rs in runs.items():
-        pts = sorted(((float(r["wall_shear_rate"]), float(r["nematic_order"])) for r in rs
-                      if float(r["wall_shear_rate"]) <= a.upper * (1 + 1e-9)), reverse=True)
-        if len(pts) < 2:
-            continue
-        k = max(range(len(pts) - 1), key=lambda i: abs(pts[i + 1][1] - pts[i][1]))
-        (w0, s0), (w1, s1) = pts[k], pts[k + 1]
-        print(f"| {run} | {w0:.4g} -> {w1:.4g} | {s0:.3f} -> {s1:.3f} | {s1 - s0:+.3f} |")
+        c = largest_order_change(rs, a.upper)
+        if c:
+            print(f"| {run} | {c['wall_rate_above']:.4g} -> {c['wall_rate_below']:.4g} | "
+                  f"{c['order_above']:.3f} -> {c['order_below']:.3f} | {c['change']:+.3f} |")
 
 
 if __name__ == "__main__":
