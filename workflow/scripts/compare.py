@@ -28,6 +28,7 @@ import os
 import statistics
 
 from flow_curve import alternation, by_order, by_slope, spread, transition
+from dysmal.analysis import regions  # noqa: E402  (flow_curve puts python/ on the path)
 from study_csv import read_csv
 from dysmal.analysis import layering_contrast  # (study_csv puts python/ on the path)
 
@@ -62,11 +63,19 @@ def main():
     ap.add_argument("--results", required=True)
     ap.add_argument("--summary", default=None, help="the study summary (default RESULTS/study_summary.csv)")
     ap.add_argument("--layering-run", default="V")
+    ap.add_argument("--upper", type=float, default=11.6,
+                    help="the highest wall rate of regions A + B (1/s); region D's end is looked for above it")
+    ap.add_argument("--regions", action="store_true",
+                    help="section 8: the regions A-D placed by dysmal.analysis.regions (a summary that "
+                         "reaches the lower decade: the joined one)")
     a = ap.parse_args()
     rows = read_csv(a.summary or os.path.join(a.results, "study_summary.csv"))
     runs = {}
     for r in rows:
         runs.setdefault(r["run"], []).append(r)
+
+    def d_holds(rs):  # the holds where region D's end is looked for (below, jams and plugs)
+        return [r for r in rs if f(r, "wall_shear_rate") > a.upper * (1 + 1e-9)]
 
     print("### 1. Collapse: tau<d>/sigma across runs at equal Ca\n")
     print("| Ca | runs covering it | mean tau<d>/sigma | spread (max/min - 1) |")
@@ -120,7 +129,7 @@ def main():
     print("\n| run | d(a/b-1)/d(tau<d>/sigma) below the transition (points) | at and above it (points) |")
     print("|---|---|---|")
     for name, rs in runs.items():
-        t = transition(rs)
+        t = transition(d_holds(rs))
         if not t:
             print(f"| {name} | no transition located | |")
             continue
@@ -135,8 +144,8 @@ def main():
     print("|---|---|---|---|---|---|---|---|---|---|")
     transitions = {}
     for name, rs in runs.items():
-        t, o = by_slope(rs), by_order(rs)
-        transitions[name] = transition(rs)
+        t, o = by_slope(d_holds(rs)), by_order(d_holds(rs))
+        transitions[name] = transition(d_holds(rs))
         ts = (f"{t['wall_shear_rate']:.4g} | {t['stress_dimless']:.3f} | {t['capillary_number']:.3g} | "
               f"{t['slope_below']:.2f} / {t['slope_above']:.2f} | {t['viscosity_below']:.3g} / {t['viscosity_above']:.3g}"
               if t else "- | - | - | - | -")
@@ -169,6 +178,33 @@ def main():
             cells.append("-" if q is None else f"{q:.2f} / {al:.2f}" if al is not None and q >= 0.25
                          else f"{q:.2f} / -")
         print(f"| {name} | " + " | ".join(cells) + " |")
+
+    if a.regions:
+        regions_section(runs, {n: t for n, t in transitions.items() if t}, a.upper)
+
+
+def regions_section(runs, transitions, upper):
+    """Section 8: the boundaries of the paper's regions by the rules of dysmal.analysis.regions."""
+    b = regions(runs, transitions, upper)
+    print(f"\n### 8. Regions A-D by the stated rules (dysmal.analysis.regions; A + B at or below {upper:g} 1/s)\n")
+    print("| boundary | rule | per run: foam rate (1/s), Ca | median Ca | interval |")
+    print("|---|---|---|---|---|")
+    rules = {"AB": "largest change of S below the upper rate, if > MIN_RISE: its faster hold",
+             "BC": "A + B's Herschel-Bulkley fit rises above C's line (all runs, dimensionless)",
+             "CD": "the located transition"}
+    for key in ("AB", "BC", "CD"):
+        x = b.get(key)
+        if not x:
+            print(f"| {key[0]}/{key[1]} | {rules[key]} | not placed | - | - |")
+            continue
+        per = "; ".join(f"{n} {g:.3g}, {ca:.3g}" for n, (g, ca) in sorted(x["runs"].items()))
+        iv = f"[{x['interval'][0]:.3g}, {x['interval'][1]:.3g}] (bootstrap)" if "interval" in x else \
+            f"runs {min(v[1] for v in x['runs'].values()):.3g}-{max(v[1] for v in x['runs'].values()):.3g}"
+        print(f"| {key[0]}/{key[1]} | {rules[key]} | {per} | {x['capillary_number']:.3g} | {iv} |")
+    if "BC" in b:
+        ft = b["BC"]["fit"]
+        print(f"\nA + B: tau<d>/sigma = {ft['ab_tau_y']:.3g} + {ft['ab_K']:.3g} Ca^{ft['ab_n']:.3g} (rms {ft['ab_rms']:.2g}); "
+              f"C: {ft['c_a']:.3g} + {ft['c_b']:.3g} Ca (rms {ft['c_rms']:.2g}).")
 
 
 if __name__ == "__main__":
