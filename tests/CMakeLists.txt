@@ -51,6 +51,10 @@ if(DYSMAL_PYTHON3)
     python_check("dysmal-run: stop, kill -9 and SIGTERM, then --resume, give the straight run's files at ${threads} threads"
                  run_resume.py $<TARGET_FILE:dysmal-run> ${CMAKE_CURRENT_BINARY_DIR}/run_resume_${threads} --threads ${threads})
   endforeach()
+  # A resumed run shows the progress line a fresh one does (on a pseudo-terminal; fails on a build
+  # before 676ddc8).
+  python_check("shear and dysmal-run: a resumed run shows its progress on a terminal as a fresh one"
+               progress_resume.py $<TARGET_FILE:shear> $<TARGET_FILE:dysmal-run> WORK)
   # A checkpoint of format 1 (before the keyed modules) resumes bit for bit.
   python_check("a format-1 checkpoint resumes and gives the straight run's files"
                checkpoint_format1.py $<TARGET_FILE:shear> WORK)
