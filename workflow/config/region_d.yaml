@@ -6,8 +6,8 @@
 # The top decade's protocol from 116 1/s at 10 rates per decade with 2-s holds, down to 29.1 1/s:
 # two rate steps and more below the latest transition of the committed runs (V's, at 46.2 1/s),
 # at the seed's settings (the top decade's, whose equivalence protocol accepts no faster one in
-# this decade: docs/performance.md, "Round 4"). 16 s of simulated time per run, about 1.5 h of
-# one quiet core each (4.5 core-hours for the three), in pieces across sessions:
+# this decade: docs/performance.md, "Round 4"). 14 s of simulated time per run, about 1.3 h of
+# one quiet core each (4 core-hours for the three), in pieces across sessions:
 #   nice -n 19 snakemake --cores 2 --config study=workflow/config/region_d.yaml
 # Each sweep checkpoints every 0.1 s and resumes (workflow/scripts/sweep.sh); commit the results
 # folder, checkpoints included, between sessions, and bring each finished run under the results
