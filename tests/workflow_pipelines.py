@@ -112,8 +112,38 @@ def main():
     out = subprocess.run(cmd, capture_output=True, text=True)
     check(out.returncode != 0 and "relax_dt with a preset" in out.stderr,
           f"relax_dt beside a preset was not refused: rc {out.returncode}, {out.stderr.strip()}")
+    # sweep_set and sweep_set_for: the sweep's values by dotted path, the relaxation the run's own
+    study3 = {"name": "m", "threads": 1, "protocol": {"rates": [116.0], "holds": [0.01]},
+              "sweep_set": {"integrator.dt": 7e-7},
+              "sweep_set_for": {"half": {"materials.mass_thickness": 5e-6}}}
+    with open(os.path.join(work, "study3.json"), "w") as f:
+        json.dump(study3, f)
+    run_file = os.path.join(ROOT, "examples/runs/run_IV.json")
+    for name, mass in (("half", 5e-6), ("model", None)):
+        relax, sweep = os.path.join(work, f"m_{name}_relax.json"), os.path.join(work, f"m_{name}_sweep.json")
+        cmd = ["/usr/bin/python3", os.path.join(ROOT, "workflow/scripts/make_pipeline.py"), "--run", run_file,
+               "--study", os.path.join(work, "study3.json"), "--shear", shear, "--relax", relax, "--sweep", sweep,
+               "--state", "../relax/relaxed_state.json", "--name", name]
+        subprocess.run(cmd, check=True)
+        with open(relax) as f:
+            r = json.load(f)
+        with open(sweep) as f:
+            s = json.load(f)
+        check(s["integrator"]["dt"] == 7e-7 and r["integrator"]["dt"] == 1e-6,
+              f"sweep_set: {name}: sweep dt {s['integrator']['dt']}, relaxation dt {r['integrator']['dt']}")
+        check(s["materials"].get("mass_thickness") == mass and "mass_thickness" not in r["materials"],
+              f"sweep_set_for: {name}: sweep mass_thickness {s['materials'].get('mass_thickness')}, "
+              f"relaxation {r['materials'].get('mass_thickness')}")
+        out = subprocess.run([shear, "--config", relax, "--check"], capture_output=True, text=True)
+        check(out.returncode == 0, f"sweep_set: {name}: shear --check refused the relaxation: {out.stderr.strip()}")
+    for bad, why in (({"forces.k_e": 1.0}, "is not an object"), ({"integrator.dt": 1e-7}, "beside the preset")):
+        study4 = dict(study3, sweep_set=bad, **({"preset": "seed"} if "beside" in why else {}))
+        with open(os.path.join(work, "study4.json"), "w") as f:
+            json.dump(study4, f)
+        out = subprocess.run(cmd[:5] + [os.path.join(work, "study4.json")] + cmd[6:], capture_output=True, text=True)
+        check(out.returncode == 2 and why in out.stderr, f"sweep_set {bad}: not refused ({out.returncode}, {out.stderr.strip()})")
     finish(failures, "ok: presets in place of the runs' values, per-run preset and protocol, sweeps from the relaxed state, "
-                     "relax_dt", work=work)
+                     "relax_dt, sweep_set and sweep_set_for", work=work)
 
 
 if __name__ == "__main__":

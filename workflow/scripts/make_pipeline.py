@@ -6,7 +6,10 @@ The run's own pipeline (examples/runs/run_<name>.json) gives the physics; the st
 gives what the study changes: a preset in place of the run's integrator and film stiffness, the
 protocol (rates, holds), the threads, observable settings, and post-step modules added to the
 sweep (post_step_add); `preset_for` and `protocol_for`
-change the preset or protocol keys of single runs. Nothing else is touched.
+change the preset or protocol keys of single runs; `sweep_set` (every run) and `sweep_set_for`
+(one run) set values of the sweep only, by dotted path into its objects
+(`{"materials.mass_thickness": 5e-6}`: the relaxation stays the run's own, so every variant of
+a study starts from the same relaxed foam). Nothing else is touched.
 
   make_pipeline.py --run examples/runs/run_II.json --study workflow/config/reduced.yaml \\
       --shear build/shear --relax OUT_relax.json --sweep OUT_sweep.json --state ../relax_II/relaxed_state.json
@@ -53,6 +56,22 @@ def apply_preset_in_place_of_run_values(pipeline, name, shear):
     for section in preset["absent"]:
         pipeline.pop(section, None)
     pipeline["preset"] = name
+
+
+def set_path(pipeline, path, value, where):
+    """pipeline[a][b]... = value for path "a.b...": every step but the last must be an object of
+    the pipeline (a key of a list of modules is not addressable: a module's parameters belong to
+    the run's file or a preset), and a preset's own value may not be overridden (the engine
+    would refuse the mix)."""
+    keys = path.split(".")
+    node = pipeline
+    for i, k in enumerate(keys[:-1]):
+        if not isinstance(node.get(k), dict):
+            fail(f"{where}: '{path}': {'.'.join(keys[:i + 1])} is not an object of the pipeline")
+        node = node[k]
+    if pipeline.get("preset") and keys[0] == "integrator":
+        fail(f"{where}: '{path}' beside the preset {pipeline['preset']}, which sets the integrator itself")
+    node[keys[-1]] = value
 
 
 def set_observables(pipeline, settings):
@@ -124,6 +143,12 @@ def main():
     # Post-step modules the study adds to the sweep only (e.g. break-up, docs/breakup.md): the
     # relaxation stays the run's own, so its relaxed state is the same as in any other study.
     sweep["post_step"] = sweep.get("post_step", []) + copy.deepcopy(study.get("post_step_add") or [])
+    for where, values in (("sweep_set", study.get("sweep_set")),
+                          (f"sweep_set_for.{a.name}", (study.get("sweep_set_for") or {}).get(a.name))):
+        for path, value in (values or {}).items():
+            set_path(sweep, path, value, f"{a.study}: {where}")
+        if values:
+            sweep["description"] += f" [{where}: " + ", ".join(f"{k} = {v}" for k, v in values.items()) + "]"
     for path, p in ((a.relax, relax), (a.sweep, sweep)):
         with open(path, "w") as f:
             json.dump(p, f, indent=2)
