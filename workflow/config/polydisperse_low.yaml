@@ -1,0 +1,28 @@
+# Swirls where the paper saw them (docs/polydisperse.md, "The answer"): the polydisperse study's
+# lognormal 0.35 foams (both seeds) continued from their final states (the end of their 2.5 1/s
+# holds) down to 1.16 and 0.5 1/s, each for a wall strain of 20 (17.2 and 40 s), with the study's
+# own settings and observables (the swirl correlation length among them). The polydisperse study
+# stopped at 2.5 1/s, where the paper's swirls are a lower-rate phenomenon. 57 s of simulated time
+# per foam at dt 1 us: about 6 h of one quiet core each (12 core-hours), in pieces across sessions
+# (checkpoints every 0.1 s). A faster preset (low_rates) is checked only on the uniform foams: it
+# would need the paired equivalence test on these foams first (docs/performance.md, "Round 4").
+#   nice -n 19 snakemake --cores 2 --config study=workflow/config/polydisperse_low.yaml
+name: polydisperse_low
+results: workflow/results/polydisperse_low
+runs: [lognormal_035, lognormal_035_s2]
+run_configs: examples/polydisperse
+run_file: "{run}.json"
+run_file_for: {lognormal_035_s2: lognormal_035}
+foam_for: {lognormal_035_s2: {seed: 2}}
+start_state: "workflow/results/polydisperse/run_{run}/final_state.json.gz"
+figures: none
+threads: 1
+output: {compress: true, precision: 9}
+protocol:
+  rates: [1.16, 0.5]
+  hold_strain: 20
+  transient: 0.25
+  checkpoint_every: 0.1
+resources:
+  sweep: {mem_mb: 2000, runtime: 360}
+  relax: {mem_mb: 500, runtime: 5}
