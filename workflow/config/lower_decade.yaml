@@ -13,6 +13,9 @@ name: lower_decade
 results: workflow/results/lower_decade
 runs: [I, II, III, IV, V, VI]
 snapshot_run: V
+# The study's figures are the 21 rates' (this study joined to the top decade): figures.py --then,
+# not the workflow's six-run rule, which draws one study alone (docs/study.md, "The lower decade").
+figures: none
 run_configs: examples/runs
 start_state: "workflow/results/lower_decade/start/state_{run}.json.gz"
 preset: low_rates       # k_e 1e4 Pa, dt 2 us, redistribution every 4 steps (support/Presets.cc)
