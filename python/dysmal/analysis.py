@@ -310,10 +310,14 @@ def bootstrap(groups, fit, draws=1000, seed=1):
 # The flow curve's four regions (the seed paper's A-D) placed on a study's summary by stated
 # rules (docs/study.md, "The lower decade"; figures.py draws them on Fig. 2b):
 #   C/D  the median over runs of the located transitions (transition() above);
-#   A/B  per run, the largest change of S between neighbouring holds at or below `upper` (the
-#        paper's abrupt change of S at its A/B transition), where it exceeds MIN_RISE; the
-#        boundary is the faster hold of that pair (the last one of B: the slower may be a plug,
-#        whose foam rate is not the rate its stress belongs to); the median over those runs;
+#   A/B  per run, the largest rise of S as the rate falls between neighbouring holds at or below
+#        `upper` (the paper's abrupt change of S at its A/B transition), from a hold that flows
+#        (not a plug), where it exceeds MIN_RISE; the boundary is the faster hold of that pair
+#        (the last one of B: the slower may be a plug, whose foam rate is not the rate its stress
+#        belongs to); the median over those runs. (Rises only, and from a flowing hold, since
+#        the lower decade's six runs: a plug's S falls as it relaxes, by 0.10 in run I, and run
+#        VI's S falls smoothly, by at most 0.058 a step, with no jam: neither is an abrupt change
+#        of the flow. The first version of the rule took the largest change either way.)
 #   B/C  smooth in the paper, so no step locates it: it is where the two regimes' fits cross,
 #        all runs together in the dimensionless form: the Herschel-Bulkley fit of A + B (the holds
 #        at or below `upper`) and the straight line tau<d>/sigma = a + b Ca of C (the holds above
@@ -329,15 +333,20 @@ def is_plug(r):
     return not _f(r, "foam_shear_rate") > PLUG * _f(r, "wall_shear_rate")
 
 
-def largest_order_change(rows, upper):
+def largest_order_change(rows, upper, rises_only=False):
     """The neighbouring holds (in wall-rate order, at or below `upper` 1/s) across which S changes
-    most, either way: a dict with both wall rates, S at each, the change (slower minus faster) and
-    the faster hold's row; None with fewer than two such holds."""
+    most, either way (rises_only: most as a rise as the rate falls, from a hold that is not a
+    plug): a dict with both wall rates, S at each, the change (slower minus faster) and the
+    faster hold's row; None with fewer than two such holds (or no such rise)."""
     pts = sorted((r for r in rows if _f(r, "wall_shear_rate") <= upper * (1 + 1e-9)),
                  key=lambda r: -_f(r, "wall_shear_rate"))
-    if len(pts) < 2:
+    pairs = range(len(pts) - 1)
+    if rises_only:
+        pairs = [i for i in pairs if not is_plug(pts[i])
+                 and _f(pts[i + 1], "nematic_order") > _f(pts[i], "nematic_order")]
+    if not pairs:
         return None
-    k = max(range(len(pts) - 1), key=lambda i: abs(_f(pts[i + 1], "nematic_order") - _f(pts[i], "nematic_order")))
+    k = max(pairs, key=lambda i: abs(_f(pts[i + 1], "nematic_order") - _f(pts[i], "nematic_order")))
     hi, lo = pts[k], pts[k + 1]
     return {"wall_rate_above": _f(hi, "wall_shear_rate"), "wall_rate_below": _f(lo, "wall_shear_rate"),
             "order_above": _f(hi, "nematic_order"), "order_below": _f(lo, "nematic_order"),
@@ -396,8 +405,8 @@ def regions(runs, transitions, upper=11.6, draws=1000):
                      "capillary_number": statistics.median(v[1] for v in per.values()), "runs": per}
     per = {}
     for name, rows in runs.items():
-        c = largest_order_change(rows, upper)
-        if c and abs(c["change"]) > MIN_RISE:
+        c = largest_order_change(rows, upper, rises_only=True)
+        if c and c["change"] > MIN_RISE:
             per[name] = (_f(c["row"], "foam_shear_rate"), _f(c["row"], "capillary_number"))
     if per:
         out["AB"] = {"foam_shear_rate": statistics.median(v[0] for v in per.values()),

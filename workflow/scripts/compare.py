@@ -189,7 +189,7 @@ def regions_section(runs, transitions, upper):
     print(f"\n### 8. Regions A-D by the stated rules (dysmal.analysis.regions; A + B at or below {upper:g} 1/s)\n")
     print("| boundary | rule | per run: foam rate (1/s), Ca | median Ca | interval |")
     print("|---|---|---|---|---|")
-    rules = {"AB": "largest change of S below the upper rate, if > MIN_RISE: its faster hold",
+    rules = {"AB": "largest rise of S as the rate falls, from a flowing hold below the upper rate, if > MIN_RISE: that hold",
              "BC": "A + B's Herschel-Bulkley fit rises above C's line (all runs, dimensionless)",
              "CD": "the located transition"}
     for key in ("AB", "BC", "CD"):
