@@ -5,7 +5,7 @@ scripts import it from the source tree (python/) as the package does.
     halves(samples), halves_drift  the halves test of a window's samples (8 blocks)
     block_standard_error(samples)  a window mean's standard error from 8 blocks
     ellipse_of(xs, ys)             a bubble outline's second-moment ellipse, as the engine's
-    by_slope, by_order, transition, interp_loglog, spread, alternation, MIN_RISE
+    by_slope, by_order, transition, d_holds, interp_loglog, spread, alternation, MIN_RISE
                                    the flow curve's transition out of region D
     herschel_bulkley(rates, stresses), bootstrap(groups, fit)
                                    the slow flow's tau_y + K gamma^n, with intervals over
@@ -174,6 +174,12 @@ def transition(rows, min_rise=MIN_RISE):
     w = t["wall_shear_rate"]
     close = [x for x in (o["wall_rate_above"], o["wall_rate_below"]) if abs(x - w) <= 1e-9 * max(abs(w), 1.0)]
     return t if close else None
+
+
+def d_holds(rows, upper):
+    """The holds where region D's end is looked for: those above `upper` 1/s (below it a jam or a
+    plug changes the slope and S more than region D's end does)."""
+    return [r for r in rows if _f(r, "wall_shear_rate") > upper * (1 + 1e-9)]
 
 
 def interp_loglog(xs, ys, x):

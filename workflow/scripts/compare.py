@@ -27,7 +27,7 @@ import math
 import os
 import statistics
 
-from flow_curve import alternation, by_order, by_slope, spread, transition
+from flow_curve import alternation, by_order, by_slope, d_holds, spread, transition
 from dysmal.analysis import regions  # noqa: E402  (flow_curve puts python/ on the path)
 from study_csv import read_csv
 from dysmal.analysis import layering_contrast  # (study_csv puts python/ on the path)
@@ -74,8 +74,6 @@ def main():
     for r in rows:
         runs.setdefault(r["run"], []).append(r)
 
-    def d_holds(rs):  # the holds where region D's end is looked for (below, jams and plugs)
-        return [r for r in rs if f(r, "wall_shear_rate") > a.upper * (1 + 1e-9)]
 
     print("### 1. Collapse: tau<d>/sigma across runs at equal Ca\n")
     print("| Ca | runs covering it | mean tau<d>/sigma | spread (max/min - 1) |")
@@ -129,7 +127,7 @@ def main():
     print("\n| run | d(a/b-1)/d(tau<d>/sigma) below the transition (points) | at and above it (points) |")
     print("|---|---|---|")
     for name, rs in runs.items():
-        t = transition(d_holds(rs))
+        t = transition(d_holds(rs, a.upper))
         if not t:
             print(f"| {name} | no transition located | |")
             continue
@@ -144,8 +142,8 @@ def main():
     print("|---|---|---|---|---|---|---|---|---|---|")
     transitions = {}
     for name, rs in runs.items():
-        t, o = by_slope(d_holds(rs)), by_order(d_holds(rs))
-        transitions[name] = transition(d_holds(rs))
+        t, o = by_slope(d_holds(rs, a.upper)), by_order(d_holds(rs, a.upper))
+        transitions[name] = transition(d_holds(rs, a.upper))
         ts = (f"{t['wall_shear_rate']:.4g} | {t['stress_dimless']:.3f} | {t['capillary_number']:.3g} | "
               f"{t['slope_below']:.2f} / {t['slope_above']:.2f} | {t['viscosity_below']:.3g} / {t['viscosity_above']:.3g}"
               if t else "- | - | - | - | -")

@@ -59,7 +59,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Ellipse  # noqa: E402
 
-from flow_curve import by_order, by_slope, transition  # noqa: E402
+from flow_curve import by_order, by_slope, d_holds, transition  # noqa: E402
 from dysmal.analysis import is_plug, regions  # noqa: E402  (study_csv puts python/ on the path)
 from study_csv import DERIVED, derived, read_csv, series_path  # noqa: E402
 from dysmal.io import read_snapshot  # noqa: E402  (study_csv puts python/ on the path)
@@ -361,7 +361,7 @@ def main():
     studies = [a.results] + a.then
 
     def above(rs):  # the holds where region D's end is looked for
-        return [r for r in rs if float(r["wall_shear_rate"]) > a.upper * (1 + 1e-9)]
+        return d_holds(rs, a.upper)
     transitions = {run: t for run, t in ((run, transition(above(rs))) for run, rs in runs.items()) if t}
     slowest = min(float(r["wall_shear_rate"]) for r in rows)
     # A and B are placed where the summary holds their rates (the top decade alone reaches 1.16

@@ -4,5 +4,5 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-from dysmal.analysis import (MIN_RISE, _f, alternation, by_order, by_slope, interp_loglog,  # noqa: E402,F401
-                             spread, transition)
+from dysmal.analysis import (MIN_RISE, _f, alternation, by_order, by_slope, d_holds,  # noqa: E402,F401
+                             interp_loglog, spread, transition)
