@@ -74,7 +74,6 @@ def main():
     for r in rows:
         runs.setdefault(r["run"], []).append(r)
 
-
     print("### 1. Collapse: tau<d>/sigma across runs at equal Ca\n")
     print("| Ca | runs covering it | mean tau<d>/sigma | spread (max/min - 1) |")
     print("|---|---|---|---|")
