@@ -19,6 +19,17 @@
     0.003056, is the downward crossing); the A/B boundary is the faster hold of each jump, the median of the two;
     C/D the transition's point. Tolerance 1e-4 relative: exact data, so the fits recover the
     curves to the golden-section search's resolution in n (far below that);
+  - region D over trajectories (dysmal.analysis.d_region, d_branch): three made-up trajectories
+    on the region-D study's 7 rates (foam rate = wall rate), each on the branch tau = 2 + 0.001
+    gamma^2 (Pa) from its own last hold in D upwards (58.1, 73.2 and 92.1 1/s) and on
+    tau = c gamma^0.7 below, c set so that the stress rises by a tenth across the step (so the
+    slope falls there and S rises by 0.09): d_region must return exactly the holds of the
+    branch, and d_branch's pooled fit recover a = 2, b = 0.001, n = 2 (exact data: 1e-4
+    relative, the golden-section search's resolution in n is far finer), its intervals holding
+    them; a trajectory whose S never rises has no region D;
+  - mean_spread on 1, 2, 3: mean 2, deviation 1, error 1/sqrt(3); running_onset on S = 0.97 up
+    to t = 0.5 s and 0.86 after, 1-ms samples: the first 50-sample window whose mean is under
+    0.9 holds 32 samples after 0.5 s (31 give 0.9018, 32 give 0.8996), so it starts at 0.482 s;
   - the flow pattern's alternation index on 20 bins (19 increments, 3 left out at each wall: 13):
     0 for a straight profile; for a staircase of rows two bins wide the 13 increments alternate
     1, 0, ..., 1 (mean 7/13) and every neighbouring difference is 1, so 13/7 = 1.857 (2 in the
@@ -30,7 +41,8 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
 from flow_curve import alternation, by_order, by_slope, spread, transition  # noqa: E402
-from dysmal.analysis import regions  # noqa: E402  (flow_curve puts python/ on the path)
+from dysmal.analysis import d_branch, d_region, mean_spread, regions, running_onset  # noqa: E402
+# (flow_curve puts python/ on the path)
 
 
 def row(wall, foam, tau, s=0.9, dimless=None, ca=None):
@@ -143,6 +155,34 @@ def main():
     check("AB" in b and abs(b["AB"]["capillary_number"] - 0.5 * (ab_x + ab_y)) < 1e-12,
           f"A/B at the median of the jumps' faster holds ({b.get('AB', {}).get('capillary_number')})")
     check("CD" in b and abs(b["CD"]["capillary_number"] - 2e-4 * 46.18043178 / 2) < 1e-9, "C/D at the transition")
+
+    rates = [116.0, 92.14207522801665, 73.19105195970242, 58.13771910076358, 46.18043178420567,
+             36.682420857953204, 29.13788260551113]
+    groups, found = [], []
+    for last in (3, 2, 1):  # the index in `rates` of the trajectory's last hold in D
+        d_law = [2 + 0.001 * g ** 2 for g in rates[:last + 1]]
+        c = 1.1 * d_law[-1] / rates[last + 1] ** 0.7
+        taus = d_law + [c * g ** 0.7 for g in rates[last + 1:]]
+        orders = [0.80] * (last + 1) + [0.89 + 0.001 * k for k in range(len(rates) - last - 1)]
+        rs = [row(g, g, t, s=o) for g, t, o in zip(rates, taus, orders)]
+        d = d_region(rs, upper=11.6)
+        found.append(sorted(float(r["wall_shear_rate"]) for r in d) == sorted(rates[:last + 1]))
+        groups.append([(float(r["foam_shear_rate"]), float(r["shear_stress"])) for r in d])
+    check(all(found), f"d_region returns each made trajectory's branch ({[len(g) for g in groups]} holds)")
+    ci, ok = d_branch(groups, draws=50)
+    truth = {"tau_y": 2.0, "K": 0.001, "n": 2.0}
+    check(ci is not None and all(abs(ci[k][0] / v - 1) < 1e-4 for k, v in truth.items()),
+          f"d_branch recovers a = 2, b = 0.001, n = 2 ({ci and {k: ci[k][0] for k in truth}})")
+    check(ok > 0 and all(ci[k][1] <= v * (1 + 1e-4) and ci[k][2] >= v * (1 - 1e-4) for k, v in truth.items()),
+          f"d_branch's intervals hold them ({ok} draws)")
+    flat = [row(g, g, g ** 0.5, s=0.9 - 0.01 * k) for k, g in enumerate(rates)]
+    check(d_region(flat, upper=11.6) == [], "no region D where S never rises")
+    m, sd, se, n = mean_spread([1, 2, 3])
+    check((m, sd, n) == (2.0, 1.0, 3) and abs(se - 1 / math.sqrt(3)) < 1e-15, "mean_spread of 1, 2, 3")
+    samples = [(k * 0.001, 0.97 if k < 500 else 0.86) for k in range(1000)]
+    on = running_onset(samples)
+    check(on is not None and abs(on - 0.482) < 1e-12, f"running_onset at 0.482 s ({on})")
+    check(running_onset([(k * 0.001, 0.95) for k in range(1000)]) is None, "no onset where S stays above 0.9")
 
     straight = [0.1 * k for k in range(20)]
     check(abs(alternation(straight)) < 1e-9, "alternation 0 for a uniform shear")

@@ -438,3 +438,61 @@ def regions(runs, transitions, upper=11.6, draws=1000):
                      "fit": {k: v[0] for k, v in ci.items() if k != "ca"},
                      "foam_shear_rate": statistics.median(v[0] for v in rates.values()) if rates else None}
     return out
+
+
+# Region D over several trajectories of one material (docs/study.md, "What sets region D"): the
+# holds in D of each trajectory, the pooled fit of D's branch, and the mean and spread of a
+# located quantity over trajectories.
+
+def d_region(rows, upper=11.6):
+    """The holds in region D of one trajectory: those at and above the faster rate of the located
+    transition's S pair (by_order's wall_rate_above, the point docs/study.md calls "last in D"),
+    where transition() locates one over the holds above `upper`; [] where it does not."""
+    holds = d_holds(rows, upper)
+    if transition(holds) is None:
+        return []
+    top = by_order(holds)["wall_rate_above"]
+    return [r for r in holds if _f(r, "wall_shear_rate") >= top * (1 - 1e-9)]
+
+
+def _distinct_fit(points, least=3):
+    """herschel_bulkley on (rate, stress) points, None with fewer than `least` distinct rates (a
+    bootstrap draw of repeated points determines no curve)."""
+    if len({p[0] for p in points}) < least:
+        return None
+    return herschel_bulkley([p[0] for p in points], [p[1] for p in points])
+
+
+def d_branch(groups, draws=1000, seed=1):
+    """The fit tau = a + b gamma^n (herschel_bulkley: a >= 0, relative residuals) to the holds in D
+    of several trajectories of one material together: groups is one list of (foam rate, stress)
+    per trajectory. Returns bootstrap's ({tau_y, K, n, rms: (fit, 2.5 %, 97.5 %)}, draws that gave
+    a fit), resampling trajectories and their holds; (None, 0) with fewer than 3 distinct rates."""
+    groups = [g for g in groups if g]
+    if not groups or _distinct_fit([p for g in groups for p in g]) is None:
+        return None, 0
+    return bootstrap(groups, _distinct_fit, draws=draws, seed=seed)
+
+
+def mean_spread(values):
+    """(mean, sample standard deviation, standard error of the mean, count) of a list of numbers;
+    the deviation and error are nan with fewer than two."""
+    v = [float(x) for x in values]
+    if not v:
+        return float("nan"), float("nan"), float("nan"), 0
+    m = sum(v) / len(v)
+    if len(v) < 2:
+        return m, float("nan"), float("nan"), 1
+    sd = statistics.stdev(v)
+    return m, sd, sd / math.sqrt(len(v)), len(v)
+
+
+def running_onset(samples, level=0.9, window=50, t_min=0.02):
+    """The first time t >= t_min at which the mean of the next `window` samples of (t, value) falls
+    below `level` (a foam falling into region D: S's 50-sample mean below 0.9, as
+    scripts/d_onset.py); None if it never does."""
+    s = [(t, v) for t, v in samples if t >= t_min]
+    for i in range(len(s) - window + 1):
+        if sum(v for _, v in s[i:i + window]) / window < level:
+            return s[i][0]
+    return None
