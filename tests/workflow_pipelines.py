@@ -115,7 +115,8 @@ def main():
     # sweep_set and sweep_set_for: the sweep's values by dotted path, the relaxation the run's own
     study3 = {"name": "m", "threads": 1, "protocol": {"rates": [116.0], "holds": [0.01]},
               "sweep_set": {"integrator.dt": 7e-7},
-              "sweep_set_for": {"half": {"materials.mass_thickness": 5e-6}}}
+              "sweep_set_for": {"half": {"materials.mass_thickness": 5e-6, "forces.surface_tension.floor": 0.5,
+                                         "post_step.redistribute.rate": 5e4}}}
     with open(os.path.join(work, "study3.json"), "w") as f:
         json.dump(study3, f)
     run_file = os.path.join(ROOT, "examples/runs/run_IV.json")
@@ -134,9 +135,27 @@ def main():
         check(s["materials"].get("mass_thickness") == mass and "mass_thickness" not in r["materials"],
               f"sweep_set_for: {name}: sweep mass_thickness {s['materials'].get('mass_thickness')}, "
               f"relaxation {r['materials'].get('mass_thickness')}")
+        tension = [f for f in s["forces"] if f["type"] == "surface_tension"][0]
+        redistribute = [m for m in s["post_step"] if m["type"] == "redistribute"][0]
+        with open(run_file) as f:
+            own = json.load(f)
+        own_rate = [m for m in own["post_step"] if m["type"] == "redistribute"][0]["rate"]
+        check(tension.get("floor") == (0.5 if mass else None) and redistribute["rate"] == (5e4 if mass else own_rate)
+              and all("floor" not in f for f in r["forces"]) and r["post_step"] == own["post_step"],
+              f"sweep_set_for: {name}: a module's value by its type in the sweep only (floor {tension.get('floor')}, "
+              f"rate {redistribute['rate']})")
         out = subprocess.run([shear, "--config", relax, "--check"], capture_output=True, text=True)
         check(out.returncode == 0, f"sweep_set: {name}: shear --check refused the relaxation: {out.stderr.strip()}")
-    for bad, why in (({"forces.k_e": 1.0}, "is not an object"), ({"integrator.dt": 1e-7}, "beside the preset")):
+        # the sweep, from a relaxed state of the study that exists (the test's own is not made)
+        s["scene"]["state"] = os.path.join(ROOT, "workflow/results/top_decade/relax_IV/relaxed_state.json")
+        checked = os.path.join(work, f"m_{name}_sweep_checked.json")
+        with open(checked, "w") as f:
+            json.dump(s, f)
+        out = subprocess.run([shear, "--config", checked, "--check"], capture_output=True, text=True)
+        check(out.returncode == 0, f"sweep_set: {name}: shear --check refused the sweep: {out.stderr.strip()}")
+    for bad, why in (({"forces.k_e": 1.0}, "is not an object"), ({"integrator.dt": 1e-7}, "beside the preset"),
+                     ({"forces.film.k_e": 1.0}, "modules of type 'film', not one"),
+                     ({"forces.segment_contact.type": "x"}, "a module's type is not changed")):
         study4 = dict(study3, sweep_set=bad, **({"preset": "seed"} if "beside" in why else {}))
         with open(os.path.join(work, "study4.json"), "w") as f:
             json.dump(study4, f)

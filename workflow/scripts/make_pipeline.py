@@ -9,7 +9,8 @@ sweep (post_step_add); `preset_for` and `protocol_for`
 change the preset or protocol keys of single runs; `sweep_set` (every run) and `sweep_set_for`
 (one run) set values of the sweep only, by dotted path into its objects
 (`{"materials.mass_thickness": 5e-6}`: the relaxation stays the run's own, so every variant of
-a study starts from the same relaxed foam). Nothing else is touched.
+a study starts from the same relaxed foam), a module by its type
+(`{"forces.surface_tension.floor": 0.5}`). Nothing else is touched.
 
   make_pipeline.py --run examples/runs/run_II.json --study workflow/config/reduced.yaml \\
       --shear build/shear --relax OUT_relax.json --sweep OUT_sweep.json --state ../relax_II/relaxed_state.json
@@ -60,15 +61,27 @@ def apply_preset_in_place_of_run_values(pipeline, name, shear):
 
 def set_path(pipeline, path, value, where):
     """pipeline[a][b]... = value for path "a.b...": every step but the last must be an object of
-    the pipeline (a key of a list of modules is not addressable: a module's parameters belong to
-    the run's file or a preset), and a preset's own value may not be overridden (the engine
-    would refuse the mix)."""
+    the pipeline, or a list of modules (forces, post_step) entered by a module's type, the next
+    step: "forces.surface_tension.floor" is the floor of the list's one surface_tension module (a
+    type the list holds twice or not at all is refused, and so is a module's type itself). A
+    preset's own value may not be overridden (the engine would refuse the mix)."""
     keys = path.split(".")
-    node = pipeline
-    for i, k in enumerate(keys[:-1]):
-        if not isinstance(node.get(k), dict):
+    node, i = pipeline, 0
+    while i < len(keys) - 1:
+        child = node.get(keys[i])
+        if isinstance(child, list) and i + 2 < len(keys):
+            typ = keys[i + 1]
+            hits = [m for m in child if isinstance(m, dict) and m.get("type") == typ]
+            if len(hits) != 1:
+                fail(f"{where}: '{path}': {'.'.join(keys[:i + 1])} holds {len(hits)} modules of type '{typ}', "
+                     f"not one (it holds {', '.join(str(m.get('type')) for m in child) or 'none'})")
+            node, i = hits[0], i + 2
+            continue
+        if not isinstance(child, dict):
             fail(f"{where}: '{path}': {'.'.join(keys[:i + 1])} is not an object of the pipeline")
-        node = node[k]
+        node, i = child, i + 1
+    if "type" in node and keys[-1] == "type" and node is not pipeline:
+        fail(f"{where}: '{path}': a module's type is not changed here (name another run file)")
     if pipeline.get("preset") and keys[0] == "integrator":
         fail(f"{where}: '{path}' beside the preset {pipeline['preset']}, which sets the integrator itself")
     node[keys[-1]] = value
@@ -142,7 +155,10 @@ def main():
         sweep["output"] = out
     # Post-step modules the study adds to the sweep only (e.g. break-up, docs/breakup.md): the
     # relaxation stays the run's own, so its relaxed state is the same as in any other study.
-    sweep["post_step"] = sweep.get("post_step", []) + copy.deepcopy(study.get("post_step_add") or [])
+    # (A preset without post-step modules, seed_v1, keeps the sweep without the section.)
+    added = copy.deepcopy(study.get("post_step_add") or [])
+    if added or "post_step" in sweep:
+        sweep["post_step"] = sweep.get("post_step", []) + added
     for where, values in (("sweep_set", study.get("sweep_set")),
                           (f"sweep_set_for.{a.name}", (study.get("sweep_set_for") or {}).get(a.name))):
         for path, value in (values or {}).items():
