@@ -72,14 +72,20 @@ __attribute__((always_inline)) inline void tension_body(
   if (power) {
     // The tension's non-conservative power (spec 6): sum F.v + tension dP/dt
     // = sum_k (tension - T_k) dl_k/dt, dl_k/dt = d_k . (v_k+1 - v_k) / l_k; T_k d_k / l_k = g_k.
+    // Each segment's term in one vectorised loop (the last, which wraps round, on its own),
+    // then their sum in segment order: the values and the order of the one loop they replace.
     double p = 0;
-    if (law.kind != TensionLaw::kConstant)
-      for (int k = 0; k < n; ++k) {
-        const int j = k + 1 < n ? k + 1 : 0;
+    if (law.kind != TensionLaw::kConstant) {
+      double* __restrict term = scratch + 5 * n;
+      const auto power_term = [&](int k, int j) __attribute__((always_inline)) {
         const double dvx = vx[j] - vx[k], dvy = vy[j] - vy[k];
         const double inv_l = l[k] > 0 ? 1 / (l[k] > 0 ? l[k] : 1.0) : 0.0;
-        p += tension * inv_l * (dx[k] * dvx + dy[k] * dvy) - (gx[k] * dvx + gy[k] * dvy);
-      }
+        return tension * inv_l * (dx[k] * dvx + dy[k] * dvy) - (gx[k] * dvx + gy[k] * dvy);
+      };
+      for (int k = 0; k + 1 < n; ++k) term[k] = power_term(k, k + 1);
+      term[n - 1] = power_term(n - 1, 0);
+      for (int k = 0; k < n; ++k) p += term[k];
+    }
     *power = p;
   }
   add_ring_pairs<true>(n, fx, gx);

@@ -16,7 +16,7 @@ struct TensionLaw {
 
 // One bubble's ring forces (compiled for SSE2 alone they were a sixth of a step:
 // docs/performance.md): nodes 0 .. n-1
-// of the ring at x, y; the forces are added to fx, fy; scratch holds 5 n doubles. Surface tension
+// of the ring at x, y; the forces are added to fx, fy; scratch holds 6 n doubles. Surface tension
 // (spec Eq. 1): segment k pulls its nodes together with tension * l_k / l_av (kStretch; scaled by
 // the segment's material weight, spec 4b), with plain `tension` (kConstant), or with the bounded
 // stretch of spec 4c (kBounded). Where power is not null it receives the ring's non-conservative

@@ -53,7 +53,7 @@ class SurfaceTension : public Force {
   void compute(State& s) override {
     const double tension = sigma_ * s.box.depth;
     const int threads = pool_->size();
-    scratch_.prepare(s, threads, 5);
+    scratch_.prepare(s, threads, 6);
     power_.assign(threads, 0.0);
     pool_->run([&](int t) {
       const auto [b0, b1] = ThreadPool::block(s.bubble_count(), t, threads);

@@ -40,7 +40,7 @@ TEST_CASE("ring kernels: every instruction set gives the same bits, and the plai
     std::vector<std::vector<double>> bits;
     double worst = 0;
     for (int n = 3; n <= 70; ++n) {
-      std::vector<double> x(n), y(n), w(n), fx(n, 0.0), fy(n, 0.0), scratch(5 * n);
+      std::vector<double> x(n), y(n), w(n), fx(n, 0.0), fy(n, 0.0), scratch(6 * n);
       std::uniform_real_distribution<double> v(-1, 1);
       for (int k = 0; k < n; ++k) {
         const double a = 2 * M_PI * (k + 0.3 * v(ring_rng)) / n, r = 1e-3 * (1 + 0.1 * v(ring_rng));
