@@ -34,8 +34,29 @@ class Redistribute : public PostStep {
       Scratch& w = scratch_[t];
       w.added = 0;
       const auto [b0, b1] = ThreadPool::block(s.bubble_count(), t, threads);
-      for (std::size_t b = b0; b < b1; ++b) {
-        w.added += bubble(s, int(b), fraction, w);
+      // Four bubbles at a time (their serial sums overlap), then the rest one by one; each
+      // bubble's energy is added, and its weights relaxed, in bubble order (the bubbles share
+      // no data, so relaxing one after its neighbours' redistribution changes nothing).
+      std::size_t b = b0;
+      for (; b + kRingBatch <= b1; b += kRingBatch) {
+        RedistributeRing r[kRingBatch];
+        std::size_t stride = 0;
+        for (int i = 0; i < kRingBatch; ++i) {
+          r[i] = ring(s, int(b) + i, fraction);
+          stride = std::max(stride, 17 * std::size_t(r[i].n) + 10);
+        }
+        if (w.ring.size() < kRingBatch * stride) w.ring.resize(kRingBatch * stride);
+        double added[kRingBatch];
+        redistribute_rings(r, w.ring.data(), stride, added);
+        for (int i = 0; i < kRingBatch; ++i) {
+          w.added += added[i];
+          if (relax > 0) relax_weights(s, int(b) + i, relax);
+        }
+      }
+      for (; b < b1; ++b) {
+        const RedistributeRing r = ring(s, int(b), fraction);
+        if (w.ring.size() < 17 * std::size_t(r.n) + 10) w.ring.resize(17 * std::size_t(r.n) + 10);
+        w.added += redistribute_ring(r, w.ring.data());
         if (relax > 0) relax_weights(s, int(b), relax);
       }
     };
@@ -54,27 +75,26 @@ class Redistribute : public PostStep {
   // One per thread, each on its own cache lines: `added` is written after every bubble, and two
   // threads writing one line would pass it between their cores at every write.
   struct alignas(64) Scratch {
-    std::vector<double> ring;  // 17 n + 10: the kernel's arrays
+    std::vector<double> ring;  // 17 n + 10 per ring of a batch: the kernel's arrays
     double added = 0;
   };
 
-  // Redistributes one bubble (poststep/RedistributeKernel.cc); returns the kinetic energy it put
-  // in (the velocity interpolation). What the moves do to the stored energies (surface, gas,
-  // films) the run loop measures (Simulation::account_step), since only it knows every force.
-  double bubble(State& s, int b, double fraction, Scratch& w) const {
+  // One bubble's ring for the kernel (poststep/RedistributeKernel.cc), which returns the kinetic
+  // energy it put in (the velocity interpolation). What the moves do to the stored energies
+  // (surface, gas, films) the run loop measures (Simulation::account_step), since only it knows
+  // every force.
+  RedistributeRing ring(State& s, int b, double fraction) const {
     auto& n = s.nodes;
     const int first = s.bubbles.first[b], count = s.bubbles.count[b];
-    if (w.ring.size() < 17 * std::size_t(count) + 10) w.ring.resize(17 * std::size_t(count) + 10);
-    const RedistributeRing r{count,
-                             n.x.data() + first,
-                             n.y.data() + first,
-                             n.vx.data() + first,
-                             n.vy.data() + first,
-                             n.segment_weight.data() + first,
-                             n.mass.data() + first,
-                             fraction,
-                             max_step_};
-    return redistribute_ring(r, w.ring.data());
+    return RedistributeRing{count,
+                            n.x.data() + first,
+                            n.y.data() + first,
+                            n.vx.data() + first,
+                            n.vy.data() + first,
+                            n.segment_weight.data() + first,
+                            n.mass.data() + first,
+                            fraction,
+                            max_step_};
   }
 
   // w <- w + relax (1 - w), then rescaled to mean 1 exactly (material is conserved).

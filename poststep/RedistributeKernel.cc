@@ -60,29 +60,49 @@ struct RingScratch {
 };
 
 // Each node's move: towards the even spacing of the outline by `fraction` of its distance
-// from it, at most max_step and a quarter of the segment it moves into.
-__attribute__((always_inline)) inline void plan_moves(const RedistributeRing& r,
-                                                      const RingScratch& w) {
+// from it, at most max_step and a quarter of the segment it moves into. In three parts, so
+// that a batch of rings can run the middle one, the serial prefix sums, interleaved: the
+// segments, then the sums (the spacing and each node's offset from its even place), then the
+// moves.
+__attribute__((always_inline)) inline void segments(const RedistributeRing& r,
+                                                    const RingScratch& w) {
   const int n = r.n;
   const double* __restrict x = r.x, * __restrict y = r.y;
-  double* __restrict ax = w.ax, * __restrict ay = w.ay, * __restrict la = w.la, * __restrict lb = w.lb, * __restrict move = w.move;
+  double* __restrict ax = w.ax, * __restrict ay = w.ay, * __restrict la = w.la, * __restrict lb = w.lb;
   // Segment k - 1 ends at node k: a_k = x_k - x_{k-1}; lb_k = la_{k+1}.
   ax[0] = x[0] - x[n - 1], ay[0] = y[0] - y[n - 1];
   for (int k = 1; k < n; ++k) ax[k] = x[k] - x[k - 1], ay[k] = y[k] - y[k - 1];
   for (int k = 0; k < n; ++k) la[k] = std::sqrt(ax[k] * ax[k] + ay[k] * ay[k]);
   for (int k = 0; k + 1 < n; ++k) lb[k] = la[k + 1];
   lb[n - 1] = la[0];
-  // The scalar prefix sums, in the order of the loop they replace.
-  double perimeter = 0;
-  for (int k = 0; k < n; ++k) perimeter += lb[k];
-  const double spacing = perimeter / n;
-  double arc = 0, mean = 0;
-  for (int k = 0; k < n; ++k) {
-    move[k] = arc - k * spacing;
-    mean += move[k];
-    arc += lb[k];
-  }
-  mean /= n;
+}
+
+// The scalar prefix sums, in the order of the loop they replace, for M rings of n nodes each
+// at once: each ring's sums are its own chain of additions, and the M chains are independent,
+// so the processor overlaps them. Writes each ring's offsets into its move array and returns
+// their means in mean[].
+template <int M>
+__attribute__((always_inline)) inline void offsets(int n, const RingScratch* const* w,
+                                                   double* mean) {
+  double perimeter[M], spacing[M], arc[M];
+  for (int i = 0; i < M; ++i) perimeter[i] = 0, arc[i] = 0, mean[i] = 0;
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < M; ++i) perimeter[i] += w[i]->lb[k];
+  for (int i = 0; i < M; ++i) spacing[i] = perimeter[i] / n;
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < M; ++i) {
+      w[i]->move[k] = arc[i] - k * spacing[i];
+      mean[i] += w[i]->move[k];
+      arc[i] += w[i]->lb[k];
+    }
+  for (int i = 0; i < M; ++i) mean[i] /= n;
+}
+
+__attribute__((always_inline)) inline void moves(const RedistributeRing& r, const RingScratch& w,
+                                                 double mean) {
+  const int n = r.n;
+  const double* __restrict la = w.la, * __restrict lb = w.lb;
+  double* __restrict move = w.move;
   const double fraction = r.fraction, max_step = r.max_step;
   for (int k = 0; k < n; ++k) {
     const double d = fraction * (mean - move[k]);
@@ -156,11 +176,11 @@ __attribute__((always_inline)) inline void move_nodes(const RedistributeRing& r,
   }
 }
 
-__attribute__((always_inline)) inline double ring_body(const RedistributeRing& r,
-                                                       double* __restrict scratch) {
+// After the moves: the new places and velocities, the weights handed over, the places and
+// velocities written back.
+__attribute__((always_inline)) inline void apply_moves(const RedistributeRing& r,
+                                                       const RingScratch& w) {
   const int n = r.n;
-  const RingScratch w(scratch, n);
-  plan_moves(r, w);
   pad_copies(r, w);
   move_nodes(r, w);
   // Segment k's weight: node k's change, then node k + 1's (for segment n - 1, node 0's first:
@@ -171,22 +191,73 @@ __attribute__((always_inline)) inline double ring_body(const RedistributeRing& r
   const std::size_t bytes = sizeof(double) * std::size_t(n);
   std::memcpy(r.x, w.nx, bytes), std::memcpy(r.y, w.ny, bytes);
   std::memcpy(r.vx, w.nvx, bytes), std::memcpy(r.vy, w.nvy, bytes);
+}
+
+__attribute__((always_inline)) inline double ring_body(const RedistributeRing& r,
+                                                       double* __restrict scratch) {
+  const int n = r.n;
+  const RingScratch w(scratch, n);
+  const RingScratch* ws[1] = {&w};
+  double mean[1];
+  segments(r, w);
+  offsets<1>(n, ws, mean);
+  moves(r, w, mean[0]);
+  apply_moves(r, w);
   double added = 0;
   for (int k = 0; k < n; ++k) added += w.ke[k];
   return added;
 }
 
+// kRingBatch rings of one node count at once (ring_body's values for each, the serial sums of
+// the rings interleaved): ring i's scratch at scratch + i * stride, its kinetic energy in added[i].
+__attribute__((always_inline)) inline void rings_body(const RedistributeRing* r,
+                                                      double* __restrict scratch,
+                                                      std::size_t stride, double* added) {
+  static_assert(kRingBatch == 4, "the scratch views below are written out for four rings");
+  const int n = r[0].n;
+  const RingScratch w[kRingBatch] = {
+      {scratch, n}, {scratch + stride, n}, {scratch + 2 * stride, n}, {scratch + 3 * stride, n}};
+  const RingScratch* ws[kRingBatch] = {&w[0], &w[1], &w[2], &w[3]};
+  double mean[kRingBatch];
+  for (int i = 0; i < kRingBatch; ++i) segments(r[i], w[i]);
+  offsets<kRingBatch>(n, ws, mean);
+  for (int i = 0; i < kRingBatch; ++i) moves(r[i], w[i], mean[i]), apply_moves(r[i], w[i]);
+  double sum[kRingBatch];
+  for (int i = 0; i < kRingBatch; ++i) sum[i] = 0;
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < kRingBatch; ++i) sum[i] += w[i].ke[k];
+  for (int i = 0; i < kRingBatch; ++i) added[i] = sum[i];
+}
+
 using RingFn = double (*)(const RedistributeRing&, double*);
+using RingsFn = void (*)(const RedistributeRing*, double*, std::size_t, double*);
 // The readable build (DYSMAL_SIMD=reference) is the same body, one node at a time.
 DYSMAL_SCALAR_BUILD(ring, ring_body, double, (const RedistributeRing& r, double* scratch),
                     (r, scratch))
 DYSMAL_VECTOR_BUILDS(RingFn, kRing, ring, ring_body, ring_reference, double,
                      (const RedistributeRing& r, double* scratch), (r, scratch));
+DYSMAL_SCALAR_BUILD(rings, rings_body, void,
+                    (const RedistributeRing* r, double* scratch, std::size_t stride, double* added),
+                    (r, scratch, stride, added))
+DYSMAL_VECTOR_BUILDS(RingsFn, kRings, rings, rings_body, rings_reference, void,
+                     (const RedistributeRing* r, double* scratch, std::size_t stride,
+                      double* added),
+                     (r, scratch, stride, added));
 
 }  // namespace
 
 double redistribute_ring(const RedistributeRing& r, double* scratch) {
   return simd::pick(kRing)(r, scratch);
+}
+
+void redistribute_rings(const RedistributeRing* r, double* scratch, std::size_t stride,
+                        double* added) {
+  for (int i = 1; i < kRingBatch; ++i)
+    if (r[i].n != r[0].n) {  // rings of other sizes: one at a time
+      for (int j = 0; j < kRingBatch; ++j) added[j] = redistribute_ring(r[j], scratch + j * stride);
+      return;
+    }
+  simd::pick(kRings)(r, scratch, stride, added);
 }
 
 }  // namespace dysmal

@@ -5,6 +5,8 @@
 // replaced (tests/test_redistribute.cc checks them against it).
 #pragma once
 
+#include <cstddef>
+
 namespace dysmal {
 
 struct RedistributeRing {
@@ -17,5 +19,13 @@ struct RedistributeRing {
 
 // Scratch of 17 n + 10 doubles. Returns the kinetic energy the velocity interpolation put in (J).
 double redistribute_ring(const RedistributeRing& r, double* scratch);
+
+// kRingBatch rings at once, each with redistribute_ring's values (the same bits): ring i's
+// scratch (17 n_i + 10 doubles) at scratch + i * stride, the energy it put in at added[i]. Rings
+// of one node count run their serial sums interleaved, which the processor overlaps; others
+// run one at a time.
+constexpr int kRingBatch = 4;
+void redistribute_rings(const RedistributeRing* r, double* scratch, std::size_t stride,
+                        double* added);
 
 }  // namespace dysmal

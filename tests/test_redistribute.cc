@@ -277,3 +277,66 @@ TEST_CASE("redistribution kernel: every instruction set gives the bits of the sc
   simd::select(std::getenv("DYSMAL_SIMD") ? std::getenv("DYSMAL_SIMD") : "avx512") ||
       simd::select("avx2") || simd::select("sse2");
 }
+
+TEST_CASE("redistribution kernel: a batch of four rings gives each ring's bits alone") {
+  // Four rings of one node count (their serial sums interleaved) and four of different counts
+  // (run one at a time): every position, velocity, weight and energy must be the bits that
+  // redistribute_ring gives each ring on its own, in every instruction set.
+  for (const char* isa : {"sse2", "avx2", "avx512", "reference"}) {
+    if (!simd::select(isa)) continue;
+    CAPTURE(std::string(isa));
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (const std::vector<int>& counts : std::vector<std::vector<int>>{
+             {3, 3, 3, 3}, {17, 17, 17, 17}, {40, 40, 40, 40}, {40, 41, 40, 39}, {9, 70, 12, 33}})
+      for (double fraction : {0.02, 0.5}) {
+        State s;
+        for (int n : counts) {
+          std::vector<Vec2> ring, v;
+          for (int k = 0; k < n; ++k) {
+            const double a = 2 * M_PI * (k + 0.4 * u(rng)) / n, r = 1e-3 * (1 + 0.05 * u(rng));
+            ring.push_back({0.01 + r * std::cos(a), 0.005 + r * std::sin(a)});
+            v.push_back({u(rng), u(rng)});
+          }
+          s.add_bubble(ring, v, 1e-3, 1);
+        }
+        s.materials.mass_current = false;
+        s.update_masses();
+        for (double& w : s.nodes.segment_weight) w = 1 + 0.3 * u(rng);
+        State alone = s;
+        auto ring_of = [&](State& st, int b) {
+          const int f = st.bubbles.first[b];
+          return RedistributeRing{st.bubbles.count[b],
+                                  st.nodes.x.data() + f,
+                                  st.nodes.y.data() + f,
+                                  st.nodes.vx.data() + f,
+                                  st.nodes.vy.data() + f,
+                                  st.nodes.segment_weight.data() + f,
+                                  st.nodes.mass.data() + f,
+                                  fraction,
+                                  2e-5};
+        };
+        const std::size_t stride = 17 * 70 + 10;
+        std::vector<double> scratch(kRingBatch * stride);
+        RedistributeRing batch[kRingBatch];
+        for (int i = 0; i < kRingBatch; ++i) batch[i] = ring_of(s, i);
+        double added[kRingBatch];
+        redistribute_rings(batch, scratch.data(), stride, added);
+        long long differ = 0;
+        for (int i = 0; i < kRingBatch; ++i) {
+          const double one = redistribute_ring(ring_of(alone, i), scratch.data());
+          differ += !testing::same_bits(one, added[i]);
+        }
+        for (std::size_t k = 0; k < s.node_count(); ++k)
+          for (auto [a, b] : {std::pair{s.nodes.x[k], alone.nodes.x[k]},
+                              {s.nodes.y[k], alone.nodes.y[k]},
+                              {s.nodes.vx[k], alone.nodes.vx[k]},
+                              {s.nodes.vy[k], alone.nodes.vy[k]},
+                              {s.nodes.segment_weight[k], alone.nodes.segment_weight[k]}})
+            differ += !testing::same_bits(a, b);
+        CHECK(differ == 0);
+      }
+  }
+  simd::select(std::getenv("DYSMAL_SIMD") ? std::getenv("DYSMAL_SIMD") : "avx512") ||
+      simd::select("avx2") || simd::select("sse2");
+}
