@@ -211,27 +211,48 @@ FilmTally FilmLoop::evaluate_groups(const State& s, const ContactParams& p, cons
   return tally;
 }
 
-// Pass 2c for contacts [c0, c1): the tally and the sums, contact by contact in order.
+// Pass 2c for contacts [c0, c1): the tally and the sums, contact by contact in order. The
+// tally's sums are kept in locals and the arrays read through local pointers: a store to the
+// force arrays could otherwise be the tally's own memory (both are doubles), and the compiler
+// would store each sum and reload each array's address after every addition.
 void FilmLoop::tally_contacts(const Scratch& w, const ChunkForces& f, std::size_t c0,
                               std::size_t c1, FilmTally& tally, double* fx, double* fy) const {
+  const int* __restrict node = w.node.data();
+  const int* __restrict seg = w.segment.data();
+  const int* __restrict end = w.end.data();
+  const int* __restrict prev = prev_.data();
+  const int* __restrict next = next_.data();
+  const double* __restrict inside = f.inside.data();
+  const double* __restrict gap = f.gap.data();
+  const double* __restrict dissipated = f.dissipated.data();
+  const double* __restrict energy = f.energy.data();
+  const double* __restrict node_x = f.node_x.data(), * __restrict node_y = f.node_y.data();
+  const double* __restrict prev_x = f.prev_x.data(), * __restrict prev_y = f.prev_y.data();
+  const double* __restrict next_x = f.next_x.data(), * __restrict next_y = f.next_y.data();
+  const double* __restrict s0_x = f.s0_x.data(), * __restrict s0_y = f.s0_y.data();
+  const double* __restrict s1_x = f.s1_x.data(), * __restrict s1_y = f.s1_y.data();
+  long long contacts = tally.contacts;
+  double min_film = tally.min_film, dissipated_sum = tally.dissipated, energy_sum = tally.energy;
   for (std::size_t c = c0, q = 0; c < c1; ++c, ++q) {
-    const int i = w.node[c], j = w.segment[c], j1 = w.end[c];
-    if (f.inside[q] != 0) {
+    const int i = node[c], j = seg[c], j1 = end[c];
+    if (inside[q] != 0) {
       if (!tally.crossing) tally.crossing = std::make_pair(i, w.other[c]);
       continue;
     }
-    ++tally.contacts;
-    tally.min_film = std::min(tally.min_film, f.gap[q]);
-    tally.dissipated += f.dissipated[q];
-    tally.energy += f.energy[q];
+    ++contacts;
+    min_film = std::min(min_film, gap[q]);
+    dissipated_sum += dissipated[q];
+    energy_sum += energy[q];
     if (!fx) continue;
-    const int ip = prev_[i], in_ = next_[i];
-    fx[i] += f.node_x[q], fy[i] += f.node_y[q];
-    fx[ip] += f.prev_x[q], fy[ip] += f.prev_y[q];
-    fx[in_] += f.next_x[q], fy[in_] += f.next_y[q];
-    fx[j] += f.s0_x[q], fy[j] += f.s0_y[q];
-    fx[j1] += f.s1_x[q], fy[j1] += f.s1_y[q];
+    const int ip = prev[i], in_ = next[i];
+    fx[i] += node_x[q], fy[i] += node_y[q];
+    fx[ip] += prev_x[q], fy[ip] += prev_y[q];
+    fx[in_] += next_x[q], fy[in_] += next_y[q];
+    fx[j] += s0_x[q], fy[j] += s0_y[q];
+    fx[j1] += s1_x[q], fy[j1] += s1_y[q];
   }
+  tally.contacts = contacts, tally.min_film = min_film;
+  tally.dissipated = dissipated_sum, tally.energy = energy_sum;
 }
 
 FilmTally FilmLoop::evaluate(const State& s, const ContactParams& p, ThreadPool* pool,
