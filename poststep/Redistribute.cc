@@ -43,7 +43,7 @@ class Redistribute : public PostStep {
         std::size_t stride = 0;
         for (int i = 0; i < kRingBatch; ++i) {
           r[i] = ring(s, int(b) + i, fraction);
-          stride = std::max(stride, 17 * std::size_t(r[i].n) + 10);
+          stride = std::max(stride, ring_scratch(r[i].n));
         }
         if (w.ring.size() < kRingBatch * stride) w.ring.resize(kRingBatch * stride);
         double added[kRingBatch];
@@ -55,7 +55,7 @@ class Redistribute : public PostStep {
       }
       for (; b < b1; ++b) {
         const RedistributeRing r = ring(s, int(b), fraction);
-        if (w.ring.size() < 17 * std::size_t(r.n) + 10) w.ring.resize(17 * std::size_t(r.n) + 10);
+        if (w.ring.size() < ring_scratch(r.n)) w.ring.resize(ring_scratch(r.n));
         w.added += redistribute_ring(r, w.ring.data());
         if (relax > 0) relax_weights(s, int(b), relax);
       }
@@ -75,7 +75,7 @@ class Redistribute : public PostStep {
   // One per thread, each on its own cache lines: `added` is written after every bubble, and two
   // threads writing one line would pass it between their cores at every write.
   struct alignas(64) Scratch {
-    std::vector<double> ring;  // 17 n + 10 per ring of a batch: the kernel's arrays
+    std::vector<double> ring;  // ring_scratch(n) per ring of a batch: the kernel's arrays
     double added = 0;
   };
 

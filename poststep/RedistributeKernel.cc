@@ -26,14 +26,10 @@ struct RingScratch {
         la(s + 2 * n),
         lb(s + 3 * n),
         move(s + 4 * n),
-        nx(s + 5 * n),
-        ny(s + 6 * n),
-        nvx(s + 7 * n),
-        nvy(s + 8 * n),
-        give(s + 9 * n),
-        take(s + 10 * n),
-        ke(s + 11 * n),
-        px(s + 12 * n),
+        give(s + 5 * n),
+        take(s + 6 * n),
+        ke(s + 7 * n),
+        px(s + 8 * n),
         py(px + (n + 2)),
         pvx(py + (n + 2)),
         pvy(pvx + (n + 2)),
@@ -43,15 +39,12 @@ struct RingScratch {
   double* __restrict la;    // |x_k - x_{k-1}|: segment k - 1's length
   double* __restrict lb;    // segment k's length
   double* __restrict move;  // node k's move along the outline
-  double* __restrict nx;    // new places and velocities
-  double* __restrict ny;
-  double* __restrict nvx;
-  double* __restrict nvy;
   double* __restrict give;  // node k's change to segment k's weight
   double* __restrict take;  // node k's change to segment k - 1's weight
   double* __restrict ke;    // node k's change of kinetic energy
   // Ring copies padded with one neighbour at each end (p*[k + 1] is node k), so that one loop
-  // without wrap-around reads each node's neighbours.
+  // without wrap-around reads each node's neighbours, and writes the new places and velocities
+  // into the ring itself.
   double* __restrict px;
   double* __restrict py;
   double* __restrict pvx;
@@ -142,7 +135,7 @@ __attribute__((always_inline)) inline void move_nodes(const RedistributeRing& r,
   const double* __restrict mass = r.mass, * __restrict ax = w.ax, * __restrict ay = w.ay, * __restrict la = w.la, * __restrict lb = w.lb, * __restrict move = w.move;
   const double* __restrict px = w.px, * __restrict py = w.py, * __restrict pvx = w.pvx, * __restrict pvy = w.pvy, * __restrict pw = w.pw;
   // Written: the new places and velocities, the weights' changes, the kinetic energy's.
-  double* __restrict nx = w.nx, * __restrict ny = w.ny, * __restrict nvx = w.nvx, * __restrict nvy = w.nvy;
+  double* __restrict nx = r.x, * __restrict ny = r.y, * __restrict nvx = r.vx, * __restrict nvy = r.vy;
   double* __restrict give = w.give, * __restrict take = w.take, * __restrict ke = w.ke;
 #pragma GCC ivdep
   for (int k = 0; k < n; ++k) {
@@ -176,8 +169,8 @@ __attribute__((always_inline)) inline void move_nodes(const RedistributeRing& r,
   }
 }
 
-// After the moves: the new places and velocities, the weights handed over, the places and
-// velocities written back.
+// After the moves: the new places and velocities (written into the ring: move_nodes reads
+// only the padded copies), the weights handed over.
 __attribute__((always_inline)) inline void apply_moves(const RedistributeRing& r,
                                                        const RingScratch& w) {
   const int n = r.n;
@@ -188,9 +181,6 @@ __attribute__((always_inline)) inline void apply_moves(const RedistributeRing& r
   double* __restrict weight = r.weight;
   for (int k = 0; k + 1 < n; ++k) weight[k] = (weight[k] + w.give[k]) + w.take[k + 1];
   weight[n - 1] = (weight[n - 1] + w.take[0]) + w.give[n - 1];
-  const std::size_t bytes = sizeof(double) * std::size_t(n);
-  std::memcpy(r.x, w.nx, bytes), std::memcpy(r.y, w.ny, bytes);
-  std::memcpy(r.vx, w.nvx, bytes), std::memcpy(r.vy, w.nvy, bytes);
 }
 
 __attribute__((always_inline)) inline double ring_body(const RedistributeRing& r,

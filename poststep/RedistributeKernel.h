@@ -17,12 +17,18 @@ struct RedistributeRing {
   double max_step = 0;  // m, the largest move of one application
 };
 
-// Scratch of 17 n + 10 doubles. Returns the kinetic energy the velocity interpolation put in (J).
+// The scratch one ring of n nodes needs, in doubles.
+constexpr std::size_t ring_scratch(int n) {
+  return 13 * std::size_t(n) + 10;
+}
+
+// Scratch of ring_scratch(n) doubles. Returns the kinetic energy the velocity interpolation put
+// in (J).
 double redistribute_ring(const RedistributeRing& r, double* scratch);
 
 // kRingBatch rings at once, each with redistribute_ring's values (the same bits): ring i's
-// scratch (17 n_i + 10 doubles) at scratch + i * stride, the energy it put in at added[i]. Rings
-// of one node count run their serial sums interleaved, which the processor overlaps; others
+// scratch (ring_scratch(n_i) doubles) at scratch + i * stride, the energy it put in at added[i].
+// Rings of one node count run their serial sums interleaved, which the processor overlaps; others
 // run one at a time.
 constexpr int kRingBatch = 4;
 void redistribute_rings(const RedistributeRing* r, double* scratch, std::size_t stride,

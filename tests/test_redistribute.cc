@@ -245,7 +245,7 @@ TEST_CASE("redistribution kernel: every instruction set gives the bits of the sc
         reference.max_step_ = 2e-5;
         testing::ReferenceRedistribute::Scratch rs;
         const double ref_added = reference.bubble(ref, 0, fraction, rs);
-        std::vector<double> scratch(17 * n + 10);
+        std::vector<double> scratch(ring_scratch(n));
         const RedistributeRing r{n,
                                  s.nodes.x.data(),
                                  s.nodes.y.data(),
@@ -316,7 +316,7 @@ TEST_CASE("redistribution kernel: a batch of four rings gives each ring's bits a
                                   fraction,
                                   2e-5};
         };
-        const std::size_t stride = 17 * 70 + 10;
+        const std::size_t stride = ring_scratch(70);
         std::vector<double> scratch(kRingBatch * stride);
         RedistributeRing batch[kRingBatch];
         for (int i = 0; i < kRingBatch; ++i) batch[i] = ring_of(s, i);
