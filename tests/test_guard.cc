@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
+#include <random>
 
 #include "engine/Geometry.h"
 #include "engine/Output.h"
@@ -294,4 +296,37 @@ TEST_CASE("the guard names a fold as a fold and a crossing without one as a sque
     CHECK_FALSE(fold->by_angle);
     CHECK(fold->weight == 5);
   }
+}
+
+TEST_CASE("self-intersection: the first crossing pair is the one every pair's test finds") {
+  // Crumpled rings of 3 to 60 nodes (random radii and angles, many crossing themselves): the
+  // guard's answer must be the first pair (i, j), in the order i, then j > i + 1, whose segments
+  // intersect by segments_intersect alone, without the bounding boxes the guard tests first.
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  int crossing = 0, clean = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = 3 + trial % 58;
+    const double crumple = trial % 4 == 0 ? 0.0 : u(rng);
+    std::vector<Vec2> ring;
+    for (int k = 0; k < n; ++k) {
+      const double a = 2 * M_PI * (k + crumple * 3 * (u(rng) - 0.5)) / n;
+      const double r = 1e-3 * (1 + crumple * (u(rng) - 0.5));
+      ring.push_back({r * std::cos(a), r * std::sin(a)});
+    }
+    State s;
+    s.add_bubble(ring, {}, 1e-3, 1);
+    std::optional<std::pair<int, int>> want;
+    for (int i = 0; i < n && !want; ++i)
+      for (int j = i + 2; j < n && !want; ++j) {
+        if (i == 0 && j == n - 1) continue;
+        if (segments_intersect(ring[i], ring[(i + 1) % n], ring[j], ring[(j + 1) % n]))
+          want = std::make_pair(i, j);
+      }
+    const auto got = bubble_self_intersection(s, 0);
+    CHECK(got == want);
+    (want ? crossing : clean) += 1;
+  }
+  CHECK(crossing > 50);  // the trials exercise both answers
+  CHECK(clean > 50);
 }
