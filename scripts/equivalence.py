@@ -52,7 +52,7 @@ import time
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
 from flow_curve import MIN_RISE  # noqa: E402
-from study_csv import read_csv, series_path  # noqa: E402
+from study_csv import open_text, read_csv, series_path  # noqa: E402
 from dysmal.analysis import block_standard_error, layering_contrast  # noqa: E402  (study_csv puts python/ on the path)
 from study_csv import MissingSeries, derived  # noqa: E402
 
@@ -125,10 +125,10 @@ def prepare(out, shear, threads, holds):
         state = os.path.join(out, f"relax_{run}", "relaxed_state.json")
         if os.path.exists(state):
             continue
-        kept = os.path.join(STUDY, f"relax_{run}", "relaxed_state.json")
+        kept = series_path(os.path.join(STUDY, f"relax_{run}", "relaxed_state.json"))  # plain or .gz
         os.makedirs(os.path.dirname(state), exist_ok=True)
-        if os.path.exists(kept):
-            with open(kept) as f, open(state, "w") as g:
+        if kept:
+            with open_text(kept) as f, open(state, "w") as g:
                 g.write(f.read())
             say(f"run {run}: the study's relaxed state")
             continue

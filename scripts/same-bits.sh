@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 old=$(readlink -f "$1") new=$(readlink -f "$2") steps=${3:-5000} threads=${4:-1}
-state=$(readlink -f workflow/results/top_decade/relax_V/relaxed_state.json)
+state=$(readlink -f workflow/results/top_decade/relax_V/relaxed_state.json.gz)
 [ -f "$state" ] || { echo "same-bits: $state is missing (git checkout it)" >&2; exit 2; }
 work=$(mktemp -d /tmp/same-bits.XXXXXX)
 /usr/bin/python3 - "$state" "$steps" "$work/pipeline.json" <<'PY'

@@ -147,7 +147,7 @@ def main():
         out = subprocess.run([shear, "--config", relax, "--check"], capture_output=True, text=True)
         check(out.returncode == 0, f"sweep_set: {name}: shear --check refused the relaxation: {out.stderr.strip()}")
         # the sweep, from a relaxed state of the study that exists (the test's own is not made)
-        s["scene"]["state"] = os.path.join(ROOT, "workflow/results/top_decade/relax_IV/relaxed_state.json")
+        s["scene"]["state"] = os.path.join(ROOT, "workflow/results/top_decade/relax_IV/relaxed_state.json.gz")
         checked = os.path.join(work, f"m_{name}_sweep_checked.json")
         with open(checked, "w") as f:
             json.dump(s, f)

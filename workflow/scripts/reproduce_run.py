@@ -26,6 +26,7 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from finish_runs import prefix_digests, read_text  # noqa: E402
+from study_csv import open_text, series_path  # noqa: E402
 
 
 def fail(msg, code=2):
@@ -100,15 +101,17 @@ def main():
     short = name[4:]
     relax_dir = os.path.join(work, f"relax_{short}")
     log = os.path.join(work, "reproduce.log")
-    state = os.path.join(results, f"relax_{short}", "relaxed_state.json")
-    if os.path.exists(state):
+    state = series_path(os.path.join(results, f"relax_{short}", "relaxed_state.json"))  # plain or .gz
+    if state:
         os.makedirs(relax_dir, exist_ok=True)
-        shutil.copy(state, os.path.join(relax_dir, "relaxed_state.json"))
+        with open_text(state) as f, open(os.path.join(relax_dir, "relaxed_state.json"), "w") as g:
+            g.write(f.read())
         print(f"reproduce_run.py: from the study's relaxed state {state}")
     else:
         relax = os.path.join(results, "pipelines", f"run_{short}_relax.json")
         if not os.path.exists(relax):
-            fail(f"neither {state} nor {relax}: nothing to start the run from")
+            fail(f"neither {os.path.join(results, f'relax_{short}', 'relaxed_state.json')}[.gz] nor {relax}: "
+                 "nothing to start the run from")
         print(f"reproduce_run.py: relaxing anew with {relax} ({threads} threads)")
         if run_cmd([a.shear, "--config", relax, "--out", relax_dir, "--overwrite", "--relax-only",
                     "--threads", str(threads)], log) != 0:
