@@ -100,6 +100,9 @@ if(DYSMAL_PYTHON3)
   # Regions A and B: the Herschel-Bulkley fit, its intervals and the S step on a made-up summary.
   python_check("study analysis: slow_flow.py fits a known Herschel-Bulkley curve and finds a known S step"
                slow_flow_check.py WORK)
+  # Region D's causes: region_d_causes.py on a made-up study with known differences and a stop.
+  python_check("study analysis: region_d_causes.py gives a made-up causes study's differences and its stop"
+               region_d_causes_check.py WORK)
   # Every hold's steadiness in a study's summary: a ramp and a constant with known halves.
   python_check("study summary: summarize.py gives each hold's halves test and drift as by hand"
                summarize_check.py WORK)
