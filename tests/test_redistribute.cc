@@ -51,6 +51,17 @@ double spacing_ratio(const State& s) {
 double regular_area() {
   return 0.5 * kN * kR * kR * std::sin(2 * M_PI / kN);
 }
+// Adds an uneven ring of n nodes (angles and radii jittered, random velocities) to s.
+void add_uneven_ring(State& s, int n, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Vec2> ring, v;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * M_PI * (k + 0.4 * u(rng)) / n, r = 1e-3 * (1 + 0.05 * u(rng));
+    ring.push_back({0.01 + r * std::cos(a), 0.005 + r * std::sin(a)});
+    v.push_back({u(rng), u(rng)});
+  }
+  s.add_bubble(ring, v, 1e-3, 1);
+}
 }  // namespace
 
 TEST_CASE("redistribution: a regular polygon stays put") {
@@ -227,13 +238,7 @@ TEST_CASE("redistribution kernel: every instruction set gives the bits of the sc
     for (int n = 3; n <= 70; ++n)
       for (double fraction : {0.02, 0.5}) {
         State s;
-        std::vector<Vec2> ring, v;
-        for (int k = 0; k < n; ++k) {
-          const double a = 2 * M_PI * (k + 0.4 * u(rng)) / n, r = 1e-3 * (1 + 0.05 * u(rng));
-          ring.push_back({0.01 + r * std::cos(a), 0.005 + r * std::sin(a)});
-          v.push_back({u(rng), u(rng)});
-        }
-        s.add_bubble(ring, v, 1e-3, 1);
+        add_uneven_ring(s, n, rng);
         s.materials.mass_current = false;
         s.update_masses();
         double sum = 0;
@@ -291,15 +296,7 @@ TEST_CASE("redistribution kernel: a batch of four rings gives each ring's bits a
              {3, 3, 3, 3}, {17, 17, 17, 17}, {40, 40, 40, 40}, {40, 41, 40, 39}, {9, 70, 12, 33}})
       for (double fraction : {0.02, 0.5}) {
         State s;
-        for (int n : counts) {
-          std::vector<Vec2> ring, v;
-          for (int k = 0; k < n; ++k) {
-            const double a = 2 * M_PI * (k + 0.4 * u(rng)) / n, r = 1e-3 * (1 + 0.05 * u(rng));
-            ring.push_back({0.01 + r * std::cos(a), 0.005 + r * std::sin(a)});
-            v.push_back({u(rng), u(rng)});
-          }
-          s.add_bubble(ring, v, 1e-3, 1);
-        }
+        for (int n : counts) add_uneven_ring(s, n, rng);
         s.materials.mass_current = false;
         s.update_masses();
         for (double& w : s.nodes.segment_weight) w = 1 + 0.3 * u(rng);
