@@ -12,6 +12,10 @@
 # Each sweep checkpoints every 0.1 s and resumes (workflow/scripts/sweep.sh); commit the results
 # folder, checkpoints included, between sessions, and bring each finished run under the results
 # policy (workflow/scripts/finish_runs.py).
+# Runs V_s2 and V_s3 finished on 2026-12-24 (00aa4d4's engine, build-rd/) and are under the
+# policy; IV_s3 is still to run. The workflow then remakes study_summary.csv but not the manifest
+# (its inputs are ancient): afterwards run workflow/scripts/finish_runs.py --results
+# workflow/results/region_d so that the manifest lists IV_s3 too.
 name: region_d
 results: workflow/results/region_d
 runs: [IV_s3, V_s2, V_s3]
@@ -20,6 +24,10 @@ run_file_for: {IV_s3: IV, V_s2: V, V_s3: V}
 foam_for: {IV_s3: {seed: 3}, V_s2: {seed: 2}, V_s3: {seed: 3}}
 snapshot_run: V_s2
 layering_run: V_s2
+# Its tables and figure are workflow/scripts/region_d.py's (the trajectories with the top decade's
+# III, IV and V), not the six-run Figs. 2-5, whose Fig. 4 wants snapshots this protocol does not
+# take (the end of the last hold): the study ends at its summary and manifest.
+figures: none
 preset: seed
 threads: 1            # two runs side by side on 2 cores
 output: {compress: true, precision: 9}
