@@ -53,7 +53,8 @@ def stop_line(run_dir):
             if m:
                 reached = float(m.group(1))
             if "[error]" in line or "[critical]" in line:
-                error = line.split("] ", 2)[-1].strip()
+                # the guard's finding, not its guess at the cause nor where the last state went
+                error = line.split("] ", 2)[-1].strip().split(" Likely cause")[0]
     return reached, error
 
 
