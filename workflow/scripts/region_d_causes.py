@@ -17,8 +17,11 @@ import os
 import re
 import sys
 
-from study_csv import read_csv
+from study_csv import MissingSeries, derived, read_csv
 from dysmal.analysis import _f  # noqa: E402  (study_csv puts python/ on the path)
+
+
+TRANSIENT = 0.25  # s: the studies' transient, left out of every hold's means
 
 
 def load(run_dir):
@@ -42,20 +45,40 @@ def setting(run_dir):
 
 
 def stop_line(run_dir):
-    """(the time the sweep reached, its last error line) from sweep.log; (None, None) without one."""
+    """(the time the sweep reached, or where its last error line says it stopped; that line) from
+    sweep.log; (None, None) without one."""
     path = os.path.join(run_dir, "sweep.log")
     if not os.path.exists(path):
         return None, None
-    reached, error = None, None
+    reached, error, stopped_at = None, None, None
     with open(path, errors="replace") as f:
         for line in f:
             m = re.search(r"\bt = ([0-9.eE+-]+) s", line)
-            if m:
-                reached = float(m.group(1))
             if "[error]" in line or "[critical]" in line:
                 # the guard's finding, not its guess at the cause nor where the last state went
                 error = line.split("] ", 2)[-1].strip().split(" Likely cause")[0]
+                stopped_at = float(m.group(1)) if m else None
+            elif m:
+                reached = float(m.group(1))
+    if error is not None and stopped_at is not None:  # a retry resumes before the stop and stops there again
+        return stopped_at, error
     return reached, error
+
+
+def window_means(run_dir, t0, t1):
+    """A stopped run's means over (t0, t1]: wall stress (Pa), S and a/b - 1, from its series while
+    they are there, else from its derived.json.gz; None if neither."""
+    def compute():
+        def mean(name, col):
+            v = [float(r[col]) for r in read_csv(os.path.join(run_dir, name)) if t0 < float(r["time"]) <= t1]
+            return sum(v) / len(v) if v else float("nan")
+        return {"stress": mean("wall_stress.csv", "stress_mean"), "S": mean("deformation.csv", "nematic_order"),
+                "deformation": mean("deformation.csv", "deformation")}
+    try:
+        return derived(run_dir, f"region_d_causes.window t0={t0!r} t1={t1!r}", ["wall_stress.csv", "deformation.csv"],
+                       compute)
+    except MissingSeries:
+        return None
 
 
 def pct(a, b):
@@ -100,11 +123,23 @@ def main():
                   f"{ratio:.3f} ({ratio - bratio:+.3f}) | {share:+.3f} ({bshare:+.3f}) | {_f(r, 'budget_closure'):.3f} |")
         reached, error = stop_line(d)
         finished = any(os.path.exists(os.path.join(d, n)) for n in ("final_state.json", "final_state.json.gz"))
+        if not finished and error and reached and reached > TRANSIENT and not rows:
+            # stopped in its first hold: its means from the transient to the stop, beside the
+            # reference's whole-hold values (another window: the reference's series are not kept)
+            first = ref[0]
+            m = window_means(d, TRANSIENT, reached)
+            if m:
+                scale = _f(first, "stress_dimless") / _f(first, "shear_stress")
+                print(f"| {run} | {what} | {_f(first, 'wall_shear_rate'):.4g} (t = {TRANSIENT:g}-{reached:g} s, "
+                      f"before the stop) | {m['stress'] * scale:.3f} ({pct(m['stress'] * scale, _f(first, 'stress_dimless'))}) | "
+                      f"{m['S']:.3f} ({m['S'] - _f(first, 'nematic_order'):+.3f}) | "
+                      f"{m['deformation']:.3f} ({pct(m['deformation'], _f(first, 'deformation'))}) | | | |")
         ends.append((run, what, len(rows), finished, reached, error))
     print("\n| run | setting | holds done | to the end | where it stopped |")
     print("|---|---|---|---|---|")
     for run, what, n, finished, reached, error in ends:
-        where = "" if finished else (f"t = {reached:g} s: {error}" if error else
+        at = f"t = {reached:g} s" if reached is not None else "at an unknown time"
+        where = "" if finished else (f"{at}: {error}" if error else
                                      f"under way (t = {reached:g} s)" if reached is not None else "not started")
         print(f"| {run} | {what} | {n} | {'yes' if finished else 'no'} | {where} |")
 
