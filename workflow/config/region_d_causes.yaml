@@ -21,7 +21,11 @@
 #   nice -n 19 snakemake --cores 2 --config study=workflow/config/region_d_causes.yaml
 name: region_d_causes
 results: workflow/results/region_d_causes
-runs: [V_floor050, V_floor065, V_cap2, V_cap10, V_redist_half, V_redist_quarter, V_stretch, V_v1]
+# V_floor050 and V_cap10 ran on 2026-12-24 and the guard stopped each in its 116 1/s hold (at
+# t = 0.141 s a film squeezed through; at t = 0.793 s an outline folded: docs/study.md, "What
+# sets region D"): results, kept in their run folders (log and last valid state), and no longer
+# in `runs`, so that the workflow does not run them again (each stop repeats to the bit).
+runs: [V_floor065, V_cap2, V_redist_half, V_redist_quarter, V_stretch, V_v1]
 run_configs: examples/runs
 run_file_for: {V_floor050: V, V_floor065: V, V_cap2: V, V_cap10: V, V_redist_half: V,
                V_redist_quarter: V, V_stretch: V, V_v1: V}
