@@ -66,12 +66,16 @@ def load(results, run, lowest):
 
 
 def foam_seed(results, run):
-    try:
-        with open(os.path.join(results, f"relax_{run}", "pipeline.json")) as f:
-            p = json.load(f)
-        return p["scene"]["foam"]["seed"]
-    except (OSError, KeyError, TypeError, ValueError):
-        return "?"
+    """The foam's seed, from the study's relaxation pipeline (kept in git; the relax folders are
+    not always)."""
+    for path in (os.path.join(results, "pipelines", f"run_{run}_relax.json"),
+                 os.path.join(results, f"relax_{run}", "pipeline.json")):
+        try:
+            with open(path) as f:
+                return json.load(f)["scene"]["foam"]["seed"]
+        except (OSError, KeyError, TypeError, ValueError):
+            continue
+    return "?"
 
 
 def order_record(run_dir, t_end):
