@@ -13,6 +13,7 @@ sweep.log, and the time the sweep reached).
                      [--reference workflow/results/top_decade:V]
 """
 import argparse
+import json
 import os
 import re
 import sys
