@@ -33,7 +33,6 @@ def load(run_dir):
 def setting(run_dir):
     """The run's changed setting, from its pipeline's description (make_pipeline.py appends
     "[sweep_set_for.NAME: path = value, ...]"), or its preset."""
-    import json
     try:
         with open(os.path.join(run_dir, "pipeline.json")) as f:
             p = json.load(f)
