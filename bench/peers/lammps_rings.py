@@ -43,7 +43,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 
 
 def ours(build, threads, steps, study=None):
-    cmd = [os.path.join(build, "bench", "dysmal-bench"), str(steps), "--threads", str(threads)]
+    cmd = [os.path.join(os.path.abspath(build), "bench", "dysmal-bench"), str(steps), "--threads",
+           str(threads)]
     if study:
         cmd += ["--study", os.path.abspath(study)]
     out = subprocess.run(cmd, capture_output=True, text=True, cwd=tempfile.gettempdir())
