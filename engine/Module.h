@@ -26,6 +26,30 @@ class HealthCheck {
   virtual std::optional<std::string> check(const State& state) = 0;
 };
 
+// A force that acts ring by ring: bubble b's forces come from bubble b's own nodes and are added
+// to them alone. The run loop evaluates a run of such forces, listed one after another, in one
+// pass over the bubbles (evaluate_rings), so that each ring's arrays are read once per step
+// while they sit in cache, in one parallel section for all of them. Found by dynamic_cast on the
+// force, as HealthCheck is.
+class RingForce {
+ public:
+  virtual ~RingForce() = default;
+  // Before a pass in `parts` parts (the pool's threads): per-part scratch and sums.
+  virtual void begin_rings(const State& state, int parts) = 0;
+  // Adds bubble b's forces; called for each part's bubbles in increasing order.
+  virtual void add_ring(State& state, int b, int part) = 0;
+  // After the pass: what the parts summed, added in part order.
+  virtual void end_rings() {}
+};
+
+// One pass over the bubbles, part t taking ThreadPool::block(bubbles, t, parts): for each bubble,
+// its forces zeroed first when `zero` (and its node masses remade when the materials' masses are
+// "current"), then forces[0 .. count) add theirs in list order. Each node gets the same
+// additions, in the same order, as from the forces evaluated one after another. pool may be
+// null (one part, on the calling thread).
+void evaluate_rings(RingForce* const* forces, std::size_t count, State& state, ThreadPool* pool,
+                    bool zero);
+
 // What a module may know when it is built: the initial state (materials, box) and the run set-up.
 struct BuildContext {
   const State& state;

@@ -37,22 +37,69 @@ std::string bunching_note(const State& s, int b) {
 }
 }  // namespace
 
+void evaluate_rings(RingForce* const* forces, std::size_t count, State& state, ThreadPool* pool,
+                    bool zero) {
+  const int parts = pool ? pool->size() : 1;
+  for (std::size_t i = 0; i < count; ++i) forces[i]->begin_rings(state, parts);
+  const bool masses = zero && state.materials.mass_current;
+  auto pass = [&](int t) {
+    const auto [b0, b1] = ThreadPool::block(state.bubble_count(), t, parts);
+    for (std::size_t b = b0; b < b1; ++b) {
+      if (zero) {
+        const std::size_t first = state.bubbles.first[b], n = state.bubbles.count[b];
+        std::fill_n(state.nodes.fx.begin() + first, n, 0.0);
+        std::fill_n(state.nodes.fy.begin() + first, n, 0.0);
+        if (masses) state.update_masses(b, b + 1);
+      }
+      for (std::size_t i = 0; i < count; ++i) forces[i]->add_ring(state, int(b), t);
+    }
+  };
+  if (pool)
+    pool->run(pass);
+  else
+    pass(0);
+  for (std::size_t i = 0; i < count; ++i) forces[i]->end_rings();
+}
+
+void Simulation::group_ring_forces() {
+  ring_.assign(forces.size(), nullptr);
+  group_end_.assign(forces.size(), 0);
+  for (std::size_t i = 0; i < forces.size(); ++i)
+    ring_[i] = dynamic_cast<RingForce*>(forces[i].get());
+  for (std::size_t i = 0; i < forces.size();) {
+    std::size_t j = i + 1;
+    if (ring_[i])
+      while (j < forces.size() && ring_[j]) ++j;
+    group_end_[i] = j;
+    i = j;
+  }
+}
+
 void Simulation::compute_forces() {
   const auto t0 = Clock::now();
-  // Forces zeroed (and masses updated) by bubble blocks in one parallel section.
   for (auto& w : state.walls) w.clear_forces();
-  pool.for_blocks(state.bubble_count(), [this](std::size_t b0, std::size_t b1) {
-    if (b0 == b1) return;
-    const std::size_t i0 = state.bubbles.first[b0],
-                      i1 = state.bubbles.first[b1 - 1] + state.bubbles.count[b1 - 1];
-    std::fill(state.nodes.fx.begin() + i0, state.nodes.fx.begin() + i1, 0.0);
-    std::fill(state.nodes.fy.begin() + i0, state.nodes.fy.begin() + i1, 0.0);
-    if (state.materials.mass_current) state.update_masses(b0, b1);
-  });
+  group_ring_forces();  // a few casts: the list is read afresh at every evaluation
+  // A first run of ring-wise forces clears each ring's forces (and updates its masses) in its
+  // own pass; otherwise that is a parallel section of its own, by bubble blocks.
+  const bool fused_clear = !forces.empty() && ring_[0];
+  if (!fused_clear)
+    pool.for_blocks(state.bubble_count(), [this](std::size_t b0, std::size_t b1) {
+      if (b0 == b1) return;
+      const std::size_t i0 = state.bubbles.first[b0],
+                        i1 = state.bubbles.first[b1 - 1] + state.bubbles.count[b1 - 1];
+      std::fill(state.nodes.fx.begin() + i0, state.nodes.fx.begin() + i1, 0.0);
+      std::fill(state.nodes.fy.begin() + i0, state.nodes.fy.begin() + i1, 0.0);
+      if (state.materials.mass_current) state.update_masses(b0, b1);
+    });
   if (timing_.per_force.size() != forces.size()) timing_.per_force.assign(forces.size(), 0.0);
-  for (std::size_t i = 0; i < forces.size(); ++i) {
+  // Each run of ring-wise forces in one pass (its time under its first force), the others one
+  // by one.
+  for (std::size_t i = 0; i < forces.size(); i = group_end_[i]) {
     const auto ti = Clock::now();
-    forces[i]->compute(state);
+    if (ring_[i])
+      evaluate_rings(&ring_[i], group_end_[i] - i, state, &pool, i == 0);
+    else
+      forces[i]->compute(state);
     timing_.per_force[i] += seconds_since(ti);
   }
   timing_.forces += seconds_since(t0);
@@ -326,8 +373,15 @@ std::string Simulation::performance_line(long long steps, double seconds) const 
   const double parts = timing_.forces + timing_.observables + timing_.guard + timing_.post_step;
   const double total = std::max({timing_.total, parts, 1e-12});
   line += fmt::format(" | time: forces {:.1f}%", 100 * timing_.forces / total);
-  for (std::size_t i = 0; i < forces.size() && i < timing_.per_force.size(); ++i)
-    line += fmt::format(" ({} {:.1f}%)", forces[i]->type, 100 * timing_.per_force[i] / total);
+  // A run of ring-wise forces evaluated in one pass is timed as one: "(a+b x%)".
+  for (std::size_t i = 0; i < forces.size() && i < timing_.per_force.size();) {
+    const std::size_t end =
+        group_end_.size() == forces.size() && group_end_[i] > i ? group_end_[i] : i + 1;
+    std::string names = forces[i]->type;
+    for (std::size_t j = i + 1; j < end; ++j) names += "+" + forces[j]->type;
+    line += fmt::format(" ({} {:.1f}%)", names, 100 * timing_.per_force[i] / total);
+    i = end;
+  }
   if (!post_steps.empty()) line += fmt::format(", post-step {:.1f}%", 100 * timing_.post_step / total);
   line += fmt::format(", integration {:.1f}%, observables {:.1f}%, guard {:.1f}%",
                       100 * (total - timing_.forces - timing_.observables - timing_.guard - timing_.post_step) / total,

@@ -105,6 +105,12 @@ class Simulation : public ForceEvaluation {
 
  private:
   StepContext context() { return StepContext{state, pool, *this, dt_}; }
+  // ring_[i]: forces[i] as a RingForce, or null; group_end_[i]: for the first force of a run of
+  // ring-wise forces, the index after the run (1 past i for any other force); remade at every
+  // force evaluation.
+  void group_ring_forces();
+  std::vector<RingForce*> ring_;
+  std::vector<std::size_t> group_end_;
   void check_health(bool full);
   [[noreturn]] void blow_up(const std::string& what);
   void sample_observables();

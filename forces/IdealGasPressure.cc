@@ -11,28 +11,26 @@
 
 namespace dysmal {
 
-class IdealGasPressure : public Force {
+class IdealGasPressure : public Force, public RingForce {
  public:
   // p_out comes from materials.p_out, which also sets the gas constants.
   IdealGasPressure(Params&, const BuildContext& ctx)
       : pool_(ctx.pool), p_out_(ctx.state.materials.p_out) {}
 
   void compute(State& s) override {
-    const double dz = s.box.depth;
-    const int threads = pool_->size();
-    scratch_.prepare(s, threads, 5);
-    pool_->run([&](int t) {
-      const auto [b0, b1] = ThreadPool::block(s.bubble_count(), t, threads);
-      double* scratch = scratch_.array(t, 0);
-      for (std::size_t b = b0; b < b1; ++b) {
-        const int first = s.bubbles.first[b], n = s.bubbles.count[b];
-        // The vectorised ring (forces/RingKernels.cc): the area by the shoelace from node 0 in
-        // eight lanes, dp = w / (A dz) - p_out, half of dp dz l_k n_k to each end node.
-        ring_pressure(n, s.nodes.x.data() + first, s.nodes.y.data() + first,
-                      s.bubbles.gas_constant[b], dz, p_out_, s.nodes.fx.data() + first,
-                      s.nodes.fy.data() + first, scratch);
-      }
-    });
+    RingForce* self = this;
+    evaluate_rings(&self, 1, s, pool_, false);
+  }
+
+  void begin_rings(const State& s, int parts) override { scratch_.prepare(s, parts, 5); }
+
+  // The vectorised ring (forces/RingKernels.cc): the area by the shoelace from node 0 in eight
+  // lanes, dp = w / (A dz) - p_out, half of dp dz l_k n_k to each end node.
+  void add_ring(State& s, int b, int part) override {
+    const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+    ring_pressure(n, s.nodes.x.data() + first, s.nodes.y.data() + first, s.bubbles.gas_constant[b],
+                  s.box.depth, p_out_, s.nodes.fx.data() + first, s.nodes.fy.data() + first,
+                  scratch_.array(part, 0));
   }
 
   // The force is exactly -grad of p_out*V - w*ln(V), V = A dz (isothermal gas free energy);

@@ -12,7 +12,7 @@
 
 namespace dysmal {
 
-class SurfaceTension : public Force {
+class SurfaceTension : public Force, public RingForce {
  public:
   // sigma comes from materials.surface_tension, which also sets the gas constants.
   // "law" (docs/model.md, "Model version 2.1"):
@@ -51,29 +51,31 @@ class SurfaceTension : public Force {
   }
 
   void compute(State& s) override {
-    const double tension = sigma_ * s.box.depth;
-    const int threads = pool_->size();
-    scratch_.prepare(s, threads, 6);
-    power_.assign(threads, 0.0);
-    pool_->run([&](int t) {
-      const auto [b0, b1] = ThreadPool::block(s.bubble_count(), t, threads);
-      double* scratch = scratch_.array(t, 0);
-      double sum = 0;
-      for (std::size_t b = b0; b < b1; ++b) {
-        const int first = s.bubbles.first[b], n = s.bubbles.count[b];
-        // The vectorised ring (forces/RingKernels.cc): d_k, l_k, the perimeter P in eight
-        // lanes, F_k = tension * g(s_k) d_k / l_k, and the ring's non-conservative power.
-        double p = 0;
-        ring_tension(n, s.nodes.x.data() + first, s.nodes.y.data() + first,
-                     s.nodes.vx.data() + first, s.nodes.vy.data() + first,
-                     s.nodes.segment_weight.data() + first, tension, law_,
-                     s.nodes.fx.data() + first, s.nodes.fy.data() + first, scratch, &p);
-        sum += p;
-      }
-      power_[t] = sum;
-    });
+    RingForce* self = this;
+    evaluate_rings(&self, 1, s, pool_, false);
+  }
+
+  void begin_rings(const State& s, int parts) override {
+    tension_ = sigma_ * s.box.depth;
+    scratch_.prepare(s, parts, 6);
+    power_.assign(parts, PartSum{});
+  }
+
+  // The vectorised ring (forces/RingKernels.cc): d_k, l_k, the perimeter P in eight lanes,
+  // F_k = tension * g(s_k) d_k / l_k, and the ring's non-conservative power, summed per part in
+  // bubble order.
+  void add_ring(State& s, int b, int part) override {
+    const int first = s.bubbles.first[b], n = s.bubbles.count[b];
+    double p = 0;
+    ring_tension(n, s.nodes.x.data() + first, s.nodes.y.data() + first, s.nodes.vx.data() + first,
+                 s.nodes.vy.data() + first, s.nodes.segment_weight.data() + first, tension_, law_,
+                 s.nodes.fx.data() + first, s.nodes.fy.data() + first, scratch_.array(part, 0), &p);
+    power_[part].sum += p;
+  }
+
+  void end_rings() override {
     double total = 0;
-    for (double p : power_) total += p;  // in thread order
+    for (const PartSum& p : power_) total += p.sum;  // in part order
     nonconservative_ = total;
   }
 
@@ -126,8 +128,13 @@ class SurfaceTension : public Force {
   ThreadPool* pool_;
   double sigma_;
   TensionLaw law_;
-  RingScratch scratch_;  // per thread: dx, dy, l, gx, gy of one ring
-  std::vector<double> power_;
+  double tension_ = 0;   // sigma*dz, for the pass under way
+  RingScratch scratch_;  // per part: dx, dy, l, gx, gy of one ring
+  // Each part's power on its own cache line: it is added to after every ring.
+  struct alignas(64) PartSum {
+    double sum = 0;
+  };
+  std::vector<PartSum> power_;
   double nonconservative_ = 0;
 };
 

@@ -216,3 +216,66 @@ TEST_CASE("lane_sum: within the rounding bound of the exact sum, for every ring 
     CHECK(lane_sum(n, ones.data()) == n);
   }
 }
+
+namespace {
+// Five deformed bubbles of 7 to 41 nodes, moving, with uneven material, on `threads` threads:
+// `forces` as listed, the materials' masses "current".
+LoadedPipeline ring_scene(const json& forces, int threads) {
+  json c = testing::single_bubble(8);
+  c["scene"]["bubbles"] = json::array();
+  const int nodes[] = {7, 16, 40, 41, 23};
+  for (int b = 0; b < 5; ++b)
+    c["scene"]["bubbles"].push_back({{"center", {3e-3 * b, 0.4e-3 * b}},
+                                     {"radius", 1e-3},
+                                     {"nodes", nodes[b]},
+                                     {"aspect", 1.0 + 0.15 * b}});
+  c["materials"] = {{"mass", "current"}};
+  c["forces"] = forces;
+  c["threads"] = threads;
+  LoadedPipeline lp = testing::load(c);
+  State& s = lp.sim->state;
+  for (std::size_t i = 0; i < s.node_count(); ++i) {
+    s.nodes.vx[i] = 0.01 * std::sin(0.7 * double(i)),
+    s.nodes.vy[i] = 0.02 * std::cos(1.3 * double(i));
+    s.nodes.segment_weight[i] = 1.0 + 0.2 * std::sin(2.1 * double(i));
+    s.nodes.mass[i] = -1;  // remade by the force evaluation
+  }
+  return lp;
+}
+}  // namespace
+
+TEST_CASE("ring-wise forces evaluated in one pass give the bits of each force on its own") {
+  // The run loop evaluates a run of ring-wise forces (tension, pressure) in one pass over the
+  // bubbles, clearing each ring's forces and remaking its masses just before (evaluate_rings).
+  // Reference: the forces cleared, the masses remade, and each module's own evaluation one after
+  // another. Fails if the pass clears a ring after a force has added to it, adds in another
+  // order, or sums the tension's power in another order.
+  for (int threads : {1, 2, 3}) {
+    for (bool damping_first : {false, true}) {
+      CAPTURE(threads);
+      CAPTURE(damping_first);
+      json forces = {{{"type", "surface_tension"}}, {{"type", "ideal_gas_pressure"}}};
+      if (damping_first)
+        forces.insert(forces.begin(), json{{"type", "node_damping"}, {"rate", 1e3}});
+      LoadedPipeline fused = ring_scene(forces, threads), apart = ring_scene(forces, threads);
+      fused.sim->compute_forces();
+      State& s = apart.sim->state;
+      std::fill(s.nodes.fx.begin(), s.nodes.fx.end(), 0.0);
+      std::fill(s.nodes.fy.begin(), s.nodes.fy.end(), 0.0);
+      s.update_masses();
+      for (auto& f : apart.sim->forces) f->compute(s);
+      const State& t = fused.sim->state;
+      int differ = 0;
+      for (std::size_t i = 0; i < s.node_count(); ++i)
+        differ += !testing::same_bits(t.nodes.fx[i], s.nodes.fx[i]) ||
+                  !testing::same_bits(t.nodes.fy[i], s.nodes.fy[i]) ||
+                  !testing::same_bits(t.nodes.mass[i], s.nodes.mass[i]);
+      CHECK(differ == 0);
+      CHECK(t.nodes.mass[0] > 0);
+      const Force* a = testing::module_of(*fused.sim, "surface_tension");
+      const Force* b = testing::module_of(*apart.sim, "surface_tension");
+      CHECK(a->nonconservative_power() != 0);
+      CHECK(testing::same_bits(a->nonconservative_power(), b->nonconservative_power()));
+    }
+  }
+}
