@@ -25,7 +25,11 @@ results: workflow/results/region_d_causes
 # t = 0.141 s a film squeezed through; at t = 0.793 s an outline folded: docs/study.md, "What
 # sets region D"): results, kept in their run folders (log and last valid state), and no longer
 # in `runs`, so that the workflow does not run them again (each stop repeats to the bit).
-runs: [V_floor065, V_cap2, V_redist_half, V_redist_quarter, V_stretch, V_v1]
+# V_redist_half held its three holds (2026-12-24, 03:45-04:44) and is under the policy;
+# V_redist_quarter was stopped by the guard at t = 1.051 s of its 116 1/s hold (an outline folded
+# where a segment held 4.11 times its share of the surface material): a result, kept as
+# V_floor050's is, and out of `runs`. V_stretch and V_v1 started 05:13 on the same engine.
+runs: [V_floor065, V_cap2, V_redist_half, V_stretch, V_v1]
 run_configs: examples/runs
 run_file_for: {V_floor050: V, V_floor065: V, V_cap2: V, V_cap10: V, V_redist_half: V,
                V_redist_quarter: V, V_stretch: V, V_v1: V}
