@@ -103,6 +103,9 @@ if(DYSMAL_PYTHON3)
   # Region D's causes: region_d_causes.py on a made-up study with known differences and a stop.
   python_check("study analysis: region_d_causes.py gives a made-up causes study's differences and its stop"
                region_d_causes_check.py WORK)
+  # Where the guard stopped a run: fold_picture.py on made-up stopped runs (a fold, a film, none).
+  python_check("study analysis: fold_picture.py draws a stopped run's last state and reads the guard's numbers"
+               fold_picture_check.py WORK)
   # Every hold's steadiness in a study's summary: a ramp and a constant with known halves.
   python_check("study summary: summarize.py gives each hold's halves test and drift as by hand"
                summarize_check.py WORK)
