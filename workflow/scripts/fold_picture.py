@@ -8,7 +8,7 @@ entered) bubble, each moved to its periodic image nearest to it; the folded bubb
 coloured by the surface material they hold against their share (segment_weight), the fold's
 node and the crossing node marked. Writes --out (PNG) and prints its path.
 
-  fold_picture.py RUN_DIR --out docs/figures/region_d/fold_V_redist_quarter.png [--window 4]
+  fold_picture.py RUN_DIR --out docs/figures/region_d/fold_V_redist_quarter.png [--window 4] [--dpi 110]
 """
 import argparse
 import json
@@ -68,6 +68,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run_dir")
     ap.add_argument("--out", required=True)
+    ap.add_argument("--dpi", type=int, default=110)
     ap.add_argument("--window", type=float, default=4.0,
                     help="half-width of the view in mean bubble diameters (default 4)")
     a = ap.parse_args()
@@ -116,7 +117,8 @@ def main():
                 marks["node"] = (xs[i], ys[i])
                 ax.plot([xs[i]], [ys[i]], "x", color="red", ms=10,
                         label=f"node {i} of bubble {k}, inside bubble {stop['entered']}")
-        ox, oy = marks.get("fold", (cx * 1e3, cy * 1e3)) if ax is axes[1] else (cx * 1e3, cy * 1e3)
+        ox, oy = (marks.get("fold") or marks.get("node") or (cx * 1e3, cy * 1e3)) if ax is axes[1] \
+            else (cx * 1e3, cy * 1e3)
         ax.set_xlim(ox - half * 1e3, ox + half * 1e3)
         ax.set_ylim(oy - half * 1e3, oy + half * 1e3)
         ax.set_aspect("equal")
@@ -127,8 +129,8 @@ def main():
                  label=f"bubble {focus}: a segment's surface material over its share")
     run = os.path.basename(os.path.normpath(a.run_dir))
     axes[0].set_title(f"{run}: last valid state, t = {state['time']:.6g} s", fontsize=10)
-    axes[1].set_title("around the fold", fontsize=10)
-    fig.savefig(a.out, dpi=110)
+    axes[1].set_title("around the fold" if "fold" in marks else "around the crossing node", fontsize=10)
+    fig.savefig(a.out, dpi=a.dpi)
     print(a.out)
     fold = (f"bubble {stop['folded']} at its node {stop['fold_node']}" if stop["folded"] is not None
             else "none named")
