@@ -28,8 +28,10 @@ results: workflow/results/region_d_causes
 # V_redist_half held its three holds (2026-12-24, 03:45-04:44) and is under the policy;
 # V_redist_quarter was stopped by the guard at t = 1.051 s of its 116 1/s hold (an outline folded
 # where a segment held 4.11 times its share of the surface material): a result, kept as
-# V_floor050's is, and out of `runs`. V_stretch and V_v1 started 05:13 on the same engine.
-runs: [V_floor065, V_cap2, V_redist_half, V_stretch, V_v1]
+# V_floor050's is, and out of `runs`. V_stretch was stopped at t = 0.342 s of its first hold (a
+# film squeezed through; its last valid state is not kept: run_V_stretch/last_valid_state.sha256
+# says how to remake it) and is out of `runs` too. V_v1 started 05:18 on the same engine.
+runs: [V_floor065, V_cap2, V_redist_half, V_v1]
 run_configs: examples/runs
 run_file_for: {V_floor050: V, V_floor065: V, V_cap2: V, V_cap10: V, V_redist_half: V,
                V_redist_quarter: V, V_stretch: V, V_v1: V}
