@@ -4,6 +4,7 @@ box, one of them across the seam, and a sweep.log whose last error line is the g
   - a fold named ("node 2 of bubble 0 is inside bubble 1: bubble 1 folded at its node 3"): the
     picture is written and the numbers it read are those of the line;
   - a squeezed film (no fold named): the picture is written, "fold: none named";
+  - an outline across itself ("bubble 2 intersects itself (segments 1 and 5)", a fold named);
   - a run without a guard stop, and an --out that exists: refused with an error, exit 1.
   fold_picture_check.py WORKDIR"""
 import gzip
@@ -65,6 +66,12 @@ def main():
     r = call(film, "--out", os.path.join(work, "film.png"))
     if r.returncode != 0 or "crossing: node 5 of bubble 2 inside bubble 0; fold: none named" not in r.stdout:
         failures.append(f"film: rc {r.returncode}, {r.stdout!r} {r.stderr.strip()}")
+    self_cross = run_dir(work, "run_self", "bubble 2 intersects itself (segments 1 and 5): bubble 2 folded at its "
+                         "node 3 (turning angle 2.87 rad); its nodes have bunched.")
+    r = call(self_cross, "--out", os.path.join(work, "self.png"))
+    if r.returncode != 0 or "crossing: bubble 2 across itself, segments 1 and 5; fold: bubble 2 at its node 3" \
+            not in r.stdout:
+        failures.append(f"self-intersection: rc {r.returncode}, {r.stdout!r} {r.stderr.strip()}")
     none = run_dir(work, "run_none", None)
     r = call(none, "--out", os.path.join(work, "none.png"))
     if r.returncode != 1 or "has no guard stop" not in r.stderr:

@@ -30,8 +30,10 @@ results: workflow/results/region_d_causes
 # where a segment held 4.11 times its share of the surface material): a result, kept as
 # V_floor050's is, and out of `runs`. V_stretch was stopped at t = 0.342 s of its first hold (a
 # film squeezed through; its last valid state is not kept: run_V_stretch/last_valid_state.sha256
-# says how to remake it) and is out of `runs` too. V_v1 started 05:18 on the same engine.
-runs: [V_floor065, V_cap2, V_redist_half, V_v1]
+# says how to remake it) and is out of `runs` too, as is V_v1, stopped at t = 0.045 s (an outline
+# across itself where its nodes had bunched; run_V_v1/last_valid_state.sha256). Every configured
+# run has now run.
+runs: [V_floor065, V_cap2, V_redist_half]
 run_configs: examples/runs
 run_file_for: {V_floor050: V, V_floor065: V, V_cap2: V, V_cap10: V, V_redist_half: V,
                V_redist_quarter: V, V_stretch: V, V_v1: V}

@@ -20,28 +20,37 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from dysmal.io import read_state  # noqa: E402
 
 STOP = re.compile(r"node (\d+) of bubble (\d+) is inside bubble (\d+)")
+SELF = re.compile(r"bubble (\d+) intersects itself \(segments (\d+) and (\d+)\)")
 FOLD = re.compile(r"bubble (\d+) folded at its node (\d+)")
 
 
 def guard_stop(run_dir):
-    """(the guard's last error line, its numbers) from run_dir/sweep.log; exits when none."""
+    """(the guard's last error line, its numbers) from run_dir/sweep.log; exits when none. The
+    line is a node inside another bubble ("node N of bubble A is inside bubble B") or an outline
+    across itself ("bubble A intersects itself (segments J and K)"), either with the fold the
+    guard found ("bubble C folded at its node K") or without."""
     path = os.path.join(run_dir, "sweep.log")
     line = None
     try:
         with open(path, errors="replace") as f:
             for text in f:
-                if "[error]" in text and STOP.search(text):
+                if "[error]" in text and (STOP.search(text) or SELF.search(text)):
                     line = text.split("] ", 2)[-1].strip()
     except OSError as e:
         sys.exit(f"fold_picture.py: error: {path}: {e.strerror}")
     if line is None:
         sys.exit(f"fold_picture.py: error: {path} has no guard stop of the form "
-                 "'node N of bubble A is inside bubble B' (did the run stop?)")
-    node, inside_of, entered = (int(g) for g in STOP.search(line).groups())
+                 "'node N of bubble A is inside bubble B' or 'bubble A intersects itself' (did the run stop?)")
     fold = FOLD.search(line)
-    return line, {"node": node, "bubble": inside_of, "entered": entered,
-                  "folded": int(fold.group(1)) if fold else None,
-                  "fold_node": int(fold.group(2)) if fold else None}
+    stop = {"node": None, "bubble": None, "entered": None, "segments": None,
+            "folded": int(fold.group(1)) if fold else None,
+            "fold_node": int(fold.group(2)) if fold else None}
+    if STOP.search(line):
+        stop["node"], stop["bubble"], stop["entered"] = (int(g) for g in STOP.search(line).groups())
+    else:
+        b, j, k = (int(g) for g in SELF.search(line).groups())
+        stop["bubble"], stop["entered"], stop["segments"] = b, b, (j, k)
+    return line, stop
 
 
 def state_path(run_dir):
@@ -100,9 +109,15 @@ def main():
             ys = [y * 1e3 for y in b["y"]] + [b["y"][0] * 1e3]
             if k == focus:
                 segs = [[(xs[i], ys[i]), (xs[i + 1], ys[i + 1])] for i in range(len(b["x"]))]
-                # segment_weight: the segment's surface material over its share (mean 1)
-                lc = LineCollection(segs, array=list(b["segment_weight"]), cmap="viridis",
-                                    linewidths=2.5)
+                # segment_weight: the segment's surface material over its share (mean 1); a
+                # state without material (model version 1): the segment's length over the mean
+                if "segment_weight" in b:
+                    colour, what = list(b["segment_weight"]), "a segment's surface material over its share"
+                else:
+                    lengths = [((xs[i + 1] - xs[i]) ** 2 + (ys[i + 1] - ys[i]) ** 2) ** 0.5 for i in range(len(segs))]
+                    mean = sum(lengths) / len(lengths)
+                    colour, what = [v / mean for v in lengths], "a segment's length over the mean"
+                lc = LineCollection(segs, array=colour, cmap="viridis", linewidths=2.5)
                 ax.add_collection(lc)
                 ax.plot(xs[:-1], ys[:-1], ".", color="0.2", ms=3)
                 if stop["fold_node"] is not None:
@@ -112,7 +127,12 @@ def main():
                             label=f"fold: node {i} of bubble {k}")
             else:
                 ax.plot(xs, ys, "-", color="0.55", lw=0.8)
-            if k == stop["bubble"]:
+            if k == stop["bubble"] and stop["segments"] is not None:
+                for n, j in enumerate(stop["segments"]):
+                    ax.plot(xs[j:j + 2], ys[j:j + 2], "-", color="red", lw=1.2,
+                            label="the segments that cross" if n == 0 else None)
+                marks.setdefault("node", (xs[stop["segments"][0]], ys[stop["segments"][0]]))
+            if k == stop["bubble"] and stop["node"] is not None:
                 i = stop["node"]
                 marks["node"] = (xs[i], ys[i])
                 ax.plot([xs[i]], [ys[i]], "x", color="red", ms=10,
@@ -125,8 +145,7 @@ def main():
         ax.set_xlabel("x (mm)")
         ax.set_ylabel("y (mm)")
         ax.legend(loc="upper right", fontsize=8)
-    fig.colorbar(lc, ax=axes, shrink=0.7,
-                 label=f"bubble {focus}: a segment's surface material over its share")
+    fig.colorbar(lc, ax=axes, shrink=0.7, label=f"bubble {focus}: {what}")
     run = os.path.basename(os.path.normpath(a.run_dir))
     axes[0].set_title(f"{run}: last valid state, t = {state['time']:.6g} s", fontsize=10)
     axes[1].set_title("around the fold" if "fold" in marks else "around the crossing node", fontsize=10)
@@ -134,8 +153,12 @@ def main():
     print(a.out)
     fold = (f"bubble {stop['folded']} at its node {stop['fold_node']}" if stop["folded"] is not None
             else "none named")
-    print(f"crossing: node {stop['node']} of bubble {stop['bubble']} inside bubble {stop['entered']}; "
-          f"fold: {fold}")
+    if stop["node"] is not None:
+        print(f"crossing: node {stop['node']} of bubble {stop['bubble']} inside bubble {stop['entered']}; "
+              f"fold: {fold}")
+    else:
+        j, k = stop["segments"]
+        print(f"crossing: bubble {stop['bubble']} across itself, segments {j} and {k}; fold: {fold}")
     print(line.split(" Likely cause")[0])
 
 
