@@ -12,10 +12,9 @@
 # Each sweep checkpoints every 0.1 s and resumes (workflow/scripts/sweep.sh); commit the results
 # folder, checkpoints included, between sessions, and bring each finished run under the results
 # policy (workflow/scripts/finish_runs.py).
-# Runs V_s2 and V_s3 finished on 2026-12-24 (00aa4d4's engine, build-rd/) and are under the
-# policy; IV_s3 is still to run. The workflow then remakes study_summary.csv but not the manifest
-# (its inputs are ancient): afterwards run workflow/scripts/finish_runs.py --results
-# workflow/results/region_d so that the manifest lists IV_s3 too.
+# Runs V_s2 and V_s3 finished on 2026-12-24 (00aa4d4's engine, build-rd/), IV_s3 the same day
+# (03:41-05:47, the same engine); the study is finished and under the policy (its hold-end
+# snapshots, which nothing here reads, are not kept: the manifest's note).
 name: region_d
 results: workflow/results/region_d
 runs: [IV_s3, V_s2, V_s3]
