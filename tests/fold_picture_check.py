@@ -10,6 +10,7 @@ box, one of them across the seam, and a sweep.log whose last error line is the g
 import gzip
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -52,7 +53,8 @@ def call(*args):
 
 def main():
     work = sys.argv[1]
-    os.makedirs(work, exist_ok=True)
+    shutil.rmtree(work, ignore_errors=True)  # this check's own folder: a fresh one every run
+    os.makedirs(work)
     failures = []
     fold = run_dir(work, "run_fold", "node 2 of bubble 0 is inside bubble 1: bubble 1 folded at its node 3 "
                    "(turning angle 3.14 rad), a slack or overloaded outline.")
