@@ -80,17 +80,8 @@ void Simulation::compute_forces() {
   for (auto& w : state.walls) w.clear_forces();
   group_ring_forces();  // a few casts: the list is read afresh at every evaluation
   // A first run of ring-wise forces clears each ring's forces (and updates its masses) in its
-  // own pass; otherwise that is a parallel section of its own, by bubble blocks.
-  const bool fused_clear = !forces.empty() && ring_[0];
-  if (!fused_clear)
-    pool.for_blocks(state.bubble_count(), [this](std::size_t b0, std::size_t b1) {
-      if (b0 == b1) return;
-      const std::size_t i0 = state.bubbles.first[b0],
-                        i1 = state.bubbles.first[b1 - 1] + state.bubbles.count[b1 - 1];
-      std::fill(state.nodes.fx.begin() + i0, state.nodes.fx.begin() + i1, 0.0);
-      std::fill(state.nodes.fy.begin() + i0, state.nodes.fy.begin() + i1, 0.0);
-      if (state.materials.mass_current) state.update_masses(b0, b1);
-    });
+  // own pass; otherwise the clearing is a pass of its own (evaluate_rings with no forces).
+  if (forces.empty() || !ring_[0]) evaluate_rings(nullptr, 0, state, &pool, true);
   if (timing_.per_force.size() != forces.size()) timing_.per_force.assign(forces.size(), 0.0);
   // Each run of ring-wise forces in one pass (its time under its first force), the others one
   // by one.
