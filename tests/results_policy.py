@@ -5,9 +5,9 @@ A study folder under workflow/results/ is finished when every run_* in it has it
 and the folder has study_summary.csv. A finished study must have a manifest.json (written by
 workflow/scripts/finish_runs.py) listing every run; a study in progress may have one listing the
 runs finished so far. A run the manifest lists keeps no raw time series (an engine CSV whose
-first column is `step`, plain or .csv.gz) nor checkpoint (*.dat), keeps its states and snapshots
+first column is `step`, plain or .csv.gz) nor checkpoint (*.dat, or *.dat.gz as packed for a commit), keeps its states and snapshots
 gzip-compressed, and has every file its manifest says is kept. A run in progress keeps what it
-needs to resume. The files git tracks outside .git must add up to at most 60 MB, not counting the
+needs to resume. The files git tracks outside .git must add up to at most LIMIT_MB, not counting the
 studies named in PENDING (finished before the policy and not yet brought under it, each with its
 reason; none is now).
 
@@ -25,7 +25,10 @@ import tempfile
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
 from finish_runs import COMPRESSED_KEPT, KEEP_NAMES, is_series  # noqa: E402  (the policy's own definition of a raw series)
 
-LIMIT_MB = 60.0
+# 60 MB from 2026-12-22 (the results policy's first limit, a clone of 636 MB brought to 54 MB);
+# 75 MB from 2026-12-24: the round's owed studies, at about 0.5 MB per finished 240-bubble run and
+# 1.1 MB per run in progress with its checkpoint packed (docs/study.md, "What is kept": the limit).
+LIMIT_MB = 75.0
 # Studies finished before the policy and not yet brought under it, each with its reason (none now:
 # the last two were brought under it on 2026-12-22).
 PENDING = {}
@@ -66,7 +69,7 @@ def study_breaches(study):
         for root, _, names in os.walk(rd):
             for n in names:
                 p = os.path.join(root, n)
-                if n.endswith(".dat"):
+                if n.endswith(".dat") or n.endswith(".dat.gz"):
                     out.append(f"{p}: a checkpoint in a finished run")
                 elif is_series(p) and n not in KEEP_NAMES:
                     out.append(f"{p}: a raw time series in a finished run")
@@ -136,6 +139,8 @@ def planted(tmp, kind):
         write(os.path.join(study, "manifest.json"), json.dumps({"runs": [{"run": "run_A", "files": files}]}))
     if kind == "checkpoint":
         write(os.path.join(run, "checkpoint.dat"), "x")
+    if kind == "packed_checkpoint":
+        write(os.path.join(run, "checkpoint.dat.gz"), "x")
     if kind == "series":
         write(os.path.join(run, "wall_stress.csv"), "# dysmal wall_stress pipeline_hash=0\nstep,time,stress_mean\n0,0,0\n")
     if kind == "kept_missing":
@@ -147,6 +152,7 @@ def planted(tmp, kind):
         # a second run still going: its checkpoint and series stay; run_A, finished, is listed
         other = os.path.join(study, "run_B")
         write(os.path.join(other, "checkpoint.dat"), "x")
+        write(os.path.join(other, "checkpoint.dat.gz"), "x")
         write(os.path.join(other, "wall_stress.csv"), "# dysmal wall_stress pipeline_hash=0\nstep,time,stress_mean\n0,0,0\n")
         os.remove(os.path.join(study, "study_summary.csv"))
         if kind == "in_progress_series":
@@ -162,7 +168,7 @@ def main():
     repo = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), ".."))
     failures = 0
     with tempfile.TemporaryDirectory() as tmp:
-        for kind in ["clean", "in_progress", "checkpoint", "series", "no_manifest", "kept_missing", "uncompressed",
+        for kind in ["clean", "in_progress", "checkpoint", "packed_checkpoint", "series", "no_manifest", "kept_missing", "uncompressed",
                      "in_progress_series", "big"]:
             breaches, _, _ = check_tree(planted(tmp, kind), limit_mb=1.0, pending={})
             ok = (not breaches) if kind in ("clean", "in_progress") else bool(breaches)

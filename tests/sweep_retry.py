@@ -9,8 +9,12 @@ blow-up; 0 with a final state; or 75 on SIGTERM):
   - a later call on the same run folder that blows up once more gets seed 3 (no seed repeats);
   - DYSMAL_FOLD_RETRIES=1 and two blow-ups: exit 3 after one retry;
   - a pipeline without break-up: a blow-up is passed on at once (exit 3, one try, no retries/);
-  - a SIGTERM to sweep.sh reaches the run, whose exit status (75) sweep.sh returns.
+  - a SIGTERM to sweep.sh reaches the run, whose exit status (75) sweep.sh returns;
+  - a run folder with a packed checkpoint (checkpoint.dat.gz, as a fresh clone has it) resumes
+    from its decoded bytes; a checkpoint.dat of its own wins over the .gz; a .gz that does not
+    decode stops the sweep with an error and no try (it must not start the run over).
   sweep_retry.py WORKDIR"""
+import gzip
 import os
 import shutil
 import signal
@@ -60,7 +64,8 @@ def setup(work, name, breakup):
 def run(d, fake, pipe, plan, env_extra=None, calls_name="calls.txt"):
     env = dict(os.environ, FAKE_PLAN=plan, FAKE_CALLS=os.path.join(d, calls_name), **(env_extra or {}))
     p = subprocess.run([SWEEP, fake, pipe, os.path.join(d, "run"), "1"], env=env, capture_output=True, text=True)
-    calls = open(os.path.join(d, calls_name)).read().splitlines()
+    calls_path = os.path.join(d, calls_name)
+    calls = open(calls_path).read().splitlines() if os.path.exists(calls_path) else []
     return p.returncode, calls, p.stdout + p.stderr
 
 
@@ -123,6 +128,25 @@ def main():
     time.sleep(0.2)
     check(rc == 75 and "stopped by SIGTERM" in open(log).read(), "a SIGTERM reaches the run and its status (75) is returned",
           f"rc {rc}")
+
+    for case, files in [("packed", {"checkpoint.dat.gz": gzip.compress(b"PACKED\n")}),
+                        ("both", {"checkpoint.dat.gz": gzip.compress(b"PACKED\n"), "checkpoint.dat": b"OWN\n"}),
+                        ("corrupt", {"checkpoint.dat.gz": b"not gzip at all"})]:
+        d, fake, pipe = setup(work, case, False)
+        rd = os.path.join(d, "run")
+        os.makedirs(rd)
+        for n, b in files.items():
+            open(os.path.join(rd, n), "wb").write(b)
+        rc, calls, out = run(d, fake, pipe, "ok")
+        ck = os.path.join(rd, "checkpoint.dat")
+        if case == "corrupt":
+            check(rc != 0 and not calls and "does not decode" in out and not os.path.exists(ck),
+                  "a packed checkpoint that does not decode stops the sweep before any try", f"rc {rc} calls {calls}\n{out}")
+            continue
+        want = b"PACKED\n" if case == "packed" else b"OWN\n"
+        check(rc == 0 and len(calls) == 1 and "--resume" in calls[0] and open(ck, "rb").read() == want,
+              f"{case}: the run resumes from " + ("the packed checkpoint's bytes" if case == "packed" else "its own checkpoint.dat"),
+              f"rc {rc} calls {calls}\n{out}")
 
 
 if __name__ == "__main__":

@@ -10,8 +10,10 @@
 # 14 s of simulated time per run, 2e7 steps, about 2 h of one quiet core each (12 core-hours for
 # the six), in pieces across sessions:
 #   nice -n 19 snakemake --cores 2 --config study=workflow/config/film_mass.yaml
-# Started 2026-12-24 06:10 (IV_half first) on 32da433's engine (build-r4/); its checkpoints
-# are not committed yet (the results policy's 60 MB: docs/study.md, "What is kept").
+# Started 2026-12-24 06:10 (IV_half first) on 32da433's engine (build-r4/). Every run keeps
+# that engine (shear=build-r4/shear, a worktree of 32da433 built by scripts/build.sh). Between
+# sessions the checkpoints are committed packed (workflow/scripts/pack_checkpoints.py, then
+# git add; sweep.sh unpacks them): docs/study.md, "What is kept".
 name: film_mass
 results: workflow/results/film_mass
 runs: [IV_half, IV_model, IV_double, III_half, III_model, III_double]

@@ -8,9 +8,9 @@
 # one quiet core at the seed's speed, in pieces across sessions (checkpoints every 0.1 s):
 #   nice -n 19 snakemake --cores 1 --config study=workflow/config/hysteresis.yaml
 # Started 2026-12-24 06:10 on 32da433's engine (build-r4/, the same bits as the top decade's by
-# scripts/same-bits.sh and reproduce_run.py); its checkpoint is not committed yet (the results
-# policy's 60 MB: docs/study.md, "What is kept"), so a clone without this machine's working
-# tree starts it again from t = 22 s.
+# scripts/same-bits.sh and reproduce_run.py). Between sessions its checkpoint is committed
+# packed (workflow/scripts/pack_checkpoints.py, then git add; sweep.sh unpacks it): docs/study.md,
+# "What is kept".
 name: hysteresis
 results: workflow/results/hysteresis
 runs: [IV]

@@ -4,7 +4,7 @@
 For every run folder of the study (RESULTS/run_*), finished (it has final_state.json and
 summary.csv): writes what the run wrote into RESULTS/manifest.json, then removes what a finished
 study does not keep in git: its raw time series (every CSV whose first column is `step`, plain or
-`.csv.gz`) and its checkpoints (`*.dat`). Everything else stays: pipelines, summaries, the
+`.csv.gz`) and its checkpoints (`*.dat`, and `*.dat.gz` as packed for a commit). Everything else stays: pipelines, summaries, the
 per-hold tables (layering.csv, velocity_profile.csv), logs, figures, the final and relaxed states,
 the hold-end snapshots and each run's derived.json.gz (what the study's scripts took from the
 series, docs/study.md); a run's states and snapshots stay gzip-compressed (`final_state.json.gz`,
@@ -183,7 +183,7 @@ def finish_run(results, run_dir, old, dry_run):
                 files.pop(rel, None)
                 continue
             series = is_series(path) and n not in KEEP_NAMES
-            kept = not (series or n.endswith(".dat"))
+            kept = not (series or n.endswith(".dat") or n.endswith(".dat.gz"))
             rec = {"path": rel, "size": os.path.getsize(path), "sha256": sha256_file(path), "kept": kept}
             if rel.endswith(".gz"):
                 rec["text_sha256"] = hashlib.sha256(read_text(path)).hexdigest()

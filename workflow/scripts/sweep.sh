@@ -27,6 +27,18 @@ exec > >(trap '' TERM INT; exec tee -a "$dir/sweep.log") 2>&1
 echo "# sweep.sh $(date -u +%FT%TZ) on $(hostname): $dir"
 
 command_for_try() {  # the shear command line of the next try, in the array `cmd`
+  # A committed checkpoint is kept gzipped (workflow/scripts/pack_checkpoints.py); a run folder
+  # with one and no checkpoint.dat of its own (a fresh clone) resumes from it. A .gz that does
+  # not decode stops the sweep: starting over would throw the committed run away.
+  if [ ! -f "$dir/checkpoint.dat" ] && [ -f "$dir/checkpoint.dat.gz" ] && [ ! -f "$dir/final_state.json" ]; then
+    if ! gzip -dc "$dir/checkpoint.dat.gz" > "$dir/checkpoint.dat.tmp"; then
+      rm -f "$dir/checkpoint.dat.tmp"
+      echo "# sweep.sh: error: $dir/checkpoint.dat.gz does not decode; not starting the run over" >&2
+      exit 1
+    fi
+    mv "$dir/checkpoint.dat.tmp" "$dir/checkpoint.dat"
+    echo "# unpacked $dir/checkpoint.dat.gz"
+  fi
   if [ -f "$dir/checkpoint.dat" ] && [ ! -f "$dir/final_state.json" ]; then
     echo "# resuming $dir from its checkpoint"
     cmd=("$shear" --resume "$dir" --threads "$threads")
