@@ -313,6 +313,21 @@ void read_run_and_output(Params& root, const PipelineOptions& options, LoadedPip
   CsvWriter::set_format(csv_format);
 }
 
+// A "renumber" post-step changes which bubble a number means; a module that names bubbles by
+// number (a body force's list, the per-bubble shape series) would follow other bubbles after it.
+void refuse_renumbering_of_named_bubbles(const Params& root, const Simulation& sim,
+                                         std::string numbered) {
+  for (std::size_t i = 0; numbered.empty() && i < sim.observables.size(); ++i)
+    if (sim.observables[i]->type == "bubble_shape")
+      numbered = fmt::format("{}[{}] (bubble_shape)", root.path_of("observables"), i);
+  for (std::size_t i = 0; i < sim.post_steps.size(); ++i)
+    if (sim.post_steps[i]->type == "renumber" && !numbered.empty())
+      throw ConfigError(fmt::format("{}[{}]", root.path_of("post_step"), i),
+                        fmt::format("\"renumber\" changes the bubbles' numbers during the run, and "
+                                    "{} names bubbles by number: leave one of them out",
+                                    numbered));
+}
+
 // "guard" and "budget"; returns guard.allow_unstable_dt.
 bool read_guard_and_budget(Params& root, Simulation& sim) {
   Params guard = root.object("guard");
@@ -378,7 +393,11 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   const BuildContext ctx{s, &sim.pool};
   auto force_list = root.objects("forces", true);
   if (force_list.empty()) root.fail("forces", "the pipeline lists no forces");
-  for (auto& p : force_list) sim.forces.push_back(make_force(p, ctx));
+  std::string numbered;  // the first module that names bubbles by number, where it says so
+  for (auto& p : force_list) {
+    if (numbered.empty() && p.has("bubbles")) numbered = p.path_of("bubbles");
+    sim.forces.push_back(make_force(p, ctx));
+  }
   for (auto& f : sim.forces)
     if (auto* check = dynamic_cast<HealthCheck*>(f.get())) sim.health_checks.push_back(check);
   if (root.object("scene", true).has("foam"))
@@ -386,6 +405,7 @@ LoadedPipeline load_pipeline(Params& root, const PipelineOptions& options) {
   build_integrator(root, sim, ctx);
   for (auto& p : root.objects("post_step")) sim.post_steps.push_back(make_post_step(p, ctx));
   build_observables(root, sim, ctx, options.driver_files);
+  refuse_renumbering_of_named_bubbles(root, sim, numbered);
   read_run_and_output(root, options, out);
   const bool allow_unstable = read_guard_and_budget(root, sim);
   check_time_step(root, sim, allow_unstable);

@@ -103,6 +103,45 @@ void State::replace_bubble(int b, const std::vector<BubbleSpec>& parts) {
   ++version;
 }
 
+void State::reorder_bubbles(const std::vector<int>& order) {
+  const std::size_t nb = bubbles.size();
+  if (order.size() != nb)
+    throw std::invalid_argument("reorder_bubbles: the order names " + std::to_string(order.size()) +
+                                " bubbles, the state has " + std::to_string(nb));
+  std::vector<char> seen(nb, 0);
+  for (const int b : order) {
+    if (b < 0 || std::size_t(b) >= nb || seen[std::size_t(b)])
+      throw std::invalid_argument("reorder_bubbles: the order is not a permutation of the bubbles");
+    seen[std::size_t(b)] = 1;
+  }
+  const NodeArrays old = std::move(nodes);
+  const BubbleArrays old_b = std::move(bubbles);
+  nodes = NodeArrays{};
+  bubbles = BubbleArrays{};
+  for (auto* v : {&nodes.x, &nodes.y, &nodes.vx, &nodes.vy, &nodes.fx, &nodes.fy, &nodes.mass,
+                  &nodes.segment_weight})
+    v->reserve(old.size());
+  nodes.bubble.reserve(old.size());
+  for (std::size_t id = 0; id < nb; ++id) {
+    const int from = order[id], first = old_b.first[from], n = old_b.count[from];
+    bubbles.first.push_back(static_cast<int>(nodes.size()));
+    bubbles.count.push_back(n);
+    bubbles.nominal_radius.push_back(old_b.nominal_radius[from]);
+    bubbles.gas_constant.push_back(old_b.gas_constant[from]);
+    bubbles.born.push_back(old_b.born[from]);
+    for (int k = first; k < first + n; ++k) {
+      nodes.x.push_back(old.x[k]), nodes.y.push_back(old.y[k]);
+      nodes.vx.push_back(old.vx[k]), nodes.vy.push_back(old.vy[k]);
+      nodes.fx.push_back(old.fx[k]), nodes.fy.push_back(old.fy[k]);
+      nodes.mass.push_back(old.mass[k]);
+      nodes.segment_weight.push_back(old.segment_weight[k]);
+      nodes.bubble.push_back(static_cast<int>(id));
+    }
+  }
+  ++topology;
+  ++version;
+}
+
 void State::update_masses() { update_masses(0, bubbles.size()); }
 
 void State::update_masses(std::size_t b_begin, std::size_t b_end) {

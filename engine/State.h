@@ -134,6 +134,11 @@ class State {
   // the new nodes are zero and their segment weights the parts' own (1 where not given). Bumps
   // topology and version.
   void replace_bubble(int b, const std::vector<BubbleSpec>& parts);
+  // Renumbers the bubbles: bubble k afterwards is bubble order[k] before (order must be a
+  // permutation of 0 .. bubble_count()-1). Every node and bubble component moves with its
+  // bubble, each ring keeps its node order, and nodes are numbered bubble by bubble as always.
+  // Bumps topology and version.
+  void reorder_bubbles(const std::vector<int>& order);
   // Node masses from segment lengths: m_k = rho d_e l_k dz, half of each segment to each node.
   void update_masses();
   // The same for bubbles [b0, b1) only (a thread's share).

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# Bubble order and the second thread (docs/performance.md, "Bubble order and the second thread").
+# The bench's pipeline (run V's, 116 1/s) on three packs: the relaxed standard pack (numbered row
+# by row, as the generator numbers it), the top decade's run IV at the end of its sweep (24 s of
+# shear: its numbers mixed), and that state renumbered by height slabs as the `renumber` post-step
+# does. Prints how many bubbles sit in the other thread's half, then alternating whole-process
+# pairs (farm-bench) of the mixed against the renumbered state at 2 threads (fixed pool) and at 1,
+# and a control: two threads of independent arithmetic against one (the VM's second vCPU).
+#   bench/round4/order.sh OUT [PID ...]    (PIDs: processes to stop with SIGSTOP meanwhile)
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+out=$(readlink -f "$1"); shift
+mkdir -p "$out"/{fresh,mixed,sorted}
+root=$(pwd)
+bench=$root/build/bench/dysmal-bench
+[ -x "$bench" ] || { echo "order.sh: build the bench first (scripts/build.sh)" >&2; exit 2; }
+/usr/bin/python3 - "$out" <<'PY'
+import gzip, json, math, sys
+out = sys.argv[1]
+fresh = json.load(open("bench_pack_240.json")) if __import__("os").path.exists("bench_pack_240.json") else None
+mixed = json.load(gzip.open("workflow/results/top_decade/run_IV/final_state.json.gz"))
+def mean_y(b): return sum(b["y"]) / len(b["y"])
+d = sum(2 * b["nominal_radius"] for b in mixed["bubbles"]) / len(mixed["bubbles"])
+sorted_ = dict(mixed, bubbles=sorted(mixed["bubbles"], key=lambda b: math.floor(mean_y(b) / d)))
+for name, st in (("fresh", fresh), ("mixed", mixed), ("sorted", sorted_)):
+    if st is None:
+        continue
+    json.dump(st, open(f"{out}/{name}/bench_pack_240.json", "w"))
+    bs = st["bubbles"]; h = len(bs) // 2; med = sorted(map(mean_y, bs))[h]
+    other = sum((i < h) != (mean_y(b) < med) for i, b in enumerate(bs))
+    print(f"{name}: {other} of {len(bs)} bubbles in the other thread's half of the box")
+PY
+[ -f "$out/fresh/bench_pack_240.json" ] || rmdir "$out/fresh"
+trap '[ $# -gt 0 ] && kill -CONT "$@" 2>/dev/null || true' EXIT
+[ $# -gt 0 ] && kill -STOP "$@"
+run() { echo "cd $out/$1 && $bench 4000 --threads $2 --fixed-pool --study $root/examples/runs/run_V.json"; }
+for t in 2 1; do
+  echo "## mixed (A) against sorted (B), $t thread(s), whole processes"
+  farm-bench -n 11 --timeout 600 --vs "bash -c '$(run sorted $t)'" -- bash -c "$(run mixed $t)" 2>&1 | tail -4
+done
+echo "## each pack once more: node-steps/s at 1 thread, 2 threads"
+for p in fresh mixed sorted; do
+  [ -d "$out/$p" ] || continue
+  a=$(cd "$out/$p" && "$bench" 4000 --threads 1 --study "$root/examples/runs/run_V.json" 2>&1 | awk '/node-steps\/s:/ {print $2}')
+  b=$(cd "$out/$p" && "$bench" 4000 --threads 2 --fixed-pool --study "$root/examples/runs/run_V.json" 2>&1 | awk '/node-steps\/s:/ {print $2}')
+  echo "$p: $a  $b"
+done
+echo "## control: independent arithmetic, seconds for a fixed amount per thread (1 thread, 2 threads)"
+cat > "$out/control.cc" <<'CC'
+#include <chrono>
+#include <cstdio>
+#include <thread>
+#include <vector>
+int main(int, char** argv) {
+  const int threads = argv[1][0] - '0';
+  auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::thread> ts;
+  std::vector<double> out(threads);
+  for (int t = 0; t < threads; ++t)
+    ts.emplace_back([&out, t] {
+      double a[64];
+      for (int i = 0; i < 64; ++i) a[i] = 1.0 + i * 1e-9;
+      for (long r = 0; r < 20000000L; ++r)
+        for (int i = 0; i < 64; ++i) a[i] = a[i] * 0.999999999 + 1e-9;
+      out[t] = a[7];
+    });
+  for (auto& t : ts) t.join();
+  std::printf("%.3f\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+}
+CC
+g++ -O2 -pthread "$out/control.cc" -o "$out/control"
+for r in 1 2 3; do echo "$("$out/control" 1) $("$out/control" 2)"; done
