@@ -51,6 +51,9 @@ if(DYSMAL_PYTHON3)
     python_check("dysmal-run: stop, kill -9 and SIGTERM, then --resume, give the straight run's files at ${threads} threads"
                  run_resume.py $<TARGET_FILE:dysmal-run> ${CMAKE_CURRENT_BINARY_DIR}/run_resume_${threads} --threads ${threads})
   endforeach()
+  # The same with the bubbles renumbered by a renumber post-step between the splits.
+  python_check("dysmal-run: with renumber, stop, kill -9 and SIGTERM, then --resume, give the straight run's files at 2 threads"
+               run_resume.py $<TARGET_FILE:dysmal-run> ${CMAKE_CURRENT_BINARY_DIR}/run_resume_renumber --threads 2 --renumber)
   # A resumed run shows the progress line a fresh one does (on a pseudo-terminal; fails on a build
   # before 676ddc8).
   python_check("shear and dysmal-run: a resumed run shows its progress on a terminal as a fresh one"

@@ -4,8 +4,11 @@ a run killed with SIGKILL after its first checkpoint and a run stopped by SIGTER
 checkpoint at the step reached) must each, once resumed to the end, leave every file that the
 uninterrupted run wrote byte-identical (pipeline.json, which records the output folder, and the
 checkpoints excepted). A finished run and a folder without a checkpoint are refused (exit 2).
+With --renumber the foam starts with its bubbles' numbers scrambled and a `renumber` post-step
+(every 2000 steps) sorts them, so the splits fall between renumberings; the straight run's final
+state must then be in height order.
 
-  tests/run_resume.py DYSMAL_RUN WORK_DIR [--threads N]
+  tests/run_resume.py DYSMAL_RUN WORK_DIR [--threads N] [--renumber]
 """
 import argparse
 import filecmp
@@ -60,12 +63,25 @@ def main():
     ap.add_argument("exe")
     ap.add_argument("work")
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--renumber", action="store_true")
     a = ap.parse_args()
     shutil.rmtree(a.work, ignore_errors=True)
     os.makedirs(a.work)
     cfg = os.path.join(a.work, "pipeline.json")
+    pipeline = json.loads(json.dumps(PIPELINE))
+    if a.renumber:
+        with open(pipeline["scene"]["state"]) as f:
+            state = json.load(f)
+        n = len(state["bubbles"])
+        state["bubbles"] = [state["bubbles"][(7 * k + 3) % n] for k in range(n)]  # 7 and n coprime
+        assert len({(7 * k + 3) % n for k in range(n)}) == n
+        pipeline["scene"]["state"] = os.path.join(a.work, "scrambled_state.json")
+        with open(pipeline["scene"]["state"], "w") as f:
+            json.dump(state, f)
+        pipeline["post_step"].append({"type": "renumber", "every": 2, "interval": 2000})
+        pipeline["observables"] = [o for o in pipeline["observables"] if o["type"] != "bubble_shape"]
     with open(cfg, "w") as f:
-        json.dump(PIPELINE, f)
+        json.dump(pipeline, f)
     base = [a.exe, "--threads", str(a.threads)]
     failures = []
     straight = os.path.join(a.work, "straight")
@@ -116,6 +132,13 @@ def main():
     r = run(base + ["--resume", empty])
     if r.returncode != 2 or "no checkpoint" not in r.stderr:
         failures.append(f"a folder without a checkpoint: exit {r.returncode}: {r.stderr[-200:]}")
+    if a.renumber:
+        with open(os.path.join(straight, "final_state.json")) as f:
+            bubbles = json.load(f)["bubbles"]
+        diameter = sum(2 * b["nominal_radius"] for b in bubbles) / len(bubbles)
+        slabs = [int((sum(b["y"]) / len(b["y"])) // diameter) for b in bubbles]
+        if slabs != sorted(slabs):
+            failures.append(f"--renumber: the final state is not in height order: slabs {slabs}")
     if failures:
         print("\n".join(failures), file=sys.stderr)
         return 1
