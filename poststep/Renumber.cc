@@ -9,6 +9,8 @@
 // The physics does not change; the bits do: the film loop adds a node's contacts in the
 // order of the bubbles' numbers. Bubble numbers in outputs (snapshots' "bubble") are those of
 // the moment, so the pipeline refuses this module beside one that names bubbles by number.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -23,6 +25,11 @@ class Renumber : public PostStep {
   Renumber(Params& p, const BuildContext&) {
     every = p.integer("every", 1, Bound::at_least(1));
     interval_ = p.integer("interval", 100000, Bound::at_least(1));  // steps between sorts
+    if (interval_ % every != 0)  // apply() runs every `every` steps only
+      p.fail("interval",
+             fmt::format("{} is not a multiple of every ({}): the renumbering would never "
+                         "fall on a step where the module runs",
+                         interval_, every));
   }
 
   // A renumbering changes the rings' layout (State::topology), so the run loop measures the

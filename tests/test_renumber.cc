@@ -181,6 +181,10 @@ TEST_CASE("the pipeline refuses renumber beside a module that names bubbles by n
   shape["observables"] = {{{"type", "bubble_shape"}, {"every", 10}}};
   CHECK(testing::load_error(shape).find("(bubble_shape) names bubbles by number") !=
         std::string::npos);
+  json off = c;
+  off["post_step"] = {{{"type", "renumber"}, {"every", 2}, {"interval", 5}}};
+  CHECK(testing::load_error(off).find("post_step[0].interval: 5 is not a multiple of every (2)") !=
+        std::string::npos);
   json all = c;  // a body force on every bubble names none
   all["forces"].push_back({{"type", "body_force"}, {"acceleration", {0, -9.8}}});
   CHECK(testing::load_error(all).empty());
