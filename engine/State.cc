@@ -8,6 +8,20 @@
 
 namespace dysmal {
 
+namespace {
+// Appends nodes [first, first + n) of `from` to `to`, every component, as bubble `id`'s.
+void append_nodes(NodeArrays& to, const NodeArrays& from, int first, int n, int id) {
+  for (int k = first; k < first + n; ++k) {
+    to.x.push_back(from.x[k]), to.y.push_back(from.y[k]);
+    to.vx.push_back(from.vx[k]), to.vy.push_back(from.vy[k]);
+    to.fx.push_back(from.fx[k]), to.fy.push_back(from.fy[k]);
+    to.mass.push_back(from.mass[k]);
+    to.segment_weight.push_back(from.segment_weight[k]);
+    to.bubble.push_back(id);
+  }
+}
+}  // namespace
+
 int State::add_bubble(const std::vector<Vec2>& ring, const std::vector<Vec2>& velocity,
                       double nominal_radius, double gas_constant) {
   if (ring.size() < 3) throw std::invalid_argument("a bubble needs at least 3 nodes");
@@ -82,14 +96,7 @@ void State::replace_bubble(int b, const std::vector<BubbleSpec>& parts) {
     }
     const int first = bubbles.first[id], n = bubbles.count[id];
     bubbles.first[id] = static_cast<int>(nodes.size());
-    for (int k = first; k < first + n; ++k) {
-      nodes.x.push_back(old.x[k]), nodes.y.push_back(old.y[k]);
-      nodes.vx.push_back(old.vx[k]), nodes.vy.push_back(old.vy[k]);
-      nodes.fx.push_back(old.fx[k]), nodes.fy.push_back(old.fy[k]);
-      nodes.mass.push_back(old.mass[k]);
-      nodes.segment_weight.push_back(old.segment_weight[k]);
-      nodes.bubble.push_back(static_cast<int>(id));
-    }
+    append_nodes(nodes, old, first, n, static_cast<int>(id));
   }
   for (std::size_t k = 1; k < parts.size(); ++k) {
     const int id = static_cast<int>(bubbles.size());
@@ -129,14 +136,7 @@ void State::reorder_bubbles(const std::vector<int>& order) {
     bubbles.nominal_radius.push_back(old_b.nominal_radius[from]);
     bubbles.gas_constant.push_back(old_b.gas_constant[from]);
     bubbles.born.push_back(old_b.born[from]);
-    for (int k = first; k < first + n; ++k) {
-      nodes.x.push_back(old.x[k]), nodes.y.push_back(old.y[k]);
-      nodes.vx.push_back(old.vx[k]), nodes.vy.push_back(old.vy[k]);
-      nodes.fx.push_back(old.fx[k]), nodes.fy.push_back(old.fy[k]);
-      nodes.mass.push_back(old.mass[k]);
-      nodes.segment_weight.push_back(old.segment_weight[k]);
-      nodes.bubble.push_back(static_cast<int>(id));
-    }
+    append_nodes(nodes, old, first, n, static_cast<int>(id));
   }
   ++topology;
   ++version;
