@@ -5,8 +5,9 @@ checkpoint at the step reached) must each, once resumed to the end, leave every 
 uninterrupted run wrote byte-identical (pipeline.json, which records the output folder, and the
 checkpoints excepted). A finished run and a folder without a checkpoint are refused (exit 2).
 With --renumber the foam starts with its bubbles' numbers scrambled and a `renumber` post-step
-(every 2000 steps) sorts them, so the splits fall between renumberings; the straight run's final
-state must then be in height order.
+(every 2000 steps) makes each thread's block a band of heights again, so the splits fall
+between renumberings; on 2 threads the straight run's final state must then have no bubble of
+the first block a diameter or more above the second block's lowest (the scrambled start has some).
 
   tests/run_resume.py DYSMAL_RUN WORK_DIR [--threads N] [--renumber]
 """
@@ -133,12 +134,17 @@ def main():
     if r.returncode != 2 or "no checkpoint" not in r.stderr:
         failures.append(f"a folder without a checkpoint: exit {r.returncode}: {r.stderr[-200:]}")
     if a.renumber:
-        with open(os.path.join(straight, "final_state.json")) as f:
-            bubbles = json.load(f)["bubbles"]
-        diameter = sum(2 * b["nominal_radius"] for b in bubbles) / len(bubbles)
-        slabs = [int((sum(b["y"]) / len(b["y"])) // diameter) for b in bubbles]
-        if slabs != sorted(slabs):
-            failures.append(f"--renumber: the final state is not in height order: slabs {slabs}")
+        def misplaced(path):  # first-half bubbles above the second half's lowest by a diameter or more
+            with open(path) as f:
+                bubbles = json.load(f)["bubbles"]
+            d = sum(2 * b["nominal_radius"] for b in bubbles) / len(bubbles)
+            y = [sum(b["y"]) / len(b["y"]) for b in bubbles]
+            h = len(y) // 2
+            return sum(v > min(y[h:]) + d for v in y[:h])
+        start, end = misplaced(pipeline["scene"]["state"]), misplaced(os.path.join(straight, "final_state.json"))
+        if a.threads > 1 and (start == 0 or end != 0):
+            failures.append(f"--renumber: the first thread's block held {start} bubbles a diameter or more "
+                            f"above the second's at the start and {end} at the end (want > 0, then 0)")
     if failures:
         print("\n".join(failures), file=sys.stderr)
         return 1

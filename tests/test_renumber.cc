@@ -1,7 +1,8 @@
 // Bubbles renumbered (State::reorder_bubbles and the "renumber" post-step): every component moves
 // with its bubble, the forces of a renumbered foam are the foam's forces renumbered (to the
-// rounding of sums taken in another order), the module sorts by height at its interval and
-// leaves a sorted foam alone, and the pipeline refuses it beside a module that names bubbles.
+// rounding of sums taken in another order), the module makes each thread's block a band of
+// heights at its interval (nothing on one thread) and leaves a banded foam alone, and the
+// pipeline refuses it beside a module that names bubbles.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <numeric>
 
 #include "engine/Registry.h"
+#include "engine/ThreadPool.h"
 #include "tests/Helpers.h"
 
 using namespace dysmal;
@@ -140,32 +142,56 @@ TEST_CASE("the forces of a renumbered foam are the foam's forces, renumbered") {
   }
 }
 
-TEST_CASE("the renumber post-step sorts the bubbles by height at its interval, and only then") {
-  json c = foam_config();
-  c["post_step"] = {{{"type", "renumber"}, {"interval", 5}}};
-  c["integrator"]["dt"] = 1e-7;  // the generator's foam is not relaxed: a short, gentle step
-  LoadedPipeline lp = testing::load(c);
-  Simulation& sim = *lp.sim;
-  State& s = sim.state;
-  s.reorder_bubbles(scramble(s.bubble_count()));  // out of order
-  double diameter = 0;
-  for (double r : s.bubbles.nominal_radius) diameter += 2 * r / double(s.bubble_count());
-  auto sorted = [&] {  // by the slab of one mean diameter that holds each bubble's node mean
-    for (std::size_t b = 1; b < s.bubble_count(); ++b)
-      if (std::floor(mean_y(s, b) / diameter) < std::floor(mean_y(s, b - 1) / diameter))
-        return false;
-    return true;
-  };
-  REQUIRE(!sorted());
-  const std::uint64_t scrambled = s.topology;
-  sim.run_steps(4);  // steps 1 .. 4: not due
-  CHECK(s.topology == scrambled);
-  CHECK(!sorted());
-  sim.run_steps(1);  // step 5
-  CHECK(s.topology == scrambled + 1);
-  CHECK(sorted());
-  sim.run_steps(5);  // step 10: already in order, left alone
-  CHECK(s.topology == scrambled + 1);
+TEST_CASE("the renumber post-step makes each thread's block a band of heights, at its interval") {
+  // threads blocks of the scrambled foam: each must hold the next-lowest bubbles after step 5,
+  // keep the order its bubbles had among themselves, and be left alone once it does. On one
+  // thread there is one band: nothing moves.
+  for (int threads : {1, 2, 3}) {
+    CAPTURE(threads);
+    json c = foam_config();
+    c["post_step"] = {{{"type", "renumber"}, {"interval", 5}}};
+    c["integrator"]["dt"] = 1e-7;  // the generator's foam is not relaxed: a short, gentle step
+    c["threads"] = threads;
+    LoadedPipeline lp = testing::load(c);
+    Simulation& sim = *lp.sim;
+    State& s = sim.state;
+    const std::size_t nb = s.bubble_count();
+    s.reorder_bubbles(scramble(nb));                                     // out of order
+    for (std::size_t b = 0; b < nb; ++b) s.bubbles.born[b] = double(b);  // a label to follow
+    auto banded = [&] {  // every bubble of block t lies below every bubble of block t + 1
+      for (int t = 0; t + 1 < threads; ++t) {
+        const auto [a0, a1] = ThreadPool::block(nb, t, threads);
+        const auto [b0, b1] = ThreadPool::block(nb, t + 1, threads);
+        for (std::size_t i = a0; i < a1; ++i)
+          for (std::size_t j = b0; j < b1; ++j)
+            if (mean_y(s, i) > mean_y(s, j)) return false;
+      }
+      return true;
+    };
+    if (threads > 1) REQUIRE(!banded());
+    const std::uint64_t scrambled = s.topology;
+    const std::vector<double> labels = s.bubbles.born;
+    sim.run_steps(4);  // steps 1 .. 4: not due
+    CHECK(s.topology == scrambled);
+    sim.run_steps(1);  // step 5
+    if (threads == 1) {
+      CHECK(s.topology == scrambled);
+      CHECK(s.bubbles.born == labels);
+      continue;
+    }
+    CHECK(s.topology == scrambled + 1);
+    CHECK(banded());
+    // Within a block, the bubbles keep the order their numbers had.
+    int out_of_order = 0;
+    for (int t = 0; t < threads; ++t) {
+      const auto [b0, b1] = ThreadPool::block(nb, t, threads);
+      for (std::size_t b = b0 + 1; b < b1; ++b)
+        out_of_order += s.bubbles.born[b] < s.bubbles.born[b - 1];
+    }
+    CHECK(out_of_order == 0);
+    sim.run_steps(5);  // step 10: still banded (the foam has moved by nanometres), left alone
+    CHECK(s.topology == scrambled + 1);
+  }
 }
 
 TEST_CASE("the pipeline refuses renumber beside a module that names bubbles by number") {

@@ -2,8 +2,8 @@
 # Bubble order and the second thread (docs/performance.md, "Bubble order and the second thread").
 # The bench's pipeline (run V's, 116 1/s) on three packs: the relaxed standard pack (numbered row
 # by row, as the generator numbers it), the top decade's run IV at the end of its sweep (24 s of
-# shear: its numbers mixed), and that state renumbered by height slabs as the `renumber` post-step
-# does. Prints how many bubbles sit in the other thread's half, then alternating whole-process
+# shear: its numbers mixed), and that state renumbered as the `renumber` post-step does on 2
+# threads (the lower half of the bubbles by height first, each half keeping its order). Prints how many bubbles sit in the other thread's half, then alternating whole-process
 # pairs (farm-bench) of the mixed against the renumbered state at 2 threads (fixed pool) and at 1,
 # and a control: two threads of independent arithmetic against one (the VM's second vCPU).
 #   bench/round4/order.sh OUT [PID ...]    (PIDs: processes to stop with SIGSTOP meanwhile)
@@ -15,13 +15,17 @@ root=$(pwd)
 bench=$root/build/bench/dysmal-bench
 [ -x "$bench" ] || { echo "order.sh: build the bench first (scripts/build.sh)" >&2; exit 2; }
 /usr/bin/python3 - "$out" <<'PY'
-import gzip, json, math, sys
+import gzip, json, sys
 out = sys.argv[1]
 fresh = json.load(open("bench_pack_240.json")) if __import__("os").path.exists("bench_pack_240.json") else None
 mixed = json.load(gzip.open("workflow/results/top_decade/run_IV/final_state.json.gz"))
 def mean_y(b): return sum(b["y"]) / len(b["y"])
-d = sum(2 * b["nominal_radius"] for b in mixed["bubbles"]) / len(mixed["bubbles"])
-sorted_ = dict(mixed, bubbles=sorted(mixed["bubbles"], key=lambda b: math.floor(mean_y(b) / d)))
+# As the renumber post-step leaves it on 2 threads: the lower half of the bubbles by height first,
+# each half in its present order.
+bs = mixed["bubbles"]
+rank = sorted(range(len(bs)), key=lambda i: mean_y(bs[i]))
+lower = set(rank[:len(bs) // 2])
+sorted_ = dict(mixed, bubbles=[b for i, b in enumerate(bs) if i in lower] + [b for i, b in enumerate(bs) if i not in lower])
 for name, st in (("fresh", fresh), ("mixed", mixed), ("sorted", sorted_)):
     if st is None:
         continue
