@@ -158,7 +158,7 @@ if(DYSMAL_PYTHON3)
   # on planted breaches (each must fail), then on the repository's own results and size.
   python_check("results policy: finish_runs.py removes the raw series and reproduce_run.py remakes them bit for bit"
                finish_reproduce.py $<TARGET_FILE:shear> WORK)
-  python_check("results policy: no raw series or checkpoint in a finished study and a tracked tree under its limit (75 MB)"
+  python_check("results policy: no raw series or checkpoint in a finished study and a tracked tree under its limits (75 MB, and 30 MB for runs in progress)"
                results_policy.py ${CMAKE_SOURCE_DIR})
   # The study workflow through a single-node SLURM (issue 10): skipped (77) where slurm-wlm,
   # munge or snakemake is missing; scripts/ci-checks.sh slurm installs them and runs it.

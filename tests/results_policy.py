@@ -7,7 +7,8 @@ workflow/scripts/finish_runs.py) listing every run; a study in progress may have
 runs finished so far. A run the manifest lists keeps no raw time series (an engine CSV whose
 first column is `step`, plain or .csv.gz) nor checkpoint (*.dat, or *.dat.gz as packed for a commit), keeps its states and snapshots
 gzip-compressed, and has every file its manifest says is kept. A run in progress keeps what it
-needs to resume. The files git tracks outside .git must add up to at most LIMIT_MB, not counting the
+needs to resume; its raw series and checkpoints may add up to IN_PROGRESS_MB over all such runs.
+The other files git tracks outside .git must add up to at most LIMIT_MB, not counting the
 studies named in PENDING (finished before the policy and not yet brought under it, each with its
 reason; none is now).
 
@@ -29,6 +30,10 @@ from finish_runs import COMPRESSED_KEPT, KEEP_NAMES, is_series  # noqa: E402  (t
 # 75 MB from 2026-12-24: the round's owed studies, at about 0.5 MB per finished 240-bubble run and
 # 1.1 MB per run in progress with its checkpoint packed (docs/study.md, "What is kept": the limit).
 LIMIT_MB = 75.0
+# What runs not yet under the policy hold of raw series and checkpoints (a study in progress: what
+# a fresh clone needs to resume it, removed when the run is finished) is held to its own limit and
+# not counted in LIMIT_MB: a 40-s run's series alone grow to about 14 MB before it ends.
+IN_PROGRESS_MB = 30.0
 # Studies finished before the policy and not yet brought under it, each with its reason (none now:
 # the last two were brought under it on 2026-12-22).
 PENDING = {}
@@ -83,12 +88,33 @@ def study_breaches(study):
     return out
 
 
+def in_progress(root, rel, listed_runs):
+    """Whether tracked file rel is a raw series or checkpoint of a run its study's manifest does
+    not list yet (listed_runs caches each study's listed runs)."""
+    parts = rel.split("/")
+    if len(parts) < 5 or parts[:2] != ["workflow", "results"] or not parts[3].startswith("run_"):
+        return False
+    name, path = parts[-1], os.path.join(root, rel)
+    if not (name.endswith(".dat") or name.endswith(".dat.gz") or (is_series(path) and name not in KEEP_NAMES)):
+        return False
+    if parts[2] not in listed_runs:
+        manifest = os.path.join(root, "workflow", "results", parts[2], "manifest.json")
+        runs = set()
+        if os.path.exists(manifest):
+            with open(manifest) as f:
+                runs = {r["run"] for r in json.load(f).get("runs", [])}
+        listed_runs[parts[2]] = runs
+    return parts[3] not in listed_runs[parts[2]]
+
+
 def tracked_mb(root, exclude):
+    """MB git tracks outside the excluded studies and outside runs in progress, MB per excluded
+    study, and MB of the runs in progress' raw series and checkpoints."""
     try:
         names = subprocess.run(["git", "-C", root, "ls-files", "-z"], capture_output=True, check=True).stdout
     except (OSError, subprocess.CalledProcessError):
-        return None, {}
-    total, by_excluded = 0, {k: 0 for k in exclude}
+        return None, {}, None
+    total, transient, by_excluded, listed = 0, 0, {k: 0 for k in exclude}, {}
     for n in names.decode().split("\0"):
         if not n:
             continue
@@ -99,12 +125,14 @@ def tracked_mb(root, exclude):
         hit = next((k for k in exclude if n == k or n.startswith(k + "/")), None)
         if hit:
             by_excluded[hit] += size
+        elif in_progress(root, n, listed):
+            transient += size
         else:
             total += size
-    return total / 1e6, {k: v / 1e6 for k, v in by_excluded.items()}
+    return total / 1e6, {k: v / 1e6 for k, v in by_excluded.items()}, transient / 1e6
 
 
-def check_tree(root, limit_mb=LIMIT_MB, pending=PENDING):
+def check_tree(root, limit_mb=LIMIT_MB, pending=PENDING, in_progress_mb=IN_PROGRESS_MB):
     breaches = []
     results = os.path.join(root, "workflow", "results")
     if os.path.isdir(results):
@@ -112,11 +140,15 @@ def check_tree(root, limit_mb=LIMIT_MB, pending=PENDING):
             rel = f"workflow/results/{d}"
             if os.path.isdir(os.path.join(results, d)) and rel not in pending:
                 breaches += study_breaches(os.path.join(results, d))
-    mb, excluded = tracked_mb(root, pending)
+    mb, excluded, transient = tracked_mb(root, pending)
     if mb is not None and mb > limit_mb:
         breaches.append(f"{root}: the files git tracks add up to {mb:.1f} MB outside the pending studies, "
                         f"over the policy's {limit_mb:g} MB")
-    return breaches, mb, excluded
+    if transient is not None and transient > in_progress_mb:
+        breaches.append(f"{root}: the runs in progress hold {transient:.1f} MB of raw series and checkpoints, "
+                        f"over the policy's {in_progress_mb:g} MB for them: finish a run "
+                        f"(workflow/scripts/finish_runs.py --runs) before committing more")
+    return breaches, mb, excluded, transient
 
 
 def write(path, text):
@@ -159,6 +191,12 @@ def planted(tmp, kind):
             write(os.path.join(run, "wall_stress.csv"), "# dysmal wall_stress pipeline_hash=0\nstep,time,stress_mean\n0,0,0\n")
     if kind == "big":
         write(os.path.join(root, "big.bin"), "x" * 2_000_000)
+    if kind in ("in_progress_big", "in_progress_huge"):
+        # a run still going whose series are larger than the tree's limit: counted apart, up to theirs
+        other = os.path.join(study, "run_B")
+        rows = "".join(f"{k},0,0\n" for k in range(120_000 if kind == "in_progress_big" else 400_000))
+        write(os.path.join(other, "wall_stress.csv"), "# dysmal wall_stress pipeline_hash=0\nstep,time,stress_mean\n" + rows)
+        os.remove(os.path.join(study, "study_summary.csv"))
     subprocess.run(["git", "init", "-q", root], check=True)
     subprocess.run(["git", "-C", root, "add", "-A"], check=True)
     return root
@@ -169,18 +207,19 @@ def main():
     failures = 0
     with tempfile.TemporaryDirectory() as tmp:
         for kind in ["clean", "in_progress", "checkpoint", "packed_checkpoint", "series", "no_manifest", "kept_missing", "uncompressed",
-                     "in_progress_series", "big"]:
-            breaches, _, _ = check_tree(planted(tmp, kind), limit_mb=1.0, pending={})
-            ok = (not breaches) if kind in ("clean", "in_progress") else bool(breaches)
+                     "in_progress_series", "big", "in_progress_big", "in_progress_huge"]:
+            breaches, _, _, _ = check_tree(planted(tmp, kind), limit_mb=1.0, pending={}, in_progress_mb=2.0)
+            ok = (not breaches) if kind in ("clean", "in_progress", "in_progress_big") else bool(breaches)
             failures += not ok
             print(f"{'ok' if ok else 'FAIL'}: planted {kind}: {breaches[0] if breaches else 'passes'}")
-    breaches, mb, excluded = check_tree(repo)
+    breaches, mb, excluded, transient = check_tree(repo)
     for b in breaches:
         print(f"FAIL: {b}")
     failures += len(breaches)
     if mb is not None:
-        print(f"tracked tree: {mb:.1f} MB outside the pending studies (limit {LIMIT_MB:g} MB); pending: " +
-              ", ".join(f"{k} {v:.1f} MB" for k, v in excluded.items()))
+        print(f"tracked tree: {mb:.1f} MB outside the pending studies and the runs in progress (limit "
+              f"{LIMIT_MB:g} MB); the runs in progress' series and checkpoints {transient:.1f} MB (limit "
+              f"{IN_PROGRESS_MB:g} MB); pending: " + ", ".join(f"{k} {v:.1f} MB" for k, v in excluded.items()))
     else:
         print("tracked tree: not a git checkout, size not measured")
     sys.exit(1 if failures else 0)
