@@ -66,7 +66,11 @@ def main(argv):
             if sizes is None:
                 print(f"{rd}: no checkpoint.dat, skipped")
             else:
-                print(f"{rd}: checkpoint.dat.gz written, {sizes[0] / 1e6:.2f} -> {sizes[1] / 1e6:.2f} MB")
+                series = sum(os.path.getsize(os.path.join(rd, n)) for n in os.listdir(rd)
+                             if n.endswith(".csv.gz") or n.endswith(".csv"))
+                print(f"{rd}: checkpoint.dat.gz written, {sizes[0] / 1e6:.2f} -> {sizes[1] / 1e6:.2f} MB; "
+                      f"with its CSV files {(sizes[1] + series) / 1e6:.1f} MB to commit "
+                      f"(tests/results_policy.py holds runs in progress to IN_PROGRESS_MB together)")
     return 0
 
 
