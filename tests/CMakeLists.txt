@@ -106,6 +106,9 @@ if(DYSMAL_PYTHON3)
   # Region D's causes: region_d_causes.py on a made-up study with known differences and a stop.
   python_check("study analysis: region_d_causes.py gives a made-up causes study's differences and its stop"
                region_d_causes_check.py WORK)
+  # Region D's hysteresis loop: hysteresis.py on a made-up run up and down with known edges.
+  python_check("study analysis: hysteresis.py locates a made-up loop's edges on the way up and down"
+               hysteresis_check.py WORK)
   # Where the guard stopped a run: fold_picture.py on made-up stopped runs (a fold, a film, none).
   python_check("study analysis: fold_picture.py draws a stopped run's last state and reads the guard's numbers"
                fold_picture_check.py WORK)
