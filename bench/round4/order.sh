@@ -50,27 +50,5 @@ for p in fresh mixed sorted; do
   echo "$p: $a  $b"
 done
 echo "## control: independent arithmetic, seconds for a fixed amount per thread (1 thread, 2 threads)"
-cat > "$out/control.cc" <<'CC'
-#include <chrono>
-#include <cstdio>
-#include <thread>
-#include <vector>
-int main(int, char** argv) {
-  const int threads = argv[1][0] - '0';
-  auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::thread> ts;
-  std::vector<double> out(threads);
-  for (int t = 0; t < threads; ++t)
-    ts.emplace_back([&out, t] {
-      double a[64];
-      for (int i = 0; i < 64; ++i) a[i] = 1.0 + i * 1e-9;
-      for (long r = 0; r < 20000000L; ++r)
-        for (int i = 0; i < 64; ++i) a[i] = a[i] * 0.999999999 + 1e-9;
-      out[t] = a[7];
-    });
-  for (auto& t : ts) t.join();
-  std::printf("%.3f\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-}
-CC
-g++ -O2 -pthread "$out/control.cc" -o "$out/control"
+g++ -O2 -pthread bench/round4/control.cc -o "$out/control"
 for r in 1 2 3; do echo "$("$out/control" 1) $("$out/control" 2)"; done

@@ -5,7 +5,10 @@
 # lammps package). Run from the repository's root after scripts/build.sh:
 #   bench/round4/targets.sh OUT [PID ...]
 # Every PID given (a study's running jobs) is stopped with SIGSTOP for the measurement and
-# continued afterwards, so that the figures are quiet. About 2 minutes.
+# continued afterwards, so that the figures are quiet. Each round also times bench/round4/control.cc
+# on 1 and 2 threads (independent arithmetic): the VM's second vCPU varies from minute to minute
+# (docs/performance.md, "Bubble order and the second thread"), and the 2-thread figures mean
+# little without it. About 2 minutes.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 [ $# -ge 1 ] || { echo "usage: bench/round4/targets.sh OUT [PID ...]" >&2; exit 2; }
@@ -17,7 +20,9 @@ trap '[ -n "$pids" ] && kill -CONT $pids 2>/dev/null || true' EXIT
 [ -n "$pids" ] && kill -STOP $pids
 B="build/bench/dysmal-bench 5000 --study examples/runs/run_V.json"
 date -u > "$out/when"
+g++ -O2 -pthread bench/round4/control.cc -o "$out/control"
 for r in 1 2 3; do
+  echo "$("$out/control" 1) $("$out/control" 2)" > "$out/control_$r.log"
   $B --threads 1 > "$out/t1_$r.log" 2>&1
   $B --threads 2 > "$out/t2_$r.log" 2>&1
   $B --threads 1 > "$out/pairA_$r.log" 2>&1 & a=$!
@@ -33,3 +38,6 @@ date -u >> "$out/when"
 grep -h "^threads=.*node-steps/s" "$out"/t1_*.log "$out"/t2_*.log "$out"/pair*.log
 grep -h "^  [0-9]" "$out/scaling1.log"
 grep -h "ours / LAMMPS" "$out"/peers_*.log
+for r in 1 2 3; do
+  awk -v r=$r '{printf "control, round %d: the second vCPU adds %.2fx (1 thread %.3f s, 2 threads %.3f s)\n", r, 2 * $1 / $2, $1, $2}' "$out/control_$r.log"
+done
