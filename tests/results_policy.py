@@ -27,8 +27,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from finish_runs import COMPRESSED_KEPT, KEEP_NAMES, is_series  # noqa: E402  (the policy's own definition of a raw series)
 
 # 60 MB from 2026-12-22 (the results policy's first limit, a clone of 636 MB brought to 54 MB);
-# 75 MB from 2026-12-24: the round's owed studies, at about 0.5 MB per finished 240-bubble run and
-# 1.1 MB per run in progress with its checkpoint packed (docs/study.md, "What is kept": the limit).
+# 75 MB from 2026-12-24: the round's owed studies at about 0.5 MB per finished 240-bubble run
+# (docs/study.md, "What is kept": the limits).
 LIMIT_MB = 75.0
 # What runs not yet under the policy hold of raw series and checkpoints (a study in progress: what
 # a fresh clone needs to resume it, removed when the run is finished) is held to its own limit and
