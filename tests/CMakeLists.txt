@@ -112,6 +112,9 @@ if(DYSMAL_PYTHON3)
   # Where the guard stopped a run: fold_picture.py on made-up stopped runs (a fold, a film, none).
   python_check("study analysis: fold_picture.py draws a stopped run's last state and reads the guard's numbers"
                fold_picture_check.py WORK)
+  # What the study's scripts take from the series, read back once they are gone (None included).
+  python_check("study workflow: derived() reads back a number, a list and None once the series are gone"
+               derived_check.py WORK)
   # Every hold's steadiness in a study's summary: a ramp and a constant with known halves.
   python_check("study summary: summarize.py gives each hold's halves test and drift as by hand"
                summarize_check.py WORK)

@@ -19,8 +19,9 @@ results: workflow/results/film_mass
 runs: [IV_half, IV_model, IV_double, III_half, III_model, III_double]
 run_configs: examples/runs
 run_file_for: {IV_half: IV, IV_model: IV, IV_double: IV, III_half: III, III_model: III, III_double: III}
-snapshot_run: IV_model
-layering_run: IV_half
+# Its tables are region_d.py's (--trajectory per mass): the six-run figures of the top decade do
+# not apply (their Fig. 4 wants an 11.6 1/s snapshot that this protocol never reaches).
+figures: none
 threads: 1            # two runs side by side on 2 cores
 sweep_set: {integrator.dt: 7.0e-7}
 sweep_set_for:

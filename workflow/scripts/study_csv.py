@@ -58,7 +58,8 @@ def derived(run_dir, key, needs, compute):
             cache = json.load(f)
     if all(series_path(os.path.join(run_dir, n)) for n in needs):
         value = _clean(compute())
-        if cache.get(key) != value:
+        # (a value of None, "none found", is a record too: `key not in cache` keeps it)
+        if key not in cache or cache[key] != value:
             cache[key] = value
             tmp = cache_path + ".tmp"
             # mtime 0: the same cache gives the same bytes, whenever it is written
