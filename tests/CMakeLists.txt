@@ -106,6 +106,9 @@ if(DYSMAL_PYTHON3)
   # Region D's causes: region_d_causes.py on a made-up study with known differences and a stop.
   python_check("study analysis: region_d_causes.py gives a made-up causes study's differences and its stop"
                region_d_causes_check.py WORK)
+  # Region D's dimensionless account: d_groups.py on made-up runs with known times and spreads.
+  python_check("study analysis: d_groups.py gives made-up runs' times, groups at D's end and onset predictions"
+               d_groups_check.py WORK)
   # Region D's hysteresis loop: hysteresis.py on a made-up run up and down with known edges.
   python_check("study analysis: hysteresis.py locates a made-up loop's edges on the way up and down"
                hysteresis_check.py WORK)
