@@ -34,12 +34,13 @@ docs/figures/d_onset/ (run IV's foam at other dt and film masses).
   d_groups.py [--trajectory IV=workflow/results/top_decade/run_IV ...] [--lowest 29.1]
 """
 import argparse
-import glob
+import csv
 import gzip
 import json
 import math
 import os
 import sys
+import zlib
 
 from study_csv import DERIVED, read_csv
 from dysmal.analysis import by_order, d_holds, running_onset, transition, _f  # noqa: E402
@@ -66,13 +67,25 @@ def materials(run_dir):
             "h": float(m.get("mass_thickness", d_e)), "d_int": d_int, "dt": float(p["integrator"]["dt"])}
 
 
+def rows_so_far(path):
+    """A series' rows, also of a run still writing it: a compressed series then ends in the middle
+    of its stream, and what decodes, to its last whole line, is read."""
+    try:
+        return read_csv(path)
+    except EOFError:
+        with open(series_path(path), "rb") as f:
+            text = zlib.decompressobj(wbits=31).decompress(f.read()).decode()
+        lines = text[:text.rfind("\n") + 1].splitlines()
+        return list(csv.DictReader(line for line in lines if not line.startswith("#")))
+
+
 def onset(run_dir, t_end):
     """The first hold's onset of D from the run's deformation series where it is here, else from
     region_d.py's record in derived.json.gz (read only: this script writes nothing); the string
     'not kept' where neither is."""
     path = series_path(os.path.join(run_dir, "deformation.csv"))
     if path:
-        s = [(float(x["time"]), float(x["nematic_order"])) for x in read_csv(os.path.join(run_dir, "deformation.csv"))
+        s = [(float(x["time"]), float(x["nematic_order"])) for x in rows_so_far(os.path.join(run_dir, "deformation.csv"))
              if 0.02 <= float(x["time"]) <= t_end]
         return running_onset(s)
     cache = os.path.join(run_dir, DERIVED)
