@@ -4,8 +4,11 @@ rates 14.6-116 1/s (10 per decade) the ordered flow has stress 0.5 gamma^0.45 Pa
 in region D the stress stays at the last ordered hold's and S is 0.84.
   - The reference is swept down and leaves D between 92.1 and 73.2 1/s: its edge is at 92.1.
   - The run goes up, ordered to 73.2 and in D at 92.1 and 116, then down, in D to 73.2 and
-    ordered from 58.1. The up edge is at 73.2 and the down edge at 58.1, a factor of 1.26 in
-    rate.
+    ordered from 58.1. The locator's points are 73.2 up and 58.1 down. As pairs of holds, D begins
+    on the way up between 73.2 and 92.1 and ends on the way down between 73.2 and 58.1: 73.2 holds
+    both branches, and the loop spans at least that rate and at most 92.1 / 58.1 = 1.58.
+  - A wider loop, in D down to 58.1 on the way down: both branches at 73.2 and 58.1, at least a
+    factor 1.26 and at most 92.1 / 46.2 = 2.
   - An unfinished run with its first five holds up has no down branch yet and says so.
   hysteresis_check.py WORKDIR"""
 import os
@@ -48,14 +51,23 @@ def main():
     down_rows = [hold(w, w > 59, RATES[6]) for w in down[1:]]               # D to 73.2
     write(os.path.join(work, "run_LOOP"), up_rows + down_rows)
     write(os.path.join(work, "run_HALF"), up_rows[:5])
+    write(os.path.join(work, "run_WIDE"), up_rows + [hold(w, w > 50, RATES[5]) for w in down[1:]])  # D down to 58.1
     failures = []
     p = run(work, "LOOP")
     out = p.stdout
     for want in ("| up (D begins) | 73.19 |", "| down (D ends) | 58.14 |", "| reference (D ends) | 92.14 |",
-                 "D begins at 73.19 1/s on the way up and ends at 58.14 1/s on the way down: a factor of 1.26",
+                 "on the way up D begins between 73.19 and 92.14 1/s; on the way down it ends between 73.19 and "
+                 "58.14 1/s. Both branches hold at 1 rate (73.19 1/s: ordered up",
+                 "spans at least that rate and at most a factor 1.58 (92.14 over 58.14 1/s)",
                  "10 holds on the way up, 9 on the way down"):
         if want not in out:
             failures.append(f"the loop's report lacks {want!r}")
+    wide = run(work, "WIDE").stdout
+    for want in ("Both branches hold at 2 rates (73.19 1/s", "; 58.14 1/s: ordered up",
+                 "spans at least a factor 1.26 in rate (those rates) and at most a factor 2 (92.14 over 46.18 1/s)"):
+        if want not in wide:
+            failures.append(f"the wide loop's report lacks {want!r}")
+            out += "\n--- wide:\n" + wide
     p2 = run(work, "HALF")
     if p2.returncode != 0 or "none on the way down yet" not in p2.stdout or "the run has not turned" not in p2.stdout:
         failures.append("an unfinished run's report does not say it has not turned")

@@ -8,8 +8,10 @@ decade's run of the same foam). Prints Markdown, nothing fitted by hand:
      largest fall of slope where S changes most between neighbouring rates, by more than
      MIN_RISE), over the branch's holds above --upper 1/s. On the way up the edge is where D
      begins, on the way down where it ends;
-  3. the loop's width: the up edge's rate over the down edge's, and the difference of
-     tau<d>/sigma between them.
+  3. the loop, from each branch's pair of holds across the edge (the locator's point is either
+     hold of its pair): where D begins on the way up and ends on the way down, the rates that
+     hold both branches (ordered up, in D down) with their tau<d>/sigma and S, and the loop's
+     width in rate as the holds resolve it, at least and at most.
 The up branch is the holds up to the fastest; the down branch is the fastest and those after
 it. A run still under way gives the holds it has (its own summary.csv), and says what is
 missing. With --figure, stress and S against the wall rate for the three branches.
@@ -46,6 +48,36 @@ def edge(rows, upper):
     """The transition over the holds above `upper`, or None; rows in any order."""
     holds = d_holds(rows, upper)
     return transition(holds) if len(holds) >= 3 else None
+
+
+def loop(up, down):
+    """The loop from each branch's pair of holds across D's edge (by_order: the neighbouring rates
+    across which S changes most). The locator's point is either hold of its pair, so the edges are
+    compared as pairs: D begins on the way up between the pair's rates, and ends on the way down
+    between its pair's. Where the way up is still ordered and the way down still in D, both
+    branches hold: those rates, and the loop's width as the holds resolve it (at least the span of
+    those rates, at most the up pair's faster rate over the down pair's slower)."""
+    u, d = by_order(up), by_order(down)
+    first_d, last_ordered = u["wall_rate_above"], u["wall_rate_below"]
+    last_d, first_ordered = d["wall_rate_above"], d["wall_rate_below"]
+    key = lambda r: round(_f(r, "wall_shear_rate"), 6)  # noqa: E731
+    downs = {key(r): r for r in down}
+    both = [(r, downs[key(r)]) for r in up if key(r) in downs and _f(r, "wall_shear_rate") <= last_ordered * (1 + 1e-9)
+            and _f(r, "wall_shear_rate") >= last_d * (1 - 1e-9) and _f(r, "wall_shear_rate") < first_d * (1 - 1e-9)
+            and _f(r, "wall_shear_rate") > first_ordered * (1 + 1e-9)]
+    text = (f"**The loop:** on the way up D begins between {last_ordered:.4g} and {first_d:.4g} 1/s; on the way "
+            f"down it ends between {last_d:.4g} and {first_ordered:.4g} 1/s. ")
+    if not both:
+        return text + "No rate holds both branches: no loop resolved at these holds. One trajectory."
+    rates = sorted(_f(r, "wall_shear_rate") for r, _ in both)
+    pairs = "; ".join(f"{_f(x, 'wall_shear_rate'):.4g} 1/s: ordered up, tau<d>/sigma {_f(x, 'stress_dimless'):.3f}, "
+                      f"S {_f(x, 'nematic_order'):.3f}; in D down, {_f(y, 'stress_dimless'):.3f}, S "
+                      f"{_f(y, 'nematic_order'):.3f}" for x, y in sorted(both, key=lambda b: -_f(b[0], "wall_shear_rate")))
+    least = (f"at least a factor {rates[-1] / rates[0]:.3g} in rate (those rates)" if len(rates) > 1
+             else f"at least that rate")
+    return (text + f"Both branches hold at {len(both)} rate{'s' if len(both) > 1 else ''} ({pairs}). The loop "
+            f"spans {least} and at most a factor {first_d / first_ordered:.3g} ({first_d:.4g} over "
+            f"{first_ordered:.4g} 1/s). One trajectory.")
 
 
 def cell(r, k, fmt="{:.4g}"):
@@ -85,7 +117,7 @@ def main():
             for x in (u, d, r)) + f" | {diff} |")
     print(f"\n## Region D's edge (dysmal.analysis.transition over the holds above {a.upper:g} 1/s; "
           f"MIN_RISE {MIN_RISE})\n")
-    print("| branch | wall rate (1/s) | tau<d>/sigma | Ca | S across the edge (faster / slower hold) |")
+    print("| branch | located point: wall rate (1/s) | tau<d>/sigma | Ca | S across the edge (faster / slower hold) |")
     print("|---|---|---|---|---|")
     edges = {}
     for name, b in (("up (D begins)", up), ("down (D ends)", down if turned else []), ("reference (D ends)", ref)):
@@ -101,11 +133,7 @@ def main():
               f"{o['wall_rate_below']:.4g} 1/s |")
     print()
     if edges.get("up") and edges.get("down"):
-        u, d = edges["up"], edges["down"]
-        print(f"**The loop:** D begins at {u['wall_shear_rate']:.4g} 1/s on the way up and ends at "
-              f"{d['wall_shear_rate']:.4g} 1/s on the way down: a factor of "
-              f"{u['wall_shear_rate'] / d['wall_shear_rate']:.3g} in rate and "
-              f"{u['stress_dimless'] - d['stress_dimless']:+.3f} in tau<d>/sigma. One trajectory.")
+        print(loop(d_holds(up, a.upper), d_holds(down, a.upper)))
     else:
         print("**The loop:** not both edges located yet" + ("" if turned else " (the run has not turned)") + ".")
     if a.figure:
