@@ -50,8 +50,8 @@ DEFAULT = ([f"{r}=workflow/results/top_decade/run_{r}" for r in ("I", "II", "III
            + [f"{r}=workflow/results/region_d/run_{r}" for r in ("IV_s3", "V_s2", "V_s3")]
            + [f"film_{r}=workflow/results/film_mass/run_{r}" for r in ("IV_half", "IV_model", "IV_double",
                                                                         "III_half", "III_model", "III_double")]
-           + [f"trial_{r}=docs/figures/d_onset/{r}" for r in ("dt10p1", "dt07", "dt05", "half", "half2p1",
-                                                               "dbl", "dblp1")])
+           + [f"trial_{r}=docs/figures/d_onset/{r}" for r in ("dt10p1", "dt07", "dt05", "half", "half2p1", "half146",
+                                                               "dbl", "dblp1", "quad58")])
 ONSET_KEY = "d_onset.onset t_end={!r} window=50 level=0.9"  # region_d.py's record of the onset
 
 
@@ -181,9 +181,10 @@ def main():
               f"{e['gamma t_f']:.4f} |")
 
     print("\n### 2. The onset of D in the first hold\n")
-    print("| trajectory | material | dt (us) | first hold: wall rate (1/s), length (s) | onset (s) | strain | "
-          "/ t_cv | / t_in | / t_f |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("(The hold's own tau<d>/sigma and gamma t_in, gamma its foam rate, say where it lies against D's end.)\n")
+    print("| trajectory | material | dt (us) | first hold: wall rate (1/s), length (s) | its tau<d>/sigma | its gamma t_in "
+          "| onset (s) | strain | / t_cv | / t_in | / t_f |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in runs:
         first = r["rows"][0]
         end, rate = _f(first, "hold_end_time"), _f(first, "wall_shear_rate")
@@ -196,7 +197,8 @@ def main():
             cells = f"{on:.3f} | {x['strain']:.1f} | {x['/ t_cv']:.0f} | {x['/ t_in']:.0f} | {x['/ t_f']:.0f}"
         else:
             cells = (f"none in {end:g} s" if on is None else on) + " | | | |"
-        print(f"| {r['name']} | {r['material']} | {r['mat']['dt'] * 1e6:.3g} | {rate:.4g}, {end:g} | {cells} |")
+        print(f"| {r['name']} | {r['material']} | {r['mat']['dt'] * 1e6:.3g} | {rate:.4g}, {end:g} | "
+              f"{_f(first, 'stress_dimless'):.3f} | {_f(first, 'foam_shear_rate') * r['t_in']:.3f} | {cells} |")
 
     print("\n### 3. Which group is fixed: each candidate's spread (max / min) within and across materials\n")
     base_dt = a.dt
