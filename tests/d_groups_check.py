@@ -17,7 +17,7 @@ below 0.9 in the window with 9 low samples (0.98 * 41 + 0.5 * 9 < 45), which sta
 t_low: t_low 0.100, 0.141, 0.081 s give onsets 0.059, 0.100, 0.040 s (strain 5.9, 10.0, 4.0 at
 100 1/s; onset / t_cv 295, 500, 100). C's prediction: in seconds the mean, 0.066 s; in units of
 t_cv, (295 + 500 + 100) / 3 * 0.1 ms = 0.030 s, both inside its 0.5-s hold. E has no trajectory
-with an onset at its dt.
+with an onset at its dt. Section 5 (ordered starts) on a made-up sweep upwards: below.
   d_groups_check.py WORKDIR"""
 import json
 import os
@@ -71,7 +71,7 @@ def main():
              make_run(work, "B", 0.004, 0.02, 1e-6, 0.60, 0.081),
              make_run(work, "C", 0.002, 0.04, 1e-6, 0.60, None, rates=[100.0]),
              make_run(work, "E", 0.002, 0.02, 7e-7, 0.60, None, rates=[100.0])]
-    cmd = [sys.executable, os.path.join(ROOT, "workflow", "scripts", "d_groups.py"), "--lowest", "40"]
+    cmd = [sys.executable, os.path.join(ROOT, "workflow", "scripts", "d_groups.py"), "--lowest", "40", "--up", ""]
     for s in specs:
         cmd += ["--trajectory", s]
     p = subprocess.run(cmd, capture_output=True, text=True)
@@ -95,14 +95,32 @@ def main():
                                       ("B", "0.040", "4.0", "100")):
         got = [r for r in out.splitlines() if r.startswith(f"| {name} |") and "100, 0.5" in r]
         cells = [c.strip() for c in got[0].strip().strip("|").split("|")] if got else []
-        if cells[4:7] != [on, strain, per_tcv]:
-            failures.append(f"onset of {name}: {cells[4:7]} is not {[on, strain, per_tcv]}")
+        if cells[6:9] != [on, strain, per_tcv]:
+            failures.append(f"onset of {name}: {cells[6:9]} is not {[on, strain, per_tcv]}")
     c = [r for r in out.splitlines() if r.startswith("| C |") and "A1, A2, B" in r]
     cells = [x.strip() for x in c[0].strip().strip("|").split("|")] if c else []
     if len(cells) < 8 or cells[5] != "0.066 s (inside)" or cells[7] != "0.030 s (inside)":
         failures.append(f"C's predictions: {cells}")
     if not any(r.startswith("| E |") and "no trajectory with an onset at this dt" in r for r in out.splitlines()):
         failures.append("E (another dt) was predicted from trajectories at dt 1 us")
+    # Section 5 with a sweep upwards (material A): 40 and 50 1/s ordered (S 0.95), 64 1/s fallen (S 0.85);
+    # tau<d>/sigma 0.70 at 50 and 0.55 at 64. With A1 and B (fallen at 100 1/s, 0.655), gamma_w t_in
+    # = 1.4142 ms times the wall rate: stayed ordered at most 0.071 (50 1/s), fell from 0.091 (64):
+    # it separates them; tau<d>/sigma (0.70 kept against 0.55 fallen) does not.
+    up = os.path.join(work, "U")
+    os.makedirs(up)
+    shutil.copy(os.path.join(work, "A1", "pipeline.json"), up)
+    write_csv(os.path.join(up, "summary.csv"), COLUMNS,
+              [[g, g, x * 0.02 / D, x, 0.002 * g * D / 0.02, s_, k + 1.0]
+               for k, (g, x, s_) in enumerate(((40.0, 0.65, 0.95), (50.0, 0.70, 0.95), (64.0, 0.55, 0.85)))])
+    p5 = subprocess.run([sys.executable, cmd[1], "--lowest", "40", "--up", up, "--trajectory", specs[0], "--trajectory",
+                         specs[2]], capture_output=True, text=True)
+    for want in ("| W/U up | M1 | 50 | 0.700 | 0.071 | stayed ordered |", "| W/U up | M1 | 64 | 0.550 | 0.091 | fell |",
+                 "- tau<d>/sigma: the largest that stayed ordered 0.700, the smallest that fell 0.550: does not separate",
+                 "- gamma_w t_in: the largest that stayed ordered 0.071, the smallest that fell 0.091: separates them."):
+        if want.replace("W/", os.path.basename(work) + "/") not in p5.stdout:
+            failures.append(f"section 5 lacks {want!r}")
+            out += "\n--- section 5 run:\n" + p5.stdout + p5.stderr
     bad = subprocess.run([sys.executable, cmd[1], "--trajectory", f"X={work}/missing"], capture_output=True, text=True)
     if bad.returncode == 0 or "X=" not in bad.stderr:
         failures.append(f"a missing run folder was not refused by name: {bad.returncode} {bad.stderr.strip()}")

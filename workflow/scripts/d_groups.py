@@ -22,10 +22,14 @@ with the film's h d_int in place of <d>^2.
   2. the onset of D in the first hold (S's 50-sample mean below 0.9, as region_d.py and
      scripts/d_onset.py) in seconds, in strain, and in units of t_cv, t_in and t_f;
   3. per candidate: the spread of the trajectories' values, within each material (the same
-     mu, sigma, rho h) and across materials, as the ratio max / min. A group fixes D where its
-     spread across materials is no larger than within them; for the onset, each unit's
-     prediction (the mean over the trajectories with an onset, times the trajectory's unit) is
-     set against the trajectories whose first hold never fell into D.
+     mu, sigma, rho h and dt) and across materials, as the ratio max / min. A group fixes D where
+     its spread across materials is no larger than within them;
+  4. for the onset, each unit's prediction (the mean over the trajectories with an onset at the
+     same dt and first rate, times the trajectory's unit) set against the trajectories whose
+     first hold never fell into D;
+  5. the ordered starts (first holds from a relaxed foam, and the holds of a sweep upwards after
+     an ordered one, --up): tau<d>/sigma and gamma_w t_in (the wall rate's) of each, whether it
+     fell into D, and whether each number separates the holds that fell from those that did not.
 
 A trajectory is NAME=RUN_DIR. Without --trajectory: the top decade's six runs, the region-D
 study's three, film_mass's runs that have a first hold, and the trial holds of
@@ -102,6 +106,55 @@ def times(mat, d):
             "t_f": mat["rho"] * mat["h"] * mat["d_int"] / mat["mu"]}
 
 
+def same(x, y):
+    return math.isclose(x, y, rel_tol=1e-9)
+
+
+def ordered_starts(runs, up_dir):
+    """Section 5: every hold that starts from ordered flow (a first hold from a relaxed foam, and
+    each hold of a sweep upwards after an ordered one), with its tau<d>/sigma over the hold and
+    gamma_w t_in (gamma_w the wall rate: the protocol's, so that the number does not depend on
+    what the hold did), and whether it fell into D (a first hold: its onset; a hold of the sweep
+    up: its mean S below 0.9). For each number, the largest among the holds that stayed ordered
+    against the smallest among those that fell: a number that sets where the ordered flow gives
+    way separates them."""
+    print("\n### 5. Ordered starts: which number separates the holds that fell into D from those that did not\n")
+    rows = []  # (name, material, rate, tau<d>/sigma, gamma t_in, fell)
+    for r in runs:
+        if "first" in r:
+            first = r["rows"][0]
+            fell = "onset" in r
+            if fell or r["never"]:
+                rows.append((r["name"], r["material"], r["first"][0], _f(first, "stress_dimless"),
+                             r["first"][0] * r["t_in"], "fell" if fell else "stayed ordered"))
+    if up_dir and os.path.exists(os.path.join(up_dir, "summary.csv")):
+        mat = materials(up_dir)
+        holds = read_csv(os.path.join(up_dir, "summary.csv"))
+        d = _f(holds[0], "stress_dimless") * mat["sigma"] / _f(holds[0], "shear_stress")
+        t_in = times(mat, d)["t_in"]
+        label = next((r["material"] for r in runs if material_key(r["mat"]) == material_key(mat)), "?")
+        for prev, h in zip(holds, holds[1:]):
+            if _f(h, "wall_shear_rate") <= _f(prev, "wall_shear_rate") or _f(prev, "nematic_order") < 0.9:
+                continue  # not a step up from ordered flow
+            rows.append((f"{up_dir.rstrip('/').split('/')[-2]}/{os.path.basename(up_dir.rstrip('/'))} up", label,
+                         _f(h, "wall_shear_rate"), _f(h, "stress_dimless"), _f(h, "wall_shear_rate") * t_in,
+                         "fell" if _f(h, "nematic_order") < 0.9 else "stayed ordered"))
+    print("(gamma_w: the hold's wall rate. tau<d>/sigma is the hold's mean, in a hold that fell mostly region D's. A "
+          "hold of the sweep up counts as fallen when its mean S is below 0.9.)\n")
+    print("| hold | material | wall rate (1/s) | tau<d>/sigma | gamma_w t_in | outcome |")
+    print("|---|---|---|---|---|---|")
+    for name, label, rate, tau, g, out in sorted(rows, key=lambda x: x[4]):
+        print(f"| {name} | {label} | {rate:.4g} | {tau:.3f} | {g:.3f} | {out} |")
+    print()
+    for k, what in ((3, "tau<d>/sigma"), (4, "gamma_w t_in")):
+        kept = [x[k] for x in rows if x[5] != "fell"]
+        fell = [x[k] for x in rows if x[5] == "fell"]
+        if kept and fell:
+            verdict = "separates them" if max(kept) < min(fell) else "does not separate them"
+            print(f"- {what}: the largest that stayed ordered {max(kept):.3f}, the smallest that fell {min(fell):.3f}: "
+                  f"{verdict}.")
+
+
 def spread(values):
     v = [x for x in values if isinstance(x, float) and x > 0]
     return max(v) / min(v) if len(v) >= 2 else None
@@ -118,6 +171,11 @@ def main():
     ap.add_argument("--trajectory", action="append", default=None, metavar="NAME=RUN_DIR")
     ap.add_argument("--lowest", type=float, default=29.13788260551113,
                     help="the slowest hold used to locate D's end, 1/s (default: the region-D study's last rate)")
+    ap.add_argument("--rate", type=float, default=116.0,
+                    help="the first holds' rate whose onsets section 3 compares (default 116 1/s)")
+    ap.add_argument("--up", default="workflow/results/hysteresis/run_IV",
+                    help="a run swept upwards whose holds after an ordered one count as ordered starts (section 5); "
+                    "'' for none")
     ap.add_argument("--dt", type=float, default=1e-6,
                     help="the time step whose trajectories the spreads compare (default the seed's, 1 us)")
     a = ap.parse_args()
@@ -189,7 +247,7 @@ def main():
         first = r["rows"][0]
         end, rate = _f(first, "hold_end_time"), _f(first, "wall_shear_rate")
         on = onset(r["dir"], end)
-        r["first"] = (rate, end)
+        r["first"], r["never"] = (rate, end), on is None
         if isinstance(on, float):
             r["onset"] = {"s": on, "strain": on * rate, "/ t_cv": on / r["t_cv"], "/ t_in": on / r["t_in"],
                           "/ t_f": on / r["t_f"]}
@@ -202,7 +260,7 @@ def main():
 
     print("\n### 3. Which group is fixed: each candidate's spread (max / min) within and across materials\n")
     base_dt = a.dt
-    print(f"(At dt = {base_dt * 1e6:g} us only. Within: the largest spread among one material's trajectories. "
+    print(f"(At dt = {base_dt * 1e6:g} us only, and for the onset first holds at {a.rate:g} 1/s only. Within: the largest spread among one material's trajectories. "
           "Across: the spread of the materials' means. A group that fixes D spreads across materials no more "
           "than within them.)\n")
     print("| quantity | candidate | within a material | across materials | materials with a value |")
@@ -212,7 +270,7 @@ def main():
         for c in names:
             by_mat = {}
             for r in runs:
-                if field in r and math.isclose(r["mat"]["dt"], base_dt, rel_tol=1e-9):
+                if field in r and same(r["mat"]["dt"], base_dt) and (field == "end" or same(r["first"][0], a.rate)):
                     by_mat.setdefault(r["material"], []).append(r[field][c])
             within = [s for s in (spread(v) for v in by_mat.values()) if s is not None]
             means = [sum(v) / len(v) for v in by_mat.values()]
@@ -222,23 +280,27 @@ def main():
 
     print("\n### 4. The onset each unit predicts where the first hold never fell into D\n")
     timed = [r for r in runs if "onset" in r]
-    never = [r for r in runs if "onset" not in r and r.get("first")
-             and onset(r["dir"], r["first"][1]) is None]
+    never = [r for r in runs if "onset" not in r and r.get("first") and r["never"]]
     if not timed or not never:
         print("(needs trajectories with an onset and without one)")
-        return
+    else:
+        onset_predictions(timed, never)
+    ordered_starts(runs, a.up)
+
+
+def onset_predictions(timed, never):
     units = {"s": lambda r: 1.0, "strain": lambda r: 1.0 / r["first"][0], "/ t_cv": lambda r: r["t_cv"],
              "/ t_in": lambda r: r["t_in"], "/ t_f": lambda r: r["t_f"]}
-    print("(Each unit's mean onset over the trajectories with one at the same dt, times the trajectory's unit; "
+    print("(Each unit's mean onset over the trajectories with one at the same dt and first rate, times the trajectory's unit; "
           "a prediction inside the hold that never fell into D speaks against the unit.)\n")
     print("| trajectory | material | dt (us) | hold (s) | from | " + " | ".join(f"predicted, {c}" for c in units)
           + " |")
     print("|---|---|---|---|---|" + "---|" * len(units))
     for r in never:
-        basis = [x for x in timed if math.isclose(x["mat"]["dt"], r["mat"]["dt"], rel_tol=1e-9)]
+        basis = [x for x in timed if same(x["mat"]["dt"], r["mat"]["dt"]) and same(x["first"][0], r["first"][0])]
         if not basis:
             print(f"| {r['name']} | {r['material']} | {r['mat']['dt'] * 1e6:.3g} | {r['first'][1]:g} | no trajectory "
-                  "with an onset at this dt |" + " |" * len(units))
+                  "with an onset at this dt and rate |" + " |" * len(units))
             continue
         mean = {c: sum(x["onset"][c] for x in basis) / len(basis) for c in units}
         cells = [", ".join(x["name"] for x in basis)]
