@@ -106,7 +106,9 @@ def main():
     # Section 5 with a sweep upwards (material A): 40 and 50 1/s ordered (S 0.95), 64 1/s fallen (S 0.85);
     # tau<d>/sigma 0.70 at 50 and 0.55 at 64. With A1 and B (fallen at 100 1/s, 0.655), gamma_w t_in
     # = 1.4142 ms times the wall rate: stayed ordered at most 0.071 (50 1/s), fell from 0.091 (64):
-    # it separates them; tau<d>/sigma (0.70 kept against 0.55 fallen) does not.
+    # it separates them; tau<d>/sigma (0.70 kept against 0.55 fallen) does not. Both together: every
+    # fallen hold has tau >= 0.55 and gamma_w t_in >= 0.091, the kept one not both; no kept hold
+    # reaches 0.091, so tau's threshold has no lower bound (nan), and gamma's lies in (0.071, 0.091].
     up = os.path.join(work, "U")
     os.makedirs(up)
     shutil.copy(os.path.join(work, "A1", "pipeline.json"), up)
@@ -117,7 +119,8 @@ def main():
                          specs[2]], capture_output=True, text=True)
     for want in ("| W/U up | M1 | 50 | 0.700 | 0.071 | stayed ordered |", "| W/U up | M1 | 64 | 0.550 | 0.091 | fell |",
                  "- tau<d>/sigma: the largest that stayed ordered 0.700, the smallest that fell 0.550: does not separate",
-                 "- gamma_w t_in: the largest that stayed ordered 0.071, the smallest that fell 0.091: separates them."):
+                 "- gamma_w t_in: the largest that stayed ordered 0.071, the smallest that fell 0.091: separates them.",
+                 "the thresholds lie in (nan, 0.550] and (0.071, 0.091]"):
         if want.replace("W/", os.path.basename(work) + "/") not in p5.stdout:
             failures.append(f"section 5 lacks {want!r}")
             out += "\n--- section 5 run:\n" + p5.stdout + p5.stderr

@@ -153,6 +153,22 @@ def ordered_starts(runs, up_dir):
             verdict = "separates them" if max(kept) < min(fell) else "does not separate them"
             print(f"- {what}: the largest that stayed ordered {max(kept):.3f}, the smallest that fell {min(fell):.3f}: "
                   f"{verdict}.")
+    kept = [x for x in rows if x[5] != "fell"]
+    fell = [x for x in rows if x[5] == "fell"]
+    if kept and fell:
+        # The rule "it falls where both numbers reach a threshold": with the thresholds at the
+        # fallen holds' smallest values, it holds when no hold that stayed ordered reaches both.
+        t_min, g_min = min(x[3] for x in fell), min(x[4] for x in fell)
+        against = [x for x in kept if x[3] >= t_min and x[4] >= g_min]
+        if against:
+            print(f"- both together (fell where tau<d>/sigma >= {t_min:.3f} and gamma_w t_in >= {g_min:.3f}): "
+                  f"contradicted by {', '.join(x[0] for x in against)}.")
+        else:
+            t_lo = max([x[3] for x in kept if x[4] >= g_min], default=float("nan"))
+            g_lo = max([x[4] for x in kept if x[3] >= t_min], default=float("nan"))
+            print(f"- both together: every hold that fell has tau<d>/sigma >= {t_min:.3f} and gamma_w t_in >= "
+                  f"{g_min:.3f}, and none that stayed ordered has both; the thresholds lie in ({t_lo:.3f}, {t_min:.3f}] "
+                  f"and ({g_lo:.3f}, {g_min:.3f}] (nan: no hold bounds it from below).")
 
 
 def spread(values):
