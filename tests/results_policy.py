@@ -43,14 +43,25 @@ def has_final_state(run_dir):
     return any(os.path.exists(os.path.join(run_dir, n)) for n in ("final_state.json", "final_state.json.gz"))
 
 
-def study_breaches(study):
+def tracked_files(root):
+    """The paths git tracks under root (relative), or None where root is not a git checkout."""
+    try:
+        names = subprocess.run(["git", "-C", root, "ls-files", "-z"], capture_output=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return {n for n in names.decode().split("\0") if n}
+
+
+def study_breaches(study, root=None, tracked=None):
     """What breaks the policy in one study folder (an empty list when nothing does).
 
     A finished study (study_summary.csv, and every run has its final state) must have a manifest
     listing every run. A study in progress may have one too, listing the runs finished so far
     (finish_runs.py --runs). Every run the manifest lists is held to the finished run's rules: no
     checkpoint, no raw series, its states and snapshots compressed, every file the manifest says
-    is kept present."""
+    is kept present and, in a git checkout (`tracked`: the paths git tracks under `root`),
+    tracked: an ignored file (snapshots/ is, in workflow/results/.gitignore) is here in the
+    working tree and missing from every clone."""
     runs = sorted(d for d in os.listdir(study) if d.startswith("run_") and os.path.isdir(os.path.join(study, d)))
     finished = bool(runs) and os.path.exists(os.path.join(study, "study_summary.csv")) and all(
         has_final_state(os.path.join(study, r)) for r in runs)
@@ -71,9 +82,9 @@ def study_breaches(study):
             if finished:
                 out.append(f"{manifest_path}: no entry for {r}")
             continue
-        for root, _, names in os.walk(rd):
+        for here, _, names in os.walk(rd):
             for n in names:
-                p = os.path.join(root, n)
+                p = os.path.join(here, n)
                 if n.endswith(".dat") or n.endswith(".dat.gz"):
                     out.append(f"{p}: a checkpoint in a finished run")
                 elif is_series(p) and n not in KEEP_NAMES:
@@ -83,6 +94,10 @@ def study_breaches(study):
         for rec in entry["files"]:
             if rec["kept"] and not os.path.exists(os.path.join(rd, rec["path"])):
                 out.append(f"{rd}/{rec['path']}: the manifest says it is kept, and it is not there")
+            elif rec["kept"] and tracked is not None and \
+                    os.path.relpath(os.path.join(rd, rec["path"]), root) not in tracked:
+                out.append(f"{rd}/{rec['path']}: the manifest says it is kept, and git does not track it, so a "
+                           f"clone lacks it (git add -f it: snapshots/ is ignored)")
         if not any(not rec["kept"] for rec in entry["files"]):
             out.append(f"{manifest_path}: {r} records no raw series (their digests are what reproduces them)")
     return out
@@ -135,11 +150,12 @@ def tracked_mb(root, exclude):
 def check_tree(root, limit_mb=LIMIT_MB, pending=PENDING, in_progress_mb=IN_PROGRESS_MB):
     breaches = []
     results = os.path.join(root, "workflow", "results")
+    tracked = tracked_files(root)
     if os.path.isdir(results):
         for d in sorted(os.listdir(results)):
             rel = f"workflow/results/{d}"
             if os.path.isdir(os.path.join(results, d)) and rel not in pending:
-                breaches += study_breaches(os.path.join(results, d))
+                breaches += study_breaches(os.path.join(results, d), root, tracked)
     mb, excluded, transient = tracked_mb(root, pending)
     if mb is not None and mb > limit_mb:
         breaches.append(f"{root}: the files git tracks add up to {mb:.1f} MB outside the pending studies, "
@@ -177,6 +193,12 @@ def planted(tmp, kind):
         write(os.path.join(run, "wall_stress.csv"), "# dysmal wall_stress pipeline_hash=0\nstep,time,stress_mean\n0,0,0\n")
     if kind == "kept_missing":
         os.remove(os.path.join(run, "summary.csv"))
+    if kind in ("kept_untracked", "kept_forced"):
+        # a kept hold-end snapshot under an ignored folder: a breach until it is added with -f
+        write(os.path.join(root, ".gitignore"), "snapshots/\n")
+        write(os.path.join(run, "snapshots", "snap_1.vtp.gz"), "x")
+        files.append({"path": "snapshots/snap_1.vtp.gz", "kept": True})
+        write(os.path.join(study, "manifest.json"), json.dumps({"runs": [{"run": "run_A", "files": files}]}))
     if kind == "uncompressed":
         files[0]["path"] = "final_state.json"
         write(os.path.join(study, "manifest.json"), json.dumps({"runs": [{"run": "run_A", "files": files}]}))
@@ -199,6 +221,8 @@ def planted(tmp, kind):
         os.remove(os.path.join(study, "study_summary.csv"))
     subprocess.run(["git", "init", "-q", root], check=True)
     subprocess.run(["git", "-C", root, "add", "-A"], check=True)
+    if kind == "kept_forced":
+        subprocess.run(["git", "-C", root, "add", "-f", "workflow/results/s/run_A/snapshots"], check=True)
     return root
 
 
@@ -206,10 +230,10 @@ def main():
     repo = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), ".."))
     failures = 0
     with tempfile.TemporaryDirectory() as tmp:
-        for kind in ["clean", "in_progress", "checkpoint", "packed_checkpoint", "series", "no_manifest", "kept_missing", "uncompressed",
+        for kind in ["clean", "in_progress", "checkpoint", "packed_checkpoint", "series", "no_manifest", "kept_missing", "kept_untracked", "kept_forced", "uncompressed",
                      "in_progress_series", "big", "in_progress_big", "in_progress_huge"]:
             breaches, _, _, _ = check_tree(planted(tmp, kind), limit_mb=1.0, pending={}, in_progress_mb=2.0)
-            ok = (not breaches) if kind in ("clean", "in_progress", "in_progress_big") else bool(breaches)
+            ok = (not breaches) if kind in ("clean", "in_progress", "in_progress_big", "kept_forced") else bool(breaches)
             failures += not ok
             print(f"{'ok' if ok else 'FAIL'}: planted {kind}: {breaches[0] if breaches else 'passes'}")
     breaches, mb, excluded, transient = check_tree(repo)
