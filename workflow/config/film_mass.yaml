@@ -14,6 +14,11 @@
 # that engine (shear=build-r4/shear, a worktree of 32da433 built by scripts/build.sh). Between
 # sessions the checkpoints are committed packed (workflow/scripts/pack_checkpoints.py, then
 # git add; sweep.sh unpacks them): docs/study.md, "What is kept".
+# IV_half finished 2026-12-24 09:27, IV_model 11:57; each finished run is brought under the
+# results policy on its own once its derived records are written (summarize.py --runs RUN ...,
+# region_d.py --trajectory X=workflow/results/film_mass:RUN), then
+# workflow/scripts/finish_runs.py --results workflow/results/film_mass --runs run_RUN
+# --raw-last-in COMMIT (the commit holding its final series) and git add -f of its snapshots.
 name: film_mass
 results: workflow/results/film_mass
 runs: [IV_half, IV_model, IV_double, III_half, III_model, III_double]

@@ -11,6 +11,8 @@
 # scripts/same-bits.sh and reproduce_run.py). Between sessions its checkpoint is committed
 # packed (workflow/scripts/pack_checkpoints.py, then git add; sweep.sh unpacks it): docs/study.md,
 # "What is kept".
+# Finished 2026-12-24 at 11:58 (4.8 core-hours in three pieces, all on build-r4/) and under the
+# results policy; its loop: workflow/scripts/hysteresis.py, docs/study.md "The hysteresis loop".
 name: hysteresis
 results: workflow/results/hysteresis
 runs: [IV]
