@@ -9,6 +9,9 @@
 #   nice -n 19 snakemake --cores 2 --config study=workflow/config/region_d_fine.yaml
 # Checkpoints every 0.1 s; commit the results folder, checkpoints included, between sessions,
 # and bring the finished run under the results policy (workflow/scripts/finish_runs.py).
+# Started 2026-12-24 12:33 on 32da433's engine (build-r4/, the top decade's bits by
+# reproduce_run.py); every piece keeps that engine:
+#   nice -n 19 snakemake --cores 1 --nolock --config study=workflow/config/region_d_fine.yaml shear=build-r4/shear
 name: region_d_fine
 results: workflow/results/region_d_fine
 runs: [V_fine]
