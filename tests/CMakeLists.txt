@@ -109,6 +109,9 @@ if(DYSMAL_PYTHON3)
   # Region D's dimensionless account: d_groups.py on made-up runs with known times and spreads.
   python_check("study analysis: d_groups.py gives made-up runs' times, groups at D's end and onset predictions"
                d_groups_check.py WORK)
+  # The film-mass sweep's flow curves: film_mass.py on made-up runs with known ends of D.
+  python_check("study analysis: film_mass.py locates made-up runs' ends of D per mass and the foams' difference"
+               film_mass_check.py WORK)
   # Region D's hysteresis loop: hysteresis.py on a made-up run up and down with known edges.
   python_check("study analysis: hysteresis.py locates a made-up loop's edges on the way up and down"
                hysteresis_check.py WORK)
