@@ -85,7 +85,7 @@ void FilmLoop::rebuild(const State& s, const SegmentNeighbours& list, ThreadPool
   for (Block& blk : blocks_)
     blk.offset = m, blk.group_offset = groups, m += blk.sorted.size(), groups += blk.groups.size();
   candidate_count_ = m;
-  node_.resize(m), segment_.resize(m), end_.resize(m), gap_.resize(m);
+  node_.resize(m), segment_.resize(m), end_.resize(m), keep_.resize(m);
   group_other_.resize(groups);
   fnode_.resize(m), fsegment_.resize(m), fend_.resize(m);
   group_start_.resize(groups + 1);
@@ -116,7 +116,7 @@ FilmLoop::Range FilmLoop::filter_block(const State& s, double reach, std::size_t
                         end_.data(),
                         s.box.periodic_x ? s.box.length_x : 0.0,
                         reach};
-  double* keep = gap_.data();
+  double* keep = keep_.data();
   film_candidate_near(in, reach, c0, c1, keep);
   // Compaction without branches: every candidate is written, and the write position moves on
   // only past those kept (it never passes the read position, so the block stays its own).
@@ -153,61 +153,74 @@ FilmForceOutput FilmLoop::ChunkForces::view() {
 FilmTally FilmLoop::evaluate_groups(const State& s, const ContactParams& p, const Range& r,
                                     double* fx, double* fy) const {
   FilmTally tally;
-  const auto& x = s.nodes.x;
-  const auto& y = s.nodes.y;
-  const auto& vx = s.nodes.vx;
-  const auto& vy = s.nodes.vy;
-  const double range = p.range();
-  // Pass 1, vectorised: every filtered candidate's gap (out of range: INFINITY).
-  const FilmGapInput in{x.data(),      y.data(),
-                        fnode_.data(), fsegment_.data(),
-                        fend_.data(),  s.box.periodic_x ? s.box.length_x : 0.0,
-                        range};
-  film_candidate_gaps(in, r.c0, r.c1, gap_.data());
-  // Pass 2a: per group (a node against the segments of one other bubble), the nearest segment
-  // if it is within range: the contacts, written from position g0 on (at most one per group).
+  const double range = p.range(), length_x = s.box.periodic_x ? s.box.length_x : 0.0;
   Scratch& w = scratch_;
-  const std::size_t g0 = r.g0;
-  std::size_t contacts = g0;
-  for (std::size_t g = r.g0; g < r.g1; ++g) {
-    const std::size_t k0 = fgroup_begin_[g], k1 = fgroup_end_[g];
-    double best = INFINITY;
-    std::size_t kb = k1;
-    for (std::size_t k = k0; k < k1; ++k)
-      if (gap_[k] < best) best = gap_[k], kb = k;
-    if (kb == k1 || best >= range) continue;
-    w.node[contacts] = fnode_[kb], w.segment[contacts] = fsegment_[kb], w.end[contacts] = fend_[kb];
-    w.other[contacts] = fgroup_other_[g];
-    ++contacts;
-  }
-  // Pass 2b, vectorised: each contact's film.
-  const FilmForceInput fin{x.data(),
-                           y.data(),
-                           vx.data(),
-                           vy.data(),
+  const FilmForceInput fin{s.nodes.x.data(),
+                           s.nodes.y.data(),
+                           s.nodes.vx.data(),
+                           s.nodes.vy.data(),
                            w.node.data(),
                            w.segment.data(),
                            w.end.data(),
                            prev_.data(),
                            next_.data(),
-                           in.length_x,
+                           length_x,
                            p};
-  // Passes 2b and 2c chunk by chunk, so that the chunk's 14 output arrays (some 57 kB at 512
-  // contacts) are still in cache when 2c reads them: over all contacts at once they are 14
-  // doubles a contact, 17 MB for 3840 bubbles, and they left the L2 cache between the passes
-  // (docs/performance.md, "Scale"). They are this thread's chunk buffer, written from its slot 0
-  // (the kernel given the chunk's contacts from their first). Each contact's film is its own,
-  // and 2c still takes them in order: the same bits.
-  thread_local ChunkForces chunk_forces;
+  // The passes block by block, each block's data still in cache for the next pass: over all of
+  // a thread's candidates at once, the gaps and the filtered lists (20 bytes a candidate, 12 MB
+  // at 15,360 bubbles) left the caches between passes 1 and 2a, and the contacts' 14 output
+  // doubles between 2b and 2c. Each candidate's gap and each contact's film are its own, and
+  // the contacts are still found and added in order: the same bits as pass after pass.
+  thread_local ChunkForces chunk_forces;  // 2b's output for 2c: kChunk contacts from slot 0
+  thread_local std::vector<double> gaps;  // pass 1's output for 2a: one block's candidates
   const FilmForceOutput out = chunk_forces.view();
-  for (std::size_t chunk = g0; chunk < contacts; chunk += kChunk) {
-    const std::size_t chunk_end = std::min(contacts, chunk + kChunk);
-    FilmForceInput at = fin;
-    at.node = w.node.data() + chunk, at.segment = w.segment.data() + chunk,
-    at.end = w.end.data() + chunk;
-    film_contact_forces(at, 0, chunk_end - chunk, out);
-    tally_contacts(w, chunk_forces, chunk, chunk_end, tally, fx, fy);
+  std::size_t contacts = r.g0, added = r.g0;  // contacts found; contacts whose films are added
+  // Passes 2b and 2c for contacts [added, upto), a chunk at a time.
+  auto add_films = [&](std::size_t upto) {
+    while (added < upto) {
+      const std::size_t chunk_end = std::min(upto, added + kChunk);
+      FilmForceInput at = fin;
+      at.node = w.node.data() + added, at.segment = w.segment.data() + added,
+      at.end = w.end.data() + added;
+      film_contact_forces(at, 0, chunk_end - added, out);
+      tally_contacts(w, chunk_forces, added, chunk_end, tally, fx, fy);
+      added = chunk_end;
+    }
+  };
+  for (std::size_t g = r.g0; g < r.g1;) {
+    // A block of whole groups: as many as fit in kGapBlock candidates, and at least one.
+    const std::size_t k0 = fgroup_begin_[g];
+    std::size_t g_end = g + 1;
+    while (g_end < r.g1 && std::size_t(fgroup_end_[g_end]) - k0 <= kGapBlock) ++g_end;
+    const std::size_t k1 = fgroup_end_[g_end - 1];
+    if (gaps.size() < k1 - k0) gaps.resize(k1 - k0);
+    // Pass 1, vectorised: the block's gaps (out of range: INFINITY).
+    const FilmGapInput in{s.nodes.x.data(),
+                          s.nodes.y.data(),
+                          fnode_.data() + k0,
+                          fsegment_.data() + k0,
+                          fend_.data() + k0,
+                          length_x,
+                          range};
+    film_candidate_gaps(in, 0, k1 - k0, gaps.data());
+    // Pass 2a: per group (a node against the segments of one other bubble), the nearest
+    // segment if it is within range: the contacts, written from position r.g0 on (at most one
+    // per group).
+    for (; g < g_end; ++g) {
+      const std::size_t b0 = fgroup_begin_[g] - k0, b1 = fgroup_end_[g] - k0;
+      double best = INFINITY;
+      std::size_t kb = b1;
+      for (std::size_t k = b0; k < b1; ++k)
+        if (gaps[k] < best) best = gaps[k], kb = k;
+      if (kb == b1 || best >= range) continue;
+      w.node[contacts] = fnode_[k0 + kb], w.segment[contacts] = fsegment_[k0 + kb],
+      w.end[contacts] = fend_[k0 + kb];
+      w.other[contacts] = fgroup_other_[g];
+      ++contacts;
+    }
+    add_films(added + (contacts - added) / kChunk * kChunk);  // the full chunks found so far
   }
+  add_films(contacts);
   return tally;
 }
 

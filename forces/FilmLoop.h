@@ -92,8 +92,8 @@ class FilmLoop {
   mutable std::vector<double> ref_x_, ref_y_;
   mutable int filter_threads_ = -1;  // -1: no valid filter
   mutable long long filters_ = 0;
-  mutable std::vector<double> gap_;  // per candidate, this step's gap (INFINITY: out of range)
-  std::vector<int> prev_, next_;     // per node, its ring neighbours
+  mutable std::vector<double> keep_;  // per candidate, the filter's verdict (1: kept)
+  std::vector<int> prev_, next_;      // per node, its ring neighbours
   std::uint64_t links_topology_ = ~std::uint64_t(0);  // State::topology they were made at
   // This step's contacts (at most one per group; thread t writes from its first group on).
   struct Scratch {
@@ -105,6 +105,8 @@ class FilmLoop {
   // between the kernel that writes them and the pass that adds them, and cost 14 doubles per
   // chunk slot rather than per contact.
   static constexpr std::size_t kChunk = 512;
+  // Candidates per block of passes 1 and 2a (evaluate_groups): their gaps 8 kB, their lists 12.
+  static constexpr std::size_t kGapBlock = 1024;
   struct ChunkForces {
     std::vector<double> node_x, node_y, prev_x, prev_y, next_x, next_y, s0_x, s0_y, s1_x, s1_y,
         energy, dissipated, gap, inside;

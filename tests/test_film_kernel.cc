@@ -217,46 +217,59 @@ TEST_CASE(
   // A squeezed periodic lattice (rows straddle the seam). The run's own segment_contact module
   // is checked every 50 steps: its Verlet list and its per-step filter are whatever the run
   // left them (reused or remade), which is what must not matter.
-  for (int threads : {1, 2}) {
-    CAPTURE(threads);
-    json c = testing::lattice_pipeline(6, 4, 32, 2e-5, 0.02, "verlet", 0.2);
-    c["threads"] = threads;
-    // A wide Verlet skin (rebuilt after 150 um of motion, against the filter's 10 um), so that
-    // the filter has to be remade many times between rebuilds.
-    c["forces"][2]["skin"] = 3e-4;
-    auto run = testing::load_started(c, "segment_contact");
-    Simulation& sim = *run.lp.sim;
-    State& s = sim.state;
-    Force* module = run.module;
-    json pj{{"type", "segment_contact"}, {"k_e", 1e3}};
-    Params pp(pj, "test", nullptr);
-    const ContactParams p = read_contact_params(pp, s);
-    long long films = 0, checks = 0;
-    for (int block = 0; block < 40; ++block) {
-      sim.run_steps(50);
-      s.clear_forces();
-      module->compute(s);
-      std::vector<double> rx, ry;
-      const long long found = brute_force_films(s, p, rx, ry);
-      films += found;
-      checks += found > 0;
-      // One thread adds in the reference's order: the same bits. Two threads add each
-      // thread's block separately, then the blocks: the same up to rounding (1e-12 of the
-      // largest force leaves 1e4 roundings of room).
-      double largest = 0, worst = 0;
-      long long differ = 0;
-      for (std::size_t i = 0; i < s.node_count(); ++i) {
-        largest = std::max({largest, std::abs(rx[i]), std::abs(ry[i])});
-        worst = std::max({worst, std::abs(s.nodes.fx[i] - rx[i]), std::abs(s.nodes.fy[i] - ry[i])});
-        differ += !same_bits(s.nodes.fx[i], rx[i]) || !same_bits(s.nodes.fy[i], ry[i]);
+  // The larger lattice has some 1500 films and 15,000 filtered candidates a check, so that the
+  // loop's blocks (1024 candidates for the gaps, 512 contacts for the films: FilmLoop.h) end
+  // inside a thread's share many times, and groups straddle where a block would have ended.
+  struct Lattice {
+    int cols, rows;
+    long long least_films_per_check;
+  };
+  for (const Lattice lat : {Lattice{6, 4, 1}, Lattice{16, 8, 1100}})
+    for (int threads : {1, 2}) {
+      CAPTURE(lat.cols);
+      CAPTURE(threads);
+      json c = testing::lattice_pipeline(lat.cols, lat.rows, 32, 2e-5, 0.02, "verlet", 0.2);
+      c["threads"] = threads;
+      // A wide Verlet skin (rebuilt after 150 um of motion, against the filter's 10 um), so that
+      // the filter has to be remade many times between rebuilds.
+      c["forces"][2]["skin"] = 3e-4;
+      auto run = testing::load_started(c, "segment_contact");
+      Simulation& sim = *run.lp.sim;
+      State& s = sim.state;
+      Force* module = run.module;
+      json pj{{"type", "segment_contact"}, {"k_e", 1e3}};
+      Params pp(pj, "test", nullptr);
+      const ContactParams p = read_contact_params(pp, s);
+      long long films = 0, checks = 0, most = 0;
+      for (int block = 0; block < 40; ++block) {
+        sim.run_steps(50);
+        s.clear_forces();
+        module->compute(s);
+        std::vector<double> rx, ry;
+        const long long found = brute_force_films(s, p, rx, ry);
+        films += found;
+        checks += found > 0;
+        most = std::max(most, found);
+        // One thread adds in the reference's order: the same bits. Two threads add each
+        // thread's block separately, then the blocks: the same up to rounding (1e-12 of the
+        // largest force leaves 1e4 roundings of room).
+        double largest = 0, worst = 0;
+        long long differ = 0;
+        for (std::size_t i = 0; i < s.node_count(); ++i) {
+          largest = std::max({largest, std::abs(rx[i]), std::abs(ry[i])});
+          worst =
+              std::max({worst, std::abs(s.nodes.fx[i] - rx[i]), std::abs(s.nodes.fy[i] - ry[i])});
+          differ += !same_bits(s.nodes.fx[i], rx[i]) || !same_bits(s.nodes.fy[i], ry[i]);
+        }
+        CAPTURE(block);
+        if (threads == 1) CHECK(differ == 0);
+        CHECK(worst <= 1e-12 * largest);
       }
-      CAPTURE(block);
-      if (threads == 1) CHECK(differ == 0);
-      CHECK(worst <= 1e-12 * largest);
+      MESSAGE(threads, " thread(s): ", films, " films in ", checks, " of 40 checks, ",
+              s.node_count(), " nodes, ", sim.quantity_total("neighbour_rebuilds"),
+              " Verlet rebuilds");
+      CHECK(checks >= 20);  // films formed early and lasted
+      CHECK(most >= lat.least_films_per_check);
+      CHECK(sim.quantity_total("neighbour_rebuilds") >= 2);
     }
-    MESSAGE(threads, " thread(s): ", films, " films in ", checks, " of 40 checks, ", s.node_count(),
-            " nodes, ", sim.quantity_total("neighbour_rebuilds"), " Verlet rebuilds");
-    CHECK(checks >= 20);  // films formed early and lasted
-    CHECK(sim.quantity_total("neighbour_rebuilds") >= 2);
-  }
 }
