@@ -28,6 +28,9 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from dysmal.analysis import MIN_RISE, _f, by_order, d_holds, transition  # noqa: E402
 from dysmal.io import read_rows  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from hysteresis import draw_curves  # noqa: E402
+
 
 def run_info(results, run, label=None):
     """A run's rows and what its pipeline says: mass thickness, time step, and its foam (the run
@@ -140,25 +143,13 @@ def main():
 
 
 def draw(path, runs):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 3.8))
-    masses = sorted({r["mass"] for r in runs})
-    colours = {m: f"C{i}" for i, m in enumerate(masses)}
-    styles = {}
+    colours = {m: f"C{i}" for i, m in enumerate(sorted({r["mass"] for r in runs}))}
+    styles, curves = {}, []
     for r in runs:
         style = styles.setdefault((r["foam"], r["dt"]), ["-o", "--s", ":^", "-.v"][len(styles) % 4])
-        w = [_f(x, "wall_shear_rate") for x in r["rows"]]
-        label = f"h {r['mass']:.2g} m, foam {r['foam']}, dt {r['dt'] * 1e6:.2g} us"
-        ax.loglog(w, [_f(x, "shear_stress") for x in r["rows"]], style, color=colours[r["mass"]], ms=4, label=label)
-        bx.semilogx(w, [_f(x, "nematic_order") for x in r["rows"]], style, color=colours[r["mass"]], ms=4)
-    ax.set_xlabel("wall shear rate (1/s)"), ax.set_ylabel("wall stress (Pa)")
-    bx.set_xlabel("wall shear rate (1/s)"), bx.set_ylabel("nematic order S")
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    print(f"\nfigure: {path}")
+        curves.append((r["rows"], style, {"color": colours[r["mass"]],
+                                          "label": f"h {r['mass']:.2g} m, foam {r['foam']}, dt {r['dt'] * 1e6:.2g} us"}))
+    draw_curves(path, curves, figsize=(10, 3.8), legend_size=7)
 
 
 if __name__ == "__main__":

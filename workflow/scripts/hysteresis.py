@@ -141,19 +141,27 @@ def main():
 
 
 def draw(path, up, down, ref):
+    draw_curves(path, [(rows, style, {"label": label}) for rows, label, style in
+                       ((ref, "reference (down)", "k:o"), (up, "up", "C3-^"), (down, "down", "C0-v"))],
+                figsize=(9, 3.6), legend_size=8)
+
+
+def draw_curves(path, curves, figsize, legend_size):
+    """Stress (log-log) and S (log rate) against the wall rate, side by side: one line per
+    (rows, matplotlib format, keyword arguments) in `curves` (empty rows are left out)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, (ax, bx) = plt.subplots(1, 2, figsize=(9, 3.6))
-    for rows, label, style in ((ref, "reference (down)", "k:o"), (up, "up", "C3-^"), (down, "down", "C0-v")):
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=figsize)
+    for rows, style, kw in curves:
         if not rows:
             continue
         w = [_f(r, "wall_shear_rate") for r in rows]
-        ax.loglog(w, [_f(r, "shear_stress") for r in rows], style, ms=4, label=label)
-        bx.semilogx(w, [_f(r, "nematic_order") for r in rows], style, ms=4, label=label)
+        ax.loglog(w, [_f(r, "shear_stress") for r in rows], style, ms=4, **kw)
+        bx.semilogx(w, [_f(r, "nematic_order") for r in rows], style, ms=4, **kw)
     ax.set_xlabel("wall shear rate (1/s)"), ax.set_ylabel("wall stress (Pa)")
     bx.set_xlabel("wall shear rate (1/s)"), bx.set_ylabel("nematic order S")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=legend_size)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     print(f"\nfigure: {path}")
