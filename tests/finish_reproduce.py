@@ -76,6 +76,20 @@ def main():
 
     fin = [sys.executable, os.path.join(ROOT, "workflow", "scripts", "finish_runs.py"), "--results", res,
            "--raw-last-in", "test"]
+    # A study that git tracks loses nothing: with one series changed since its commit (a run that
+    # went on after the last commit of its progress), finish_runs.py refuses and removes nothing.
+    git = ["git", "-C", res, "-c", "user.name=test", "-c", "user.email=test@example.com"]
+    run(git + ["init", "-q"]), run(git + ["add", "-A"]), run(git + ["commit", "-q", "-m", "study"])
+    stress = os.path.join(res, "run_A", "wall_stress.csv")
+    original = open(stress).read()
+    with open(stress, "a") as f:
+        f.write(original.splitlines()[-1] + "\n")
+    p = run(fin)
+    check(p.returncode != 0 and "not committed as they are" in p.stderr and "run_A/wall_stress.csv" in p.stderr
+          and os.path.exists(stress) and not os.path.exists(os.path.join(res, "manifest.json")),
+          f"finish_runs.py refuses to remove a series changed since its commit ({p.stderr.strip()[:200]})")
+    with open(stress, "w") as f:
+        f.write(original)
     p = run(fin)
     check(p.returncode == 0, f"finish_runs.py: {p.stdout.strip() or p.stderr.strip()}")
     left = sorted(os.listdir(os.path.join(res, "run_A")))

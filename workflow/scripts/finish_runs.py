@@ -136,6 +136,23 @@ def git(*args):
         return None
 
 
+def uncommitted_series(results, runs):
+    """The raw series of these run folders that git would lose: changed since HEAD, or new and not
+    ignored (git status lists them). Empty outside a git work tree and for a folder git tracks
+    nothing of (a test's or a scratch study); ignored files are not git's to keep."""
+    paths = []
+    for r in runs:
+        for root, _, names in os.walk(os.path.join(results, r)):
+            paths += [os.path.join(root, n) for n in sorted(names)
+                      if is_series(os.path.join(root, n)) and n not in KEEP_NAMES]
+    where = os.path.abspath(results)  # the repository that holds the folder, whatever the cwd
+    if not paths or not git("-C", where, "ls-files", "--", "."):
+        return []
+    status = git("-C", where, "status", "--porcelain", "--untracked-files=all", "--",
+                 *[os.path.abspath(q) for q in paths])
+    return [line.split(None, 1)[1] for line in (status or "").splitlines() if line.strip()]
+
+
 def finish_run(results, run_dir, old, dry_run):
     name = os.path.basename(run_dir)
     with open(os.path.join(run_dir, "pipeline.json")) as f:
@@ -218,6 +235,8 @@ def main():
     ap.add_argument("--dry-run", action="store_true", help="write nothing, list what would go")
     ap.add_argument("--raw-last-in", help="the git commit whose tree last holds the raw series "
                     "(default: HEAD, when the series are tracked and unchanged there)")
+    ap.add_argument("--allow-uncommitted", action="store_true",
+                    help="remove raw series that git does not hold as they are (refused otherwise)")
     ap.add_argument("--note", help="what a reader of the manifest must know (kept when run again)")
     ap.add_argument("--runs", nargs="+", help="only these run folders (run_X), each finished, in a study whose "
                     "other runs go on (a benchmark's finished variants); the others keep everything")
@@ -244,6 +263,13 @@ def main():
         with open(manifest_path) as f:
             old = json.load(f)
     old_runs = {r["run"]: r for r in old.get("runs", [])}
+    lost = [] if a.allow_uncommitted else uncommitted_series(results, runs)
+    if lost:
+        fail(f"{results}: {len(lost)} raw series are not committed as they are ({', '.join(lost[:3])}"
+             f"{', ...' if len(lost) > 3 else ''}); removing them would leave no copy in git. Commit the "
+             f"runs' final series first (git add {results}; git commit), then run finish_runs.py again "
+             f"with --raw-last-in COMMIT (or --allow-uncommitted to remove them anyway: the manifest's "
+             f"digests still let reproduce_run.py remake and check them)")
     entries, remove = [], []
     if a.runs:  # the runs finished before keep their entries
         entries = [e for name, e in sorted(old_runs.items()) if name not in runs]
