@@ -14,11 +14,17 @@
 # that engine (shear=build-r4/shear, a worktree of 32da433 built by scripts/build.sh). Between
 # sessions the checkpoints are committed packed (workflow/scripts/pack_checkpoints.py, then
 # git add; sweep.sh unpacks them): docs/study.md, "What is kept".
-# IV_half finished 2026-12-24 09:27, IV_model 11:57; each finished run is brought under the
+# IV_half finished 2026-12-24 09:27, IV_model 11:57, III_half 14:48; IV_double and III_model
+# were running at that session's end (checkpoints committed). Each finished run is brought under the
 # results policy on its own once its derived records are written (summarize.py --runs RUN ...,
 # region_d.py --trajectory X=workflow/results/film_mass:RUN), then
 # workflow/scripts/finish_runs.py --results workflow/results/film_mass --runs run_RUN
-# --raw-last-in COMMIT (the commit holding its final series) and git add -f of its snapshots.
+# --raw-last-in COMMIT (the commit holding its final series). Snapshots are no longer ignored
+# (git add of the results folder takes them). When the last run ends, the workflow's finish rule
+# stops with an error until that run's final series are committed: then finish_runs.py
+# --raw-last-in COMMIT as for the others.
+# A second job beside the first: snakemake --cores 1 --nolock ... -- RESULTS/run_RUN/summary.csv
+# (a target the first instance is not running; both pick from one DAG, so at most two, by hand).
 name: film_mass
 results: workflow/results/film_mass
 runs: [IV_half, IV_model, IV_double, III_half, III_model, III_double]
