@@ -43,10 +43,12 @@ file(GLOB DYSMAL_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/integrators/*.cc
   ${CMAKE_SOURCE_DIR}/poststep/*.cc
   ${CMAKE_SOURCE_DIR}/observables/*.cc)
-# The engine's commit, refreshed at every build (cmake/BuildInfo.cmake).
+# The engine's commit and the digest of its sources, refreshed at every build (cmake/BuildInfo.cmake).
 set(DYSMAL_BUILD_INFO ${CMAKE_BINARY_DIR}/generated/BuildInfo.cc)
 add_custom_target(dysmal_build_info
-  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${DYSMAL_BUILD_INFO} -P ${CMAKE_SOURCE_DIR}/cmake/BuildInfo.cmake
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${DYSMAL_BUILD_INFO}
+          "-DTOOLCHAIN=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} ${CMAKE_CXX_FLAGS} sanitize=${DYSMAL_SANITIZE} fuzz=${DYSMAL_FUZZ}"
+          -P ${CMAKE_SOURCE_DIR}/cmake/BuildInfo.cmake
   BYPRODUCTS ${DYSMAL_BUILD_INFO} COMMENT "" VERBATIM)
 add_library(dysmal_core OBJECT ${DYSMAL_SOURCES} ${DYSMAL_BUILD_INFO})
 add_dependencies(dysmal_core dysmal_build_info)

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "engine/BuildInfo.h"
 #include "engine/Checkpoint.h"
 #include "engine/Output.h"
 
@@ -74,6 +75,7 @@ std::string checkpoint_path(const std::string& dir) {
 json checkpoint_payload(const Simulation& sim, const json& driver) {
   return {{"format", kCheckpointFormat},
           {"pipeline_hash", sim.pipeline_hash},
+          {"engine", {{"commit", engine_commit()}, {"sources", engine_sources()}}},
           {"state", state_to_json(sim.state, true)},
           {"modules",
            {{"forces", saved_list(sim.forces)},
@@ -105,10 +107,37 @@ std::string program_of(const json& c, int format) {
   if (c.contains("driver")) return "shear";
   return "";
 }
+
+// The build that wrote checkpoint c against this one (read_run_checkpoint's comment).
+void check_build(const json& c, const std::string& path, const std::string& option,
+                 bool allow_other_build) {
+  if (!c.contains("engine")) {
+    spdlog::warn(
+        "{} does not name the build that wrote it (it predates that record): resuming "
+        "with build {} (sources {}) unchecked",
+        path, engine_commit(), engine_sources());
+    return;
+  }
+  const json& e = c.at("engine");
+  const std::string commit = e.value("commit", "unknown"), sources = e.value("sources", "");
+  if (sources == engine_sources()) return;
+  const std::string what = fmt::format(
+      "{} was written by build {} (sources {}), and this is build {} (sources {}): the run "
+      "would go on with other code, and its holds would mix two builds",
+      path, commit, sources, engine_commit(), engine_sources());
+  if (!allow_other_build)
+    throw ConfigError(option, fmt::format("{}; resume it with the build that wrote it, or pass "
+                                          "{} to go on anyway (and say so where its results are "
+                                          "used)",
+                                          what,
+                                          option.rfind("--", 0) == 0 ? "--allow-other-build"
+                                                                     : "allow_other_build=True"));
+  spdlog::warn("{}; going on, as asked (allow other build)", what);
+}
 }  // namespace
 
 json read_run_checkpoint(Simulation& sim, const std::string& path, const std::string& program,
-                         const std::string& option) {
+                         const std::string& option, bool allow_other_build) {
   json c;
   try {
     c = read_checkpoint(path);
@@ -132,6 +161,7 @@ json read_run_checkpoint(Simulation& sim, const std::string& path, const std::st
         option, fmt::format("{} was written by another pipeline (hash {} vs this "
                             "one's {})",
                             path, c.at("pipeline_hash").get<std::string>(), sim.pipeline_hash));
+  check_build(c, path, option, allow_other_build);
   state_from_json(c.at("state"), sim.state, path);
   if (format == 1 && program == "python") c["driver"] = c.at("python");
   return c;

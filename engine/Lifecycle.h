@@ -41,8 +41,15 @@ void write_run_checkpoint(const Simulation& sim, const json& driver, const std::
 // wrong: damaged, of another program or pipeline, of a format this build does not know, or saved
 // by other modules. A format-1 checkpoint's program is told by its driver's key ("driver":
 // shear, "python": the Python package).
+//
+// A checkpoint names the build that wrote it ("engine": its commit and the digest of its
+// sources, engine/BuildInfo.h). A build of other sources continues a run on other bits, so that
+// the run's holds would mix two builds without a trace in its outputs: read_run_checkpoint
+// refuses it, naming both builds, unless allow_other_build (the programs' --allow-other-build),
+// and then warns. The same sources under another commit (a commit of docs or results) resume.
+// A checkpoint written before builds were recorded resumes with a warning that it names none.
 json read_run_checkpoint(Simulation& sim, const std::string& path, const std::string& program,
-                         const std::string& option = "--resume");
+                         const std::string& option = "--resume", bool allow_other_build = false);
 json restore_modules(Simulation& sim, const json& payload, const std::string& path,
                      const std::string& option = "--resume");
 

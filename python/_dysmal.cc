@@ -33,8 +33,8 @@ namespace {
 class PySimulation {
  public:
   // text: the pipeline as JSON; base_dir: where its relative paths (a state file) are read from.
-  PySimulation(const std::string& text, const std::string& base_dir,
-               const std::string& checkpoint) {
+  PySimulation(const std::string& text, const std::string& base_dir, const std::string& checkpoint,
+               bool allow_other_build) {
     json raw;
     try {
       raw = json::parse(text);
@@ -54,7 +54,7 @@ class PySimulation {
       prepare_output_dir(sim.output_dir, lp_.overwrite);
       write_file_atomic(sim.output_dir + "/pipeline.json", resolved_.dump(2) + "\n");
     }
-    if (!checkpoint.empty()) restore(checkpoint);
+    if (!checkpoint.empty()) restore(checkpoint, allow_other_build);
   }
 
   // The state (with forces and masses: the next step continues bit for bit), the observables'
@@ -90,9 +90,9 @@ class PySimulation {
 
   // From checkpoint(): the same pipeline (by its hash), then the state and the windows; the
   // first step starts the run as a resumed one (the integrator keeps the saved forces).
-  void restore(const std::string& path) {
+  void restore(const std::string& path, bool allow_other_build) {
     Simulation& sim = *lp_.sim;
-    const json c = read_run_checkpoint(sim, path, "python", "checkpoint");
+    const json c = read_run_checkpoint(sim, path, "python", "checkpoint", allow_other_build);
     const json driver = restore_modules(sim, c, path, "checkpoint");
     sim.averaging = driver.at("averaging").get<bool>();
     resumed_ = driver.at("started").get<bool>();
@@ -162,25 +162,29 @@ void bind_shear_run(py::module_& m) {
   m.def(
       "shear_run",
       [](const std::string& config, const std::string& out, const std::string& resume, int threads,
-         bool overwrite, bool relax_only, const std::vector<std::string>& sets, bool check) {
+         bool overwrite, bool relax_only, const std::vector<std::string>& sets, bool check,
+         bool allow_other_build) {
         // The shear program's own run (studies/shear/ShearRun.cc). It installs its SIGTERM and
         // SIGINT handlers (a polite stop: checkpoint, return 75); Python's come back after it.
         ShearOptions o;
         o.config = config, o.out = out, o.resume = resume, o.threads = threads;
         o.overwrite = overwrite, o.relax_only = relax_only, o.sets = sets, o.check = check;
+        o.allow_other_build = allow_other_build;
         const HandlersBack handlers_back;
         py::gil_scoped_release release;
         return run_shear_study(o);
       },
       py::arg("config"), py::arg("out") = "", py::arg("resume") = "", py::arg("threads") = 0,
       py::arg("overwrite") = false, py::arg("relax_only") = false,
-      py::arg("sets") = std::vector<std::string>{}, py::arg("check") = false);
+      py::arg("sets") = std::vector<std::string>{}, py::arg("check") = false,
+      py::arg("allow_other_build") = false);
 }
 
 // The run: made from a pipeline, stepped, checkpointed, finished; its clock and sizes.
 void bind_run(py::class_<PySimulation>& c) {
-  c.def(py::init<const std::string&, const std::string&, const std::string&>(), py::arg("text"),
-        py::arg("base_dir") = "", py::arg("checkpoint") = "")
+  c.def(py::init<const std::string&, const std::string&, const std::string&, bool>(),
+        py::arg("text"), py::arg("base_dir") = "", py::arg("checkpoint") = "",
+        py::arg("allow_other_build") = false)
       .def("checkpoint", &PySimulation::checkpoint, py::arg("path"))
       .def("step", &PySimulation::step, py::arg("n") = 1)
       .def("finish", &PySimulation::finish)
@@ -273,6 +277,7 @@ PYBIND11_MODULE(_dysmal, m) {
   install_logger();  // as the programs: info lines to stdout, warnings and errors to stderr
   bind_errors(m);
   m.def("engine_commit", [] { return std::string(engine_commit()); });
+  m.def("engine_sources", [] { return std::string(engine_sources()); });
   bind_shear_run(m);
   py::class_<PySimulation> c(m, "Simulation");
   bind_run(c);

@@ -34,7 +34,7 @@ struct RunOptions {
   int threads = 0;
   std::vector<std::string> sets;
   long long stop_at_step = -1;
-  bool check = false, overwrite = false, keep_previous = false;
+  bool check = false, overwrite = false, keep_previous = false, allow_other_build = false;
   PerturbOptions perturb;
 };
 
@@ -46,7 +46,7 @@ long long resume_run(Simulation& sim, const RunOptions& o) {
     throw ConfigError("--resume", fmt::format("{} has no checkpoint: the run stopped before its "
                                               "first one; start it again with --overwrite",
                                               o.resume));
-  const json c = read_run_checkpoint(sim, path, "dysmal-run");
+  const json c = read_run_checkpoint(sim, path, "dysmal-run", "--resume", o.allow_other_build);
   const long long end_step = c.at("driver").at("end_step").get<long long>();
   if (sim.state.step >= end_step && std::filesystem::exists(o.resume + "/final_state.json"))
     throw ConfigError("--resume", fmt::format("{} finished at step {}: there is nothing to resume",
@@ -91,7 +91,8 @@ int run(const RunOptions& o) {
     finish_loading(root, resolved, lp, o.check, o.overwrite);
     if (o.check) return int(kOk);
   }
-  spdlog::info("engine: dysmal {} (kernels: {})", engine_commit(), simd::active_name());
+  spdlog::info("engine: dysmal {} (sources {}, kernels: {})", engine_commit(), engine_sources(),
+               simd::active_name());
   spdlog::info("{}: {} bubbles, {} nodes, {} steps of {:g} s; output in {}", config,
                sim.state.bubble_count(), sim.state.node_count(), lp.steps, sim.dt(),
                sim.output_dir);
@@ -152,6 +153,8 @@ int main(int argc, char** argv) {
         "stop-at-step", po::value(&o.stop_at_step), "write a checkpoint and stop at this step")(
         "keep-previous-checkpoint",
         "keep the checkpoint each new one replaces as checkpoint.prev.dat")(
+        "allow-other-build",
+        "with --resume: go on even when the checkpoint was written by a build of other sources")(
         "list-modules",
         "list the registered forces, integrators, post-step modules and observables");
     add_perturb_options(opts, o.perturb);
@@ -172,6 +175,9 @@ int main(int argc, char** argv) {
     if (o.perturb.seed && o.check)
       throw ConfigError("--perturb", "moves the nodes of a run; it does nothing with --check");
     o.keep_previous = vm.count("keep-previous-checkpoint") > 0;
+    o.allow_other_build = vm.count("allow-other-build") > 0;
+    if (o.allow_other_build && o.resume.empty())
+      throw ConfigError("--allow-other-build", "is for a run being resumed (--resume DIR)");
     return run(o);
   });
 }

@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
         "keep-previous-checkpoint",
         "keep the checkpoint each new one replaces as checkpoint.prev.dat (a retry after a fold "
         "goes back there; docs/breakup.md)")(
+        "allow-other-build",
+        "with --resume: go on even when the checkpoint was written by a build of other sources "
+        "(the run's holds then mix two builds)")(
         "list-presets", "print the presets (name, summary, the values each sets) as JSON and exit")(
         "relax-only",
         "relax the foam, write relaxed_state.json and stop (a sweep starts from it with "
@@ -50,6 +53,9 @@ int main(int argc, char** argv) {
     check_perturb_options(vm, perturb);
     o.perturb_seed = perturb.seed, o.perturb_size = perturb.size;
     o.keep_previous_checkpoint = vm.count("keep-previous-checkpoint") > 0;
+    o.allow_other_build = vm.count("allow-other-build") > 0;
+    if (o.allow_other_build && o.resume.empty())
+      throw ConfigError("--allow-other-build", "is for a run being resumed (--resume DIR)");
     o.check = vm.count("check") > 0;
     o.overwrite = vm.count("overwrite") > 0;
     o.relax_only = vm.count("relax-only") > 0;

@@ -26,7 +26,7 @@ except ImportError as e:  # the source tree (python/dysmal/) without the build: 
     class ConfigError(ValueError):
         pass
 
-__all__ = ["Simulation", "ConfigError", "StaleView", "View", "engine_commit", "read_csv", "read_rows", "read_state",
+__all__ = ["Simulation", "ConfigError", "StaleView", "View", "engine_commit", "engine_sources", "read_csv", "read_rows", "read_state",
            "read_snapshot", "open_text", "series_path"]
 
 
@@ -110,6 +110,12 @@ def engine_commit():
     return _module().engine_commit()
 
 
+def engine_sources():
+    """16 hex digits of the digest of the sources and toolchain the engine was built from
+    (cmake/BuildInfo.cmake); a checkpoint records it, and another build's resume is refused."""
+    return _module().engine_sources()
+
+
 class Simulation:
     """One simulation: a pipeline loaded, stepped from Python.
 
@@ -117,10 +123,12 @@ class Simulation:
     and finishes (flushes the observables' files). time, dt, step_count, node_count and
     bubble_count read the state; pipeline is the resolved pipeline (every default filled in).
     Simulation(pipeline, checkpoint=PATH) continues a run that checkpoint(PATH) saved, with the
-    same pipeline (refused, naming both hashes, with another); step(n) goes on from there.
+    same pipeline (refused, naming both hashes, with another); step(n) goes on from there. A
+    checkpoint of a build of other sources is refused too (the run would mix two builds), unless
+    allow_other_build=True.
     """
 
-    def __init__(self, pipeline, checkpoint=None):
+    def __init__(self, pipeline, checkpoint=None, allow_other_build=False):
         if isinstance(pipeline, dict):
             text, base = json.dumps(pipeline), os.getcwd()
         elif isinstance(pipeline, os.PathLike) or (isinstance(pipeline, str) and not pipeline.lstrip().startswith("{")):
@@ -132,7 +140,10 @@ class Simulation:
             text, base = pipeline, os.getcwd()
         else:
             raise TypeError(f"a pipeline is a dict, a JSON string or a file path, not {type(pipeline).__name__}")
-        self._sim = _module().Simulation(text, base, os.fspath(checkpoint) if checkpoint else "")
+        if allow_other_build and not checkpoint:
+            raise ValueError("allow_other_build is for a run continued from a checkpoint")
+        self._sim = _module().Simulation(text, base, os.fspath(checkpoint) if checkpoint else "",
+                                         bool(allow_other_build))
 
     def checkpoint(self, path):
         """Writes the state (with its forces and masses), the observables' windows and the

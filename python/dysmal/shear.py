@@ -19,7 +19,7 @@ STOPPED = 75  # the polite stop's status: a checkpoint was written, resume=DIR c
 
 
 def run(config=None, out=None, threads=None, overwrite=False, sets=(), resume=None, relax_only=False,
-        check=False):
+        check=False, allow_other_build=False):
     """Runs the shear study of a pipeline file, as `shear --config CONFIG --out OUT ...` does.
 
     config: the pipeline file (None: the program's default scene); out: the output folder
@@ -27,11 +27,15 @@ def run(config=None, out=None, threads=None, overwrite=False, sets=(), resume=No
     write into a non-empty folder, removing the previous run's outputs; sets: ["key.path=value",
     ...] overrides (--set); resume: continue the run in this folder from its checkpoint (without
     config); relax_only: relax the foam, write relaxed_state.json, stop; check: validate and
-    print the resolved pipeline only."""
+    print the resolved pipeline only; allow_other_build: with resume, go on even when a build of
+    other sources wrote the checkpoint (--allow-other-build)."""
     if resume is not None and config is not None:
         raise ValueError("resume continues a run with its own pipeline: give config or resume, not both")
+    if allow_other_build and resume is None:
+        raise ValueError("allow_other_build is for a run being resumed (resume=FOLDER)")
     if threads is not None and int(threads) < 1:
         raise ValueError(f"threads: expected a thread count >= 1, got {threads}")
     return _dysmal.shear_run(os.fspath(config) if config else "", os.fspath(out) if out else "",
                              os.fspath(resume) if resume else "", int(threads or 0), bool(overwrite),
-                             bool(relax_only), [str(s) for s in sets], bool(check))
+                             bool(relax_only), [str(s) for s in sets], bool(check),
+                             bool(allow_other_build))

@@ -223,6 +223,38 @@ def test_checkpoint_and_restore_continue_bit_for_bit(tmp_path):
         dysmal.Simulation(two_bubbles_colliding(), checkpoint=tmp_path / "bad.dat")
 
 
+def rewrite_checkpoint(path, edit):
+    """The checkpoint at path with its payload changed by edit, in the engine's file format
+    (engine/Checkpoint.cc: a header with the payload's length and its 64-bit FNV-1a, written
+    here from that description), so that it reads as another build's. The engine's offset basis
+    is 1469598103934665603, one digit short of FNV's published 14695981039346656037; a checksum
+    either way, and the files' format, so it is the one used here."""
+    body = json.loads(open(path, "rb").read().split(b"\n", 1)[1])
+    edit(body)
+    text = json.dumps(body, separators=(",", ":")).encode()
+    h = 1469598103934665603
+    for c in text:
+        h = ((h ^ c) * 0x100000001b3) & 0xFFFFFFFFFFFFFFFF
+    open(path, "wb").write(b"dysmal-checkpoint-1 %d %016x\n" % (len(text), h) + text)
+
+
+def test_a_checkpoint_of_other_sources_is_refused_unless_allowed(tmp_path):
+    a = dysmal.Simulation(two_bubbles_colliding())
+    a.step(500)
+    a.checkpoint(tmp_path / "c.dat")
+    record = json.loads(open(tmp_path / "c.dat", "rb").read().split(b"\n", 1)[1])["engine"]
+    assert record == {"commit": dysmal.engine_commit(), "sources": dysmal.engine_sources()}
+    a.step(1000)
+    rewrite_checkpoint(tmp_path / "c.dat", lambda p: p["engine"].update(sources="0123456789abcdef"))
+    with pytest.raises(dysmal.ConfigError, match="sources 0123456789abcdef.*allow_other_build=True"):
+        dysmal.Simulation(two_bubbles_colliding(), checkpoint=tmp_path / "c.dat")
+    b = dysmal.Simulation(two_bubbles_colliding(), checkpoint=tmp_path / "c.dat", allow_other_build=True)
+    b.step(1000)  # the same code underneath: it goes on bit for bit
+    assert np.array_equal(np.asarray(a.nodes("x")), np.asarray(b.nodes("x")))
+    with pytest.raises(ValueError, match="allow_other_build"):
+        dysmal.Simulation(two_bubbles_colliding(), allow_other_build=True)
+
+
 SHEAR = os.environ.get("DYSMAL_SHEAR", os.path.join(HERE, "..", "..", "build", "shear"))
 
 

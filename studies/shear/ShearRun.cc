@@ -100,7 +100,8 @@ long long resume_sweep(Simulation& sim, ShearDriver& driver, const ShearProtocol
                     "the foam's relaxation or its first {:g} s); start it again with "
                     "--overwrite",
                     o.resume, protocol.checkpoint_every));
-  const json c = read_run_checkpoint(sim, driver.checkpoint_path(), "shear");
+  const json c =
+      read_run_checkpoint(sim, driver.checkpoint_path(), "shear", "--resume", o.allow_other_build);
   const long long first_step = sim.state.step;
   const auto index = c.at("driver").at("rate_index").get<std::size_t>();
   // A run killed after its last checkpoint but before its final files is finished here (the
@@ -243,7 +244,8 @@ int run_shear_study(const ShearOptions& o) {
   ShearDriver driver(sim, protocol);
   driver.stop_at_step(o.stop_at_step);
   driver.keep_previous_checkpoint(o.keep_previous_checkpoint);
-  spdlog::info("engine: dysmal {} (kernels: {})", engine_commit(), simd::active_name());
+  spdlog::info("engine: dysmal {} (sources {}, kernels: {})", engine_commit(), engine_sources(),
+               simd::active_name());
   spdlog::info("{} bubbles, {} nodes, dt {:g} s, {} threads; output in {}",
                sim.state.bubble_count(), sim.state.node_count(), sim.dt(), sim.pool.size(),
                sim.output_dir);

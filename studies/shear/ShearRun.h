@@ -20,6 +20,7 @@ struct ShearOptions {
   long long perturb_seed = 0;
   double perturb_size = 1e-9;
   bool keep_previous_checkpoint = false;  // checkpoint.prev.dat beside checkpoint.dat
+  bool allow_other_build = false;         // resume a checkpoint of another build (Lifecycle.h)
 };
 
 // The observables summary.csv needs; added to a pipeline that does not list them.
