@@ -28,8 +28,11 @@ says what that is.
 
 --protocol low goes on below the top decade: from the top-decade study's final states (the end of
 its 1.16 1/s hold) over 3.67 (1 s) and 1.16 1/s (2 s), the paper's hold at the lowest rate; no
-transition is checked there, and the seed's rows have no study summary to equal. A protocol
-needs its own DIR.
+transition is checked there, and the seed's rows have no study summary to equal. --protocol
+poly_low is the same on the polydisperse study's two lognormal 0.35 foams (seeds 1 and 2), from
+their final states (the end of their 2.5 1/s hold) over 1.16 and 0.5 1/s (2 s each), the rates
+of workflow/config/polydisperse_low.yaml, with the swirl correlation length as a sixth quantity.
+A protocol needs its own DIR.
 
 Each run is DIR/run_VARIANT_RUN (its log DIR/logs/sweep_VARIANT_RUN.log), a study folder that
 workflow/scripts/finish_runs.py can bring under the results policy once every run has finished.
@@ -56,15 +59,24 @@ from study_csv import open_text, read_csv, series_path  # noqa: E402
 from dysmal.analysis import block_standard_error, layering_contrast  # noqa: E402  (study_csv puts python/ on the path)
 from study_csv import MissingSeries, derived  # noqa: E402
 
-STUDY = os.path.join(ROOT, "workflow", "results", "top_decade")
+TOP = os.path.join(ROOT, "workflow", "results", "top_decade")
+STUDY = TOP
 RUNS = ["III", "IV"]
 # The protocols: "top" sweeps the top decade from each run's relaxed state; "low" goes on below
 # it, from the top-decade study's final states (the end of its 1.16 1/s hold), over 3.67 1/s
 # (1 s) and 1.16 1/s (2 s): the rate the lower-decade study ends at, with the paper's 2-s hold.
+# "poly_low" is the low protocol on the polydisperse study's lognormal 0.35 foams (seeds 1 and
+# 2), from their final states (the end of their 2.5 1/s hold), over the rates of
+# workflow/config/polydisperse_low.yaml, 1.16 and 0.5 1/s, 2 s each, with the swirl
+# correlation length among the quantities: may that study run at a faster preset?
 PROTOCOLS = {
     "top": {"rates": [116.0, 92.14207522801665, 36.682420857953204, 11.6], "holds": "2,2,1,1",
-            "start": "relaxed"},
-    "low": {"rates": [3.6682420857953204, 1.16], "holds": "1,2", "start": "final"},
+            "start": "relaxed", "study": TOP, "runs": ["III", "IV"]},
+    "low": {"rates": [3.6682420857953204, 1.16], "holds": "1,2", "start": "final", "study": TOP,
+            "runs": ["III", "IV"]},
+    "poly_low": {"rates": [1.16, 0.5], "holds": "2,2", "start": "final",
+                 "study": os.path.join(ROOT, "workflow", "results", "polydisperse"),
+                 "runs": ["lognormal_035", "lognormal_035_s2"], "swirl": True},
 }
 RATES = PROTOCOLS["top"]["rates"]  # the study's own rates, to the digit (set by --protocol)
 START = "relaxed"
@@ -100,6 +112,7 @@ VARIANTS = {
 }
 QUANTITIES = [("shear_stress", "stress"), ("foam_shear_rate", "foam rate"), ("nematic_order", "S"),
               ("deformation", "a/b - 1"), ("layering_contrast", "contrast")]
+SWIRL = ("swirl_length", "swirl length")  # a protocol's with "swirl" (the summary's column)
 
 
 CHILDREN = []  # the running shear processes, which a SIGTERM or SIGINT is passed on to
@@ -154,12 +167,12 @@ def prepare(out, shear, threads, holds):
             else:  # the study's final state, read where it is (the engine reads the .gz)
                 final = series_path(os.path.join(STUDY, f"run_{run}", "final_state.json"))
                 if final is None:
-                    sys.exit(f"equivalence.py: error: the top-decade study has no final state of run {run}")
+                    sys.exit(f"equivalence.py: error: {os.path.relpath(STUDY, ROOT)} has no final state of run {run}")
                 pipe["scene"]["state"] = os.path.relpath(final, os.path.join(out, "pipelines"))
             pipe["protocol"] = {"rates": RATES, "holds": holds, "transient": 0.25, "checkpoint_every": 0.1}
             pipe["output"] = {"compress": True, "precision": 9}
             pipe["description"] = (f"equivalence protocol, variant {variant} ({', '.join(sets) or 'the seed settings'}): "
-                                   f"the top-decade run {run}'s pipeline, from its {START} state, rates {RATES}, "
+                                   f"{os.path.basename(STUDY)} run {run}'s pipeline, from its {START} state, rates {RATES}, "
                                    f"holds {holds}")
             for s in sets:
                 apply_set(pipe, s)
@@ -272,6 +285,7 @@ def rows_of(out, variant, run):
 # per-window histogram: none).
 SERIES = {"shear_stress": ("wall_stress.csv", "stress_mean"), "foam_shear_rate": ("foam_shear_rate.csv", "foam_shear_rate"),
           "nematic_order": ("deformation.csv", "nematic_order"), "deformation": ("deformation.csv", "deformation")}
+SWIRL_SERIES = ("swirl.csv", "correlation_length")
 
 
 def block_errors(out, variant, run, rows):
@@ -285,10 +299,12 @@ def block_errors(out, variant, run, rows):
     holds, transient = proto["holds"], proto.get("transient", 0.25)
     ends = [float(r["hold_end_time"]) for r in rows]
 
+    series_of = dict(SERIES, **({SWIRL[0]: SWIRL_SERIES} if SWIRL in QUANTITIES else {}))
+
     def compute():
-        files = {name: read_csv(os.path.join(d, name)) for name in {n for n, _ in SERIES.values()}}
+        files = {name: read_csv(os.path.join(d, name)) for name in {n for n, _ in series_of.values()}}
         got = {}
-        for key, (name, column) in SERIES.items():
+        for key, (name, column) in series_of.items():
             series = [(float(r["time"]), float(r[column])) for r in files[name]]
             per = []
             for end, hold in zip(ends, holds):
@@ -297,8 +313,9 @@ def block_errors(out, variant, run, rows):
             got[key] = per
         return got
     try:
-        return derived(d, f"equivalence.block_se blocks=8 transient={transient!r}",
-                       sorted({n for n, _ in SERIES.values()}), compute)
+        return derived(d, f"equivalence.block_se blocks=8 transient={transient!r}"
+                       + (" swirl" if SWIRL in QUANTITIES else ""),
+                       sorted({n for n, _ in series_of.values()}), compute)
     except MissingSeries:
         return None
 
@@ -385,6 +402,8 @@ def table(out, variants):
                 spread = abs(s[0] - s[1]) if PAIRED else max(abs(s[0] - s[1]), abs(x[0] - x[1]))
                 floor = noise_floor(seed_se, var_se, key, i)
                 bound = max(spread, floor) if floor == floor else spread
+                if PAIRED:  # the shift a paired protocol allows each trajectory, so their mean too
+                    bound = max(bound, RESOLUTION * abs(statistics.mean(s)))
                 good = abs(diff) <= bound or bound != bound  # (a quantity a hold cannot give: n/a)
                 rel = diff / ms * 100 if ms else float("nan")
                 pct = (lambda q: q / abs(ms) * 100) if ms else (lambda q: float("nan"))
@@ -432,16 +451,20 @@ def main():
     ap.add_argument("--shear", default=os.path.join(ROOT, "build", "shear"))
     ap.add_argument("--protocol", choices=sorted(PROTOCOLS), default="top",
                     help="top: 116 -> 11.6 1/s from the relaxed states; low: 3.67 and 1.16 1/s from the "
-                    "top-decade study's final states")
+                    "top-decade study's final states; poly_low: 1.16 and 0.5 1/s from the polydisperse "
+                    "study's lognormal 0.35 foams' final states")
     ap.add_argument("--holds", help="seconds per rate (top: 2,2,1,1 at 116, 92.1, 36.7 and 11.6 1/s; "
-                    "low: 1,2 at 3.67 and 1.16 1/s)")
+                    "low: 1,2 at 3.67 and 1.16 1/s; poly_low: 2,2 at 1.16 and 0.5 1/s)")
     ap.add_argument("--table-only", action="store_true", help="run nothing; the table of what has finished")
     a = ap.parse_args()
     variants = a.variant or ["seed", "fast", "soft8", "every2"]
     if "seed" not in variants:
         variants = ["seed"] + variants
-    global RATES, START, PAIRED
+    global RATES, START, PAIRED, STUDY, RUNS
     RATES, START = PROTOCOLS[a.protocol]["rates"], PROTOCOLS[a.protocol]["start"]
+    STUDY, RUNS = PROTOCOLS[a.protocol]["study"], PROTOCOLS[a.protocol]["runs"]
+    if PROTOCOLS[a.protocol].get("swirl"):
+        QUANTITIES.append(SWIRL)
     PAIRED = START == "final"
     a.holds = a.holds or PROTOCOLS[a.protocol]["holds"]
     holds = [float(h) for h in a.holds.split(",")]

@@ -172,6 +172,9 @@ if(DYSMAL_PYTHON3)
                finish_reproduce.py $<TARGET_FILE:shear> WORK)
   python_check("results policy: no raw series or checkpoint in a finished study and a tracked tree under its limits (75 MB, and 30 MB for runs in progress)"
                results_policy.py ${CMAKE_SOURCE_DIR})
+  # The equivalence protocol's verdicts (scripts/equivalence.py) on made-up runs with known answers.
+  python_check("equivalence protocol: a shift within the bounds passes - one past them, or a lost transition, fails"
+               equivalence_check.py WORK)
   # The study workflow through a single-node SLURM (issue 10): skipped (77) where slurm-wlm,
   # munge or snakemake is missing; scripts/ci-checks.sh slurm installs them and runs it.
   add_test(NAME "study workflow: tiny study through a single-node SLURM, a sweep killed and resumed"
