@@ -4,7 +4,13 @@
 # examples/breakup_control/ (712 bubbles, bidisperse, radius ratio 1.42, 35 % large, 23 nodes at
 # the mean radius). If this foam layers below a transition as the unbroken seed foams do, the
 # break-up study's missing transition comes from the breaking; if it does not, from the sizes.
-# Not run yet: about 1.5 h per run on one thread (the broken foam's speed, 700-1000 steps/s).
+# About 1.5 h per run on one thread (the broken foam's speed, 700-1000 steps/s). Started
+# 2026-12-24 18:40 (run II) on build-r5: a worktree of 0ddfff2 built by scripts/build.sh, sources
+# 51b16f9872996a5f, the same bits as build-r4 (32da433) by scripts/same-bits.sh at 1 and 2
+# threads. Every run keeps that build (shear=build-r5/shear); its checkpoints name it, and
+# shear --resume refuses another build's sources (docs/shear.md, "The build"):
+#   nice -n 19 snakemake --cores 1 --nolock --config study=workflow/config/breakup_control.yaml \
+#     shear=build-r5/shear -- workflow/results/breakup_control/run_II/summary.csv
 name: breakup_control
 results: workflow/results/breakup_control
 runs: [II, V]
