@@ -307,14 +307,21 @@ def block_errors(out, variant, run, rows):
         for key, (name, column) in series_of.items():
             series = [(float(r["time"]), float(r[column])) for r in files[name]]
             per = []
-            for end, hold in zip(ends, holds):
+            for i, (end, hold) in enumerate(zip(ends, holds)):
                 lo = end - hold + transient * hold
-                per.append(block_standard_error([v for t, v in series if lo < t <= end + 1e-12]))
+                window = [v for t, v in series if lo < t <= end + 1e-12]
+                se = block_standard_error(window)
+                if key == SWIRL[0]:
+                    # the series is in metres, the summary's swirl_length over <d>: their ratio
+                    # is the window mean's (one <d> for the whole hold)
+                    mean = statistics.mean(window) if window else float("nan")
+                    se *= float(rows[i][key]) / mean if mean else float("nan")
+                per.append(se)
             got[key] = per
         return got
     try:
         return derived(d, f"equivalence.block_se blocks=8 transient={transient!r}"
-                       + (" swirl" if SWIRL in QUANTITIES else ""),
+                       + (" swirl_over_d" if SWIRL in QUANTITIES else ""),
                        sorted({n for n, _ in series_of.values()}), compute)
     except MissingSeries:
         return None
