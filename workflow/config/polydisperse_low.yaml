@@ -4,8 +4,11 @@
 # own settings and observables (the swirl correlation length among them). The polydisperse study
 # stopped at 2.5 1/s, where the paper's swirls are a lower-rate phenomenon. 57 s of simulated time
 # per foam at dt 1 us: about 6 h of one quiet core each (12 core-hours), in pieces across sessions
-# (checkpoints every 0.1 s). A faster preset (low_rates) is checked only on the uniform foams: it
-# would need the paired equivalence test on these foams first (docs/performance.md, "Round 4").
+# (checkpoints every 0.1 s). A faster preset (low_rates) was put to the paired equivalence test on
+# these two foams on 2026-12-24 (scripts/equivalence.py --protocol poly_low): it passes at 1.16
+# 1/s and fails at 0.5 1/s on the seed-1 foam (S +7.7 %, a/b - 1 +2.1 %), so this study keeps the
+# seed's settings until the jitter control says whether that is the setting's or the trajectory's
+# (docs/performance.md, "The fourth run"). Not started.
 #   nice -n 19 snakemake --cores 2 --config study=workflow/config/polydisperse_low.yaml
 name: polydisperse_low
 results: workflow/results/polydisperse_low
