@@ -14,8 +14,8 @@
 # that engine (shear=build-r4/shear, a worktree of 32da433 built by scripts/build.sh). Between
 # sessions the checkpoints are committed packed (workflow/scripts/pack_checkpoints.py, then
 # git add; sweep.sh unpacks them): docs/study.md, "What is kept".
-# IV_half finished 2026-12-24 09:27, IV_model 11:57, III_half 14:48, IV_double 17:30; III_model
-# and III_double (started 17:31) running on build-r4 (checkpoints committed at each session's end). Each finished run is brought under the
+# IV_half finished 2026-12-24 09:27, IV_model 11:57, III_half 14:48, IV_double 17:30, III_model
+# 18:38 and III_double 20:34: the study is finished, all on build-r4. Each finished run was brought under the
 # results policy on its own once its derived records are written (summarize.py --runs RUN ...,
 # region_d.py --trajectory X=workflow/results/film_mass:RUN), then
 # workflow/scripts/finish_runs.py --results workflow/results/film_mass --runs run_RUN
