@@ -94,7 +94,7 @@ inline int run_command(const std::string& cmd) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
-// The tiny sweep's box (tests/test_shear_run.cc): 8 mm x 6 mm, periodic in x, between walls.
+// The tiny sweep's box (tests/ShearRunHelpers.h): 8 mm x 6 mm, periodic in x, between walls.
 inline json tiny_box() {
   return {{"periodic_x", true}, {"length_x", 8e-3}, {"walls", true}, {"height_y", 6e-3}};
 }

@@ -1,7 +1,7 @@
 // Bubble break-up (issue 23): the split conserves what it claims to (poststep/Breakup.h), the
 // criterion leaves a bubble below it alone, a split among neighbours crosses nothing, every
 // cache of the force modules follows the changed counts, and a run that splits resumes bit for
-// bit (tests/test_shear_run.cc has the CLI side).
+// bit (tests/test_shear_resume.cc has the CLI side).
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -270,7 +270,7 @@ TEST_CASE("the breakup module splits a bubble above the criterion and never one 
 }
 
 namespace {
-// A small walled, periodic foam (tests/test_shear_run.cc's tiny sweep: 12 bubbles of 24 nodes)
+// A small walled, periodic foam (tests/ShearRunHelpers.h's tiny sweep: 12 bubbles of 24 nodes)
 // with the film law between bubbles and at the walls, relaxed by the shear driver into contact.
 json small_foam(const std::string& state) {
   return {{"scene", {{"box", testing::tiny_box()}, {"state", state}}},

@@ -137,7 +137,7 @@ TEST_CASE(
 }
 
 TEST_CASE("power budget: a split's energy jump is counted once, whatever budget.every") {
-  // The sheared foam above with break-up by outline stress (tests/test_shear_run.cc's tiny
+  // The sheared foam above with break-up by outline stress (tests/ShearRunHelpers.h's tiny
   // cascade: 1.5 Pa at 200 1/s splits bubbles within 1-3 ms), run with the budget measured every
   // step and every 50 steps. The trajectory is the same (the budget only measures); the ledger's
   // post-step channel must be too, up to the extrapolation of redistribution's small smooth part.

@@ -1,5 +1,5 @@
 """The tiny shear sweep the Python tests run (12 bubbles of 24 nodes between walls, two rates),
-the same scene as tests/test_shear_run.cc's tiny_sweep(): each test adds its protocol and
+the same scene as tests/ShearRunHelpers.h's tiny_sweep(): each test adds its protocol and
 observables."""
 import copy
 
