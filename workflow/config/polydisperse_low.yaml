@@ -6,10 +6,13 @@
 # per foam at dt 1 us: about 6 h of one quiet core each (12 core-hours), in pieces across sessions
 # (checkpoints every 0.1 s). A faster preset (low_rates) was put to the paired equivalence test on
 # these two foams on 2026-12-24 (scripts/equivalence.py --protocol poly_low): it passes at 1.16
-# 1/s and fails at 0.5 1/s on the seed-1 foam (S +7.7 %, a/b - 1 +2.1 %), so this study keeps the
-# seed's settings until the jitter control says whether that is the setting's or the trajectory's
-# (docs/performance.md, "The fourth run"). Not started.
-#   nice -n 19 snakemake --cores 2 --config study=workflow/config/polydisperse_low.yaml
+# 1/s and fails at 0.5 1/s on the seed-1 foam (S +7.7 %, a/b - 1 +2.1 %), where the jitter control
+# (a step 1 ppm longer) moves the same foam by 0.2 %: the change is the setting's, so this study
+# runs at the seed's settings (docs/performance.md, "The fourth run"). Started 2026-12-24 21:01
+# (lognormal_035 first) on build-r5 (0ddfff2, sources 51b16f9872996a5f); every run keeps it:
+#   nice -n 19 snakemake --cores 1 --nolock --config study=workflow/config/polydisperse_low.yaml \
+#     shear=build-r5/shear -- workflow/results/polydisperse_low/run_lognormal_035/summary.csv
+# Before a commit: workflow/scripts/pack_checkpoints.py workflow/results/polydisperse_low.
 name: polydisperse_low
 results: workflow/results/polydisperse_low
 runs: [lognormal_035, lognormal_035_s2]
