@@ -19,13 +19,9 @@ inline std::string shear_exe() {
 inline json tiny_sweep() {
   return {
       {"scene",
-       {{"box", {{"periodic_x", true}, {"length_x", 8e-3}, {"walls", true}, {"height_y", 6e-3}}},
+       {{"box", tiny_box()},
         {"foam", {{"count", 12}, {"packing_fraction", 0.85}, {"nodes", 24}, {"seed", 3}}}}},
-      {"forces",
-       {{{"type", "surface_tension"}},
-        {{"type", "ideal_gas_pressure"}},
-        {{"type", "segment_contact"}},
-        {{"type", "wall_contact"}}}},
+      {"forces", foam_forces()},
       {"integrator", {{"type", "euler"}, {"dt", 1e-6}}},
       {"protocol",
        {{"rates", {20.0, 5.0}}, {"hold", 0.004}, {"transient", 0.25}, {"checkpoint_every", 0.001}}},

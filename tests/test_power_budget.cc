@@ -19,13 +19,9 @@ namespace {
 json sheared_foam(double dt) {
   return {
       {"scene",
-       {{"box", {{"periodic_x", true}, {"length_x", 8e-3}, {"walls", true}, {"height_y", 6e-3}}},
+       {{"box", testing::tiny_box()},
         {"foam", {{"count", 12}, {"packing_fraction", 0.85}, {"nodes", 24}, {"seed", 3}}}}},
-      {"forces",
-       {{{"type", "surface_tension"}},
-        {{"type", "ideal_gas_pressure"}},
-        {{"type", "segment_contact"}},
-        {{"type", "wall_contact"}}}},
+      {"forces", testing::foam_forces()},
       {"post_step",
        {{{"type", "redistribute"}, {"rate", 1e5}, {"max_step", 5e-6 * dt / 1e-6}, {"every", 1}}}},
       {"integrator", {{"type", "euler"}, {"dt", dt}}},
