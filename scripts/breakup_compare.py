@@ -44,13 +44,34 @@ def mean_in(rows, key, t0, t1):
     return statistics.mean(xs) if xs else float("nan")
 
 
-def schedule(pipeline):
-    """(rate, hold start, hold length) of each hold of a sweep pipeline's protocol."""
+def schedule(pipeline, start=0.0):
+    """(rate, hold start, hold length) of each hold of a sweep pipeline's protocol, the first
+    starting at `start` (a sweep from a saved state goes on from that state's time)."""
     p = pipeline["protocol"]
-    out, t = [], 0.0
+    out, t = [], start
     for rate, hold in zip(p["rates"], p["holds"]):
         out.append((rate, t, hold))
         t += hold
+    return out
+
+
+def sweep_start(rows, pipeline):
+    """The time at which a sweep's first hold began, from its summary's first hold_end_time (0
+    for a sweep from a relaxed foam; the state's time for one from a saved state)."""
+    if not rows or "hold_end_time" not in rows[0]:
+        return 0.0
+    start = f(rows[0], "hold_end_time") - pipeline["protocol"]["holds"][0]
+    return 0.0 if abs(start) < 1e-9 else start
+
+
+def by_rate(ref, rows):
+    """The rows of the run without break-up at each break-up hold's wall rate, in the break-up
+    sweep's order (which need not be the reference's: a sweep upwards), NaN where it has none."""
+    out = []
+    for r1 in rows:
+        rate = f(r1, "wall_shear_rate")
+        match = [r0 for r0 in ref if abs(f(r0, "wall_shear_rate") - rate) < 1e-6 * rate]
+        out.append(match[0] if match else {k: float("nan") for k in r1})
     return out
 
 
@@ -124,7 +145,8 @@ def breakup_rows(run_dir):
         pipe = json.load(fh)
     lay_path = os.path.join(run_dir, "layering.csv")
     lay = read_csv(lay_path) if os.path.exists(lay_path) else []
-    sched = schedule(pipe)
+    start = sweep_start(rows, pipe)
+    sched = schedule(pipe, start)
 
     def compute():
         health = read_csv(os.path.join(run_dir, "health.csv"))
@@ -134,7 +156,9 @@ def breakup_rows(run_dir):
             ends.append(f(end[-1], "bubbles") if end else float("nan"))
         return {"hold_end_bubbles": ends, "series": [[f(h, "time"), f(h, "bubbles")] for h in health]}
 
-    counts = derived(run_dir, "breakup_compare.bubbles", ["health.csv"], compute)
+    # (the key of a sweep from t = 0 is the one its record was first written under)
+    key = "breakup_compare.bubbles" + (f" start={start!r}" if start else "")
+    counts = derived(run_dir, key, ["health.csv"], compute)
     for r, (rate, start, hold), n in zip(rows, sched, counts["hold_end_bubbles"]):
         r["bubbles"] = n
         r["layering_contrast"] = contrast([x for x in lay if abs(f(x, "wall_shear_rate") - rate) < 1e-6 * rate])
@@ -259,7 +283,7 @@ def main():
             rows, series, pipe = breakup_rows(d)
             p = pipe["protocol"]
             window, transient = p["holds"][0], p.get("transient", 0.25)
-            ref = reference_rows(ref_dir, window, transient)
+            ref = by_rate(reference_rows(ref_dir, window, transient), rows)
             curves[(run, name)] = (ref, rows, series)
             profiles[(run, name)] = (ref_dir, d, pipe)
             print(f"\n### Run {run}, {name} ({len(rows)} of {len(p['rates'])} holds; without break-up: the top-decade "
@@ -283,10 +307,11 @@ def main():
     print("|---|---|---|---|---|---|")
     seen = set()
     for (run, name), (ref, rows, _) in curves.items():
-        for label, rs in (("without", ref[:len(rows)]), (name, rows)):
-            if (run, label, len(rs)) in seen:  # the run without break-up once per run (and window)
+        for label, rs in (("without", ref), (name, rows)):
+            holds = (run, label, tuple(f(r, "wall_shear_rate") for r in rs))
+            if holds in seen:  # the run without break-up once per run and set of holds
                 continue
-            seen.add((run, label, len(rs)))
+            seen.add(holds)
             rs = [r for r in rs if not math.isnan(f(r, "shear_stress"))]
             t, sl, o = transition(rs), by_slope(rs), by_order(rs)
             at = f"{t['wall_shear_rate']:.4g}" if t else "none"
@@ -318,7 +343,7 @@ def main():
     for ax, (kx, ky, lx, ly, log) in zip(axes.flat, panels):
         drawn = set()
         for (run, name), (ref, rows, _) in curves.items():
-            for rs, style, lab in ((ref[:len(rows)], "o-", f"{run} without"), (rows, "s--", f"{run} {name}")):
+            for rs, style, lab in ((ref, "o-", f"{run} without"), (rows, "s--", f"{run} {name}")):
                 pts = [(f(r, kx), f(r, ky)) for r in rs if f(r, kx) > 0 and not math.isnan(f(r, ky))]
                 if pts:
                     draw(ax, [p[0] for p in pts], [p[1] for p in pts], style, lab, drawn)
@@ -348,7 +373,7 @@ def main():
     ax.set_xlabel("area-equivalent radius (mm)"), ax.set_ylabel("bubbles"), ax.legend(fontsize=6)
     ax, drawn = axes.flat[6], set()
     for (run, name), (ref, rows, _) in curves.items():
-        for rs, style, lab in ((ref[:len(rows)], "o-", f"{run} without"), (rows, "s--", f"{run} {name}")):
+        for rs, style, lab in ((ref, "o-", f"{run} without"), (rows, "s--", f"{run} {name}")):
             draw(ax, [f(r, "wall_shear_rate") for r in rs], [f(r, "layering_contrast") for r in rs], style, lab,
                  drawn)
     ax.set_xscale("log"), ax.set_xlabel("wall shear rate (1/s)"), ax.set_ylabel("layering contrast")
@@ -361,7 +386,7 @@ def main():
                 continue
             rows = curves[(r_, name)][1]
             rate = f(rows[-1], "wall_shear_rate")
-            start, hold = schedule(pipe)[len(rows) - 1][1:]
+            start, hold = schedule(pipe, sweep_start(rows, pipe))[len(rows) - 1][1:]
             p = pipe["protocol"]
             t0, t1 = start + p.get("transient", 0.25) * hold, start + hold
             ref_sched = schedule(json.load(open(os.path.join(ref_dir, "pipeline.json"))))
