@@ -5,6 +5,7 @@ holds and a transient of a quarter. The run without break-up must be averaged ov
 0.125-0.5 s: the mean of 1 + t there is 1.3125 Pa in the first hold (t 0.125-0.5 s) and 3.3125 Pa
 in the second (t 2.125-2.5 s), to the sampling (every 1 ms: exact for a linear series whose
 window holds whole samples at both ends), and to the table's 3 digits. tau<d>/sigma and Ca use the foam's mean diameter.
+A sweep upwards from a saved state is matched to the reference by rate (upward()).
   breakup_compare_check.py WORKDIR"""
 import json
 import os
@@ -17,6 +18,42 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from csv_fixture import write_csv  # noqa: E402
 from check_report import finish  # noqa: E402
+
+
+def upward(work, materials, cols, ys):
+    """A break-up sweep the other way, 50 then 100 1/s, from a saved state at t = 10 s: each hold
+    is compared with the reference's hold of the same rate (3.3125 Pa at 50 1/s, 1.3125 at 100),
+    and its bubbles are counted at its own hold's end (t = 10.5 and 11 s: 7 and 9)."""
+    up = os.path.join(work, "breakup_upward", "run_V")
+    os.makedirs(up)
+    json.dump({"materials": materials,
+               "protocol": {"rates": [50.0, 100.0], "holds": [0.5, 0.5], "transient": 0.25}},
+              open(os.path.join(up, "pipeline.json"), "w"))
+    write_csv(os.path.join(up, "summary.csv"), cols + ["hold_end_time"],
+              [(50.0, 4.0, 48.0, 0.4, 0.02, 0.2, 0.9, 10.5), (100.0, 6.0, 95.0, 0.5, 0.03, 0.3, 0.8, 11.0)])
+    write_csv(os.path.join(up, "health.csv"), ["step", "time", "bubbles"],
+              [(0, 10.0, 2), (1, 10.2, 6), (2, 10.5, 7), (3, 10.9, 8), (4, 11.0, 9)])
+    write_csv(os.path.join(up, "layering.csv"), ["wall_shear_rate", "y", "fraction"],
+              [(50.0, y, 0.25) for y in ys] + [(100.0, y, 0.25) for y in ys])
+    out = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts/breakup_compare.py"), "--breakup",
+                          os.path.join(work, "breakup_upward"), "--reference", os.path.join(work, "ref"),
+                          "--runs", "V", "--out", os.path.join(work, "up.png")],
+                         capture_output=True, text=True)
+    if out.returncode != 0:
+        return [f"upward: rc {out.returncode}: {out.stderr}"]
+    failures, want = [], {"50": (3.3125, 7), "100": (1.3125, 9)}
+    rows = [line for line in out.stdout.splitlines() if re.match(r"\| (100|50) \|", line)]
+    for line in rows:
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        tau0, bubbles = float(cells[1].split("/")[0]), cells[-1]
+        if abs(tau0 - want[cells[0]][0]) > 0.006 * want[cells[0]][0]:
+            failures.append(f"upward, rate {cells[0]}: stress without break-up {tau0}, want {want[cells[0]][0]} "
+                            "(the reference's hold at the same rate)")
+        if bubbles != str(want[cells[0]][1]):
+            failures.append(f"upward, rate {cells[0]}: {bubbles} bubbles at the hold's end, want {want[cells[0]][1]}")
+    if [line.split("|")[1].strip() for line in rows] != ["50", "100"]:
+        failures.append(f"upward: rows {[line.split('|')[1] for line in rows]}, want 50 then 100")
+    return failures
 
 
 def main():
@@ -94,6 +131,7 @@ def main():
         failures.append(f"{len(rows)} table rows, want 2:\n{out.stdout}")
     if not os.path.exists(os.path.join(work, "b.png")):
         failures.append("no figure")
+    failures += upward(work, materials, cols, ys)
     finish(failures, "ok: the run without break-up averaged over the break-up holds' windows; layering contrasts; counts at "
                      "the holds' ends", work=work)
 
