@@ -11,7 +11,7 @@
 # in pieces across sessions (checkpoints every 20 ms, as the break-up study's):
 #   nice -n 19 snakemake --cores 1 --config study=workflow/config/breakup_long.yaml shear=build-r5/shear \
 #     -- workflow/results/breakup_long/run_II/summary.csv
-# Configured 2026-12-24; not started.
+# Started 2026-12-24 21:39 on build-r5 (0ddfff2, sources 51b16f9872996a5f); every piece keeps it.
 name: breakup_long
 results: workflow/results/breakup_long
 runs: [II]

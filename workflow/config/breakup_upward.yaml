@@ -8,6 +8,8 @@
 # the stress where the unbroken foam leaves region D. One trajectory. 10 holds, 5 s of
 # simulated time, about 1.5 h of one core (more as the bubbles multiply):
 #   nice -n 19 snakemake --cores 1 --config study=workflow/config/breakup_upward.yaml
+# Ran 2026-12-24 20:35-21:35 on build-r5 (0ddfff2, sources 51b16f9872996a5f): finished, under the
+# results policy (docs/breakup.md, "The answer", item 3).
 name: breakup_upward
 results: workflow/results/breakup_upward
 runs: [V]
