@@ -11,13 +11,18 @@
 # in pieces across sessions (checkpoints every 20 ms, as the break-up study's):
 #   nice -n 19 snakemake --cores 1 --config study=workflow/config/breakup_long.yaml shear=build-r5/shear \
 #     -- workflow/results/breakup_long/run_II/summary.csv
-# Started 2026-12-24 21:39 on build-r5 (0ddfff2, sources 51b16f9872996a5f); every piece keeps it.
+# Runs on build-r5 (0ddfff2, sources 51b16f9872996a5f); every piece keeps it. A first start at
+# 21:39 on 2026-12-24 wrote plain CSV (breakup_low's output settings): 3 MB by t = 1.56 s, some 40
+# MB by the end, past the results policy's 30 MB for runs in progress; it was stopped and
+# discarded, and the series are now compressed (output below). Not yet restarted.
 name: breakup_long
 results: workflow/results/breakup_long
 runs: [II]
 run_configs: examples/runs
 preset: seed
 threads: 1
+# The series compressed at 9 digits (docs/pipeline.md "output"), as breakup_control's.
+output: {compress: true, precision: 9}
 protocol:
   rates: [116.0, 92.14207522801665, 73.19105195970242, 58.13771910076358, 46.18043178420567, 36.682420857953204, 29.13788260551113, 23.145042853639005, 18.384761032548916, 14.60353477681234, 11.6]
   holds: [2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2]

@@ -8,8 +8,9 @@
 # these two foams on 2026-12-24 (scripts/equivalence.py --protocol poly_low): it passes at 1.16
 # 1/s and fails at 0.5 1/s on the seed-1 foam (S +7.7 %, a/b - 1 +2.1 %), where the jitter control
 # (a step 1 ppm longer) moves the same foam by 0.2 %: the change is the setting's, so this study
-# runs at the seed's settings (docs/performance.md, "The fourth run"). Started 2026-12-24 21:01
-# (lognormal_035 first) on build-r5 (0ddfff2, sources 51b16f9872996a5f); every run keeps it:
+# runs at the seed's settings (docs/performance.md, "The fourth run"). Runs on build-r5 (0ddfff2,
+# sources 51b16f9872996a5f), lognormal_035 first; every run keeps it. (A first start at 21:01 on
+# 2026-12-24 was stopped at t = 22.6 s and discarded for its sampling: see observables.)
 #   nice -n 19 snakemake --cores 1 --nolock --config study=workflow/config/polydisperse_low.yaml \
 #     shear=build-r5/shear -- workflow/results/polydisperse_low/run_lognormal_035/summary.csv
 # Before a commit: workflow/scripts/pack_checkpoints.py workflow/results/polydisperse_low.
@@ -24,6 +25,13 @@ start_state: "workflow/results/polydisperse/run_{run}/final_state.json.gz"
 figures: none
 threads: 1
 output: {compress: true, precision: 9}
+observables:
+  # Sampled more sparsely than the polydisperse study's (wall stress every 100 steps, health every
+  # 1000): at 1.16 and 0.5 1/s a hold is 17-40 s, so every 1 ms and 5 ms still give 17,000-40,000
+  # and 3,400-8,000 samples per hold, and a foam's series stay near 6 MB compressed instead of 25
+  # (the first start, 2026-12-24 21:01-22:21, wrote 4 MB in its first 9.2 s and was discarded).
+  wall_stress: {every: 1000}
+  health: {every: 5000}
 protocol:
   rates: [1.16, 0.5]
   hold_strain: 20
