@@ -10,7 +10,8 @@
 # (a step 1 ppm longer) moves the same foam by 0.2 %: the change is the setting's, so this study
 # runs at the seed's settings (docs/performance.md, "The fourth run"). Runs on build-r5 (0ddfff2,
 # sources 51b16f9872996a5f), lognormal_035 first; every run keeps it. (A first start at 21:01 on
-# 2026-12-24 was stopped at t = 22.6 s and discarded for its sampling: see observables.)
+# 2026-12-24 was stopped at t = 22.6 s and discarded for its sampling: see observables;
+# restarted at 22:22.)
 #   nice -n 19 snakemake --cores 1 --nolock --config study=workflow/config/polydisperse_low.yaml \
 #     shear=build-r5/shear -- workflow/results/polydisperse_low/run_lognormal_035/summary.csv
 # Before a commit: workflow/scripts/pack_checkpoints.py workflow/results/polydisperse_low.
