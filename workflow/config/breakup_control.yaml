@@ -11,10 +11,8 @@
 # shear --resume refuses another build's sources (docs/shear.md, "The build"):
 #   nice -n 19 snakemake --cores 1 --nolock --config study=workflow/config/breakup_control.yaml \
 #     shear=build-r5/shear -- workflow/results/breakup_control/run_V/summary.csv
-# Run II finished 2026-12-24 21:05 and is under the results policy (finish_runs.py --runs
-# run_II); run V started 21:05 on the same build. When it ends: commit its series, then
-# finish_runs.py --results workflow/results/breakup_control --runs run_V --raw-last-in COMMIT, and
-# scripts/breakup_compare.py --breakup workflow/results/breakup_control workflow/results/breakup_low.
+# Both runs finished on 2026-12-24 (II at 21:05, V at 22:45) and are under the results policy;
+# the tables: scripts/breakup_compare.py --breakup workflow/results/breakup_control workflow/results/breakup_low.
 name: breakup_control
 results: workflow/results/breakup_control
 runs: [II, V]
