@@ -64,13 +64,19 @@ def sweep_start(rows, pipeline):
     return 0.0 if abs(start) < 1e-9 else start
 
 
+def same_rate(a, b):
+    """Two wall rates of the same hold (the configs' rates agree to the digit; 1 ppm for the
+    printing)."""
+    return abs(a - b) < 1e-6 * b
+
+
 def by_rate(ref, rows):
     """The rows of the run without break-up at each break-up hold's wall rate, in the break-up
     sweep's order (which need not be the reference's: a sweep upwards), NaN where it has none."""
     out = []
     for r1 in rows:
         rate = f(r1, "wall_shear_rate")
-        match = [r0 for r0 in ref if abs(f(r0, "wall_shear_rate") - rate) < 1e-6 * rate]
+        match = [r0 for r0 in ref if same_rate(f(r0, "wall_shear_rate"), rate)]
         out.append(match[0] if match else {k: float("nan") for k in r1})
     return out
 
@@ -159,9 +165,9 @@ def breakup_rows(run_dir):
     # (the key of a sweep from t = 0 is the one its record was first written under)
     key = "breakup_compare.bubbles" + (f" start={start!r}" if start else "")
     counts = derived(run_dir, key, ["health.csv"], compute)
-    for r, (rate, start, hold), n in zip(rows, sched, counts["hold_end_bubbles"]):
+    for r, (rate, _, _), n in zip(rows, sched, counts["hold_end_bubbles"]):
         r["bubbles"] = n
-        r["layering_contrast"] = contrast([x for x in lay if abs(f(x, "wall_shear_rate") - rate) < 1e-6 * rate])
+        r["layering_contrast"] = contrast([x for x in lay if same_rate(f(x, "wall_shear_rate"), rate)])
     series = [tuple(x) for x in counts["series"]]
     return rows, series, pipe
 
@@ -236,7 +242,7 @@ def onset_table(ref_root, runs):
             t = float(line.split('timestep="')[1].split('"')[0])
             hold = [h for h in schedule(pipe) if h[1] < t <= h[1] + h[2] + 1e-9]
             rate = hold[0][0] if hold else float("nan")
-            tau = [f(r, "shear_stress") for r in summary if abs(f(r, "wall_shear_rate") - rate) < 1e-6 * rate]
+            tau = [f(r, "shear_stress") for r in summary if same_rate(f(r, "wall_shear_rate"), rate)]
             outl = vtp_outlines(os.path.join(d, line.split('file="')[1].split('"')[0]))
             c = sorted(outline_capillary(x, y, r, sigma) for (x, y), r in zip(outl, radii))
             tr = tau[0] * statistics.mean(radii) / sigma if tau else float("nan")
@@ -390,13 +396,13 @@ def main():
             p = pipe["protocol"]
             t0, t1 = start + p.get("transient", 0.25) * hold, start + hold
             ref_sched = schedule(json.load(open(os.path.join(ref_dir, "pipeline.json"))))
-            rs0 = [x for x in ref_sched if abs(x[0] - rate) < 1e-6 * rate]
+            rs0 = [x for x in ref_sched if same_rate(x[0], rate)]
             prof = reference_profile(ref_dir, rs0[0][1] + (t0 - start), rs0[0][1] + (t1 - start)) if rs0 else None
             if prof:
                 tot = sum(v for _, v in prof)
                 draw(ax, [1e3 * y for y, _ in prof], [v / tot for _, v in prof], "-", f"{run} without", drawn)
             lay = [x for x in (read_csv(os.path.join(d, "layering.csv")) if os.path.exists(os.path.join(d, "layering.csv")) else [])
-                   if abs(f(x, "wall_shear_rate") - rate) < 1e-6 * rate]
+                   if same_rate(f(x, "wall_shear_rate"), rate)]
             draw(ax, [1e3 * f(x, "y") for x in lay], [f(x, "fraction") for x in lay], "--", f"{run} {name}", drawn)
             ax.set_title(f"run {run}: centroids across the gap at {rate:.3g} 1/s", fontsize=9)
         ax.set_xlabel("y (mm)"), ax.set_ylabel("fraction of centroids"), ax.legend(fontsize=7)
