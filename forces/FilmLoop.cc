@@ -268,26 +268,26 @@ void FilmLoop::tally_contacts(const Scratch& w, const ChunkForces& f, std::size_
   tally.dissipated = dissipated_sum, tally.energy = energy_sum;
 }
 
+std::size_t FilmLoop::moved_nodes(const State& s, const ContactParams& p, std::size_t i0,
+                                  std::size_t i1) const {
+  if (ref_x_.size() != s.node_count()) return 0;
+  const double skin = kFilterSkin * p.range();
+  return count_moved_nodes(s, ref_x_.data(), ref_y_.data(), i0, i1, 0.25 * skin * skin);
+}
+
 FilmTally FilmLoop::evaluate(const State& s, const ContactParams& p, ThreadPool* pool,
                              std::vector<std::vector<double>>* fx,
-                             std::vector<std::vector<double>>* fy) const {
-  const int threads = pool && fx ? pool->size() : 1;
+                             std::vector<std::vector<double>>* fy, const bool* moved) const {
+  const int threads = pool ? pool->size() : 1;
   tallies_.assign(threads, FilmTally{});
   const std::size_t groups = group_start_.empty() ? 0 : group_start_.size() - 1;
   // The filter is remade when the list was rebuilt, the thread count changed, or a node has
   // moved half the filter's skin (a bubble wrapped across the seam has moved by one period,
   // which does not count: the candidates are taken in the node's image).
-  const double skin = kFilterSkin * p.range(), reach = p.range() + skin,
-               limit2 = 0.25 * skin * skin;
+  const double skin = kFilterSkin * p.range(), reach = p.range() + skin;
   const std::size_t n = s.node_count();
   bool refilter = filter_threads_ != threads || ref_x_.size() != n;
-  if (!refilter && count_moved(s.nodes.x.data(), s.nodes.y.data(), ref_x_.data(), ref_y_.data(), n,
-                               limit2) > 0) {
-    for (std::size_t i = 0; i < n && !refilter; ++i) {
-      const double dx = s.box.wrap_dx(s.nodes.x[i] - ref_x_[i]), dy = s.nodes.y[i] - ref_y_[i];
-      refilter = dx * dx + dy * dy > limit2;
-    }
-  }
+  if (!refilter) refilter = moved ? *moved : moved_nodes(s, p, 0, n) > 0;
   if (refilter) ranges_.resize(threads), ++filters_;
   auto work = [&](int t) {
     if (refilter) {

@@ -44,10 +44,18 @@ class FilmLoop {
   void rebuild(const State& s, const SegmentNeighbours& list, ThreadPool* pool = nullptr);
   // Puts the forces of every film into the per-thread buffers fx[t], fy[t] (sized to the node
   // count by the caller; each thread zeroes its own first) and returns the tally; with
-  // fx == nullptr only the energy.
+  // fx == nullptr only the tally (the budget's film energy), shared by the pool as the forces
+  // are, so that the filter stays made for the pool's thread count.
+  // `moved`, if given, is whether any node has moved half the filter's skin since the filter
+  // was made (moved_nodes summed over blocks of all nodes, by the caller's own pass, with no
+  // rebuild since); without it the test runs here over all nodes.
   FilmTally evaluate(const State& s, const ContactParams& p, ThreadPool* pool,
-                     std::vector<std::vector<double>>* fx,
-                     std::vector<std::vector<double>>* fy) const;
+                     std::vector<std::vector<double>>* fx, std::vector<std::vector<double>>* fy,
+                     const bool* moved = nullptr) const;
+  // How many of nodes [i0, i1) have moved half the filter's skin for range p.range() since the
+  // filter was made; 0 while there is no filter (evaluate makes one then).
+  std::size_t moved_nodes(const State& s, const ContactParams& p, std::size_t i0,
+                          std::size_t i1) const;
   std::size_t candidate_count() const { return candidate_count_; }
   long long filters() const { return filters_; }  // how many times the filter was made
   std::size_t near_candidates() const {           // kept by the filter (all thread blocks)

@@ -47,7 +47,23 @@ class SegmentContact : public Force, public HealthCheck {
 
   void compute(State& s) override {
     const auto t0 = std::chrono::steady_clock::now();
-    if (neighbours_.update(s, pool_)) ++measured_.neighbour_rebuilds;
+    // The moved-node tests of the Verlet list and of the film filter in one pass, each thread
+    // over its own block of nodes, which it wrote in the step before: two serial passes of the
+    // calling thread over every node would pull the other threads' blocks into its cache. The
+    // counts decide exactly as the tests over all nodes do (integers, in any order), and no
+    // node moves between them and the film loop, so the bits are the same.
+    const int threads = pool_->size();
+    moved_.assign(2 * std::size_t(threads), 0);
+    pool_->run([&](int t) {
+      const auto [i0, i1] = ThreadPool::block(s.node_count(), t, threads);
+      moved_[2 * t] = neighbours_.moved_nodes(s, i0, i1);
+      if (film_) moved_[2 * t + 1] = film_loop_.moved_nodes(s, c_, i0, i1);
+    });
+    bool list_moved = false;
+    film_moved_ = false;
+    for (int t = 0; t < threads; ++t)
+      list_moved |= moved_[2 * t] > 0, film_moved_ |= moved_[2 * t + 1] > 0;
+    if (neighbours_.update(s, pool_, &list_moved)) ++measured_.neighbour_rebuilds;
     measured_.neighbour_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     measured_.listed_pairs = static_cast<long long>(neighbours_.pairs().size());
@@ -143,7 +159,7 @@ class SegmentContact : public Force, public HealthCheck {
     film_fx_.resize(threads), film_fy_.resize(threads);
     for (int t = 0; t < threads; ++t)
       film_fx_[t].resize(n), film_fy_[t].resize(n);  // zeroed by each thread
-    const FilmTally total = film_loop_.evaluate(s, c_, pool_, &film_fx_, &film_fy_);
+    const FilmTally total = film_loop_.evaluate(s, c_, pool_, &film_fx_, &film_fy_, &film_moved_);
     pool_->for_blocks(n, [&](std::size_t i0, std::size_t i1) {
       double* fx = s.nodes.fx.data();
       double* fy = s.nodes.fy.data();
@@ -189,7 +205,7 @@ class SegmentContact : public Force, public HealthCheck {
   // Verlet list of the last force evaluation, still complete one step later (skin >> v dt).
   double potential_energy(const State& s) const override {
     if (neighbours_.pairs().empty() && neighbours_.rebuilds() == 0) return 0;
-    if (film_) return film_loop_.evaluate(s, c_, nullptr, nullptr, nullptr).energy;
+    if (film_) return film_loop_.evaluate(s, c_, pool_, nullptr, nullptr).energy;
     return (this->*energy_law_)(s);
   }
   template <class Law>
@@ -286,6 +302,8 @@ class SegmentContact : public Force, public HealthCheck {
   bool film_ = false;
   FilmLoop film_loop_;
   long long film_built_at_ = -1;
+  std::vector<std::size_t> moved_;  // per thread: the list's and the filter's moved nodes
+  bool film_moved_ = false;
   void (SegmentContact::*compute_law_)(State&) = nullptr;
   double (SegmentContact::*energy_law_)(const State&) const = nullptr;
   double concentration_ = 1;

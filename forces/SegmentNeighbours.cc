@@ -20,24 +20,33 @@ bool SegmentNeighbours::excluded(const State& s, int a, int b) const {
   return next_[a] == b || next_[b] == a;  // neighbours along the ring share a node
 }
 
-bool SegmentNeighbours::needs_rebuild(const State& s) const {
-  if (all_pairs_ || topology_ != s.topology || ref_x_.size() != s.node_count()) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
+std::size_t count_moved_nodes(const State& s, const double* ref_x, const double* ref_y,
+                              std::size_t i0, std::size_t i1, double limit2) {
   const double* x = s.nodes.x.data();
   const double* y = s.nodes.y.data();
   // The vectorised count (forces/FilmKernel.h); on every step, so it matters.
-  const bool moved = count_moved(x, y, ref_x_.data(), ref_y_.data(), s.node_count(), limit2) > 0;
-  if (!moved) return false;
+  if (i1 <= i0 || count_moved(x + i0, y + i0, ref_x + i0, ref_y + i0, i1 - i0, limit2) == 0) return 0;
   // A bubble wrapped across the seam has moved by one period, not by its displacement.
-  for (std::size_t i = 0; i < s.node_count(); ++i) {
-    const double dx = s.box.wrap_dx(x[i] - ref_x_[i]), dy = y[i] - ref_y_[i];
-    if (dx * dx + dy * dy > limit2) return true;
+  std::size_t moved = 0;
+  for (std::size_t i = i0; i < i1; ++i) {
+    const double dx = s.box.wrap_dx(x[i] - ref_x[i]), dy = y[i] - ref_y[i];
+    moved += dx * dx + dy * dy > limit2;
   }
-  return false;
+  return moved;
 }
 
-bool SegmentNeighbours::update(const State& s, ThreadPool* pool) {
-  if (!needs_rebuild(s)) return false;
+std::size_t SegmentNeighbours::moved_nodes(const State& s, std::size_t i0, std::size_t i1) const {
+  if (ref_x_.size() != s.node_count()) return 0;
+  return count_moved_nodes(s, ref_x_.data(), ref_y_.data(), i0, i1, 0.25 * skin_ * skin_);
+}
+
+bool SegmentNeighbours::needs_rebuild(const State& s, const bool* moved) const {
+  if (all_pairs_ || topology_ != s.topology || ref_x_.size() != s.node_count()) return true;
+  return moved ? *moved : moved_nodes(s, 0, s.node_count()) > 0;
+}
+
+bool SegmentNeighbours::update(const State& s, ThreadPool* pool, const bool* moved) {
+  if (!needs_rebuild(s, moved)) return false;
   build(s, pool);
   return true;
 }

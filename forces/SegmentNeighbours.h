@@ -12,6 +12,13 @@ namespace dysmal {
 
 class ThreadPool;
 
+// How many of nodes [i0, i1) are farther than sqrt(limit2) from (ref_x, ref_y), the periodic
+// shift of a bubble wrapped across the seam not counted: the vectorised count first
+// (forces/FilmKernel.h), the exact minimum-image test only where it finds any. The moved-node
+// test of the Verlet list and of the film filter, over one thread's block of nodes.
+std::size_t count_moved_nodes(const State& s, const double* ref_x, const double* ref_y,
+                              std::size_t i0, std::size_t i1, double limit2);
+
 struct SegmentPair {
   int a, b;  // segment ids (the index of the segment's first node), a < b
   bool operator==(const SegmentPair& o) const { return a == o.a && b == o.b; }
@@ -21,8 +28,14 @@ class SegmentNeighbours {
  public:
   SegmentNeighbours(double cutoff, double skin, bool all_pairs, bool self_contact);
   // Makes pairs() hold every pair closer than cutoff (and more); true when it rebuilt. The
-  // pool, if given, shares the rebuild; the list is the same for any thread count.
-  bool update(const State& s, ThreadPool* pool = nullptr);
+  // pool, if given, shares the rebuild; the list is the same for any thread count. `moved`, if
+  // given, is whether any node has moved half the skin since the last build (the sum of
+  // moved_nodes over blocks of all nodes, taken by the caller in its own pass); without it the
+  // test runs here over all nodes.
+  bool update(const State& s, ThreadPool* pool = nullptr, const bool* moved = nullptr);
+  // How many of nodes [i0, i1) have moved half the skin since the last build; 0 while there is
+  // no build to compare with (update rebuilds then whatever `moved` says).
+  std::size_t moved_nodes(const State& s, std::size_t i0, std::size_t i1) const;
   const std::vector<SegmentPair>& pairs() const { return pairs_; }
   // End node of segment i.
   int next(int i) const { return next_[i]; }
@@ -38,7 +51,7 @@ class SegmentNeighbours {
   void bin_segments(const State& s, double reach);
   void cell_blocks(const State& s, int nx, int ny);
   void find_pairs(const State& s, double reach, int t, int threads);
-  bool needs_rebuild(const State& s) const;
+  bool needs_rebuild(const State& s, const bool* moved) const;
   bool excluded(const State& s, int a, int b) const;
   double cutoff_, skin_;
   bool all_pairs_, self_contact_;

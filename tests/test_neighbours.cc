@@ -131,3 +131,32 @@ TEST_CASE("threads: 1 and 2 agree to round-off - 2 threads reproduce themselves 
   // forces and grow through the dynamics; after 300 steps they stay far below 1e-12 m.
   CHECK(worst < 1e-12);
 }
+
+TEST_CASE("the moved-node test by blocks: a wrap is no move, blocks add up, the caller's answer decides") {
+  auto lp = testing::load(testing::lattice_pipeline(4, 3, 24, 1.2e-5, 0.05, "verlet"));
+  State& s = lp.sim->state;
+  const double skin = 2e-5;
+  SegmentNeighbours list(2e-5, skin, false, false);
+  CHECK(list.update(s));  // the first build
+  const std::size_t n = s.node_count();
+  CHECK(list.moved_nodes(s, 0, n) == 0);
+  // Node 3 moves just past half the skin, node 10 by exactly one period (a wrap), node 20 just
+  // short of half the skin.
+  s.nodes.x[3] += 0.5 * skin * 1.001;
+  s.nodes.x[10] += s.box.length_x;
+  s.nodes.y[20] += 0.5 * skin * 0.999;
+  CHECK(list.moved_nodes(s, 0, n) == 1);
+  std::size_t by_blocks = 0;
+  for (std::size_t i0 = 0; i0 < n; i0 += 7) by_blocks += list.moved_nodes(s, i0, std::min(n, i0 + 7));
+  CHECK(by_blocks == 1);
+  CHECK(list.moved_nodes(s, 4, n) == 0);  // node 3 is outside the block
+  // A caller that took the test itself is believed: "none moved" keeps the list...
+  const bool none = false, some = true;
+  CHECK_FALSE(list.update(s, nullptr, &none));
+  CHECK(list.rebuilds() == 1);
+  // ... and without its answer the list tests all nodes, finds node 3 and rebuilds.
+  CHECK(list.update(s));
+  CHECK(list.rebuilds() == 2);
+  CHECK(list.moved_nodes(s, 0, n) == 0);
+  CHECK(list.update(s, nullptr, &some));  // "some moved" rebuilds
+}
