@@ -1,6 +1,7 @@
 // CSV series: the writer (plain or gzip-compressed, at the pipeline's precision; process-wide
 // format and append flag), and reading back and trimming a series for a resume (engine/Output.h).
 #include <fmt/format.h>
+#include <sys/stat.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -51,6 +52,7 @@ CsvWriter::~CsvWriter() {
 }
 
 void CsvWriter::close() {
+  identity_known_ = false;
   if (gz_) {
     const int rc = gzclose(static_cast<gzFile>(gz_));
     gz_ = nullptr;
@@ -61,6 +63,12 @@ void CsvWriter::close() {
   if (out_.is_open()) out_.close();
 }
 
+void CsvWriter::remember_file() {
+  struct stat st {};
+  identity_known_ = ::stat(file_.c_str(), &st) == 0;
+  if (identity_known_) dev_ = std::uint64_t(st.st_dev), ino_ = std::uint64_t(st.st_ino);
+}
+
 void CsvWriter::flush() {
   if (gz_) {
     if (gzflush(static_cast<gzFile>(gz_), Z_SYNC_FLUSH) != Z_OK)
@@ -68,6 +76,15 @@ void CsvWriter::flush() {
   } else {
     out_.flush();
   }
+  if (!identity_known_) return;
+  struct stat st {};
+  const bool there = ::stat(file_.c_str(), &st) == 0;
+  if (there && std::uint64_t(st.st_dev) == dev_ && std::uint64_t(st.st_ino) == ino_) return;
+  throw std::runtime_error(fmt::format(
+      "{} was {} while this run was writing it (a git stash, checkout or reset of a running "
+      "run's folder does this): the rows written since went to the removed file. Stopping "
+      "without a new checkpoint; restore the folder's files and resume from its last checkpoint",
+      file_, there ? "replaced" : "removed"));
 }
 
 void CsvWriter::flush_all() {
@@ -96,6 +113,8 @@ void CsvWriter::open(const std::string& path, const std::string& what, const std
   for (std::size_t i = 0; i < columns.size(); ++i)
     if (columns[i] == "step" || columns[i] == "time") digits_[i] = 12;
   const std::string file = compress ? path + ".gz" : path;
+  file_ = file;
+  identity_known_ = false;
   // An existing file that is empty (a run killed before its first flush) gets its header.
   const bool append = csv_append_existing && fs::exists(file) && fs::file_size(file) > 0;
   if (compress) {
@@ -105,14 +124,17 @@ void CsvWriter::open(const std::string& path, const std::string& what, const std
       throw std::runtime_error(fmt::format("cannot {} {}", append ? "append to" : "write", file));
     gz_ = g;
     gz_path_ = file;
+    remember_file();
     if (append) return;
   } else if (append) {
     out_.open(file, std::ios::app);
     if (!out_) throw std::runtime_error(fmt::format("cannot append to {}", file));
+    remember_file();
     return;
   } else {
     out_.open(file);
     if (!out_) throw std::runtime_error(fmt::format("cannot write {}", file));
+    remember_file();
   }
   std::string head = "# dysmal " + what + " pipeline_hash=" + hash + "\n";
   for (std::size_t i = 0; i < columns.size(); ++i) head += (i ? "," : "") + columns[i];
@@ -203,6 +225,47 @@ void filter_csv_rows(const std::string& path, const std::function<bool(double)>&
     write_gz_atomic(file, kept);
   else
     write_file_atomic(file, kept);
+}
+
+void check_series_reaches(const std::string& path, long long step) {
+  std::string file = path;
+  if (!ends_with_gz(path) && !fs::exists(path) && fs::exists(path + ".gz")) file = path + ".gz";
+  if (!fs::exists(file)) return;
+  const std::string text = read_csv_text(file);
+  std::vector<double> steps;  // the first column of every row, in file order
+  bool have_columns = false, series = false;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t nl = text.find('\n', at);
+    if (nl == std::string::npos) break;
+    const std::string line = text.substr(at, nl - at);
+    at = nl + 1;
+    if (line.empty() || line[0] == '#') continue;
+    if (!have_columns) {
+      have_columns = true;
+      series = line.rfind("step,", 0) == 0 || line == "step";
+      if (!series) return;  // a per-hold table, not a time series
+      continue;
+    }
+    char* end = nullptr;
+    const double first = std::strtod(line.c_str(), &end);
+    // (a file of several rows per step, one per bubble or contact, counts each step once)
+    if (end != line.c_str() && (steps.empty() || first != steps.back())) steps.push_back(first);
+  }
+  if (steps.size() < 3) return;
+  // The file's own spacing: the largest step between its last steps (up to ten).
+  double spacing = 0;
+  for (std::size_t i = steps.size() > 10 ? steps.size() - 10 : 1; i < steps.size(); ++i)
+    spacing = std::max(spacing, steps[i] - steps[i - 1]);
+  const double last = steps.back();
+  if (double(step) - last <= 2 * spacing) return;
+  throw std::runtime_error(fmt::format(
+      "{}: its rows end at step {:.0f}, {:.0f} steps before the checkpoint's step {} (the file "
+      "has a row every {:.0f} steps): the rows between are gone, so the file was replaced or cut "
+      "after the checkpoint was written (a git stash, checkout or reset of a running run's "
+      "folder does this). Resuming would leave a gap. Restore the file as the run left it, or "
+      "resume from a checkpoint its rows reach",
+      file, last, double(step) - last, step, spacing));
 }
 
 }  // namespace dysmal

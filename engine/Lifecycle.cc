@@ -238,8 +238,10 @@ void trim_outputs_for_resume(const std::string& dir, long long step,
           std::find(o->window_files.begin(), o->window_files.end(), name) != o->window_files.end();
       if (per_window)
         filter_csv_rows(path.string(), keep_window);
-      else
+      else {
         filter_csv_rows(path.string(), [&](double s) { return s <= double(step); });
+        check_series_reaches(path.string(), step);
+      }
     }
 }
 

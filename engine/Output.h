@@ -2,6 +2,7 @@
 // header, and the node state as JSON (written atomically, read back exactly).
 #pragma once
 
+#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <string>
@@ -54,13 +55,21 @@ class CsvWriter {
             const std::vector<std::string>& columns);
   bool is_open() const { return out_.is_open() || gz_ != nullptr; }
   void row(const std::vector<double>& values);
-  // A compressed file is flushed to a point a reader can decode (a gzip sync flush).
+  // A compressed file is flushed to a point a reader can decode (a gzip sync flush). Then the
+  // file must still be the one at its path: one removed or replaced while the run writes it (a
+  // git stash, checkout or reset of a running run's folder does that) would take every row from
+  // then on with it, so flush() throws, naming it; flush_all() runs before each checkpoint, so
+  // no checkpoint is written past the rows on disk.
   void flush();
   void close();
 
  private:
   void write(const std::string& text);
+  void remember_file();  // the open file's identity (device, inode), for flush()'s check
   std::ofstream out_;
+  std::string file_;
+  std::uint64_t dev_ = 0, ino_ = 0;
+  bool identity_known_ = false;
   void* gz_ = nullptr;  // a zlib gzFile while writing a compressed series
   std::string gz_path_;
   std::size_t columns_ = 0;
@@ -83,6 +92,13 @@ void write_state_file(const State& s, const std::string& path);
 // series written compressed (path + ".gz" exists) is filtered there and written compressed
 // again: what a kill left after its last sync flush (a cut line, a cut gzip block) is dropped.
 void filter_csv_rows(const std::string& path, const std::function<bool(double)>& keep);
+// A resumed run's check of one time series (first column "step") after filter_csv_rows: its
+// rows must reach the checkpoint's step within twice the file's own spacing of rows (the
+// largest step difference among its last steps, each step counted once however many rows it
+// has). Throws, naming the file and both steps, where they stop short: the rows between are gone
+// (the file was replaced or cut after the checkpoint was written), and resuming would leave a
+// silent gap. A file of fewer than 3 steps is not judged.
+void check_series_reaches(const std::string& path, long long step);
 // The text of a CSV file or of its compressed copy (path + ".gz", or path itself when it ends in
 // ".gz"), decoded as far as it is readable; empty if neither exists.
 std::string read_csv_text(const std::string& path);

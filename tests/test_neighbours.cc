@@ -132,7 +132,9 @@ TEST_CASE("threads: 1 and 2 agree to round-off - 2 threads reproduce themselves 
   CHECK(worst < 1e-12);
 }
 
-TEST_CASE("the moved-node test by blocks: a wrap is no move, blocks add up, the caller's answer decides") {
+TEST_CASE(
+    "the moved-node test by blocks: a wrap is no move, blocks add up, the caller's answer "
+    "decides") {
   auto lp = testing::load(testing::lattice_pipeline(4, 3, 24, 1.2e-5, 0.05, "verlet"));
   State& s = lp.sim->state;
   const double skin = 2e-5;
@@ -147,7 +149,8 @@ TEST_CASE("the moved-node test by blocks: a wrap is no move, blocks add up, the 
   s.nodes.y[20] += 0.5 * skin * 0.999;
   CHECK(list.moved_nodes(s, 0, n) == 1);
   std::size_t by_blocks = 0;
-  for (std::size_t i0 = 0; i0 < n; i0 += 7) by_blocks += list.moved_nodes(s, i0, std::min(n, i0 + 7));
+  for (std::size_t i0 = 0; i0 < n; i0 += 7)
+    by_blocks += list.moved_nodes(s, i0, std::min(n, i0 + 7));
   CHECK(by_blocks == 1);
   CHECK(list.moved_nodes(s, 4, n) == 0);  // node 3 is outside the block
   // A caller that took the test itself is believed: "none moved" keeps the list...

@@ -90,3 +90,59 @@ TEST_CASE("a plain series' trim drops a last line a kill cut short") {
   CHECK(text.size() > 0);
   CHECK(text.substr(text.size() - 26) == "\n500,0.0005,2.33333333333\n");
 }
+
+TEST_CASE("a series replaced or removed under its writer stops the next flush, naming it") {
+  for (const bool compress : {false, true}) {
+    const std::string dir = tmp_dir(compress ? "replaced_gz" : "replaced");
+    const std::string file = dir + (compress ? "/s.csv.gz" : "/s.csv");
+    CsvWriter::set_format(CsvFormat{compress, 12});
+    CsvWriter w;
+    w.open(dir + "/s.csv", "s", "abc", {"step", "value"});
+    w.row({0, 1});
+    CHECK_NOTHROW(w.flush());
+    // What git does to a tracked file: the old one unlinked, a new one at the path.
+    const std::string copy = dir + "/copy";
+    fs::copy_file(file, copy);
+    fs::remove(file);
+    fs::rename(copy, file);
+    w.row({250, 2});
+    try {
+      w.flush();
+      FAIL("flush() did not notice the replaced file");
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      CHECK(what.find(file + " was replaced") != std::string::npos);
+    }
+    fs::remove(file);
+    try {
+      w.flush();
+      FAIL("flush() did not notice the removed file");
+    } catch (const std::runtime_error& e) {
+      CHECK(std::string(e.what()).find(file + " was removed") != std::string::npos);
+    }
+    CsvWriter::set_format(CsvFormat{});
+  }
+}
+
+TEST_CASE("a resume refuses a series whose rows stop short of the checkpoint") {
+  const std::string dir = tmp_dir("reaches");
+  write_series(dir, CsvFormat{true, 12});  // rows at steps 0, 250, ..., 1000
+  CHECK_NOTHROW(check_series_reaches(dir + "/s.csv", 1000));
+  CHECK_NOTHROW(check_series_reaches(dir + "/s.csv", 1499));  // within two rows' spacing
+  CHECK_NOTHROW(check_series_reaches(dir + "/s.csv", 1500));
+  try {
+    check_series_reaches(dir + "/s.csv", 1501);
+    FAIL("a gap of more than two rows passed");
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    CHECK(what.find("s.csv.gz: its rows end at step 1000, 501 steps before the checkpoint's step "
+                    "1501 (the file has a row every 250 steps)") != std::string::npos);
+  }
+  // A table (first column not the step) and a series of fewer than 3 rows are not judged.
+  {
+    std::ofstream(dir + "/table.csv") << "# dysmal t pipeline_hash=abc\nwall_shear_rate,y\n1,2\n";
+    std::ofstream(dir + "/two.csv") << "# dysmal t pipeline_hash=abc\nstep,y\n0,1\n10,2\n";
+  }
+  CHECK_NOTHROW(check_series_reaches(dir + "/table.csv", 1000000));
+  CHECK_NOTHROW(check_series_reaches(dir + "/two.csv", 1000000));
+}
