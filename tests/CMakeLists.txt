@@ -132,6 +132,10 @@ if(DYSMAL_PYTHON3)
   # shear that blows up as told; seeds, kept states, the retry limit, signals passed on.
   python_check("study workflow: sweep.sh retries a break-up run's fold with a fresh perturbation"
                sweep_retry.py WORK)
+  # The end of a session: pause_runs.py kills the snakemakes above a study's runs, stops the runs
+  # with SIGTERM (each writes its checkpoint) and packs the checkpoints; other studies go on.
+  python_check("study workflow: pause_runs.py stops a study's runs at a checkpoint, its snakemake first, and packs them"
+               pause_runs_check.py $<TARGET_FILE:shear> WORK)
   # The study workflow's pipeline maker: presets, per-run settings, sweeps from relaxed states.
   python_check("study workflow: make_pipeline.py puts a study's preset and protocol into a run's pipeline"
                workflow_pipelines.py $<TARGET_FILE:shear> WORK)
