@@ -25,7 +25,8 @@ std::size_t count_moved_nodes(const State& s, const double* ref_x, const double*
   const double* x = s.nodes.x.data();
   const double* y = s.nodes.y.data();
   // The vectorised count (forces/FilmKernel.h); on every step, so it matters.
-  if (i1 <= i0 || count_moved(x + i0, y + i0, ref_x + i0, ref_y + i0, i1 - i0, limit2) == 0) return 0;
+  if (i1 <= i0 || count_moved(x + i0, y + i0, ref_x + i0, ref_y + i0, i1 - i0, limit2) == 0)
+    return 0;
   // A bubble wrapped across the seam has moved by one period, not by its displacement.
   std::size_t moved = 0;
   for (std::size_t i = i0; i < i1; ++i) {
