@@ -14,7 +14,9 @@
 # Runs on build-r5 (0ddfff2, sources 51b16f9872996a5f); every piece keeps it. A first start at
 # 21:39 on 2026-12-24 wrote plain CSV (breakup_low's output settings): 3 MB by t = 1.56 s, some 40
 # MB by the end, past the results policy's 30 MB for runs in progress; it was stopped and
-# discarded, and the series are now compressed (output below). Not yet restarted.
+# discarded, and the series are now compressed (output below). Pieces (each on build-r5, 1 thread,
+# nice 19): 2026-12-24 23:20 -> 2026-12-25 01:56, t = 0 -> 8.22 s (stopped by SIGTERM at a
+# checkpoint, workflow/scripts/pause_runs.py).
 name: breakup_long
 results: workflow/results/breakup_long
 runs: [II]

@@ -11,7 +11,10 @@
 # runs at the seed's settings (docs/performance.md, "The fourth run"). Runs on build-r5 (0ddfff2,
 # sources 51b16f9872996a5f), lognormal_035 first; every run keeps it. (A first start at 21:01 on
 # 2026-12-24 was stopped at t = 22.6 s and discarded for its sampling: see observables;
-# restarted at 22:22.)
+# restarted at 22:22.) Pieces (each on build-r5, 1 thread, nice 19): 2026-12-24 22:22-22:45, t = 13.4
+# -> 17.9 s; 23:20-23:35, -> 19.8 s (its rows recovered from the process's open files after a git
+# stash replaced them: docs/study.md, "Pausing a study"); 23:36 -> 2026-12-25 01:56, -> 39.0 s
+# (the 1.16 1/s hold ended at 30.7 s).
 #   nice -n 19 snakemake --cores 1 --nolock --config study=workflow/config/polydisperse_low.yaml \
 #     shear=build-r5/shear -- workflow/results/polydisperse_low/run_lognormal_035/summary.csv
 # Before a commit: workflow/scripts/pack_checkpoints.py workflow/results/polydisperse_low.
