@@ -158,6 +158,12 @@ namespace {
 bool ends_with_gz(const std::string& path) {
   return path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
 }
+// The file a series is in: path itself, or its compressed copy path + ".gz" when only that
+// exists; empty when neither does.
+std::string existing_series_file(const std::string& path) {
+  if (!ends_with_gz(path) && !fs::exists(path) && fs::exists(path + ".gz")) return path + ".gz";
+  return fs::exists(path) ? path : std::string();
+}
 std::string read_gz(const std::string& file) {
   gzFile g = gzopen(file.c_str(), "rb");
   if (!g) return {};
@@ -199,9 +205,8 @@ std::string read_csv_text(const std::string& path) {
 }
 
 void filter_csv_rows(const std::string& path, const std::function<bool(double)>& keep) {
-  std::string file = path;
-  if (!ends_with_gz(path) && !fs::exists(path) && fs::exists(path + ".gz")) file = path + ".gz";
-  if (!fs::exists(file)) return;
+  const std::string file = existing_series_file(path);
+  if (file.empty()) return;
   const std::string text = read_csv_text(file);
   std::string kept;
   bool have_columns = false;
@@ -228,9 +233,8 @@ void filter_csv_rows(const std::string& path, const std::function<bool(double)>&
 }
 
 void check_series_reaches(const std::string& path, long long step) {
-  std::string file = path;
-  if (!ends_with_gz(path) && !fs::exists(path) && fs::exists(path + ".gz")) file = path + ".gz";
-  if (!fs::exists(file)) return;
+  const std::string file = existing_series_file(path);
+  if (file.empty()) return;
   const std::string text = read_csv_text(file);
   std::vector<double> steps;  // the first column of every row, in file order
   bool have_columns = false, series = false;
