@@ -28,8 +28,10 @@ from finish_runs import COMPRESSED_KEPT, KEEP_NAMES, is_series  # noqa: E402  (t
 
 # 60 MB from 2026-12-22 (the results policy's first limit, a clone of 636 MB brought to 54 MB);
 # 75 MB from 2026-12-24: the round's owed studies at about 0.5 MB per finished 240-bubble run
-# (docs/study.md, "What is kept": the limits).
-LIMIT_MB = 75.0
+# (docs/study.md, "What is kept": the limits); 95 MB from 2026-12-25: the owed studies' runs at
+# the sizes their finished kinds measured (about 14 MB; the 2026-12-24 estimate of 10 MB for the
+# runs then owed was 50 % low) on a tree of 74.8 MB.
+LIMIT_MB = 95.0
 # What runs not yet under the policy hold of raw series and checkpoints (a study in progress: what
 # a fresh clone needs to resume it, removed when the run is finished) is held to its own limit and
 # not counted in LIMIT_MB: a 40-s run's series alone grow to about 14 MB before it ends.
