@@ -83,9 +83,21 @@ def by_rate(ref, rows):
 
 def reference_rows(ref_dir, window, transient):
     """The run without break-up, averaged over each hold's first `window` s less `transient`
-    of it, as the break-up sweep's summary averages its own holds."""
+    of it, as the break-up sweep's summary averages its own holds. Where that window is each
+    of the reference's whole holds with its own transient (a break-up sweep of the reference's
+    hold lengths), the reference's summary.csv and layering.csv are those averages already and
+    are read as they are: no series needed."""
     with open(os.path.join(ref_dir, "pipeline.json")) as fh:
         pipe = json.load(fh)
+    own = pipe["protocol"]
+    if abs(transient - own.get("transient", 0.25)) < 1e-12 and all(window >= h - 1e-12 for h in own["holds"]):
+        rows = read_csv(os.path.join(ref_dir, "summary.csv"))
+        lay_path = os.path.join(ref_dir, "layering.csv")
+        lay = read_csv(lay_path) if os.path.exists(lay_path) else []
+        for r in rows:
+            rate = f(r, "wall_shear_rate")
+            r["layering_contrast"] = contrast([x for x in lay if same_rate(f(x, "wall_shear_rate"), rate)])
+        return rows
     with open_text(os.path.join(ref_dir, "final_state.json")) as fh:
         state = json.load(fh)
     d = 2 * statistics.mean(b["nominal_radius"] for b in state["bubbles"])
@@ -292,8 +304,9 @@ def main():
             ref = by_rate(reference_rows(ref_dir, window, transient), rows)
             curves[(run, name)] = (ref, rows, series)
             profiles[(run, name)] = (ref_dir, d, pipe)
-            print(f"\n### Run {run}, {name} ({len(rows)} of {len(p['rates'])} holds; without break-up: the top-decade "
-                  f"run over each hold's {transient * window:.3g}-{window:.3g} s)\n")
+            print(f"\n### Run {run}, {name} ({len(rows)} of {len(p['rates'])} holds; without break-up: "
+                  f"{os.path.basename(os.path.normpath(a.reference))}'s run over each hold's "
+                  f"{transient * window:.3g}-{window:.3g} s)\n")
             print("| wall rate (1/s) | " + " | ".join(f"{k[1]} without / with" for k in keys) + " | bubbles |")
             print("|---|" + "---|" * len(keys) + "---|")
             for r0, r1 in zip(ref, rows):

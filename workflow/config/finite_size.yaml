@@ -9,7 +9,10 @@
 # 14 s of simulated time on 38,400 nodes: about 5 h of one quiet core (28.4 ns per node-step at
 # 960 bubbles on one thread, docs/performance.md, plus 12 % in region D), in pieces across
 # sessions:
-#   nice -n 19 snakemake --cores 1 --config study=workflow/config/finite_size.yaml shear=build-r4/shear
+#   nice -n 19 snakemake --cores 1 --config study=workflow/config/finite_size.yaml shear=build-r5/shear
+# Runs on build-r5 (0ddfff2, sources 51b16f9872996a5f), the build of issue 36's other runs in
+# progress; every piece keeps it (the round's final engine gives its bits at one thread and is no
+# faster there: docs/performance.md, "The round's end"). Not started yet.
 # Checkpoints every 0.1 s (about 2.9 MB packed); commit them packed between sessions
 # (workflow/scripts/pack_checkpoints.py), and finish the run under the results policy.
 name: finite_size
