@@ -5,7 +5,8 @@ holds and a transient of a quarter. The run without break-up must be averaged ov
 0.125-0.5 s: the mean of 1 + t there is 1.3125 Pa in the first hold (t 0.125-0.5 s) and 3.3125 Pa
 in the second (t 2.125-2.5 s), to the sampling (every 1 ms: exact for a linear series whose
 window holds whole samples at both ends), and to the table's 3 digits. tau<d>/sigma and Ca use the foam's mean diameter.
-A sweep upwards from a saved state is matched to the reference by rate (upward()).
+A sweep upwards from a saved state is matched to the reference by rate (upward()), and a sweep of
+the reference's own hold lengths reads the reference's summary (whole_holds()).
   breakup_compare_check.py WORKDIR"""
 import json
 import os
@@ -53,6 +54,51 @@ def upward(work, materials, cols, ys):
             failures.append(f"upward, rate {cells[0]}: {bubbles} bubbles at the hold's end, want {want[cells[0]][1]}")
     if [line.split("|")[1].strip() for line in rows] != ["50", "100"]:
         failures.append(f"upward: rows {[line.split('|')[1] for line in rows]}, want 50 then 100")
+    return failures
+
+
+def whole_holds(work, materials, cols, ys):
+    """A break-up sweep with the reference's own 2-s holds: at the reference's transient (a
+    quarter, its default) the reference's hold averages are its summary.csv's (7.0 and 8.0 Pa,
+    set apart from its series' means over 0.5-2 s and 2.5-4 s, 2.25 and 4.25 Pa, so that the
+    table says which was read), its contrasts its layering.csv's; at a transient of a half they
+    are not, and the series' means over 1-2 s and 3-4 s (2.5 and 4.5 Pa) are used."""
+    ref = os.path.join(work, "ref", "run_V")
+    write_csv(os.path.join(ref, "summary.csv"), cols,
+              [(100.0, 7.0, 91.0, 0.5, 0.03, 0.4, 0.8), (50.0, 8.0, 46.0, 0.4, 0.02, 0.4, 0.8)])
+    write_csv(os.path.join(ref, "layering.csv"), ["wall_shear_rate", "y", "fraction"],
+              [(100.0, y, fr) for y, fr in zip(ys, (0.4, 0.1, 0.4, 0.1))] + [(50.0, y, 0.25) for y in ys])
+    failures = []
+    for transient, want, contrasts in ((0.25, {"100": 7.0, "50": 8.0}, {"100": 0.6, "50": 0.0}),
+                                       (0.5, {"100": 2.5, "50": 4.5}, None)):
+        name = f"breakup_2s_{transient}"
+        brk = os.path.join(work, name, "run_V")
+        os.makedirs(brk)
+        json.dump({"materials": materials,
+                   "protocol": {"rates": [100.0, 50.0], "holds": [2.0, 2.0], "transient": transient}},
+                  open(os.path.join(brk, "pipeline.json"), "w"))
+        write_csv(os.path.join(brk, "summary.csv"), cols,
+                  [(100.0, 6.0, 95.0, 0.5, 0.03, 0.3, 0.8), (50.0, 4.0, 48.0, 0.4, 0.02, 0.2, 0.9)])
+        write_csv(os.path.join(brk, "health.csv"), ["step", "time", "bubbles"], [(0, 0.0, 2), (1, 2.0, 3), (2, 4.0, 3)])
+        out = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts/breakup_compare.py"), "--breakup",
+                              os.path.join(work, name), "--reference", os.path.join(work, "ref"),
+                              "--runs", "V", "--out", os.path.join(work, name + ".png")],
+                             capture_output=True, text=True)
+        if out.returncode != 0:
+            failures.append(f"2-s holds, transient {transient}: rc {out.returncode}: {out.stderr}")
+            continue
+        rows = [line for line in out.stdout.splitlines() if re.match(r"\| (100|50) \|", line)]
+        if len(rows) != 2:
+            failures.append(f"2-s holds, transient {transient}: {len(rows)} table rows, want 2")
+        for line in rows:
+            cells = [c.strip() for c in line.strip("|").split("|")]
+            tau0 = float(cells[1].split("/")[0])
+            if abs(tau0 - want[cells[0]]) > 0.006 * want[cells[0]]:
+                failures.append(f"2-s holds, transient {transient}, rate {cells[0]}: stress without break-up "
+                                f"{tau0}, want {want[cells[0]]}")
+            if contrasts and abs(float(cells[-2].split("/")[0]) - contrasts[cells[0]]) > 0.006:
+                failures.append(f"2-s holds, rate {cells[0]}: contrast without break-up {cells[-2]}, want "
+                                f"{contrasts[cells[0]]} (the reference's layering.csv)")
     return failures
 
 
@@ -132,6 +178,7 @@ def main():
     if not os.path.exists(os.path.join(work, "b.png")):
         failures.append("no figure")
     failures += upward(work, materials, cols, ys)
+    failures += whole_holds(work, materials, cols, ys)
     finish(failures, "ok: the run without break-up averaged over the break-up holds' windows; layering contrasts; counts at "
                      "the holds' ends", work=work)
 
