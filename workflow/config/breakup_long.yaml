@@ -16,7 +16,8 @@
 # MB by the end, past the results policy's 30 MB for runs in progress; it was stopped and
 # discarded, and the series are now compressed (output below). Pieces (each on build-r5, 1 thread,
 # nice 19): 2026-12-24 23:20 -> 2026-12-25 01:56, t = 0 -> 8.22 s (stopped by SIGTERM at a
-# checkpoint, workflow/scripts/pause_runs.py).
+# checkpoint, workflow/scripts/pause_runs.py); 2026-12-25 02:40-05:07, -> 22 s: finished, and
+# brought under the results policy (raw series at 33c9bdc; docs/breakup.md, "The holds").
 name: breakup_long
 results: workflow/results/breakup_long
 runs: [II]

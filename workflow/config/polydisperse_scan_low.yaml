@@ -5,7 +5,10 @@
 # scan's settings. The scan measured the layers only at 11.6 1/s; with these its foams have all
 # three of the study's rates. 11.7 s of simulated time per foam at dt 1 us: about 1 h of one quiet
 # core each, in pieces across sessions (checkpoints every 0.1 s).
-#   nice -n 19 snakemake --cores 2 --config study=workflow/config/polydisperse_scan_low.yaml
+#   nice -n 19 snakemake --cores 2 --config study=workflow/config/polydisperse_scan_low.yaml shear=build-r5/shear
+# Runs on build-r5 (0ddfff2, sources 51b16f9872996a5f), the build of issue 36's other runs; every
+# piece keeps it. Pieces (each 1 thread, nice 19, one foam at a time, lognormal_007 first):
+# 2026-12-25 05:07 ->
 name: polydisperse_scan_low
 results: workflow/results/polydisperse_scan_low
 runs: [lognormal_007, lognormal_010, lognormal_013]
