@@ -8,7 +8,8 @@
 #   nice -n 19 snakemake --cores 2 --config study=workflow/config/polydisperse_scan_low.yaml shear=build-r5/shear
 # Runs on build-r5 (0ddfff2, sources 51b16f9872996a5f), the build of issue 36's other runs; every
 # piece keeps it. Pieces (each 1 thread, nice 19, one foam at a time, lognormal_007 first):
-# 2026-12-25 05:07 ->
+# 2026-12-25 05:07-05:27, lognormal_007 t = 1.9 -> 5.85 s (its 5.38 1/s hold done; paused by
+# pause_runs.py in its 2.50 1/s hold).
 name: polydisperse_scan_low
 results: workflow/results/polydisperse_scan_low
 runs: [lognormal_007, lognormal_010, lognormal_013]
