@@ -174,7 +174,7 @@ if(DYSMAL_PYTHON3)
   # on planted breaches (each must fail), then on the repository's own results and size.
   python_check("results policy: finish_runs.py removes the raw series and reproduce_run.py remakes them bit for bit"
                finish_reproduce.py $<TARGET_FILE:shear> WORK)
-  python_check("results policy: no raw series or checkpoint in a finished study and a tracked tree under its limits (75 MB, and 30 MB for runs in progress)"
+  python_check("results policy: no raw series or checkpoint in a finished study and a tracked tree under its limits (95 MB, and 30 MB for runs in progress)"
                results_policy.py ${CMAKE_SOURCE_DIR})
   # The equivalence protocol's verdicts (scripts/equivalence.py) on made-up runs with known answers.
   python_check("equivalence protocol: a shift within the bounds passes - one past them, or a lost transition, fails"
