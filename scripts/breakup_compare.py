@@ -92,11 +92,7 @@ def reference_rows(ref_dir, window, transient):
     own = pipe["protocol"]
     if abs(transient - own.get("transient", 0.25)) < 1e-12 and all(window >= h - 1e-12 for h in own["holds"]):
         rows = read_csv(os.path.join(ref_dir, "summary.csv"))
-        lay_path = os.path.join(ref_dir, "layering.csv")
-        lay = read_csv(lay_path) if os.path.exists(lay_path) else []
-        for r in rows:
-            rate = f(r, "wall_shear_rate")
-            r["layering_contrast"] = contrast([x for x in lay if same_rate(f(x, "wall_shear_rate"), rate)])
+        hold_contrasts(ref_dir, rows)
         return rows
     with open_text(os.path.join(ref_dir, "final_state.json")) as fh:
         state = json.load(fh)
@@ -156,13 +152,21 @@ def contrast(rows):
     return layering_contrast(by_y.values())
 
 
+def hold_contrasts(run_dir, rows):
+    """Sets each summary row's layering_contrast from the run's per-hold histograms
+    (layering.csv), NaN where the run has none for that rate."""
+    lay_path = os.path.join(run_dir, "layering.csv")
+    lay = read_csv(lay_path) if os.path.exists(lay_path) else []
+    for r in rows:
+        rate = f(r, "wall_shear_rate")
+        r["layering_contrast"] = contrast([x for x in lay if same_rate(f(x, "wall_shear_rate"), rate)])
+
+
 def breakup_rows(run_dir):
     rows = read_csv(os.path.join(run_dir, "summary.csv")) if os.path.exists(
         os.path.join(run_dir, "summary.csv")) else []
     with open(os.path.join(run_dir, "pipeline.json")) as fh:
         pipe = json.load(fh)
-    lay_path = os.path.join(run_dir, "layering.csv")
-    lay = read_csv(lay_path) if os.path.exists(lay_path) else []
     start = sweep_start(rows, pipe)
     sched = schedule(pipe, start)
 
@@ -177,9 +181,9 @@ def breakup_rows(run_dir):
     # (the key of a sweep from t = 0 is the one its record was first written under)
     key = "breakup_compare.bubbles" + (f" start={start!r}" if start else "")
     counts = derived(run_dir, key, ["health.csv"], compute)
-    for r, (rate, _, _), n in zip(rows, sched, counts["hold_end_bubbles"]):
+    for r, n in zip(rows, counts["hold_end_bubbles"]):
         r["bubbles"] = n
-        r["layering_contrast"] = contrast([x for x in lay if same_rate(f(x, "wall_shear_rate"), rate)])
+    hold_contrasts(run_dir, rows)
     series = [tuple(x) for x in counts["series"]]
     return rows, series, pipe
 
