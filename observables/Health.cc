@@ -1,9 +1,12 @@
 // Health figures (spec section 6): total area drift, minimum film thickness, contact count,
 // maximum node speed, power put in by the walls and power dissipated in the films. In a steady
 // state the last two balance: a check on the whole force loop.
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "engine/Analysis.h"
 #include "engine/CsvObservable.h"
@@ -12,6 +15,7 @@
 #include "engine/Registry.h"
 #include "engine/Simulation.h"
 #include "engine/WindowStats.h"
+#include "observables/BudgetWarnings.h"
 
 namespace dysmal {
 
@@ -26,6 +30,46 @@ struct Budget {
     return in + post_kinetic + post_stored + tension - dissipated - stored;
   }
 };
+
+std::vector<std::string> budget_warnings(double label, const BudgetMeans& m) {
+  std::vector<std::string> out;
+  if (!(m.walls > 0)) return out;
+  const double supplied = m.walls + m.post_step + m.tension - m.stored;  // the films' sources
+  const double share = std::abs(m.post_step) / m.walls;
+  if (m.films > 1.05 * m.walls) {
+    const std::string head = fmt::format(
+        "rate {:.4g} 1/s: the films dissipate {:.3g} W, {:.2f} times the {:.3g} W the walls put in",
+        label, m.films, m.films / m.walls, m.walls);
+    if (m.films <= 1.05 * supplied)
+      out.push_back(head +
+                    fmt::format("; redistribution ({:.3g} W) and the tension ({:.3g} W) put in the "
+                                "rest, to 5 % (docs/model.md, 'The budget')",
+                                m.post_step, m.tension));
+    else if (share < 0.02)
+      out.push_back(head +
+                    fmt::format(" and {:.2f} times what the walls, redistribution and the tension "
+                                "put in together: the contact law is making energy (docs/model.md, "
+                                "'Energy growth'; elastic_law \"film\" conserves it)",
+                                m.films / supplied));
+    else
+      out.push_back(
+          head + fmt::format(" and {:.2f} times what the walls, redistribution ({:.3g} W, {:.2f} "
+                             "of the walls') and the tension ({:.3g} W) put in together: either "
+                             "the contact law is making energy (docs/model.md, 'Energy growth'), "
+                             "or this is the budget's residual that grows with redistribution's "
+                             "share (docs/model.md, 'The budget')",
+                             m.films / supplied, m.post_step, share, m.tension));
+  }
+  const double named = m.films - m.post_step - m.tension + m.stored;
+  if (std::abs(named / m.walls - 1) > 0.05)
+    out.push_back(fmt::format(
+        "rate {:.4g} 1/s: the power budget does not close: films {:.3g}, post-step {:.3g}, tension "
+        "{:.3g}, stored {:.3g} W account for {:.3f} of the walls' {:.3g} W (spec 6 asks for 5 %; "
+        "redistribution's share of the walls' power is {:.2f}; docs/model.md, 'Model version 2.1' "
+        "and 'The budget')",
+        label, m.films, -m.post_step, -m.tension, m.stored, named / m.walls, m.walls, share));
+  return out;
+}
 
 class Health : public CsvObservable {
  public:
@@ -151,25 +195,13 @@ class Health : public CsvObservable {
             {"max_weight", max_weight_},
             {"max_turning", max_turning_}};
   }
-  // Spec 6: films that dissipate more than the walls put in, over a steady window, are making
-  // energy; a budget whose named channels miss the walls' power by more than 5 % is reported.
-  // The window's label is the shear driver's wall shear rate.
+  // Spec 6: the films' dissipation against what the walls and the other channels put in, and the
+  // budget's closure, over the window (observables/BudgetWarnings.h). The window's label is the
+  // shear driver's wall shear rate.
   void end_window(const Simulation&, double label) override {
-    const double in = power_in_.mean(), out = power_out_.mean();
-    if (in > 0 && out > 1.05 * in)
-      spdlog::warn(
-          "rate {:.4g} 1/s: the films dissipate {:.3g} W, {:.1f} times the {:.3g} W the walls put "
-          "in: the contact law is making energy (docs/model.md, 'Energy growth'; elastic_law "
-          "\"film\" conserves it)",
-          label, out, out / in, in);
-    const double named = out - power_post_.mean() - power_tension_.mean() + power_stored_.mean();
-    if (in > 0 && std::abs(named / in - 1) > 0.05)
-      spdlog::warn(
-          "rate {:.4g} 1/s: the power budget does not close: films {:.3g}, post-step {:.3g}, "
-          "tension {:.3g}, stored {:.3g} W account for {:.3f} of the walls' {:.3g} W (spec 6 "
-          "asks for 5 %; docs/model.md, 'Model version 2.1')",
-          label, out, -power_post_.mean(), -power_tension_.mean(), power_stored_.mean(), named / in,
-          in);
+    const BudgetMeans m{power_in_.mean(), power_out_.mean(), power_post_.mean(),
+                        power_tension_.mean(), power_stored_.mean()};
+    for (const std::string& w : budget_warnings(label, m)) spdlog::warn("{}", w);
   }
   json save() const override {
     return {{"stats", stats_.save()},

@@ -93,6 +93,10 @@ if(DYSMAL_PYTHON3)
   # break-up holds' windows, checked on made-up folders with answers known by hand.
   python_check("break-up comparison: breakup_compare.py averages the runs without break-up over the same windows"
                breakup_compare_check.py WORK)
+  # The power budget's residual over the committed holds: scripts/budget_residuals.py's fit and
+  # ranks on a made-up results folder whose residuals are a known power of redistribution's share.
+  python_check("budget residuals: budget_residuals.py fits the residual against redistribution's share as by hand"
+               budget_residuals_check.py WORK)
   # The polydisperse study's comparison (issue 22): polydispersity and layering contrast by hand.
   python_check("polydisperse comparison: polydisperse_figures.py computes polydispersity and layering contrast"
                polydisperse_figures_check.py WORK)

@@ -7,9 +7,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "engine/FoamRelaxation.h"
 #include "engine/Geometry.h"
+#include "observables/BudgetWarnings.h"
 #include "tests/Helpers.h"
 
 using namespace dysmal;
@@ -211,4 +214,48 @@ TEST_CASE(
                                                                << " at 0.5 us");
   CHECK(std::abs(r1) == doctest::Approx(5e-5).epsilon(0.05).scale(0));
   CHECK(r2 / r1 == doctest::Approx(0.5).epsilon(0.05).scale(0));
+}
+
+TEST_CASE("power budget: the window's warnings name the channel that feeds the films") {
+  // Made-up window means (W) whose diagnosis is known by hand.
+  auto has = [](const std::vector<std::string>& ws, const std::string& text) {
+    return std::any_of(ws.begin(), ws.end(),
+                       [&](const std::string& w) { return w.find(text) != std::string::npos; });
+  };
+  // A closed budget whose films dissipate what the walls put in: nothing to say.
+  CHECK(budget_warnings(1, {1e-6, 1e-6, 0, 0, 0}).empty());
+  // No power in (a rest window): nothing to divide by, nothing said.
+  CHECK(budget_warnings(0, {0, 1e-9, 0, 0, 0}).empty());
+  // Films at 1.08 of the walls, redistribution putting in 0.08 of them: the budget closes, and the
+  // films' excess is redistribution's, so the contact law is not blamed.
+  {
+    const auto ws = budget_warnings(2, {1e-6, 1.08e-6, 0.08e-6, 0, 0});
+    REQUIRE(ws.size() == 1);
+    CHECK(has(ws, "1.08 times"));
+    CHECK(has(ws, "put in the rest"));
+    CHECK_FALSE(has(ws, "making energy"));
+  }
+  // Films at 1.5 of the walls with no other source: energy is made, and the budget is 1.5.
+  {
+    const auto ws = budget_warnings(3, {1e-6, 1.5e-6, 0, 0, 0});
+    REQUIRE(ws.size() == 2);
+    CHECK(has(ws,
+              "1.50 times what the walls, redistribution and the tension put in together: "
+              "the contact law is making energy"));
+    CHECK(has(ws, "account for 1.500 of the walls'"));
+  }
+  // The lognormal-0.35 foam's 0.5 1/s hold (workflow/results/polydisperse_low/
+  // run_lognormal_035/summary.csv): the sources are 1.908e-7 + 7.949e-8 - 1.489e-9 - 3.5e-12 =
+  // 2.688e-7 W, so the films' 2.941e-7 W are 1.094 of them, with redistribution at 0.417 of the
+  // walls': both causes are named; the closure is (2.941e-7 - 7.949e-8 + 1.489e-9 + 3.5e-12) /
+  // 1.908e-7 = 1.132.
+  {
+    const auto ws =
+        budget_warnings(0.5, {1.908294e-7, 2.940612e-7, 7.948798e-8, -1.489276e-9, 3.545e-12});
+    REQUIRE(ws.size() == 2);
+    CHECK(has(ws, "1.54 times the"));
+    CHECK(has(ws, "1.09 times what the walls, redistribution (7.95e-08 W, 0.42 of the walls')"));
+    CHECK(has(ws, "or this is the budget's residual that grows with redistribution's share"));
+    CHECK(has(ws, "account for 1.132 of the walls'"));
+  }
 }
