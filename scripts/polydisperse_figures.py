@@ -13,7 +13,10 @@ foam_shear_rate (the bulk's, fitted to the profile) over the wall rate: 1 for an
 for a plug that slips at the walls.
 
 Each run's folder may be finished (summary.csv) or not: the holds it has finished are used, and
-the table says how many each run has. A measure's seed spread is the two seeds' half difference.
+the table says how many each run has. A run of the same name in two --results folders is one foam
+continued at other rates (polydisperse_scan_low continues polydisperse_scan's foams): its holds
+are put together, and a rate that both folders hold is refused. A measure's seed spread is the
+two seeds' half difference.
 
 Whether a hold was long enough for the swirl measures (docs/polydisperse.md, "Holds"): each
 hold's averaging window (from the previous hold's end, summary.csv's hold_end_time, plus the
@@ -119,8 +122,15 @@ def convergence(run_dir, rows):
         return out
 
     # (kept in derived.json.gz for when the series is gone: docs/study.md, "What is kept")
-    got = derived(run_dir, f"polydisperse_figures.convergence ends={ends!r} transient={transient!r}",
-                  ["swirl.csv"], compute)
+    try:
+        got = derived(run_dir, f"polydisperse_figures.convergence ends={ends!r} transient={transient!r}",
+                      ["swirl.csv"], compute)
+    except EOFError:
+        # a compressed series that its running sweep is still writing ends mid-stream: its holds'
+        # halves are not checked (shown "-") and nothing is recorded for them
+        print(f"polydisperse_figures.py: {run_dir}: swirl.csv.gz is still being written (a running "
+              f"sweep): its holds' halves not checked", file=sys.stderr)
+        return [{} for _ in rows]
     return [{k: (tuple(v) if isinstance(v, list) else v) for k, v in g.items()} for g in got]
 
 
@@ -162,6 +172,23 @@ def load(results, run):
     if math.isnan(p):
         p = polydispersity(os.path.join(results, f"relax_{run}"))
     return {"rows": rows, "polydispersity": p, "profile": profile(d)}
+
+
+def merge(into, more, run, results):
+    """Adds a continuation's holds (a study that takes the same foam on to other rates, as
+    polydisperse_scan_low does polydisperse_scan's) to the foam's: its rows after the first
+    folder's, its profiles beside them; the polydispersity is the first folder's where it has one
+    (a continuation from a saved state has no bubble_sizes.csv of its own). A rate both folders
+    hold is an error: which of the two holds to show is not for this script to choose."""
+    have = {round(f(r, "wall_shear_rate"), 6) for r in into["rows"]}
+    both = sorted(have & {round(f(r, "wall_shear_rate"), 6) for r in more["rows"]})
+    if both:
+        sys.exit(f"polydisperse_figures.py: error: run {run} has the wall rate(s) {both} in two results "
+                 f"folders (the second: {results})")
+    into["rows"] = into["rows"] + more["rows"]
+    into["profile"] = {**into["profile"], **more["profile"]}
+    if math.isnan(into["polydispersity"]):
+        into["polydispersity"] = more["polydispersity"]
 
 
 def profile(run_dir):
@@ -225,8 +252,9 @@ def main():
                 got = load(results, run)
                 if got:
                     if run in data:
-                        sys.exit(f"polydisperse_figures.py: error: run {run} is in two results folders")
-                    data[run] = got
+                        merge(data[run], got, run, results)
+                    else:
+                        data[run] = got
     if not data:
         sys.exit(f"polydisperse_figures.py: error: no run of {', '.join(a.results)} has a summary.csv yet")
     print("| run | polydispersity | holds | wall rate (1/s) | " + " | ".join(c[1] for c in COLUMNS)

@@ -11,7 +11,8 @@ first hold "longer 0.0/2.3/0.0/0.0", the second "ok 0.0/0.0/0.0/0.0"; a run with
 The first hold's drift: its window holds samples k = 25..100 (9 per block, k = 25..96 used), so
 the halves' means are 0.425 and 0.785 against a mean of 0.605, "vorticity +60 %" (59.5 %). The
 two seeds' table: two rows (both rates), the seeds equal, so the stress is "2 +- 0" and "1 +- 0".
-A second --results folder (a scan's) with a run_lognormal_010 adds its two rows.
+A second --results folder (a scan's) with a run_lognormal_010 adds its two rows; a third that
+continues that foam at 1.16 1/s adds its hold, and one that repeats 2.5 1/s is refused.
 How often a stationary series fails the halves check by chance (the script's docstring): for 8
 independent normal blocks, the ratio exceeds 2 where Student's t with 6 degrees of freedom exceeds
 sqrt(8), P = 1 - sin(a) (1 + cos^2(a) / 2 + 3 cos^4(a) / 8) with tan(a) = sqrt(8 / 6): 0.0300.
@@ -124,6 +125,27 @@ def main():
     if both.returncode != 0 or len(added) != 2:
         failures.append(f"with a second --results: rc {both.returncode}, {len(added)} lognormal_010 rows, want 2:\n"
                         f"{both.stdout}{both.stderr}")
+    # A third folder continues the scan's foam at another rate (no bubble_sizes.csv of its own, as a
+    # continuation from a saved state): its hold is added to the foam's two, with the foam's
+    # polydispersity; a folder that repeats one of the foam's rates is refused, naming the rate.
+    cont = os.path.join(work, "cont")
+    os.makedirs(os.path.join(cont, "run_lognormal_010"))
+    write_csv(os.path.join(cont, "run_lognormal_010", "summary.csv"), ["wall_shear_rate", "shear_stress"],
+              [(1.16, 0.5)])
+    three = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts/polydisperse_figures.py"),
+                            "--results", work, "--results", scan, "--results", cont,
+                            "--out", os.path.join(work, "fig3")], capture_output=True, text=True)
+    added = [line for line in three.stdout.splitlines() if line.startswith("| lognormal_010 | 0.333 | 3 |")]
+    if three.returncode != 0 or len(added) != 3 or not any("| 1.16 | 0.5 |" in line for line in added):
+        failures.append(f"with a continuation: rc {three.returncode}, {len(added)} lognormal_010 rows of 3 holds, "
+                        f"want 3 with the 1.16 1/s one at 0.5 Pa:\n{three.stdout}{three.stderr}")
+    write_csv(os.path.join(cont, "run_lognormal_010", "summary.csv"), ["wall_shear_rate", "shear_stress"],
+              [(2.5, 0.5)])
+    twice = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts/polydisperse_figures.py"),
+                            "--results", work, "--results", scan, "--results", cont,
+                            "--out", os.path.join(work, "fig4")], capture_output=True, text=True)
+    if twice.returncode == 0 or "lognormal_010 has the wall rate(s) [2.5]" not in twice.stderr:
+        failures.append(f"a rate in two folders: rc {twice.returncode}, want refused naming 2.5:\n{twice.stderr}")
     finish(failures, "ok: polydispersity, layering contrast, the swirl halves check and drift as computed by hand, both "
                      f"seeds found and averaged; chance failure rate {chance:.4f} against {chance_want:.4f}", work=work)
 
