@@ -35,7 +35,9 @@ checks the 3.0 % by drawing). The "drift" column gives, for the measure with the
 foams differ.
 
 A second table gives, per foam and rate where both seeds have the hold, each measure's two-seed
-mean and half difference (the seed spread).
+mean and half difference (the seed spread). A last list gives, per rate, each foam's layering
+contrast in excess of the lognormal 0.35 foam's as a fraction of the uniform foam's excess, and
+the polydispersity at which the lognormal line falls through half of it (excess_table()).
 
   polydisperse_figures.py [--results workflow/results/polydisperse] [--out DIR]
 """
@@ -237,6 +239,41 @@ def seed_table(data):
     return out
 
 
+def excess_table(data, low="uniform_005", high="lognormal_035"):
+    """Per wall rate that both reference foams' first seeds hold: [(rate, [(run, polydispersity,
+    fraction)], half-way)], where a foam's fraction is its layering contrast's excess over the
+    `high` foam's, over the `low` foam's excess (1 at `low`, 0 at `high`), for every first-seed foam
+    that has the rate, in order of polydispersity; half-way is the polydispersity where the
+    lognormal and uniform foams' fractions (the figure's joined line, the bidisperse foam left out)
+    first fall through 0.5, by linear interpolation between the two foams either side, given with
+    those two foams' polydispersities ((half, p0, p1); None where they do not)."""
+    out = []
+    if low not in data or high not in data:
+        return out
+    def by_rate(run):
+        return {round(f(r, "wall_shear_rate"), 6): f(r, "layering_contrast") for r in data[run]["rows"]}
+    lo, hi = by_rate(low), by_rate(high)
+    for rate in sorted(set(lo) & set(hi), reverse=True):
+        span = lo[rate] - hi[rate]
+        if not span or math.isnan(span):
+            continue
+        foams = []
+        for run, d in data.items():
+            c = by_rate(run).get(rate)
+            if run.endswith("_s2") or c is None or math.isnan(c):
+                continue
+            foams.append((run, d["polydispersity"], (c - hi[rate]) / span))
+        foams.sort(key=lambda x: x[1])
+        line = [(p, x) for run, p, x in foams if mark(run) == "o"]
+        half = None
+        for (p0, x0), (p1, x1) in zip(line, line[1:]):
+            if x0 >= 0.5 > x1:
+                half = (p0 + (p1 - p0) * (x0 - 0.5) / (x0 - x1), p0, p1)
+                break
+        out.append((rate, foams, half))
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", action="append", default=None,
@@ -272,6 +309,15 @@ def main():
         print("|---|---|---|" + "---|" * len(COLUMNS))
         for foam, p, rate, cells in seeds:
             print(f"| {foam} | {p:.3f} | {rate:.3g} | " + " | ".join(cells) + " |")
+
+    excess = excess_table(data)
+    if excess:
+        print("\nLayering contrast's excess over lognormal_035's, as a fraction of uniform_005's (first seeds; "
+              "half-way: where the lognormal line falls through 0.5)\n")
+        for rate, foams, half in excess:
+            cells = ", ".join(f"{run} ({p:.3f}) {x:.2f}" for run, p, x in foams)
+            print(f"- {rate:.3g} 1/s: {cells}; half-way at "
+                  + (f"{half[0]:.3f} (between {half[1]:.3f} and {half[2]:.3f})" if half else "-"))
 
     out = a.out or os.path.join(a.results[0], "figures")
     os.makedirs(out, exist_ok=True)

@@ -111,6 +111,29 @@ def main():
     got = profile(pdir)
     if list(got) != [11.6] or [tuple(round(v, 12) for v in p) for p in got[11.6]] != [(1.0, 1.0), (0.5, 0.0)]:
         failures.append(f"profile: {got}, want {{11.6: [(1, 1), (0.5, 0)]}} (the nan row left out)")
+    # The contrast's excess: uniform 2.0, lognormal_035 0.5 (span 1.5); lognormal 0.1 at 1.25 is
+    # (1.25 - 0.5) / 1.5 = 0.5 exactly; lognormal 0.05 at 1.7 -> 0.8, lognormal 0.15
+    # at 0.8 -> 0.2, the bidisperse foam (0.12) at 0.65 -> 0.1 is listed but not on the line; the
+    # line falls through 0.5 between 0.10 (0.5, not below) and 0.15 (0.2): at 0.10 exactly. A second
+    # seed is left out; a rate that a reference lacks gives no row.
+    from polydisperse_figures import excess_table
+
+    def foam(p, contrasts):
+        return {"polydispersity": p, "rows": [{"wall_shear_rate": str(r), "layering_contrast": c}
+                                              for r, c in contrasts.items()]}
+    table = excess_table({"uniform_005": foam(0.03, {10: 2.0, 5: 2.0}), "lognormal_035": foam(0.33, {10: 0.5}),
+                          "lognormal_005": foam(0.05, {10: 1.7}), "lognormal_010": foam(0.10, {10: 1.25}),
+                          "lognormal_015": foam(0.15, {10: 0.8}), "bidisperse_14": foam(0.12, {10: 0.65}),
+                          "lognormal_010_s2": foam(0.11, {10: 0.5})})
+    want = [(10.0, [("uniform_005", 0.03, 1.0), ("lognormal_005", 0.05, 0.8), ("lognormal_010", 0.10, 0.5),
+                    ("bidisperse_14", 0.12, 0.1), ("lognormal_015", 0.15, 0.2), ("lognormal_035", 0.33, 0.0)],
+             (0.10, 0.10, 0.15))]
+    def close(a, b):
+        if isinstance(a, (tuple, list)):
+            return isinstance(b, (tuple, list)) and len(a) == len(b) and all(close(x, y) for x, y in zip(a, b))
+        return a == b if isinstance(a, str) else abs(a - b) < 1e-12
+    if not close(table, want):
+        failures.append(f"excess_table: {table}, want {want}")
     for fig in ("polydisperse.png", "polydisperse_flow.png", "polydisperse_profiles.png"):
         if not os.path.exists(os.path.join(work, "fig", fig)):
             failures.append(f"no {fig}")
