@@ -12,12 +12,20 @@ a high correlation says the residual goes with redistribution's share, whatever 
 Holds with a non-positive residual or no redistribution are counted and left out of the fit.
 
   budget_residuals.py [--results workflow/results] [--hold STUDY/RUN:RATE ...]
+  budget_residuals.py --series RUN_DIR --from T0 [--to T1]
 
 --hold prints where one hold's ratio R / |post-step| falls among all holds (its rank).
+--series reads a run's health.csv (or .csv.gz; one that a running sweep is still writing is read
+to its last complete row, and the output says so) and prints, for its rows with T0 < time <= T1,
+how the residual is spread in time: its mean, its standard deviation, the share of its sum in
+the 1 % largest rows, how many rows have the mean's sign, and the row-by-row correlation with
+redistribution's channel. A residual made by rare events (splits, rearrangements) sits in few
+rows; a steady one in all.
 """
 import argparse
 import csv
 import glob
+import gzip
 import math
 import os
 import statistics
@@ -97,11 +105,61 @@ def report(holds, out):
               % (abs(top[5]) / top[3], top[0], top[1], top[2]))
 
 
+def read_series(run_dir):
+    """(rows of health.csv as dicts, whether the file ended mid-stream)."""
+    plain = os.path.join(run_dir, "health.csv")
+    path = plain if os.path.exists(plain) else plain + ".gz"
+    if not os.path.exists(path):
+        sys.exit("budget_residuals.py: %s: no health.csv or health.csv.gz" % run_dir)
+    lines, cut = [], False
+    opener = gzip.open if path.endswith(".gz") else open
+    with opener(path, "rt") as f:
+        try:
+            for line in f:
+                lines.append(line)
+        except EOFError:
+            cut = True
+    if lines and not lines[-1].endswith("\n"):
+        lines.pop()  # the row being written when the stream was read
+    return list(csv.DictReader(line for line in lines if not line.startswith("#"))), cut
+
+
+def series_report(run_dir, t0, t1):
+    rows, cut = read_series(run_dir)
+    sel = [r for r in rows if t0 < float(r["time"]) <= t1]
+    if len(sel) < 3:
+        sys.exit("budget_residuals.py: %s: %d rows with %g < time <= %g" % (run_dir, len(sel), t0, t1))
+    res = [float(r["power_residual"]) for r in sel]
+    post = [float(r["power_post_step"]) for r in sel]
+    walls = statistics.fmean(float(r["power_in"]) for r in sel)
+    mean, sd = statistics.fmean(res), statistics.pstdev(res)
+    top = sorted(res, key=abs, reverse=True)[:max(1, len(res) // 100)]
+    same = sum(1 for x in res if (x > 0) == (mean > 0))
+    mp, sp = statistics.fmean(post), statistics.pstdev(post)
+    corr = (sum((a - mean) * (b - mp) for a, b in zip(res, post)) / len(res) / (sd * sp)
+            if sd > 0 and sp > 0 else float("nan"))
+    print("%s: %d rows, t %s-%s s%s" % (run_dir, len(sel), sel[0]["time"], sel[-1]["time"],
+                                       " (the file ends mid-stream: a running sweep's)" if cut else ""))
+    print("walls %.3g W, redistribution %.3g W; residual (in + post + tension - films - stored) mean "
+          "%.3g W (%.4f of the walls'), sd %.3g W (%.2f of the mean); the 1 %% largest rows hold %.3f of "
+          "its sum; %d of %d rows of the mean's sign; row-by-row correlation with redistribution %.2f"
+          % (walls, mp, mean, mean / walls, sd, abs(sd / mean) if mean else float("nan"),
+             sum(top) / sum(res), same, len(res), corr))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--results", default="workflow/results")
     ap.add_argument("--hold", action="append", default=[], metavar="STUDY/RUN:RATE")
+    ap.add_argument("--series", metavar="RUN_DIR")
+    ap.add_argument("--from", dest="t0", type=float, default=None, metavar="T0")
+    ap.add_argument("--to", dest="t1", type=float, default=float("inf"), metavar="T1")
     args = ap.parse_args()
+    if args.series:
+        if args.t0 is None:
+            sys.exit("budget_residuals.py: --series needs --from T0 (a steady window's start, s)")
+        series_report(args.series, args.t0, args.t1)
+        return
     if not os.path.isdir(args.results):
         sys.exit("budget_residuals.py: %s: no such folder" % args.results)
     holds = read_holds(args.results)

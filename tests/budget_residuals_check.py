@@ -58,6 +58,34 @@ def main():
                          capture_output=True, text=True)
     if bad.returncode == 0 or "a/X:7: no such hold" not in bad.stderr:
         failures.append("an unknown hold is not refused by name: rc %d, %s" % (bad.returncode, bad.stderr))
+    # --series: 100 rows 1 ms apart with a residual of -1e-9 W, but -1e-7 W in one (a made-up event):
+    # mean -1.99e-9 W, the 1 % largest row (that one) 1e-7 / 1.99e-7 = 0.503 of the sum, 100 of 100
+    # rows negative; redistribution 2e-9 W in the event's row and 0 elsewhere, so the row-by-row
+    # correlation is -1.00 (the residual is lowest where redistribution is highest). The same rows gzipped and cut short (a running sweep's file) are read to
+    # the last complete row, and the output says so.
+    run = os.path.join(work, "series", "run_Z")
+    os.makedirs(run)
+    hcols = ["step", "time", "power_in", "power_post_step", "power_residual"]
+    hrows = [(k, k * 1e-3, 1e-6, 2e-9 if k == 50 else 0.0, -1e-7 if k == 50 else -1e-9) for k in range(101)]
+    write_csv(os.path.join(run, "health.csv"), hcols, hrows)
+    ser = subprocess.run(["/usr/bin/python3", script, "--series", run, "--from", "0"],
+                         capture_output=True, text=True)
+    want = ("residual (in + post + tension - films - stored) mean -1.99e-09 W (-0.0020 of the walls'), "
+            "sd 9.85e-09 W (4.95 of the mean); the 1 % largest rows hold 0.503 of its sum; 100 of 100 rows "
+            "of the mean's sign; row-by-row correlation with redistribution -1.00")
+    if ser.returncode != 0 or want not in ser.stdout or "100 rows, t 0.001-0.1 s\n" not in ser.stdout:
+        failures.append("--series: rc %d, want '%s' in:\n%s%s" % (ser.returncode, want, ser.stdout, ser.stderr))
+    import gzip
+    os.remove(os.path.join(run, "health.csv"))
+    write_csv(os.path.join(run, "long.csv"), hcols, [(k, k * 1e-3, 1e-6, 0.0, -1e-9) for k in range(5000)])
+    raw = open(os.path.join(run, "long.csv"), "rb").read()
+    os.remove(os.path.join(run, "long.csv"))
+    packed = gzip.compress(raw)
+    open(os.path.join(run, "health.csv.gz"), "wb").write(packed[:len(packed) * 3 // 4])
+    cut = subprocess.run(["/usr/bin/python3", script, "--series", run, "--from", "0"],
+                         capture_output=True, text=True)
+    if cut.returncode != 0 or "the file ends mid-stream" not in cut.stdout:
+        failures.append("--series on a cut gzip: rc %d:\n%s%s" % (cut.returncode, cut.stdout, cut.stderr))
     finish(failures, "budget_residuals.py: slope, intercept, correlation, medians and a hold's rank as by hand",
            work, show_on_failure=text)
 
