@@ -102,20 +102,46 @@ def contrast_by_rate(run_dir):
 SWIRL = ["nonaffine_speed", "nonaffine_vorticity", "correlation_length", "d2min"]
 
 
+def first_hold_start(protocol, ends):
+    """When the first hold began: its end (summary.csv's first hold_end_time) less its length from
+    the protocol (`holds`, or `hold_strain` over the rate within hold_min/hold_max where those are
+    set, or `hold`); 0 for a sweep from a relaxed foam, the start state's time for one that goes on
+    from a saved state (polydisperse_low, polydisperse_scan_low); 0 where it cannot be told."""
+    rates = protocol.get("rates") or []
+    if not ends or math.isnan(ends[0]) or not rates:
+        return 0.0
+    if protocol.get("holds"):
+        length = protocol["holds"][0]
+    elif protocol.get("hold_strain"):
+        length = protocol["hold_strain"] / rates[0]
+        if protocol.get("hold_min", 0) > 0:
+            length = max(length, protocol["hold_min"])
+        if protocol.get("hold_max", 0) > 0:
+            length = min(length, protocol["hold_max"])
+    elif protocol.get("hold"):
+        length = protocol["hold"]
+    else:
+        return 0.0
+    start = ends[0] - length
+    return 0.0 if abs(start) < 1e-6 else start
+
+
 def convergence(run_dir, rows):
     """Per summary row, the halves ratios of the swirl measures over its hold's window, or {}."""
     path = os.path.join(run_dir, "swirl.csv")
     if not series_path(path) and not os.path.exists(os.path.join(run_dir, "derived.json.gz")):
         return [{} for _ in rows]
-    transient = 0.25
+    transient, protocol = 0.25, {}
     pj = os.path.join(run_dir, "pipeline.json")
     if os.path.exists(pj):
-        transient = json.load(open(pj)).get("protocol", {}).get("transient", transient)
+        protocol = json.load(open(pj)).get("protocol", {})
+        transient = protocol.get("transient", transient)
     ends = [f(r, "hold_end_time") for r in rows]
+    start0 = first_hold_start(protocol, ends)
 
     def compute():
         series = read_csv(path)
-        out, start = [], 0.0
+        out, start = [], start0
         for end in ends:
             lo = start + transient * (end - start)
             window = [x for x in series if lo <= f(x, "time") <= end]
@@ -125,8 +151,11 @@ def convergence(run_dir, rows):
 
     # (kept in derived.json.gz for when the series is gone: docs/study.md, "What is kept")
     try:
-        got = derived(run_dir, f"polydisperse_figures.convergence ends={ends!r} transient={transient!r}",
-                      ["swirl.csv"], compute)
+        # (a sweep from t = 0 keeps the key it had before the first hold's start was in it)
+        key = f"polydisperse_figures.convergence ends={ends!r} transient={transient!r}"
+        if start0:
+            key += f" start={start0!r}"
+        got = derived(run_dir, key, ["swirl.csv"], compute)
     except EOFError:
         # a compressed series that its running sweep is still writing ends mid-stream: its holds'
         # halves are not checked (shown "-") and nothing is recorded for them

@@ -12,7 +12,9 @@ The first hold's drift: its window holds samples k = 25..100 (9 per block, k = 2
 the halves' means are 0.425 and 0.785 against a mean of 0.605, "vorticity +60 %" (59.5 %). The
 two seeds' table: two rows (both rates), the seeds equal, so the stress is "2 +- 0" and "1 +- 0".
 A second --results folder (a scan's) with a run_lognormal_010 adds its two rows; a third that
-continues that foam at 1.16 1/s adds its hold, and one that repeats 2.5 1/s is refused.
+continues that foam at 1.16 1/s adds its hold, and one that repeats 2.5 1/s is refused. A sweep
+from a saved state at t = 10 s has its first hold's window start a quarter into that hold, not a
+quarter of the way from t = 0: a transient that the window must leave out is left out.
 How often a stationary series fails the halves check by chance (the script's docstring): for 8
 independent normal blocks, the ratio exceeds 2 where Student's t with 6 degrees of freedom exceeds
 sqrt(8), P = 1 - sin(a) (1 + cos^2(a) / 2 + 3 cos^4(a) / 8) with tan(a) = sqrt(8 / 6): 0.0300.
@@ -169,6 +171,34 @@ def main():
                             "--out", os.path.join(work, "fig4")], capture_output=True, text=True)
     if twice.returncode == 0 or "lognormal_010 has the wall rate(s) [2.5]" not in twice.stderr:
         failures.append(f"a rate in two folders: rc {twice.returncode}, want refused naming 2.5:\n{twice.stderr}")
+    # A sweep from a saved state at t = 10 s (holds of 1 and 2 s): its first hold's window is
+    # 10.25-11 s, not 2.75-11 s. Every measure is constant but the vorticity, 100 in the first
+    # hold's transient (t < 10.25 s) and 7 after: the right window sees constants only (halves
+    # "ok 0.0/0.0/0.0/0.0" in both holds); one from t = 0 would take in the transient's 100s.
+    from polydisperse_figures import first_hold_start
+    for protocol, ends, want in (({"rates": [1, 2], "holds": [0.5, 0.5]}, [10.5, 11.0], 10.0),
+                                 ({"rates": [5.0], "hold_strain": 20}, [14.0], 10.0),
+                                 ({"rates": [5.0], "hold_strain": 20, "hold_max": 2.0}, [12.0], 10.0),
+                                 ({"rates": [11.6], "hold_strain": 20}, [20 / 11.6], 0.0)):
+        got = first_hold_start(protocol, ends)
+        if abs(got - want) > 1e-12:
+            failures.append(f"first_hold_start({protocol}, {ends}) = {got}, want {want}")
+    shifted = os.path.join(work, "shifted", "run_lognormal_020")
+    os.makedirs(shifted)
+    open(os.path.join(shifted, "pipeline.json"), "w").write(
+        '{"protocol": {"transient": 0.25, "rates": [11.6, 2.5], "holds": [1.0, 2.0]}}')
+    write_csv(os.path.join(shifted, "summary.csv"), ["wall_shear_rate", "shear_stress", "hold_end_time"],
+              [(11.6, 2.0, 11.0), (2.5, 1.0, 13.0)])
+    write_csv(os.path.join(shifted, "swirl.csv"),
+              ["step", "time", "nonaffine_speed", "nonaffine_vorticity", "correlation_length", "d2min"],
+              [(k, 10 + k / 100, 0.01, (100.0 if k < 25 else 7.0), 0.002, 0.03) for k in range(301)])
+    sh = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts/polydisperse_figures.py"),
+                         "--results", os.path.join(work, "shifted"), "--out", os.path.join(work, "fig5")],
+                        capture_output=True, text=True)
+    got = [line for line in sh.stdout.splitlines() if line.startswith("| lognormal_020 |")]
+    want_cells = ["ok 0.0/0.0/0.0/0.0", "ok 0.0/0.0/0.0/0.0"]
+    if len(got) != 2 or any(w not in g for w, g in zip(want_cells, got)):
+        failures.append(f"a sweep from t = 10 s: halves {got}, want {want_cells}:\n{sh.stdout}{sh.stderr}")
     finish(failures, "ok: polydispersity, layering contrast, the swirl halves check and drift as computed by hand, both "
                      f"seeds found and averaged; chance failure rate {chance:.4f} against {chance_want:.4f}", work=work)
 
