@@ -25,11 +25,13 @@ rows; a steady one in all.
 import argparse
 import csv
 import glob
-import gzip
 import math
 import os
 import statistics
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from dysmal.io import read_rows_growing, series_path  # noqa: E402
 
 
 def read_holds(results):
@@ -107,21 +109,10 @@ def report(holds, out):
 
 def read_series(run_dir):
     """(rows of health.csv as dicts, whether the file ended mid-stream)."""
-    plain = os.path.join(run_dir, "health.csv")
-    path = plain if os.path.exists(plain) else plain + ".gz"
-    if not os.path.exists(path):
+    path = series_path(os.path.join(run_dir, "health.csv"))
+    if not path:
         sys.exit("budget_residuals.py: %s: no health.csv or health.csv.gz" % run_dir)
-    lines, cut = [], False
-    opener = gzip.open if path.endswith(".gz") else open
-    with opener(path, "rt") as f:
-        try:
-            for line in f:
-                lines.append(line)
-        except EOFError:
-            cut = True
-    if lines and not lines[-1].endswith("\n"):
-        lines.pop()  # the row being written when the stream was read
-    return list(csv.DictReader(line for line in lines if not line.startswith("#"))), cut
+    return read_rows_growing(path)
 
 
 def series_report(run_dir, t0, t1):

@@ -50,6 +50,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
 from study_csv import derived, read_csv, series_path  # noqa: E402
+from dysmal.io import read_rows_growing  # noqa: E402
 from dysmal.analysis import halves, halves_drift, layering_contrast  # noqa: E402,F401  (halves: the check imports it from here)
 
 FOAMS = ["uniform_005", "lognormal_020", "lognormal_035", "bidisperse_14"]
@@ -139,13 +140,15 @@ def convergence(run_dir, rows):
     ends = [f(r, "hold_end_time") for r in rows]
     start0 = first_hold_start(protocol, ends)
 
-    def compute():
-        series = read_csv(path)
+    def compute(series=None):
+        series = read_csv(path) if series is None else series
+        last = f(series[-1], "time") if series else float("nan")
         out, start = [], start0
         for end in ends:
             lo = start + transient * (end - start)
             window = [x for x in series if lo <= f(x, "time") <= end]
-            out.append({k: halves_drift([f(x, k) for x in window]) for k in SWIRL})
+            # (a series cut short by its running sweep checks only the holds it covers)
+            out.append({k: halves_drift([f(x, k) for x in window]) for k in SWIRL} if end <= last else {})
             start = end
         return out
 
@@ -157,11 +160,13 @@ def convergence(run_dir, rows):
             key += f" start={start0!r}"
         got = derived(run_dir, key, ["swirl.csv"], compute)
     except EOFError:
-        # a compressed series that its running sweep is still writing ends mid-stream: its holds'
-        # halves are not checked (shown "-") and nothing is recorded for them
+        # a compressed series that its running sweep is still writing ends mid-stream: the holds
+        # it covers are checked from what it holds so far, and nothing is recorded in the cache
+        series, _ = read_rows_growing(series_path(path))
         print(f"polydisperse_figures.py: {run_dir}: swirl.csv.gz is still being written (a running "
-              f"sweep): its holds' halves not checked", file=sys.stderr)
-        return [{} for _ in rows]
+              f"sweep): its holds checked from its rows so far (to t = "
+              f"{f(series[-1], 'time') if series else float('nan'):.4g} s), not recorded", file=sys.stderr)
+        got = compute(series)
     return [{k: (tuple(v) if isinstance(v, list) else v) for k, v in g.items()} for g in got]
 
 

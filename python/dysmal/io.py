@@ -6,6 +6,8 @@ compiled module, so the project's scripts use them as they are (scripts/, workfl
     series_path(path)      path, or path + ".gz" when only that exists; None if neither does
     open_text(path)        a text stream of a file or of its compressed copy
     read_rows(path)        an engine CSV as a list of {column: text} rows (the '#' line left out)
+    read_rows_growing(path)  the same for a file a running sweep is still writing: (rows, cut),
+                           a gzip stream that ends mid-way read to its last complete row
     read_csv(path)         an engine CSV as {column: NumPy array}
     read_state(path)       a state file (final_state.json, relaxed_state.json, .json.gz) as a dict
     read_snapshot(path)    a snapshot (.vtp or .vtp.gz) as a Snapshot: points, polygons (the
@@ -19,7 +21,7 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-__all__ = ["series_path", "open_text", "read_rows", "read_csv", "read_state", "read_snapshot", "Snapshot"]
+__all__ = ["series_path", "open_text", "read_rows", "read_rows_growing", "read_csv", "read_state", "read_snapshot", "Snapshot"]
 
 
 def series_path(path):
@@ -45,6 +47,23 @@ def read_rows(path):
     """The rows of one of the engine's CSV files as dicts of text, the comment line left out."""
     with open_text(path) as f:
         return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+def read_rows_growing(path):
+    """(rows, cut): read_rows() for a series that a running sweep may still be writing. Its gzip
+    stream can end before its end-of-stream marker; the lines decoded up to there are kept, the
+    last one only if complete, and `cut` says it happened. A whole file gives read_rows()'s rows
+    and cut False."""
+    lines, cut = [], False
+    with open_text(path) as f:
+        try:
+            for line in f:
+                lines.append(line)
+        except EOFError:
+            cut = True
+    if lines and not lines[-1].endswith("\n"):
+        lines.pop()
+    return list(csv.DictReader(line for line in lines if not line.startswith("#"))), cut
 
 
 def read_csv(path):
