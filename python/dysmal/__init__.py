@@ -14,7 +14,7 @@ import os
 
 import numpy as np
 
-from .io import open_text, read_rows, read_snapshot, read_state, series_path  # noqa: F401
+from .io import open_text, read_rows, read_rows_growing, read_snapshot, read_state, series_path  # noqa: F401
 from .io import read_csv  # noqa: F401
 
 try:
@@ -26,7 +26,7 @@ except ImportError as e:  # the source tree (python/dysmal/) without the build: 
     class ConfigError(ValueError):
         pass
 
-__all__ = ["Simulation", "ConfigError", "StaleView", "View", "engine_commit", "engine_sources", "read_csv", "read_rows", "read_state",
+__all__ = ["Simulation", "ConfigError", "StaleView", "View", "engine_commit", "engine_sources", "read_csv", "read_rows", "read_rows_growing", "read_state",
            "read_snapshot", "open_text", "series_path"]
 
 
