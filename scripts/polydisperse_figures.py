@@ -141,8 +141,9 @@ def convergence(run_dir, rows):
     start0 = first_hold_start(protocol, ends)
 
     def compute(series=None):
+        # (a series cut short, passed in, checks only the holds it reaches; a whole one all)
+        last = (f(series[-1], "time") if series else float("nan")) if series is not None else float("inf")
         series = read_csv(path) if series is None else series
-        last = f(series[-1], "time") if series else float("nan")
         out, start = [], start0
         for end in ends:
             lo = start + transient * (end - start)
