@@ -12,7 +12,7 @@
 # pause_runs.py in its 2.50 1/s hold); 06:15-07:02, -> 13.44 s: lognormal_007 finished (raw series
 # at 4307166). lognormal_010: 07:02-08:03, finished (raw series at 605d0e3). lognormal_013:
 # 08:03-08:51, t = 1.72 -> 10.86 s (its 5.38 1/s hold done; paused by pause_runs.py in its 2.50
-# 1/s hold, about 13 min from its end).
+# 1/s hold); 08:52-09:06, -> 13.44 s: finished (raw series at ed1951d). The study is finished.
 name: polydisperse_scan_low
 results: workflow/results/polydisperse_scan_low
 runs: [lognormal_007, lognormal_010, lognormal_013]
