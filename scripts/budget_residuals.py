@@ -159,6 +159,7 @@ def main():
                  % args.results)
     report(holds, sys.stdout)
     all_ratios = sorted(ratio(h) for h in holds if h[5] != 0)
+    _, _, slope, intercept, _ = fit(holds)
     for spec in args.hold:
         try:
             name, rate = spec.rsplit(":", 1)
@@ -172,7 +173,6 @@ def main():
         h = match[0]
         r = ratio(h)
         below = sum(1 for x in all_ratios if x < r)
-        _, _, slope, intercept, _ = fit(holds)
         share = abs(h[5]) / h[3]
         expected = math.exp(intercept) * share ** slope * h[3]
         print("%s: closure %.4f, R %.3g W, post-step %.3g W (%.2f of the walls' %.3g W), "

@@ -140,9 +140,8 @@ def convergence(run_dir, rows):
     ends = [f(r, "hold_end_time") for r in rows]
     start0 = first_hold_start(protocol, ends)
 
-    def compute(series=None):
-        # (a series cut short, passed in, checks only the holds it reaches; a whole one all)
-        last = (f(series[-1], "time") if series else float("nan")) if series is not None else float("inf")
+    def compute(series=None, last=float("inf")):
+        # (a series cut short, passed in with its last time, checks only the holds it reaches)
         series = read_csv(path) if series is None else series
         out, start = [], start0
         for end in ends:
@@ -164,10 +163,11 @@ def convergence(run_dir, rows):
         # a compressed series that its running sweep is still writing ends mid-stream: the holds
         # it covers are checked from what it holds so far, and nothing is recorded in the cache
         series, _ = read_rows_growing(series_path(path))
+        last = f(series[-1], "time") if series else float("nan")
         print(f"polydisperse_figures.py: {run_dir}: swirl.csv.gz is still being written (a running "
-              f"sweep): its holds checked from its rows so far (to t = "
-              f"{f(series[-1], 'time') if series else float('nan'):.4g} s), not recorded", file=sys.stderr)
-        got = compute(series)
+              f"sweep): its holds checked from its rows so far (to t = {last:.4g} s), not recorded",
+              file=sys.stderr)
+        got = compute(series, last)
     return [{k: (tuple(v) if isinstance(v, list) else v) for k, v in g.items()} for g in got]
 
 
