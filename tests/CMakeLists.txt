@@ -97,6 +97,10 @@ if(DYSMAL_PYTHON3)
   # ranks on a made-up results folder whose residuals are a known power of redistribution's share.
   python_check("budget residuals: budget_residuals.py fits the residual against redistribution's share as by hand"
                budget_residuals_check.py WORK)
+  # The remesher at rest: scripts/remesher_at_rest.py's case pipelines (from the committed
+  # studies' pipelines and states) pass shear --check, and its windows' means on made-up series.
+  python_check("remesher at rest: remesher_at_rest.py's cases pass shear --check and its windows average as by hand"
+               remesher_at_rest_check.py $<TARGET_FILE:shear> WORK)
   # The polydisperse study's comparison (issue 22): polydispersity and layering contrast by hand.
   python_check("polydisperse comparison: polydisperse_figures.py computes polydispersity and layering contrast"
                polydisperse_figures_check.py WORK)
