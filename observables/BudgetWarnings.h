@@ -22,7 +22,9 @@ struct BudgetMeans {
 //    share of the walls' power is under 2 %, the contact law is making energy. Otherwise the
 //    excess may also be the residual that grows with redistribution's share (docs/model.md, "The
 //    budget"), and the warning names both;
-//  - the named channels miss the walls' power by more than 5 % (spec 6's bound).
+//  - the named channels miss the walls' power by more than 5 % (spec 6's bound);
+//  - redistribution puts in more than 5 % of the walls' power (spec 4b: a small fraction), so the
+//    window's non-affine measures may be its motion (docs/model.md, "The remesher at rest").
 std::vector<std::string> budget_warnings(double label, const BudgetMeans& m);
 
 }  // namespace dysmal

@@ -68,6 +68,16 @@ std::vector<std::string> budget_warnings(double label, const BudgetMeans& m) {
         "redistribution's share of the walls' power is {:.2f}; docs/model.md, 'Model version 2.1' "
         "and 'The budget')",
         label, m.films, -m.post_step, -m.tension, m.stored, named / m.walls, m.walls, share));
+  // Spec 4b: redistribution's power must stay a small fraction of the walls'. Putting energy in
+  // (the sign that no outline move should have on its own), it moves the foam by itself: in the
+  // polydisperse plugs measured, it made most of the non-affine motion at the same stress.
+  if (m.post_step > 0.05 * m.walls)
+    out.push_back(fmt::format(
+        "rate {:.4g} 1/s: redistribution puts in {:.3g} W, {:.2f} of the walls' power (more than "
+        "5 %): it moves the foam by itself, and where the foam does not flow this window's "
+        "non-affine measures (swirl) may be its motion, not the flow's (docs/model.md, 'The "
+        "remesher at rest')",
+        label, m.post_step, m.post_step / m.walls));
   return out;
 }
 

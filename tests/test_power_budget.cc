@@ -227,14 +227,20 @@ TEST_CASE("power budget: the window's warnings name the channel that feeds the f
   // No power in (a rest window): nothing to divide by, nothing said.
   CHECK(budget_warnings(0, {0, 1e-9, 0, 0, 0}).empty());
   // Films at 1.08 of the walls, redistribution putting in 0.08 of them: the budget closes, and the
-  // films' excess is redistribution's, so the contact law is not blamed.
+  // films' excess is redistribution's, so the contact law is not blamed; but 0.08 is more than
+  // the 5 % a post-step may put in.
   {
     const auto ws = budget_warnings(2, {1e-6, 1.08e-6, 0.08e-6, 0, 0});
-    REQUIRE(ws.size() == 1);
+    REQUIRE(ws.size() == 2);
     CHECK(has(ws, "1.08 times"));
     CHECK(has(ws, "put in the rest"));
     CHECK_FALSE(has(ws, "making energy"));
+    CHECK(has(ws, "redistribution puts in 8e-08 W, 0.08 of the walls' power (more than 5 %)"));
   }
+  // Redistribution at 0.04 of the walls' power, films covered: nothing to say; taking power out
+  // (the top rates' velocity interpolation), at any share: no remesher warning either.
+  CHECK(budget_warnings(4, {1e-6, 1.04e-6, 0.04e-6, 0, 0}).empty());
+  CHECK(budget_warnings(5, {1e-6, 0.83e-6, -0.17e-6, 0, 0}).empty());
   // Films at 1.5 of the walls with no other source: energy is made, and the budget is 1.5.
   {
     const auto ws = budget_warnings(3, {1e-6, 1.5e-6, 0, 0, 0});
@@ -252,8 +258,9 @@ TEST_CASE("power budget: the window's warnings name the channel that feeds the f
   {
     const auto ws =
         budget_warnings(0.5, {1.908294e-7, 2.940612e-7, 7.948798e-8, -1.489276e-9, 3.545e-12});
-    REQUIRE(ws.size() == 2);
+    REQUIRE(ws.size() == 3);
     CHECK(has(ws, "1.54 times the"));
+    CHECK(has(ws, "redistribution puts in 7.95e-08 W, 0.42 of the walls' power"));
     CHECK(has(ws, "1.09 times what the walls, redistribution (7.95e-08 W, 0.42 of the walls')"));
     CHECK(has(ws, "or this is the budget's residual that grows with redistribution's share"));
     CHECK(has(ws, "account for 1.132 of the walls'"));
