@@ -87,7 +87,15 @@ def polydispersity(run_dir):
     return statistics.pstdev(radii) / statistics.mean(radii) if len(radii) > 1 else float("nan")
 
 
-def contrast_by_rate(run_dir):
+MERGE_BINS = 1  # --merge-bins
+
+
+def contrast_by_rate(run_dir, merge=None):
+    """The layering contrast per rate from layering.csv's histogram, its bins first summed in
+    consecutive groups of `merge` (default MERGE_BINS): a box twice as wide in the gap has bins
+    twice as wide for the same count, and the contrast depends on the bins' width, so the
+    standard box's is compared with it at merge 2."""
+    merge = merge or MERGE_BINS
     path = os.path.join(run_dir, "layering.csv")
     out = {}
     if not os.path.exists(path):
@@ -96,7 +104,9 @@ def contrast_by_rate(run_dir):
     for r in read_csv(path):
         by.setdefault(round(f(r, "wall_shear_rate"), 6), []).append(f(r, "fraction"))
     for rate, fr in by.items():
-        out[rate] = layering_contrast(fr)
+        if len(fr) % merge:
+            raise ValueError(f"{path}: {len(fr)} bins at {rate} 1/s do not split into groups of {merge}")
+        out[rate] = layering_contrast([sum(fr[i:i + merge]) for i in range(0, len(fr), merge)])
     return out
 
 
@@ -315,7 +325,14 @@ def main():
                     help="a study's results folder; repeat to add another's foams, e.g. the scan's "
                          "(default workflow/results/polydisperse)")
     ap.add_argument("--out", default=None, help="folder for the figures (default: the first RESULTS/figures)")
+    ap.add_argument("--merge-bins", type=int, default=1,
+                    help="sum the layering histogram's bins in groups of this many before the contrast "
+                         "(2: the paper's box at the bin width of a box twice as wide in the gap)")
     a = ap.parse_args()
+    if a.merge_bins < 1:
+        ap.error("--merge-bins must be at least 1")
+    global MERGE_BINS
+    MERGE_BINS = a.merge_bins
     data = {}
     a.results = a.results or ["workflow/results/polydisperse"]
     for results in a.results:

@@ -102,6 +102,24 @@ def main():
     seeds = [line for line in lines if re.match(r"\| lognormal_020 \| 0.333 \| (11.6 \| 2|2.5 \| 1) \+- 0 \|", line)]
     if len(seeds) != 2:
         failures.append(f"two seeds' table: {len(seeds)} rows of stress 2 +- 0 and 1 +- 0, want 2:\n{out.stdout}")
+    # --merge-bins: bins 0.1, 0.2, 0.3, 0.4 summed in pairs are 0.3 and 0.7, contrast 0.2 / 0.5 = 0.4;
+    # the made-up runs' 0, 0.5, 0, 0.5 in pairs are 0.5 and 0.5, contrast 0; 4 bins in threes: refused.
+    from polydisperse_figures import contrast_by_rate
+    mdir = os.path.join(work, "merge")
+    os.makedirs(mdir)
+    write_csv(os.path.join(mdir, "layering.csv"), ["wall_shear_rate", "y", "fraction"],
+              [(5.0, y, fr) for y, fr in zip((1, 2, 3, 4), (0.1, 0.2, 0.3, 0.4))])
+    got = contrast_by_rate(mdir, merge=2)[5.0]
+    if abs(got - 0.4) > 1e-12:
+        failures.append(f"merge 2: contrast {got}, want 0.4")
+    got = contrast_by_rate(os.path.join(work, "run_lognormal_020"), merge=2)[11.6]
+    if abs(got) > 1e-12:
+        failures.append(f"merge 2 of 0, 0.5, 0, 0.5: contrast {got}, want 0")
+    try:
+        contrast_by_rate(mdir, merge=3)
+        failures.append("merge 3 of 4 bins: not refused")
+    except ValueError:
+        pass
     # The profile figure's scaling: a row moving with the top wall (vx = rate H / 2 at y = H) is at
     # (1, 1), one at the middle at rest (0.5, 0); the bulk fraction is foam_shear_rate / rate.
     from polydisperse_figures import profile
