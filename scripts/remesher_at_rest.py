@@ -13,12 +13,12 @@ the resting foam's.
 Cases (states and pipelines in git):
   lognormal_035 after its 0.5 1/s hold (workflow/results/polydisperse_low/run_lognormal_035),
     at rest with and without redistribution for 0.3 s, with redistribution at a quarter of its
-    rate for 0.1 s, and sheared at 0.5 1/s for 0.1 s with and without it;
+    rate for 0.1 s, and sheared at 0.5 and at 1.16 1/s for 0.1 s with and without it;
   lognormal_035 after its 2.5 1/s hold, where it flows (workflow/results/polydisperse/
     run_lognormal_035), sheared on at 2.5 1/s for 0.2 s with and without redistribution;
   uniform_005 after its 2.5 1/s hold, a plug there (workflow/results/polydisperse/run_uniform_005),
     at rest with and without redistribution for 0.1 s.
-About 9 min of one core (5 with --jobs 2). Writes docs/figures/remesher_at_rest.csv (one row
+About 10 min of one core (6 with --jobs 2). Writes docs/figures/remesher_at_rest.csv (one row
 per case and window) and prints a markdown table.
   remesher_at_rest.py [--shear build/shear] [--out out/remesher_at_rest] [--jobs 2] [--overwrite | --reuse]
 (--reuse reads the cases already run in --out instead of running them again.)
@@ -52,6 +52,8 @@ CASES = [("lognormal_035_rest", LOGNORMAL, REST, 0.3, None),
          ("lognormal_035_rest_quarter_rate", LOGNORMAL, REST, 0.1, 0.25),
          ("lognormal_035_sheared_0.5", LOGNORMAL, 0.5, 0.1, None),
          ("lognormal_035_sheared_0.5_no_redistribution", LOGNORMAL, 0.5, 0.1, 0),
+         ("lognormal_035_sheared_1.16", LOGNORMAL, 1.16, 0.1, None),
+         ("lognormal_035_sheared_1.16_no_redistribution", LOGNORMAL, 1.16, 0.1, 0),
          ("lognormal_035_sheared_2.5", FLOWING, 2.4991442404369844, 0.2, None),
          ("lognormal_035_sheared_2.5_no_redistribution", FLOWING, 2.4991442404369844, 0.2, 0),
          ("uniform_005_rest", UNIFORM, REST, 0.1, None),
