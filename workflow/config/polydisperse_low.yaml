@@ -17,7 +17,9 @@
 # (the 1.16 1/s hold ended at 30.7 s); 02:40-05:06, -> 70.4 s: lognormal_035 finished (raw series
 # at 5c3196a). lognormal_035_s2: 2026-12-25 05:07-05:27, t = 13.4 -> 16.8 s (of its 1.16 1/s hold; paused by
 # pause_runs.py); 06:15-08:51, -> 45.7 s (the 1.16 1/s hold ended at 30.7 s; paused in the 0.5 1/s
-# hold).
+# hold); 09:49-11:59, -> 70.4 s: lognormal_035_s2 finished (raw series at 735e574), and the study
+# with it (study_summary.csv, manifest.json). Its plug holds' non-affine measures are the
+# remesher's (docs/model.md, "The remesher at rest").
 #   nice -n 19 snakemake --cores 1 --nolock --config study=workflow/config/polydisperse_low.yaml \
 #     shear=build-r5/shear -- workflow/results/polydisperse_low/run_lognormal_035_s2/summary.csv
 # Before a commit: workflow/scripts/pack_checkpoints.py workflow/results/polydisperse_low.
