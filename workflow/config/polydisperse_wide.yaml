@@ -4,6 +4,9 @@
 # its settings. The study's foams have a correlation length of 0.72-1.38 <d> in a gap of about
 # 9 <d>; if the gap capped it, it grows here. 13.4 s of simulated time on twice the nodes: about
 # 4 h of one quiet core, in pieces across sessions.
+# Ran 2026-12-25 09:51-12:19 on build-r5 (0ddfff2, sources 51b16f9872996a5f), 1 thread, nice 19,
+# in one piece (stopped at 10:24:44 and resumed from its checkpoint 13 s later, to change its
+# snakemake target): finished, raw series at 858d983 (docs/polydisperse.md, "`polydisperse_wide`").
 #   nice -n 19 snakemake --cores 1 --config study=workflow/config/polydisperse_wide.yaml
 name: polydisperse_wide
 results: workflow/results/polydisperse_wide
