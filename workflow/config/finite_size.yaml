@@ -12,7 +12,11 @@
 #   nice -n 19 snakemake --cores 1 --config study=workflow/config/finite_size.yaml shear=build-r5/shear
 # Runs on build-r5 (0ddfff2, sources 51b16f9872996a5f), the build of issue 36's other runs in
 # progress; every piece keeps it (the round's final engine gives its bits at one thread and is no
-# faster there: docs/performance.md, "The round's end"). Not started yet.
+# faster there: docs/performance.md, "The round's end"). Pieces (1 thread, nice 19): 2026-12-25
+# 12:19-12:27 (relaxed in 58 s; to t = 0.23 s, 580 steps/s beside another run: about 6.7 h left
+# at that speed; paused by pause_runs.py). Resume with a run target:
+#   nice -n 19 snakemake --cores 1 --nolock --rerun-incomplete --config study=workflow/config/finite_size.yaml \
+#     shear=build-r5/shear -- workflow/results/finite_size/run_V_wide/summary.csv
 # Checkpoints every 0.1 s (about 2.9 MB packed); commit them packed between sessions
 # (workflow/scripts/pack_checkpoints.py), and finish the run under the results policy.
 name: finite_size

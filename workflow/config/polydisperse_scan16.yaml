@@ -4,6 +4,12 @@
 # study's three rates (11.6, 5.38 and 2.50 1/s), each for a wall strain of 20, at the scan's
 # settings. Is the bidisperse foam's contrast at 0.167 that of a lognormal foam there? 13.4 s of
 # simulated time: about 1.2 h of one quiet core with its relaxation, in pieces across sessions.
+# Pieces (build-r5, 0ddfff2, sources 51b16f9872996a5f; 1 thread, nice 19): 2026-12-25 09:50-09:51
+# (relaxed; to t = 0.14 s, stopped by SIGTERM to give its core to polydisperse_wide), 12:00-12:27,
+# -> 5.77 s (its 11.6 and 5.38 1/s holds done; paused by pause_runs.py). Resume with a run target,
+# not the whole study (the study's `all` runs finish_runs before the raw series are committed):
+#   nice -n 19 snakemake --cores 1 --nolock --rerun-incomplete --config study=workflow/config/polydisperse_scan16.yaml \
+#     shear=build-r5/shear -- workflow/results/polydisperse_scan16/run_lognormal_016/summary.csv
 #   nice -n 19 snakemake --cores 1 --config study=workflow/config/polydisperse_scan16.yaml
 name: polydisperse_scan16
 results: workflow/results/polydisperse_scan16
