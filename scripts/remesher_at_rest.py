@@ -25,7 +25,6 @@ per case and window) and prints a markdown table.
 """
 import argparse
 import concurrent.futures
-import copy
 import csv
 import json
 import os
@@ -65,7 +64,6 @@ KEEP = ("wall_stress", "health", "swirl")  # the observables these numbers need
 def config(pipeline, state, rate, hold, redistribution):
     with open(pipeline) as f:
         c = json.load(f)
-    c = copy.deepcopy(c)
     c["scene"]["state"] = state
     c["protocol"] = {"rates": [rate], "holds": [hold], "transient": 0.25, "checkpoint_every": 0}
     c["observables"] = [o for o in c["observables"] if o["type"] in KEEP]
