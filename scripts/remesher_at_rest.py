@@ -17,8 +17,10 @@ Cases (states and pipelines in git):
   lognormal_035 after its 2.5 1/s hold, where it flows (workflow/results/polydisperse/
     run_lognormal_035), sheared on at 2.5 1/s for 0.2 s with and without redistribution;
   uniform_005 after its 2.5 1/s hold, a plug there (workflow/results/polydisperse/run_uniform_005),
-    at rest with and without redistribution for 0.1 s.
-About 10 min of one core (6 with --jobs 2). Writes docs/figures/remesher_at_rest.csv (one row
+    at rest with and without redistribution for 0.1 s;
+  lognormal_035 after its 0.5 1/s hold at rest again, at half the time step (5e-7 s) for 0.1 s:
+    is what redistribution puts in an error of the step?
+About 11 min of one core (6 with --jobs 2). Writes docs/figures/remesher_at_rest.csv (one row
 per case and window) and prints a markdown table.
   remesher_at_rest.py [--shear build/shear] [--out out/remesher_at_rest] [--jobs 2] [--overwrite | --reuse]
 (--reuse reads the cases already run in --out instead of running them again.)
@@ -45,25 +47,28 @@ UNIFORM = (os.path.join(RESULTS, "polydisperse", "pipelines", "run_uniform_005_s
            os.path.join(RESULTS, "polydisperse", "run_uniform_005", "final_state.json.gz"))
 REST = 1e-6  # 1/s
 # name, (pipeline, state), wall rate, hold (s), redistribution: None (the pipeline's), 0 (none) or
-# the factor on its rate
-CASES = [("lognormal_035_rest", LOGNORMAL, REST, 0.3, None),
-         ("lognormal_035_rest_no_redistribution", LOGNORMAL, REST, 0.3, 0),
-         ("lognormal_035_rest_quarter_rate", LOGNORMAL, REST, 0.1, 0.25),
-         ("lognormal_035_sheared_0.5", LOGNORMAL, 0.5, 0.1, None),
-         ("lognormal_035_sheared_0.5_no_redistribution", LOGNORMAL, 0.5, 0.1, 0),
-         ("lognormal_035_sheared_1.16", LOGNORMAL, 1.16, 0.1, None),
-         ("lognormal_035_sheared_1.16_no_redistribution", LOGNORMAL, 1.16, 0.1, 0),
-         ("lognormal_035_sheared_2.5", FLOWING, 2.4991442404369844, 0.2, None),
-         ("lognormal_035_sheared_2.5_no_redistribution", FLOWING, 2.4991442404369844, 0.2, 0),
-         ("uniform_005_rest", UNIFORM, REST, 0.1, None),
-         ("uniform_005_rest_no_redistribution", UNIFORM, REST, 0.1, 0)]
+# the factor on its rate; and the time step (s), None for the pipeline's
+CASES = [("lognormal_035_rest", LOGNORMAL, REST, 0.3, None, None),
+         ("lognormal_035_rest_no_redistribution", LOGNORMAL, REST, 0.3, 0, None),
+         ("lognormal_035_rest_quarter_rate", LOGNORMAL, REST, 0.1, 0.25, None),
+         ("lognormal_035_sheared_0.5", LOGNORMAL, 0.5, 0.1, None, None),
+         ("lognormal_035_sheared_0.5_no_redistribution", LOGNORMAL, 0.5, 0.1, 0, None),
+         ("lognormal_035_sheared_1.16", LOGNORMAL, 1.16, 0.1, None, None),
+         ("lognormal_035_sheared_1.16_no_redistribution", LOGNORMAL, 1.16, 0.1, 0, None),
+         ("lognormal_035_sheared_2.5", FLOWING, 2.4991442404369844, 0.2, None, None),
+         ("lognormal_035_sheared_2.5_no_redistribution", FLOWING, 2.4991442404369844, 0.2, 0, None),
+         ("uniform_005_rest", UNIFORM, REST, 0.1, None, None),
+         ("uniform_005_rest_no_redistribution", UNIFORM, REST, 0.1, 0, None),
+         ("lognormal_035_rest_half_dt", LOGNORMAL, REST, 0.1, None, 5e-7)]
 WINDOWS = 6
 KEEP = ("wall_stress", "health", "swirl")  # the observables these numbers need
 
 
-def config(pipeline, state, rate, hold, redistribution):
+def config(pipeline, state, rate, hold, redistribution, dt=None):
     with open(pipeline) as f:
         c = json.load(f)
+    if dt is not None:
+        c["integrator"]["dt"] = dt
     c["scene"]["state"] = state
     c["protocol"] = {"rates": [rate], "holds": [hold], "transient": 0.25, "checkpoint_every": 0}
     c["observables"] = [o for o in c["observables"] if o["type"] in KEEP]
@@ -79,12 +84,12 @@ def config(pipeline, state, rate, hold, redistribution):
 
 
 def run(a, case):
-    name, (pipeline, state), rate, hold, red = case
+    name, (pipeline, state), rate, hold, red, dt = case
     if a.reuse and os.path.isfile(os.path.join(a.out, name, "summary.csv")):
         return windows(os.path.join(a.out, name), name, rate, red)
     path = os.path.join(a.out, name + ".json")
     with open(path, "w") as f:
-        json.dump(config(pipeline, state, rate, hold, red), f, indent=1)
+        json.dump(config(pipeline, state, rate, hold, red, dt), f, indent=1)
     cmd = [a.shear, "--config", path, "--out", os.path.join(a.out, name)] + (["--overwrite"] if a.overwrite else [])
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:

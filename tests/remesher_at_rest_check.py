@@ -3,14 +3,19 @@
 
 1. Every case's pipeline, made from the committed pipelines and states it names, passes
    `shear --check` (a zero wall rate or a budget interval the post-steps do not divide would be
-   refused there), keeps the study's forces, integrator and materials, sets the case's rate and
-   hold, and has redistribution as the case says: the pipeline's, none, or its rate times the
-   factor.
+   refused there), keeps the study's forces, integrator (but for a case's own dt) and
+   materials, sets the case's rate and hold, and has redistribution as the case says: the
+   pipeline's, none, or its rate times the factor.
 2. windows() on a made-up case folder: health and swirl series of 600 rows at 1 ms from t = 10 s
    whose columns are known functions of time. The sixths of 10 -> 10.599 s end between rows
    (at 99.83, 199.67, ... rows), so windows 0-4 hold rows 100k .. 100k + 99 and a column linear
    in t has its value at 10 + 0.1k + 0.0495 s as their mean; the last window may or may not
    hold the last row, so it is checked on the constant columns only.
+3. scripts/remesher_resolution.py's pipelines: each case's relaxation passes `shear --check`,
+   fills the quarter box with 60 bubbles, keeps the study's forces, materials and post-steps,
+   relaxes at 5e-7 s and sets the case's foam keys and no other; its rest holds the walls at
+   1e-6 1/s for 0.3 s at 1e-6 s from the relaxed state. node_counts() on a made-up
+   bubble_sizes.csv.
   remesher_at_rest_check.py SHEAR WORKDIR"""
 import gzip
 import json
@@ -23,6 +28,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import remesher_at_rest as rar  # noqa: E402
+import remesher_resolution as rres  # noqa: E402
 from check_report import finish  # noqa: E402
 
 
@@ -38,8 +44,8 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     fails = []
-    for name, (pipeline, state), rate, hold, red in rar.CASES:
-        c = rar.config(pipeline, state, rate, hold, red)
+    for name, (pipeline, state), rate, hold, red, dt in rar.CASES:
+        c = rar.config(pipeline, state, rate, hold, red, dt)
         with open(pipeline) as f:
             study = json.load(f)
         path = os.path.join(work, name + ".json")
@@ -48,6 +54,10 @@ def main():
         p = subprocess.run([shear, "--check", "--config", path], capture_output=True, text=True)
         if p.returncode != 0:
             fails.append(f"{name}: shear --check exited {p.returncode}: {p.stderr[-400:]}")
+        if dt is not None:  # the case's own time step, and nothing else of the integrator changed
+            if c["integrator"]["dt"] != dt:
+                fails.append(f"{name}: dt {c['integrator']['dt']!r}, the case's {dt!r}")
+            study["integrator"]["dt"] = dt
         for key in ("forces", "integrator", "materials"):
             if c[key] != study[key]:
                 fails.append(f"{name}: {key} differs from the study's pipeline")
@@ -90,8 +100,42 @@ def main():
                 fails.append(f"window {k}: {key} {r[key]!r}, by hand {want!r}")
         if r["redistribution"] != "x0.25":
             fails.append(f"window {k}: redistribution {r['redistribution']!r}")
+    # remesher_resolution.py
+    for name, pipeline, foam in rres.CASES:
+        with open(pipeline) as f:
+            study = json.load(f)
+        relax = rres.foam_pipeline(pipeline, foam)
+        path = os.path.join(work, name + "_relax.json")
+        with open(path, "w") as f:
+            json.dump(relax, f)
+        p = subprocess.run([shear, "--check", "--config", path], capture_output=True, text=True)
+        if p.returncode != 0:
+            fails.append(f"resolution {name}: shear --check exited {p.returncode}: {p.stderr[-400:]}")
+        for key in ("forces", "materials", "post_step"):
+            if relax[key] != study[key]:
+                fails.append(f"resolution {name}: {key} differs from the study's pipeline")
+        want = dict(study["scene"]["foam"], count=60, **foam)
+        if relax["scene"]["foam"] != want or relax["scene"]["box"] != dict(study["scene"]["box"], length_x=0.0235,
+                                                                           height_y=0.008625):
+            fails.append(f"resolution {name}: scene {relax['scene']}")
+        if relax["integrator"] != dict(study["integrator"], dt=5e-7):
+            fails.append(f"resolution {name}: relaxation's integrator {relax['integrator']}")
+        rest = rres.rest_pipeline(relax, "/x/relaxed_state.json")
+        if (rest["integrator"]["dt"] != 1e-6 or rest["protocol"]["rates"] != [1e-6] or rest["protocol"]["holds"] != [0.3]
+                or rest["scene"] != {"box": relax["scene"]["box"], "state": "/x/relaxed_state.json"}):
+            fails.append(f"resolution {name}: rest {rest['integrator']} {rest['protocol']} {rest['scene']}")
+    sizes = os.path.join(work, "sizes")
+    os.makedirs(sizes)
+    with open(os.path.join(sizes, "bubble_sizes.csv"), "w") as f:
+        f.write("# dysmal bubble_sizes, pipeline 0\nbubble,nominal_radius,nodes\n")
+        for k, n in enumerate([16, 40, 23, 68, 24, 41, 31]):
+            f.write(f"{k},0.001,{n}\n")
+    counts = rres.node_counts(sizes)
+    if counts != {"nodes_min": 16, "nodes_median": 31, "nodes_max": 68, "bubbles_under_24_nodes": 2}:
+        fails.append(f"node_counts: {counts}")
     finish(fails, f"remesher_at_rest: {len(rar.CASES)} pipelines pass shear --check as the cases say; "
-                  f"{rar.WINDOWS} windows' means as by hand", work)
+                  f"{rar.WINDOWS} windows' means as by hand; remesher_resolution: {len(rres.CASES)} cases' "
+                  f"pipelines as the cases say, node counts as by hand", work)
 
 
 if __name__ == "__main__":
