@@ -98,8 +98,9 @@ if(DYSMAL_PYTHON3)
   python_check("budget residuals: budget_residuals.py fits the residual against redistribution's share as by hand"
                budget_residuals_check.py WORK)
   # The remesher at rest: scripts/remesher_at_rest.py's case pipelines (from the committed
-  # studies' pipelines and states) pass shear --check, and its windows' means on made-up series.
-  python_check("remesher at rest: remesher_at_rest.py's cases pass shear --check and its windows average as by hand"
+  # studies' pipelines and states) pass shear --check, and its windows' means on made-up series;
+  # scripts/remesher_resolution.py's small foams' pipelines and node counts.
+  python_check("remesher at rest: remesher_at_rest.py's and remesher_resolution.py's cases pass shear --check as they say, windows and node counts as by hand"
                remesher_at_rest_check.py $<TARGET_FILE:shear> WORK)
   # The polydisperse study's comparison (issue 22): polydispersity and layering contrast by hand.
   python_check("polydisperse comparison: polydisperse_figures.py computes polydispersity and layering contrast"
