@@ -120,29 +120,41 @@ def windows(folder, name, rate, red):
     return out
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+def arguments(prog, doc, out_name):
+    """The command line both remesher scripts take (this one and remesher_resolution.py)."""
+    ap = argparse.ArgumentParser(prog=prog, description=doc.split("\n\n")[0])
     ap.add_argument("--shear", default=os.path.join(ROOT, "build", "shear"))
-    ap.add_argument("--out", default=os.path.join(ROOT, "out", "remesher_at_rest"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", out_name))
     ap.add_argument("--jobs", type=int, default=1)
     how = ap.add_mutually_exclusive_group()
     how.add_argument("--overwrite", action="store_true", help="rerun into case folders that exist")
     how.add_argument("--reuse", action="store_true", help="read the cases that --out holds, run the others")
     a = ap.parse_args()
     if not os.access(a.shear, os.X_OK):
-        sys.exit(f"remesher_at_rest.py: {a.shear}: no shear program (build first: scripts/build.sh)")
-    for _, (pipeline, state), *_ in CASES:
-        for f in (pipeline, state):
-            if not os.path.isfile(f):
-                sys.exit(f"remesher_at_rest.py: {f}: missing (a committed file of the polydisperse studies)")
+        sys.exit(f"{prog}: {a.shear}: no shear program (build first: scripts/build.sh)")
+    return a
+
+
+def run_cases(a, run_one, cases, csv_name):
+    """Runs the cases (--jobs at a time), writes their rows to docs/figures/CSV_NAME, returns them."""
     os.makedirs(a.out, exist_ok=True)
     with concurrent.futures.ThreadPoolExecutor(max(1, a.jobs)) as pool:
-        rows = [r for rs in pool.map(lambda c: run(a, c), CASES) for r in rs]
-    out_csv = os.path.join(ROOT, "docs", "figures", "remesher_at_rest.csv")
+        rows = [r for rs in pool.map(lambda c: run_one(a, c), cases) for r in rs]
+    out_csv = os.path.join(ROOT, "docs", "figures", csv_name)
     with open(out_csv, "w", newline="") as f:
         w = csv.DictWriter(f, list(rows[0]))
         w.writeheader()
         w.writerows(rows)
+    return rows, out_csv
+
+
+def main():
+    a = arguments("remesher_at_rest.py", __doc__, "remesher_at_rest")
+    for _, (pipeline, state), *_ in CASES:
+        for f in (pipeline, state):
+            if not os.path.isfile(f):
+                sys.exit(f"remesher_at_rest.py: {f}: missing (a committed file of the polydisperse studies)")
+    rows, out_csv = run_cases(a, run, CASES, "remesher_at_rest.csv")
     print("| case | window (s) | redistribution (W) | films (W) | stored (W) | walls (W) | non-affine rms (mm/s) "
           "| correlation length (mm) |\n|---|---|---|---|---|---|---|---|")
     for r in rows:

@@ -19,9 +19,6 @@ case and window: the six windows of remesher_at_rest.py) and prints a markdown t
 averages leave out the first window (the foam still settles after its relaxation).
   remesher_resolution.py [--shear build/shear] [--out out/remesher_resolution] [--jobs 2] [--overwrite | --reuse]
 """
-import argparse
-import concurrent.futures
-import csv
 import json
 import os
 import statistics
@@ -107,24 +104,8 @@ def run(a, case):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--shear", default=os.path.join(ROOT, "build", "shear"))
-    ap.add_argument("--out", default=os.path.join(ROOT, "out", "remesher_resolution"))
-    ap.add_argument("--jobs", type=int, default=1)
-    how = ap.add_mutually_exclusive_group()
-    how.add_argument("--overwrite", action="store_true", help="rerun into case folders that exist")
-    how.add_argument("--reuse", action="store_true", help="read the cases that --out holds, run the others")
-    a = ap.parse_args()
-    if not os.access(a.shear, os.X_OK):
-        sys.exit(f"remesher_resolution.py: {a.shear}: no shear program (build first: scripts/build.sh)")
-    os.makedirs(a.out, exist_ok=True)
-    with concurrent.futures.ThreadPoolExecutor(max(1, a.jobs)) as pool:
-        rows = [r for rs in pool.map(lambda c: run(a, c), CASES) for r in rs]
-    out_csv = os.path.join(ROOT, "docs", "figures", "remesher_resolution.csv")
-    with open(out_csv, "w", newline="") as f:
-        w = csv.DictWriter(f, list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    a = rar.arguments("remesher_resolution.py", __doc__, "remesher_resolution")
+    rows, out_csv = rar.run_cases(a, run, CASES, "remesher_resolution.csv")
     print("| case | nodes min / median / max | bubbles under 24 nodes | redistribution (W), windows 2-6: mean "
           "(range) | films (W) | non-affine rms (mm/s) |\n|---|---|---|---|---|---|")
     for name, *_ in CASES:
