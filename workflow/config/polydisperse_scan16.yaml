@@ -6,11 +6,11 @@
 # simulated time: about 1.2 h of one quiet core with its relaxation, in pieces across sessions.
 # Pieces (build-r5, 0ddfff2, sources 51b16f9872996a5f; 1 thread, nice 19): 2026-12-25 09:50-09:51
 # (relaxed; to t = 0.14 s, stopped by SIGTERM to give its core to polydisperse_wide), 12:00-12:27,
-# -> 5.77 s (its 11.6 and 5.38 1/s holds done; paused by pause_runs.py). Resume with a run target,
-# not the whole study (the study's `all` runs finish_runs before the raw series are committed):
+# -> 5.77 s (its 11.6 and 5.38 1/s holds done; paused by pause_runs.py), 13:09-13:51 -> 13.44 s:
+# finished (raw series at 191b481; study_summary.csv, manifest.json; docs/polydisperse.md,
+# "`polydisperse_scan16`"). It was run with a run target, not the whole study:
 #   nice -n 19 snakemake --cores 1 --nolock --rerun-incomplete --config study=workflow/config/polydisperse_scan16.yaml \
 #     shear=build-r5/shear -- workflow/results/polydisperse_scan16/run_lognormal_016/summary.csv
-#   nice -n 19 snakemake --cores 1 --config study=workflow/config/polydisperse_scan16.yaml
 name: polydisperse_scan16
 results: workflow/results/polydisperse_scan16
 runs: [lognormal_016]
