@@ -4,7 +4,8 @@ workflow/scripts/finish_runs.py writes the manifest and removes the raw series a
 a finished study, and workflow/scripts/reproduce_run.py reruns holds of a run and finds the same
 sha256 for every series, at the run's thread count, for a run written plainly and one written
 compressed at 9 digits; a digest changed in the manifest is reported as a difference (exit 1);
-finish_runs.py run again keeps the records of the files that are gone.
+finish_runs.py run again keeps the records of the files that are gone; each run's entry names the
+commit that holds its series, and workflow/scripts/locate_raw_series.py finds and repairs it.
 
   finish_reproduce.py SHEAR WORKDIR
 """
@@ -152,6 +153,30 @@ def main():
     again = json.load(open(manifest_path))
     a2 = next(r for r in again["runs"] if r["run"] == "run_A")
     check(p.returncode == 0 and a2["files"] == a["files"], "finish_runs.py run again keeps every record as it was")
+    check(again["raw_series_last_in"] == "test" and {r.get("raw_series_last_in") for r in again["runs"]} == {"test"},
+          f"each run's entry names the commit of its series, the study's field their one commit "
+          f"({again['raw_series_last_in']})")
+    # a run finished in a later call names its own commit; the others keep theirs
+    p = run(fin[:-1] + ["other", "--runs", "run_B"])
+    later = json.load(open(manifest_path))
+    commits = {r["run"]: r.get("raw_series_last_in") for r in later["runs"]}
+    check(p.returncode == 0 and commits == {"run_A": "test", "run_B": "other"}
+          and later["raw_series_last_in"] == "per run",
+          f"finish_runs.py --runs run_B --raw-last-in other: {commits}, study {later['raw_series_last_in']!r}")
+    # locate_raw_series.py finds the commit that holds the series as recorded ("test" and "other"
+    # are no commits; the repository's HEAD, "study", holds both runs' series as they were)
+    locate = [sys.executable, os.path.join(ROOT, "workflow", "scripts", "locate_raw_series.py"), manifest_path]
+    head = run(["git", "-C", res, "rev-parse", "HEAD"]).stdout.strip()
+    p = subprocess.run(locate, capture_output=True, text=True, cwd=res)
+    check(p.returncode == 1 and p.stdout.count(f"found, ") == 2 and head[:10] in p.stdout,
+          f"locate_raw_series.py reports the misnamed commits and finds HEAD ({p.stdout.strip()[:200]})")
+    p = subprocess.run(locate + ["--write"], capture_output=True, text=True, cwd=res)
+    fixed = json.load(open(manifest_path))
+    check(p.returncode == 0 and {r["raw_series_last_in"] for r in fixed["runs"]} == {head}
+          and fixed["raw_series_last_in"] == head,
+          f"locate_raw_series.py --write names HEAD for both runs and the study ({p.stdout.strip()[-120:]})")
+    p = subprocess.run(locate, capture_output=True, text=True, cwd=res)
+    check(p.returncode == 0 and p.stdout.count(": ok, ") == 2, f"and then finds them ok ({p.stdout.strip()[:160]})")
     if FAILURES:
         sys.exit(f"{len(FAILURES)} check(s) failed")
     shutil.rmtree(work)

@@ -233,8 +233,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", required=True, help="the study's results folder")
     ap.add_argument("--dry-run", action="store_true", help="write nothing, list what would go")
-    ap.add_argument("--raw-last-in", help="the git commit whose tree last holds the raw series "
-                    "(default: HEAD, when the series are tracked and unchanged there)")
+    ap.add_argument("--raw-last-in", help="the git commit whose tree last holds the raw series this call "
+                    "removes, recorded in each of its runs' entries (default: HEAD, when the series are "
+                    "tracked and unchanged there)")
     ap.add_argument("--allow-uncommitted", action="store_true",
                     help="remove raw series that git does not hold as they are (refused otherwise)")
     ap.add_argument("--note", help="what a reader of the manifest must know (kept when run again)")
@@ -277,17 +278,27 @@ def main():
         e, rm = finish_run(results, os.path.join(results, r), old_runs.get(r), a.dry_run)
         entries.append(e)
         remove += rm
-    raw_last = a.raw_last_in or old.get("raw_series_last_in")
-    if raw_last is None and remove:
+    # The commit whose tree holds the series this call removes: named, or HEAD where git holds
+    # them unchanged. Each run's entry names its own (runs finished in different calls, with
+    # --runs, had their series in different trees); the study's field names their one commit, or
+    # says "per run".
+    this_raw = a.raw_last_in
+    if this_raw is None and remove:
         tracked = git("ls-files", "--", *remove) or ""
         dirty = git("status", "--porcelain", "--", *remove)
         if tracked and not dirty:
-            raw_last = git("rev-parse", "HEAD")
+            this_raw = git("rev-parse", "HEAD")
+    for e in entries:
+        study = old.get("raw_series_last_in")
+        before = old_runs.get(e["run"], {}).get("raw_series_last_in") or (study if study != "per run" else None)
+        e["raw_series_last_in"] = (this_raw if e["run"] in runs else None) or before
+    named = {e["raw_series_last_in"] for e in entries if e.get("raw_series_last_in")}
+    raw_last = named.pop() if len(named) == 1 else ("per run" if named else None)
     manifest = {
         "format": "dysmal-study-manifest-1",
         "results": results,
         "policy": "docs/study.md, 'What is kept'",
-        "raw_series_last_in": raw_last,
+        "raw_series_last_in": raw_last,  # the runs' one commit, or "per run" (each entry names its own)
         "note": a.note or old.get("note"),
         "reproduce": f"workflow/scripts/reproduce_run.py --manifest {manifest_path} --run RUN [--holds N | --probe]",
         "runs": sorted(entries, key=lambda e: e["run"]),

@@ -33,9 +33,11 @@ def main():
     results = a.results.rstrip("/")
     with open(os.path.join(results, "manifest.json")) as f:
         manifest = json.load(f)
-    commit = manifest.get("raw_series_last_in")
-    if not commit or commit == "none":
-        fail(f"{results}/manifest.json names no commit that holds the raw series")
+    study_commit = manifest.get("raw_series_last_in")
+    commits = {r["run"]: r.get("raw_series_last_in") or study_commit for r in manifest["runs"]}
+    for run, commit in commits.items():
+        if not commit or commit in ("none", "per run"):
+            fail(f"{results}/manifest.json names no commit that holds {run}'s raw series")
     runs = [r["run"] for r in manifest["runs"]]
     summary_path = os.path.join(results, "study_summary.csv")
     with open(summary_path) as f:
@@ -44,6 +46,7 @@ def main():
     placed = []
     try:
         for run in runs:
+            commit = commits[run]
             for name in names:
                 dest = os.path.join(results, run, name)
                 if os.path.exists(dest) or os.path.exists(dest + ".gz"):
@@ -75,7 +78,8 @@ def main():
         if changed:
             fail(f"run {b['run']} at {b['wall_shear_rate']} 1/s: columns {changed} changed")
     unsteady = [(x["run"], x["wall_shear_rate"]) for x in after if x["steady"] == "no"]
-    print(f"{summary_path}: steadiness of {len(after)} holds from the series in {commit[:10]}; "
+    print(f"{summary_path}: steadiness of {len(after)} holds from the series in "
+          f"{', '.join(sorted({c[:10] for c in commits.values()}))}; "
           f"{len(unsteady)} not steady: {unsteady}")
 
 
