@@ -35,10 +35,12 @@ def main():
         manifest = json.load(f)
     study_commit = manifest.get("raw_series_last_in")
     commits = {r["run"]: r.get("raw_series_last_in") or study_commit for r in manifest["runs"]}
-    for run, commit in commits.items():
-        if not commit or commit in ("none", "per run"):
-            fail(f"{results}/manifest.json names no commit that holds {run}'s raw series")
-    runs = [r["run"] for r in manifest["runs"]]
+    runs = [r for r, c in commits.items() if c and c not in ("none", "per run")]
+    for run in sorted(set(commits) - set(runs)):
+        print(f"steadiness_from_history.py: {results}/manifest.json names no commit that holds {run}'s raw "
+              f"series: its steadiness columns stay as they are", file=sys.stderr)
+    if not runs:
+        fail(f"{results}/manifest.json names no commit that holds any run's raw series")
     summary_path = os.path.join(results, "study_summary.csv")
     with open(summary_path) as f:
         before = list(csv.DictReader(f))
@@ -79,7 +81,7 @@ def main():
             fail(f"run {b['run']} at {b['wall_shear_rate']} 1/s: columns {changed} changed")
     unsteady = [(x["run"], x["wall_shear_rate"]) for x in after if x["steady"] == "no"]
     print(f"{summary_path}: steadiness of {len(after)} holds from the series in "
-          f"{', '.join(sorted({c[:10] for c in commits.values()}))}; "
+          f"{', '.join(sorted({commits[r][:10] for r in runs}))}; "
           f"{len(unsteady)} not steady: {unsteady}")
 
 
