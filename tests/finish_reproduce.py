@@ -5,10 +5,12 @@ a finished study, and workflow/scripts/reproduce_run.py reruns holds of a run an
 sha256 for every series, at the run's thread count, for a run written plainly and one written
 compressed at 9 digits; a digest changed in the manifest is reported as a difference (exit 1);
 finish_runs.py run again keeps the records of the files that are gone; each run's entry names the
-commit that holds its series, and workflow/scripts/locate_raw_series.py finds and repairs it.
+commit that holds its series, and workflow/scripts/locate_raw_series.py finds and repairs it;
+workflow/scripts/steadiness_from_history.py fills the steadiness columns from those trees.
 
   finish_reproduce.py SHEAR WORKDIR
 """
+import csv
 import gzip
 import hashlib
 import json
@@ -177,6 +179,19 @@ def main():
           f"locate_raw_series.py --write names HEAD for both runs and the study ({p.stdout.strip()[-120:]})")
     p = subprocess.run(locate, capture_output=True, text=True, cwd=res)
     check(p.returncode == 0 and p.stdout.count(": ok, ") == 2, f"and then finds them ok ({p.stdout.strip()[:160]})")
+    # steadiness_from_history.py fills the steadiness columns from the trees the entries name and
+    # takes the series away again
+    scripts = os.path.join(ROOT, "workflow", "scripts")
+    summary = os.path.join(res, "study_summary.csv")
+    p = run([sys.executable, os.path.join(scripts, "summarize.py"), "--results", res, "--runs", "A", "B",
+             "--out", summary])
+    blank = [r["steady"] for r in csv.DictReader(open(summary))] if p.returncode == 0 else None
+    p = run([sys.executable, os.path.join(scripts, "steadiness_from_history.py"), "--results", res], cwd=res)
+    rows = list(csv.DictReader(open(summary)))
+    gone = not any(os.path.exists(os.path.join(res, r, "wall_stress.csv")) for r in ("run_A", "run_B"))
+    check(p.returncode == 0 and blank and set(blank) == {""} and rows and all(r["steady"] in ("yes", "no") for r in rows)
+          and gone, f"steadiness_from_history.py fills {len(rows)} holds' steadiness from HEAD's series, which it "
+                    f"removes again ({(p.stdout + p.stderr).strip()[-200:]})")
     if FAILURES:
         sys.exit(f"{len(FAILURES)} check(s) failed")
     shutil.rmtree(work)

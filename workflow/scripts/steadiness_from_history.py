@@ -35,6 +35,9 @@ def main():
         manifest = json.load(f)
     study_commit = manifest.get("raw_series_last_in")
     commits = {r["run"]: r.get("raw_series_last_in") or study_commit for r in manifest["runs"]}
+    top = subprocess.run(["git", "-C", os.path.abspath(results), "rev-parse", "--show-toplevel"],
+                         capture_output=True, text=True).stdout.strip()
+    in_repo = os.path.relpath(os.path.abspath(results), top or ".")  # git show takes paths from the root
     runs = [r for r, c in commits.items() if c and c not in ("none", "per run")]
     for run in sorted(set(commits) - set(runs)):
         print(f"steadiness_from_history.py: {results}/manifest.json names no commit that holds {run}'s raw "
@@ -54,7 +57,7 @@ def main():
                 if os.path.exists(dest) or os.path.exists(dest + ".gz"):
                     continue
                 for candidate in (name, name + ".gz"):
-                    p = subprocess.run(["git", "show", f"{commit}:{results}/{run}/{candidate}"], capture_output=True)
+                    p = subprocess.run(["git", "-C", top or ".", "show", f"{commit}:{in_repo}/{run}/{candidate}"], capture_output=True)
                     if p.returncode == 0:
                         target = os.path.join(results, run, candidate)
                         with open(target, "wb") as f:
