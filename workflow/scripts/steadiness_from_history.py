@@ -45,6 +45,7 @@ def main():
     if not runs:
         fail(f"{results}/manifest.json names no commit that holds any run's raw series")
     summary_path = os.path.join(results, "study_summary.csv")
+    new_path = summary_path + ".new"
     with open(summary_path) as f:
         before = list(csv.DictReader(f))
     names = sorted({n for n, _ in STEADY.values()})
@@ -69,19 +70,24 @@ def main():
         order = [r["run"] for r in before]
         names_in_order = list(dict.fromkeys(order))
         subprocess.run(["/usr/bin/python3", os.path.join(os.path.dirname(os.path.abspath(__file__)), "summarize.py"),
-                        "--results", results, "--runs", *[n for n in names_in_order], "--out", summary_path],
+                        "--results", results, "--runs", *[n for n in names_in_order], "--out", new_path],
                        check=True)
     finally:
         for path in placed:
             os.remove(path)
-    with open(summary_path) as f:
+    with open(new_path) as f:
         after = list(csv.DictReader(f))
+    # the study's summary is replaced only when nothing but the steadiness columns changed
     if len(after) != len(before):
-        fail(f"the summary has {len(after)} rows, it had {len(before)}")
+        os.remove(new_path)
+        fail(f"the summary would have {len(after)} rows, it has {len(before)}; {summary_path} left as it was")
     for b, x in zip(before, after):
         changed = [k for k in b if k not in STEADY_COLUMNS and b[k] != x.get(k)]
         if changed:
-            fail(f"run {b['run']} at {b['wall_shear_rate']} 1/s: columns {changed} changed")
+            os.remove(new_path)
+            fail(f"run {b['run']} at {b['wall_shear_rate']} 1/s: columns {changed} would change; {summary_path} "
+                 f"left as it was (the runs' derived.json.gz may hold the new halves records: git diff shows them)")
+    os.replace(new_path, summary_path)
     unsteady = [(x["run"], x["wall_shear_rate"]) for x in after if x["steady"] == "no"]
     print(f"{summary_path}: steadiness of {len(after)} holds from the series in "
           f"{', '.join(sorted({commits[r][:10] for r in runs}))}; "
