@@ -10,7 +10,11 @@
 # 2.2 h of one quiet core each (3-4 h beside other jobs), in pieces across sessions:
 #   nice -n 19 snakemake --cores 1 --config study=workflow/config/dt_step.yaml shear=build-r5/shear \
 #     -- workflow/results/dt_step/run_IV_dt05/summary.csv
-# Configured 2026-12-24; not started. Compare with film_mass IV_model / III_model (0.7 us) and the
+# Configured 2026-12-24. Pieces (build-r5, 0ddfff2, sources 51b16f9872996a5f; 1 thread, nice 19):
+# 2026-12-25 14:56-15:41, IV_dt05 relaxed and swept to t = 3.61 s (its 116 1/s hold done, in its
+# 92.1 1/s hold; 2300-3100 steps/s beside another run; paused by pause_runs.py). Resume with a run
+# target, not the whole study (nice -n 19 snakemake --cores 1 --nolock --rerun-incomplete ... --
+# workflow/results/dt_step/run_IV_dt05/summary.csv). Compare with film_mass IV_model / III_model (0.7 us) and the
 # top decade's IV / III (1 us) by workflow/scripts/film_mass.py --results workflow/results/dt_step.
 name: dt_step
 results: workflow/results/dt_step

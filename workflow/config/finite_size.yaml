@@ -13,8 +13,10 @@
 # Runs on build-r5 (0ddfff2, sources 51b16f9872996a5f), the build of issue 36's other runs in
 # progress; every piece keeps it (the round's final engine gives its bits at one thread and is no
 # faster there: docs/performance.md, "The round's end"). Pieces (1 thread, nice 19): 2026-12-25
-# 12:19-12:27 (relaxed in 58 s; to t = 0.23 s, 580 steps/s beside another run: about 6.7 h left
-# at that speed; paused by pause_runs.py). Resume with a run target:
+# 12:19-12:27 (relaxed in 58 s; to t = 0.23 s, 580 steps/s beside another run; paused by
+# pause_runs.py), 13:09-15:41 (-> t = 4.96 s: its 116 and 92.1 1/s holds done, in its 73.2 1/s
+# hold; 430-620 steps/s beside another run, 520 on average; paused by pause_runs.py). Left: 9.04 s,
+# about 4.8 h at 520 steps/s, 2.7 h on a quiet core. Resume with a run target:
 #   nice -n 19 snakemake --cores 1 --nolock --rerun-incomplete --config study=workflow/config/finite_size.yaml \
 #     shear=build-r5/shear -- workflow/results/finite_size/run_V_wide/summary.csv
 # Checkpoints every 0.1 s (about 2.9 MB packed); commit them packed between sessions
