@@ -39,6 +39,15 @@ def write_gz(path, header, rows):
             f.write(",".join(repr(x) for x in r) + "\n")
 
 
+def shear_check(shear, path, config, what, fails):
+    """Writes the pipeline to path and has `shear --check` pass it, or records why not."""
+    with open(path, "w") as f:
+        json.dump(config, f)
+    p = subprocess.run([shear, "--check", "--config", path], capture_output=True, text=True)
+    if p.returncode != 0:
+        fails.append(f"{what}: shear --check exited {p.returncode}: {p.stderr[-400:]}")
+
+
 def main():
     shear, work = sys.argv[1], sys.argv[2]
     shutil.rmtree(work, ignore_errors=True)
@@ -48,12 +57,7 @@ def main():
         c = rar.config(pipeline, state, rate, hold, red, dt)
         with open(pipeline) as f:
             study = json.load(f)
-        path = os.path.join(work, name + ".json")
-        with open(path, "w") as f:
-            json.dump(c, f)
-        p = subprocess.run([shear, "--check", "--config", path], capture_output=True, text=True)
-        if p.returncode != 0:
-            fails.append(f"{name}: shear --check exited {p.returncode}: {p.stderr[-400:]}")
+        shear_check(shear, os.path.join(work, name + ".json"), c, name, fails)
         if dt is not None:  # the case's own time step, and nothing else of the integrator changed
             if c["integrator"]["dt"] != dt:
                 fails.append(f"{name}: dt {c['integrator']['dt']!r}, the case's {dt!r}")
@@ -105,12 +109,7 @@ def main():
         with open(pipeline) as f:
             study = json.load(f)
         relax = rres.foam_pipeline(pipeline, foam)
-        path = os.path.join(work, name + "_relax.json")
-        with open(path, "w") as f:
-            json.dump(relax, f)
-        p = subprocess.run([shear, "--check", "--config", path], capture_output=True, text=True)
-        if p.returncode != 0:
-            fails.append(f"resolution {name}: shear --check exited {p.returncode}: {p.stderr[-400:]}")
+        shear_check(shear, os.path.join(work, name + "_relax.json"), relax, f"resolution {name}", fails)
         for key in ("forces", "materials", "post_step"):
             if relax[key] != study[key]:
                 fails.append(f"resolution {name}: {key} differs from the study's pipeline")

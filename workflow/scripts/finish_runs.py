@@ -288,9 +288,10 @@ def main():
         dirty = git("status", "--porcelain", "--", *remove)
         if tracked and not dirty:
             this_raw = git("rev-parse", "HEAD")
+    study = old.get("raw_series_last_in")
+    study = study if study != "per run" else None
     for e in entries:
-        study = old.get("raw_series_last_in")
-        before = old_runs.get(e["run"], {}).get("raw_series_last_in") or (study if study != "per run" else None)
+        before = old_runs.get(e["run"], {}).get("raw_series_last_in") or study
         e["raw_series_last_in"] = (this_raw if e["run"] in runs else None) or before
     named = {e["raw_series_last_in"] for e in entries if e.get("raw_series_last_in")}
     raw_last = named.pop() if len(named) == 1 else ("per run" if named else None)
